@@ -1,0 +1,56 @@
+#include "app/backend.h"
+
+#include "core/error.h"
+
+#ifdef FSOT_HAVE_CUDA
+#include "gpu/cuda_optimizer.h"
+#endif
+
+namespace fsot {
+
+bool cuda_available(std::string* device_name) {
+#ifdef FSOT_HAVE_CUDA
+    return cuda_device_present(device_name);
+#else
+    (void)device_name;
+    return false;
+#endif
+}
+
+std::unique_ptr<Optimizer> make_optimizer(const Scene& scene, std::string* notice) {
+    auto say = [&](const std::string& s) { if (notice) *notice = s; };
+    switch (scene.optimizer.backend) {
+    case BackendChoice::Cpu:
+        say("backend cpu");
+        return make_cpu_optimizer(scene);
+    case BackendChoice::Cuda: {
+#ifdef FSOT_HAVE_CUDA
+        std::string name;
+        if (!cuda_device_present(&name))
+            throw Error("backend cuda: no CUDA device is present (use --backend cpu or auto)");
+        say("backend cuda: " + name);
+        return make_cuda_optimizer(scene);
+#else
+        throw Error("backend cuda: this build has no CUDA backend (use --backend cpu or auto)");
+#endif
+    }
+    case BackendChoice::Auto:
+    default: {
+        std::string name;
+        if (cuda_available(&name)) {
+#ifdef FSOT_HAVE_CUDA
+            say("backend auto: using CUDA device " + name);
+            return make_cuda_optimizer(scene);
+#endif
+        }
+#ifdef FSOT_HAVE_CUDA
+        say("backend auto: no CUDA device found, using the CPU");
+#else
+        say("backend auto: built without CUDA, using the CPU");
+#endif
+        return make_cpu_optimizer(scene);
+    }
+    }
+}
+
+}  // namespace fsot

@@ -1,0 +1,18 @@
+#pragma once
+#include <memory>
+#include <string>
+
+#include "core/optimizer.h"
+
+namespace fsot {
+
+// The optimizer for a scene's `backend`: `cpu`, `cuda` (throws when no GPU or no CUDA build) or
+// `auto` (a GPU when one is present, else the CPU). `notice` receives a one-line note on what
+// was picked and why, e.g. "backend auto: no CUDA device, using the CPU".
+std::unique_ptr<Optimizer> make_optimizer(const Scene& scene, std::string* notice = nullptr);
+
+// True when this build has the CUDA backend and a CUDA device is present. Never starts CUDA
+// in a build without it.
+bool cuda_available(std::string* device_name = nullptr);
+
+}  // namespace fsot

@@ -1,0 +1,14 @@
+# fsot_core: the scene model, class functions, targets, the CPU optimizer, analysis and
+# point-set I/O. Pure C++: no GL, no CUDA.
+file(GLOB FSOT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+                                              ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
+add_library(fsot_core STATIC ${FSOT_CORE_SOURCES})
+target_include_directories(fsot_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fsot_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
+if(FSOT_HAVE_OIIO)
+  target_link_libraries(fsot_core PRIVATE PkgConfig::OIIO)
+  target_compile_definitions(fsot_core PRIVATE FSOT_HAVE_OIIO=1)
+endif()
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(fsot_core PRIVATE -Wall -Wextra)
+endif()

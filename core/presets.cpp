@@ -1,0 +1,91 @@
+#include "core/presets.h"
+
+#include "core/error.h"
+
+namespace fsot {
+namespace {
+
+ClassSpec uniform_class(std::string name, ClassFunction f) {
+    ClassSpec c;
+    c.name = std::move(name);
+    c.function = std::move(f);
+    return c;
+}
+
+Scene blue_noise() {
+    Scene s;
+    s.name = "blue-noise";
+    s.points.count = 4096;
+    s.classes.push_back(uniform_class("all", ClassFunction::box(0, 1)));
+    s.optimizer.iterations = 1024;
+    s.optimizer.projections = 64;
+    s.optimizer.step_size = 2.0;
+    return s;
+}
+
+// Paper Fig. 2 / 8: red = first half, blue = second half, and their union; each class function
+// is 1 on its own half and 1/3 on the other, so each half and the union get weight 1/3.
+Scene two_class() {
+    Scene s;
+    s.name = "two-class";
+    s.points.count = 1024;
+    const double third = 1.0 / 3.0;
+    s.classes.push_back(uniform_class("red", ClassFunction::staircase({{0, 1}, {0.5, third}})));
+    s.classes.push_back(uniform_class("blue", ClassFunction::staircase({{0, third}, {0.5, 1}})));
+    s.optimizer.iterations = 1024;
+    s.optimizer.projections = 256;
+    s.optimizer.step_size = 2.67;
+    return s;
+}
+
+// Paper Fig. 9: three colours in thirds of the index range; each colour's staircase nests its
+// own third in its pair with the next colour, in all points: R, G, B, RG, GB, BR and RGB.
+Scene three_class() {
+    Scene s;
+    s.name = "three-class";
+    s.points.count = 2049;
+    const double a = 1.0 / 3.0, b = 2.0 / 3.0;
+    s.classes.push_back(uniform_class("red", ClassFunction::staircase({{0, 1}, {a, b}, {b, a}})));
+    s.classes.push_back(uniform_class("green", ClassFunction::staircase({{0, a}, {a, 1}, {b, b}})));
+    s.classes.push_back(uniform_class("blue", ClassFunction::staircase({{0, b}, {a, a}, {b, 1}})));
+    s.optimizer.iterations = 1024;
+    s.optimizer.projections = 256;
+    s.optimizer.step_size = 3.0;
+    return s;
+}
+
+struct Entry {
+    Preset info;
+    Scene (*make)();
+};
+
+const std::vector<Entry>& registry() {
+    static const std::vector<Entry> entries = {
+        {{"blue-noise", "one uniform class, 4096 points"}, blue_noise},
+        {{"two-class", "paper Fig. 2/8: two halves and their union, 1024 points"}, two_class},
+        {{"three-class", "paper Fig. 9: three colours, 7 subclasses, 2049 points"}, three_class},
+    };
+    return entries;
+}
+
+}  // namespace
+
+std::vector<Preset> list_presets() {
+    std::vector<Preset> out;
+    for (const auto& e : registry()) out.push_back(e.info);
+    return out;
+}
+
+Scene make_preset(const std::string& name) {
+    for (const auto& e : registry())
+        if (e.info.name == name) {
+            Scene s = e.make();
+            s.validate();
+            return s;
+        }
+    std::string known;
+    for (const auto& e : registry()) known += (known.empty() ? "" : ", ") + e.info.name;
+    throw Error("unknown preset '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace fsot

@@ -1,0 +1,79 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "class_function.h"
+#include "target.h"
+
+namespace fsot {
+
+inline constexpr int kSceneVersion = 1;
+inline constexpr int kMaxDimension = 8;
+
+enum class Boundary { Bounded, Toroidal };
+enum class StepRule { Sgd, Adam };
+enum class BackendChoice { Auto, Cpu, Cuda };
+// Scale of a projection's offsets (see docs/algorithm.md): `kept_fraction` multiplies by m/n as
+// the authors' code does (small subclasses pull less per point); `unit` applies eq. 15's 2/n
+// derivative alone, the same pull whatever the subclass size.
+enum class OffsetScale { KeptFraction, Unit };
+
+struct Domain {
+    int dim = 2;
+    Boundary boundary = Boundary::Bounded;
+};
+
+struct PointLayout {
+    std::size_t count = 1024;
+    ClassCoordinate coordinate = ClassCoordinate::Index;
+    int tile = 0;  // Pixel: tile size T (count = T * T * spp)
+    int spp = 1;   // Pixel: samples per pixel
+};
+
+struct ClassSpec {
+    std::string name;
+    double weight = 1.0;  // kappa >= 0; 0 costs nothing
+    ClassFunction function;
+    TargetSpec target;
+};
+
+struct OptimizerSettings {
+    int iterations = 1024;
+    int projections = 64;            // K per iteration
+    double step_size = 1.0;          // eta
+    StepRule rule = StepRule::Sgd;
+    double adam_beta1 = 0.9, adam_beta2 = 0.99, adam_epsilon = 1e-8;
+    double target_oversampling = 3;  // c: sampled targets draw c * m samples
+    bool offset_correction = true;   // gamma of eq. 16
+    double max_offset_correction = 16;  // bound on gamma (tiny bins)
+    OffsetScale offset_scale = OffsetScale::KeptFraction;
+    double axis_probability = 0.0;   // chance that a direction is a coordinate axis
+    std::uint64_t seed = 133742;
+    int threads = 0;                 // 0 = all hardware threads
+    BackendChoice backend = BackendChoice::Auto;
+};
+
+struct Scene {
+    std::string name;
+    Domain domain;
+    PointLayout points;
+    std::vector<ClassSpec> classes;
+    OptimizerSettings optimizer;
+    std::string base_dir;  // folder that relative image paths are resolved against
+
+    // Throws an Error naming the offending key path (e.g. "classes[1].function.points[2].w").
+    void validate() const;
+    // Class coordinate of point i: (i + 0.5) / n, or the pixel index for pixel coordinates.
+    double index_coordinate(std::size_t i) const {
+        return (static_cast<double>(i) + 0.5) / static_cast<double>(points.count);
+    }
+};
+
+const char* to_string(Boundary b);
+const char* to_string(StepRule r);
+const char* to_string(BackendChoice b);
+const char* to_string(OffsetScale s);
+BackendChoice backend_from_string(const std::string& s);  // throws
+
+}  // namespace fsot

@@ -1,0 +1,24 @@
+# Catch2 2.x (Debian 12) or 3.x (the GPU machine): tests include tests/catch.h, which hides
+# the difference.
+find_package(Catch2 REQUIRED)
+include(CTest)
+include(Catch)
+
+file(GLOB FSOT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(fsot_tests ${FSOT_TEST_SOURCES})
+target_link_libraries(fsot_tests PRIVATE fsot_backend)
+if(Catch2_VERSION VERSION_GREATER_EQUAL 3)
+  target_link_libraries(fsot_tests PRIVATE Catch2::Catch2WithMain)
+  target_compile_definitions(fsot_tests PRIVATE FSOT_CATCH3=1)
+else()
+  target_sources(fsot_tests PRIVATE catch_main.cpp)
+  target_link_libraries(fsot_tests PRIVATE Catch2::Catch2)
+endif()
+target_compile_definitions(fsot_tests PRIVATE
+  FSOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FSOT_CLI="$<TARGET_FILE:fsot>")
+add_dependencies(fsot_tests fsot)
+catch_discover_tests(fsot_tests)
+
+if(FSOT_HAVE_APP)
+  add_subdirectory(gui)
+endif()
