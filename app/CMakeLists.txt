@@ -13,3 +13,9 @@ target_link_libraries(fsot PRIVATE fsot_backend CLI11::CLI11)
 if(FSOT_HAVE_APP)
   add_subdirectory(studio)
 endif()
+
+# `fsot bench-gpu` and GPU analysis use the CUDA backend's own header.
+if(FSOT_HAVE_CUDA)
+  target_link_libraries(fsot PRIVATE fsot_gpu)
+  target_compile_definitions(fsot PRIVATE FSOT_HAVE_CUDA=1)
+endif()

@@ -22,3 +22,10 @@ catch_discover_tests(fsot_tests)
 if(FSOT_HAVE_APP)
   add_subdirectory(gui)
 endif()
+
+# GPU tests (tests/test_gpu_*.cpp) use the CUDA backend's own header where the build has it; they
+# skip with a message at run time where no device is present.
+if(FSOT_HAVE_CUDA)
+  target_link_libraries(fsot_tests PRIVATE fsot_gpu)
+  target_compile_definitions(fsot_tests PRIVATE FSOT_HAVE_CUDA=1)
+endif()

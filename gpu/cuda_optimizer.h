@@ -1,0 +1,56 @@
+#pragma once
+// The CUDA backend's public face: plain C++ (no CUDA headers), so core/, ui/ and app/ can include
+// it. Everything CUDA lives behind it in gpu/*.cu.
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/analysis/power_spectrum.h"
+#include "core/optimizer.h"
+
+namespace fsot {
+
+// True when a CUDA device of compute capability 7.0 or newer is usable; `name` receives its name
+// ("NVIDIA H100 80GB HBM3"). Never throws: a missing driver or device reads as false.
+bool cuda_device_present(std::string* name);
+
+// The FSOT optimizer on the GPU (device 0). Throws an Error when no device is usable.
+std::unique_ptr<Optimizer> make_cuda_optimizer(const Scene& scene);
+
+// What the CUDA optimizer offers beyond Optimizer: the points stay on the device, so a viewer
+// can draw them from there and spectra can be taken without copying them to the host.
+class CudaOptimizer : public Optimizer {
+public:
+    // The points on the device: size() * dim() doubles, point after point in index order.
+    // Valid until the next set_scene, set_points or reset; read it only on the stream ordered
+    // after the optimizer's work (see synchronize()).
+    virtual const double* device_points() const = 0;
+    virtual std::size_t size() const = 0;
+    virtual int dim() const = 0;
+    // Waits for all queued work (steps are asynchronous: step() returns once it is queued).
+    virtual void synchronize() const = 0;
+    // Writes coordinates (first, first + 1) of every point as floats into device memory at
+    // `device_dst`, `stride_floats` apart (e.g. a mapped OpenGL vertex buffer); waits until done.
+    virtual void copy_xy_to_device(float* device_dst, std::size_t stride_floats,
+                                   int first = 0) const = 0;
+    // Power spectrum of the points with the given indices (empty: all points), on the GPU.
+    virtual PowerSpectrum spectrum(const std::vector<std::size_t>& indices,
+                                   const SpectrumOptions& options = {}) const = 0;
+};
+
+// Power spectrum on the GPU with the contract of power_spectrum() (core/analysis): one complex
+// double matrix product (cuBLAS ZGEMM) of phasor tables. Throws an Error without a device.
+PowerSpectrum cuda_power_spectrum(const PointSet& points, const SpectrumOptions& options = {});
+
+// The floor of an iteration's work: seconds per sort of K segments of m 32-bit keys with 32-bit
+// values on this device (median of `repeats`), by cub::DeviceSegmentedSort (as the optimizer
+// calls it, in groups of 256 segments) and by one cub::DeviceRadixSort of all K m pairs.
+struct SortFloor {
+    double segmented_seconds = 0;
+    double radix_seconds = 0;
+    double best() const { return segmented_seconds < radix_seconds ? segmented_seconds : radix_seconds; }
+};
+SortFloor cuda_sort_floor(std::size_t m, int K, int repeats = 20);
+
+}  // namespace fsot

@@ -1,0 +1,484 @@
+// The FSOT iteration on the device: one plan kernel draws every projection's class, threshold,
+// pixel, direction and shift (core/projection.h, the CPU's own code and random streams); block
+// kernels sort a projection each in shared memory (cub::BlockRadixSort) when its kept set fits
+// a tier; larger projections go through cub::DeviceSegmentedSort; target bins are the closed
+// form of the projected uniform cube (core/uniform_projection.h) or come from target samples
+// drawn on the device (core/target_sampler.h); offsets are summed in fixed point; one kernel
+// takes the SGD or Adam step.
+#include <cub/block/block_radix_sort.cuh>
+#include <cub/block/block_reduce.cuh>
+#include <cub/device/device_segmented_sort.cuh>
+
+#include <cmath>
+
+#include "core/sampled_bin.h"
+#include "core/uniform_projection.h"
+#include "gpu/cuda_check.cuh"
+#include "gpu/optimizer_kernels.cuh"
+
+namespace fsot::gpu {
+namespace {
+
+constexpr std::uint32_t kPadKey = 0xFFFFFFFFu;
+
+// An order-preserving 32-bit key of a projection (Plan::key_lo, key_scale). Padding uses the
+// largest key too; the sort is stable and padding comes last in input order, so it stays last.
+__device__ __forceinline__ std::uint32_t key_bits(const Plan& plan, double p) {
+    const double v = (p - plan.key_lo) * plan.key_scale;
+    return v <= 0 ? 0u : v >= 4294967295.0 ? kPadKey : static_cast<std::uint32_t>(v);
+}
+
+// Point index of kept entry r (class_members.cpp, kept_set()).
+__device__ __forceinline__ std::uint32_t kept_point(const DeviceClass& c, const Plan& plan,
+                                                    std::uint32_t r, int tile, int spp) {
+    if (!c.pixel) return c.index[r];
+    const std::uint32_t e = r / spp, s = r % spp;
+    const int px = static_cast<int>(plan.choice.instance % tile);
+    const int py = static_cast<int>(plan.choice.instance / tile);
+    const int qx = ((px + c.dx[e]) % tile + tile) % tile;
+    const int qy = ((py + c.dy[e]) % tile + tile) % tile;
+    return static_cast<std::uint32_t>((qy * tile + qx) * spp) + s;
+}
+
+__device__ __forceinline__ double point_projection(const Params& p, const Plan& plan,
+                                                   std::uint32_t i) {
+    return project(p.x + static_cast<std::size_t>(i) * p.dim, plan.choice.theta,
+                   plan.choice.shift, p.dim, p.toroidal);
+}
+
+// Target sample q of projection k, projected.
+__device__ __forceinline__ double target_projection(const Params& p, const DeviceClass& c,
+                                                    const Plan& plan, std::uint64_t iteration,
+                                                    int k, std::uint32_t q) {
+    Philox rng = philox_at(p.seed, stream_id(Stream::Target, iteration),
+                           static_cast<std::uint64_t>(k),
+                           static_cast<std::uint64_t>(q) * c.sample_words);
+    double xs[8];
+    c.target.sample(rng, xs);
+    return project(xs, plan.choice.theta, plan.choice.shift, p.dim, p.toroidal);
+}
+
+__device__ __forceinline__ void accumulate(const Params& p, const Plan& plan, std::uint32_t i,
+                                           double delta) {
+    unsigned long long* a = p.acc + static_cast<std::size_t>(i) * p.dim;
+    for (int j = 0; j < p.dim; ++j) {
+        long long v = __double2ll_rn(delta * plan.choice.theta[j] * kAccumulatorScale);
+        atomicAdd(a + j, static_cast<unsigned long long>(v));
+    }
+}
+
+__device__ __forceinline__ double offset_scale(const Params& p, std::uint32_t m) {
+    return p.unit_scale ? 1.0 : double(m) / double(p.n);
+}
+
+__device__ __forceinline__ int tier_of(std::uint32_t size) {
+    // kTierCapacity: 1024 << t
+    for (int t = 0; t < kTierCount; ++t)
+        if (size <= (1024u << t)) return t;
+    return kTierLarge;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Plan: one thread per projection.
+__global__ void plan_kernel(Params p) {
+    const int k = blockIdx.x * blockDim.x + threadIdx.x;
+    const unsigned long long iteration = *p.iteration;
+    if (k == 0) {
+        p.state->iteration = iteration;
+        const double t = static_cast<double>(iteration + 1);
+        p.state->adam_bias1 = 1 - pow(p.beta1, t);
+        p.state->adam_bias2 = 1 - pow(p.beta2, t);
+    }
+    if (k >= p.K) return;
+    Philox rng(p.seed, stream_id(Stream::Projection, iteration), static_cast<std::uint64_t>(k));
+    Plan plan;
+    plan.choice = choose_projection(rng, p.class_cdf, p.classes, p.instances, p.dim,
+                                    p.toroidal != 0, p.axis_probability, k, p.K);
+    const DeviceClass& c = p.cls[plan.choice.class_index];
+    // kept entries: the first entry with w <= z ends the prefix (ClassMembers::kept_entries)
+    std::uint32_t lo = 0, hi = c.entries;
+    const double z = plan.choice.z;
+    while (lo < hi) {
+        std::uint32_t mid = lo + (hi - lo) / 2;
+        if (c.weight[mid] <= z) hi = mid; else lo = mid + 1;
+    }
+    plan.entries = lo;
+    plan.m = c.pixel ? lo * static_cast<std::uint32_t>(p.spp) : lo;
+    plan.samples = c.sampled && plan.m
+                       ? static_cast<std::uint32_t>(ceil(p.oversampling * double(plan.m)))
+                       : 0;
+    double lo = 0, span = 0;
+    for (int j = 0; j < p.dim; ++j) {
+        const double t = plan.choice.theta[j];
+        if (t < 0) lo += t;
+        span += fabs(t);
+    }
+    plan.key_lo = lo;
+    plan.key_scale = span > 0 ? 4294967296.0 / span : 0.0;
+    const std::uint32_t size = plan.samples > plan.m ? plan.samples : plan.m;
+    plan.tier = plan.m == 0 ? kTierNone : tier_of(size);
+    p.plan[k] = plan;
+    if (p.chunk > 0) {
+        const int slot = k % p.chunk;
+        const bool large = plan.tier == kTierLarge;
+        const int b = static_cast<int>(slot * p.stride);
+        p.seg_begin[k] = b;
+        p.seg_end[k] = large ? b + static_cast<int>(plan.m) : b;
+        if (p.tseg_begin) {
+            const int tb = static_cast<int>(slot * p.target_stride);
+            p.tseg_begin[k] = tb;
+            p.tseg_end[k] = large ? tb + static_cast<int>(plan.samples) : tb;
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Block tiers: one block per projection, keys and values in registers and shared memory.
+template <int THREADS, int ITEMS>
+struct BlockTier {
+    static constexpr int kCapacity = THREADS * ITEMS;
+    using Sort = cub::BlockRadixSort<std::uint32_t, THREADS, ITEMS, std::uint32_t>;
+    static constexpr std::size_t kSortBytes = (sizeof(typename Sort::TempStorage) + 15) / 16 * 16;
+    static constexpr std::size_t kPlanBytes = (sizeof(Plan) + 15) / 16 * 16;
+    static constexpr std::size_t shared_bytes(bool sampled) {
+        return kSortBytes + kPlanBytes + (sampled ? kCapacity * sizeof(double) : 0);
+    }
+};
+
+template <int THREADS, int ITEMS>
+__global__ void __launch_bounds__(THREADS, 1) block_tier_kernel(Params p, int tier) {
+    using Tier = BlockTier<THREADS, ITEMS>;
+    using Sort = typename Tier::Sort;
+    extern __shared__ __align__(16) unsigned char smem[];
+    auto& temp = *reinterpret_cast<typename Sort::TempStorage*>(smem);
+    Plan& plan = *reinterpret_cast<Plan*>(smem + Tier::kSortBytes);
+    double* y = reinterpret_cast<double*>(smem + Tier::kSortBytes + Tier::kPlanBytes);
+
+    const int k = blockIdx.x;
+    if (p.plan[k].tier != tier) return;  // the same answer for the whole block
+    if (threadIdx.x == 0) plan = p.plan[k];
+    __syncthreads();
+    const DeviceClass& c = p.cls[plan.choice.class_index];
+    const std::uint32_t m = plan.m, N = plan.samples;
+    const std::uint32_t r0 = threadIdx.x * ITEMS;  // blocked arrangement
+    const unsigned long long iteration = p.state->iteration;
+    std::uint32_t keys[ITEMS], vals[ITEMS];
+
+    if (N > 0) {  // sampled target: draw, project, sort, keep the sorted projections in y
+#pragma unroll
+        for (int i = 0; i < ITEMS; ++i) {
+            const std::uint32_t q = r0 + i;
+            vals[i] = q;
+            keys[i] = kPadKey;
+            if (q < N) {
+                double t = target_projection(p, c, plan, iteration, k, q);
+                y[q] = t;
+                keys[i] = key_bits(plan, t);
+            }
+        }
+        Sort(temp).Sort(keys, vals);
+        double sorted[ITEMS];
+#pragma unroll
+        for (int i = 0; i < ITEMS; ++i) sorted[i] = r0 + i < N ? y[vals[i]] : 0.0;
+        __syncthreads();
+#pragma unroll
+        for (int i = 0; i < ITEMS; ++i)
+            if (r0 + i < N) y[r0 + i] = sorted[i];
+        __syncthreads();  // y sorted; the sort's storage is free again
+    }
+
+#pragma unroll
+    for (int i = 0; i < ITEMS; ++i) {
+        const std::uint32_t r = r0 + i;
+        vals[i] = r;
+        keys[i] = r < m ? key_bits(plan, point_projection(p, plan, kept_point(c, plan, r, p.tile, p.spp)))
+                        : kPadKey;
+    }
+    Sort(temp).Sort(keys, vals);
+
+    if (r0 >= m) return;
+    const double scale = offset_scale(p, m);
+    if (N == 0) {
+        const ProjectedUniformCube cube(plan.choice.theta, p.dim);
+        double e_lo = cube.inverse_cdf(double(r0) / double(m));
+        double mom_lo = cube.partial_moment(e_lo);
+#pragma unroll
+        for (int i = 0; i < ITEMS; ++i) {
+            const std::uint32_t r = r0 + i;
+            if (r < m) {
+                const double e_hi = cube.inverse_cdf(double(r + 1) / double(m));
+                const double mom_hi = cube.partial_moment(e_hi);
+                TargetBin bin = uniform_bin(cube, e_lo, e_hi, mom_lo, mom_hi, static_cast<int>(m),
+                                            p.max_gamma);
+                if (!p.offset_correction) bin.gamma = 1.0;
+                const std::uint32_t idx = kept_point(c, plan, vals[i], p.tile, p.spp);
+                accumulate(p, plan, idx, rank_offset(bin, point_projection(p, plan, idx), scale));
+                e_lo = e_hi;
+                mom_lo = mom_hi;
+            }
+        }
+    } else {
+#pragma unroll
+        for (int i = 0; i < ITEMS; ++i) {
+            const std::uint32_t r = r0 + i;
+            if (r < m) {
+                TargetBin bin = sampled_bin(y, N, m, r, p.max_gamma);
+                if (!p.offset_correction) bin.gamma = 1.0;
+                const std::uint32_t idx = kept_point(c, plan, vals[i], p.tile, p.spp);
+                accumulate(p, plan, idx, rank_offset(bin, point_projection(p, plan, idx), scale));
+            }
+        }
+    }
+}
+
+template <int THREADS, int ITEMS>
+void configure_tier() {
+    using Tier = BlockTier<THREADS, ITEMS>;
+    FSOT_CUDA_CHECK(cudaFuncSetAttribute(block_tier_kernel<THREADS, ITEMS>,
+                                         cudaFuncAttributeMaxDynamicSharedMemorySize,
+                                         static_cast<int>(Tier::shared_bytes(true))));
+}
+
+template <int THREADS, int ITEMS>
+void launch_tier(const Params& p, int tier, bool sampled, cudaStream_t stream) {
+    using Tier = BlockTier<THREADS, ITEMS>;
+    block_tier_kernel<THREADS, ITEMS>
+        <<<p.K, THREADS, Tier::shared_bytes(sampled), stream>>>(p, tier);
+    FSOT_CUDA_CHECK_LAUNCH();
+}
+
+// The tiers: threads x items = kTierCapacity. More threads than items keeps a projection's
+// latency short when K blocks do not fill the device.
+#define FSOT_TIERS(X) X(0, 256, 4) X(1, 512, 4) X(2, 512, 8) X(3, 1024, 8) X(4, 1024, 16)
+
+// ---------------------------------------------------------------------------------------------
+// Large projections: keys into per-projection slots, a segmented sort, then offsets.
+constexpr int kLargeThreads = 256;
+constexpr int kLargeItems = 8;  // consecutive ranks per thread (edges shared between them)
+constexpr int kLargeSpan = kLargeThreads * kLargeItems;
+
+__global__ void __launch_bounds__(kLargeThreads) large_keys_kernel(Params p, int k0) {
+    const int k = k0 + blockIdx.y;
+    if (k >= p.K) return;
+    const Plan& plan = p.plan[k];
+    if (plan.tier != kTierLarge) return;
+    const DeviceClass& c = p.cls[plan.choice.class_index];
+    const std::size_t base = static_cast<std::size_t>(k - k0) * p.stride;
+    for (std::uint32_t r = blockIdx.x * kLargeThreads + threadIdx.x; r < plan.m;
+         r += gridDim.x * kLargeThreads) {
+        p.keys[0][base + r] = key_bits(plan, point_projection(p, plan, kept_point(c, plan, r, p.tile, p.spp)));
+        p.vals[0][base + r] = r;
+    }
+}
+
+__global__ void __launch_bounds__(kLargeThreads) large_target_kernel(Params p, int k0) {
+    const int k = k0 + blockIdx.y;
+    if (k >= p.K) return;
+    const Plan& plan = p.plan[k];
+    if (plan.tier != kTierLarge || plan.samples == 0) return;
+    const DeviceClass& c = p.cls[plan.choice.class_index];
+    const unsigned long long iteration = p.state->iteration;
+    const std::size_t base = static_cast<std::size_t>(k - k0) * p.target_stride;
+    for (std::uint32_t q = blockIdx.x * kLargeThreads + threadIdx.x; q < plan.samples;
+         q += gridDim.x * kLargeThreads) {
+        double t = target_projection(p, c, plan, iteration, k, q);
+        p.tproj[base + q] = t;
+        p.tkeys[0][base + q] = key_bits(plan, t);
+        p.tvals[0][base + q] = q;
+    }
+}
+
+__global__ void __launch_bounds__(kLargeThreads) large_gather_kernel(Params p, int k0) {
+    const int k = k0 + blockIdx.y;
+    if (k >= p.K) return;
+    const Plan& plan = p.plan[k];
+    if (plan.tier != kTierLarge || plan.samples == 0) return;
+    const std::size_t base = static_cast<std::size_t>(k - k0) * p.target_stride;
+    for (std::uint32_t s = blockIdx.x * kLargeThreads + threadIdx.x; s < plan.samples;
+         s += gridDim.x * kLargeThreads)
+        p.tsorted[base + s] = p.tproj[base + p.tvals[1][base + s]];
+}
+
+__global__ void __launch_bounds__(kLargeThreads) large_offsets_kernel(Params p, int k0) {
+    const int k = k0 + blockIdx.y;
+    if (k >= p.K) return;
+    const Plan& plan = p.plan[k];
+    if (plan.tier != kTierLarge) return;
+    const DeviceClass& c = p.cls[plan.choice.class_index];
+    const std::uint32_t m = plan.m, N = plan.samples;
+    const std::size_t base = static_cast<std::size_t>(k - k0) * p.stride;
+    const double scale = offset_scale(p, m);
+    for (std::uint32_t r0 = (blockIdx.x * kLargeThreads + threadIdx.x) * kLargeItems; r0 < m;
+         r0 += gridDim.x * kLargeSpan) {
+        if (N == 0) {
+            const ProjectedUniformCube cube(plan.choice.theta, p.dim);
+            double e_lo = cube.inverse_cdf(double(r0) / double(m));
+            double mom_lo = cube.partial_moment(e_lo);
+            for (int i = 0; i < kLargeItems && r0 + i < m; ++i) {
+                const std::uint32_t r = r0 + i;
+                const double e_hi = cube.inverse_cdf(double(r + 1) / double(m));
+                const double mom_hi = cube.partial_moment(e_hi);
+                TargetBin bin = uniform_bin(cube, e_lo, e_hi, mom_lo, mom_hi, static_cast<int>(m),
+                                            p.max_gamma);
+                if (!p.offset_correction) bin.gamma = 1.0;
+                const std::uint32_t idx = kept_point(c, plan, p.vals[1][base + r], p.tile, p.spp);
+                accumulate(p, plan, idx, rank_offset(bin, point_projection(p, plan, idx), scale));
+                e_lo = e_hi;
+                mom_lo = mom_hi;
+            }
+        } else {
+            const double* y = p.tsorted + static_cast<std::size_t>(k - k0) * p.target_stride;
+            for (int i = 0; i < kLargeItems && r0 + i < m; ++i) {
+                const std::uint32_t r = r0 + i;
+                TargetBin bin = sampled_bin(y, N, m, r, p.max_gamma);
+                if (!p.offset_correction) bin.gamma = 1.0;
+                const std::uint32_t idx = kept_point(c, plan, p.vals[1][base + r], p.tile, p.spp);
+                accumulate(p, plan, idx, rank_offset(bin, point_projection(p, plan, idx), scale));
+            }
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The step: mean offset over K, SGD or Adam, wrap or clamp; squared displacement per block.
+constexpr int kStepThreads = 256;
+
+__global__ void __launch_bounds__(kStepThreads) step_kernel(Params p) {
+    using Reduce = cub::BlockReduce<double, kStepThreads>;
+    __shared__ typename Reduce::TempStorage temp;
+    const std::size_t total = static_cast<std::size_t>(p.n) * p.dim;
+    const double inv_k = 1.0 / p.K;
+    double moved2 = 0;
+    for (std::size_t i = blockIdx.x * kStepThreads + threadIdx.x; i < total;
+         i += static_cast<std::size_t>(gridDim.x) * kStepThreads) {
+        const long long a = static_cast<long long>(p.acc[i]);
+        const double dir = (static_cast<double>(a) / kAccumulatorScale) * inv_k;
+        double delta;
+        if (!p.adam) {
+            delta = p.step_size * dir;
+        } else {
+            const double g = -dir;
+            const double mi = p.beta1 * p.adam_m[i] + (1 - p.beta1) * g;
+            const double vi = p.beta2 * p.adam_v[i] + (1 - p.beta2) * g * g;
+            p.adam_m[i] = mi;
+            p.adam_v[i] = vi;
+            delta = -p.step_size * (mi / p.state->adam_bias1) /
+                    (sqrt(vi / p.state->adam_bias2) + p.epsilon);
+        }
+        const double old = p.x[i];
+        double x = old + delta;
+        if (p.toroidal) {
+            x -= floor(x);
+            if (x >= 1.0) x = 0.0;
+        } else {
+            x = fmin(fmax(x, 0.0), 1.0);
+        }
+        moved2 += (x - old) * (x - old);
+        p.x[i] = x;
+    }
+    const double block_sum = Reduce(temp).Sum(moved2);
+    if (threadIdx.x == 0) p.partial[blockIdx.x] = block_sum;
+}
+
+// Sums the per-block partials in a fixed order and advances the iteration counter.
+__global__ void __launch_bounds__(kStepThreads) finish_kernel(Params p) {
+    using Reduce = cub::BlockReduce<double, kStepThreads>;
+    __shared__ typename Reduce::TempStorage temp;
+    double s = 0;
+    for (int b = threadIdx.x; b < p.step_blocks; b += kStepThreads) s += p.partial[b];
+    const double total = Reduce(temp).Sum(s);
+    if (threadIdx.x == 0) {
+        p.state->displacement = sqrt(total / double(p.n));
+        *p.iteration = p.state->iteration + 1;
+    }
+}
+
+__global__ void copy_xy_kernel(const double* x, int n, int dim, int first, float* dst,
+                               std::size_t stride) {
+    const int i = blockIdx.x * blockDim.x + threadIdx.x;
+    if (i >= n) return;
+    dst[i * stride] = static_cast<float>(x[static_cast<std::size_t>(i) * dim + first]);
+    dst[i * stride + 1] =
+        first + 1 < dim ? static_cast<float>(x[static_cast<std::size_t>(i) * dim + first + 1]) : 0.f;
+}
+
+cudaError_t segmented_sort(const Params& p, int k0, void* temp, std::size_t& temp_bytes,
+                           bool target, cudaStream_t stream) {
+    const int segments = p.chunk;
+    if (!target) {
+        return cub::DeviceSegmentedSort::StableSortPairs(
+            temp, temp_bytes, p.keys[0], p.keys[1], p.vals[0], p.vals[1],
+            static_cast<std::int64_t>(segments) * p.stride, segments, p.seg_begin + k0,
+            p.seg_end + k0, stream);
+    }
+    return cub::DeviceSegmentedSort::StableSortPairs(
+        temp, temp_bytes, p.tkeys[0], p.tkeys[1], p.tvals[0], p.tvals[1],
+        static_cast<std::int64_t>(segments) * p.target_stride, segments, p.tseg_begin + k0,
+        p.tseg_end + k0, stream);
+}
+
+}  // namespace
+
+void configure_kernels() {
+#define FSOT_CONFIGURE(i, T, I) configure_tier<T, I>();
+    FSOT_TIERS(FSOT_CONFIGURE)
+#undef FSOT_CONFIGURE
+}
+
+std::size_t segmented_sort_temp_bytes(const Params& p) {
+    if (p.chunk <= 0) return 0;
+    std::size_t a = 0, b = 0;
+    // The offsets must be valid device pointers even for the size query.
+    FSOT_CUDA_CHECK(segmented_sort(p, 0, nullptr, a, false, nullptr));
+    if (p.tseg_begin) FSOT_CUDA_CHECK(segmented_sort(p, 0, nullptr, b, true, nullptr));
+    return a > b ? a : b;
+}
+
+void enqueue_iteration(const Params& p, const LaunchShape& shape, void* sort_temp,
+                       std::size_t sort_temp_bytes, cudaStream_t stream) {
+    plan_kernel<<<(p.K + 127) / 128, 128, 0, stream>>>(p);
+    FSOT_CUDA_CHECK_LAUNCH();
+    FSOT_CUDA_CHECK(cudaMemsetAsync(p.acc, 0, sizeof(unsigned long long) * p.n * p.dim, stream));
+
+#define FSOT_LAUNCH(i, T, I) \
+    if (shape.tier_used[i]) launch_tier<T, I>(p, i, shape.sampled, stream);
+    FSOT_TIERS(FSOT_LAUNCH)
+#undef FSOT_LAUNCH
+
+    if (shape.large) {
+        for (int k0 = 0; k0 < p.K; k0 += p.chunk) {
+            const int ks = p.K - k0 < p.chunk ? p.K - k0 : p.chunk;
+            const dim3 grid(static_cast<unsigned>((p.stride + kLargeThreads - 1) / kLargeThreads), ks);
+            large_keys_kernel<<<grid, kLargeThreads, 0, stream>>>(p, k0);
+            FSOT_CUDA_CHECK_LAUNCH();
+            std::size_t bytes = sort_temp_bytes;
+            FSOT_CUDA_CHECK(segmented_sort(p, k0, sort_temp, bytes, false, stream));
+            if (shape.large_sampled) {
+                const dim3 tgrid(
+                    static_cast<unsigned>((p.target_stride + kLargeThreads - 1) / kLargeThreads), ks);
+                large_target_kernel<<<tgrid, kLargeThreads, 0, stream>>>(p, k0);
+                FSOT_CUDA_CHECK_LAUNCH();
+                bytes = sort_temp_bytes;
+                FSOT_CUDA_CHECK(segmented_sort(p, k0, sort_temp, bytes, true, stream));
+                large_gather_kernel<<<tgrid, kLargeThreads, 0, stream>>>(p, k0);
+                FSOT_CUDA_CHECK_LAUNCH();
+            }
+            const dim3 ogrid(static_cast<unsigned>((p.stride + kLargeSpan - 1) / kLargeSpan), ks);
+            large_offsets_kernel<<<ogrid, kLargeThreads, 0, stream>>>(p, k0);
+            FSOT_CUDA_CHECK_LAUNCH();
+        }
+    }
+
+    step_kernel<<<p.step_blocks, kStepThreads, 0, stream>>>(p);
+    FSOT_CUDA_CHECK_LAUNCH();
+    finish_kernel<<<1, kStepThreads, 0, stream>>>(p);
+    FSOT_CUDA_CHECK_LAUNCH();
+}
+
+void enqueue_copy_xy(const double* x, int n, int dim, int first, float* dst, std::size_t stride,
+                     cudaStream_t stream) {
+    copy_xy_kernel<<<(n + 255) / 256, 256, 0, stream>>>(x, n, dim, first, dst, stride);
+    FSOT_CUDA_CHECK_LAUNCH();
+}
+
+}  // namespace fsot::gpu

@@ -1,0 +1,121 @@
+#pragma once
+// The FSOT iteration on the device (CUDA-internal header): plain-data structures the kernels
+// receive, and the functions that enqueue one iteration's kernels on a stream (capturable into a
+// CUDA graph: no host synchronisation, no allocation).
+#include <cuda_runtime.h>
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/projection.h"
+#include "core/target_sampler.h"
+
+namespace fsot::gpu {
+
+// One class as the kernels see it (class_members.h on the device).
+struct DeviceClass {
+    int pixel = 0;
+    int sampled = 0;                        // target is not analytic: draw samples
+    std::uint32_t entries = 0;              // entries with w > 0
+    const double* weight = nullptr;         // decreasing
+    const std::uint32_t* index = nullptr;   // index classes: point indices
+    const std::int32_t* dx = nullptr;       // pixel classes: offsets
+    const std::int32_t* dy = nullptr;
+    TargetSampler target;                   // sampled targets
+    int sample_words = 0;                   // 32-bit words of the target stream per sample
+};
+
+// Which kernel sorts a projection: the block tiers by capacity, then the segmented device sort.
+inline constexpr int kTierCount = 5;
+inline constexpr int kTierCapacity[kTierCount] = {1024, 2048, 4096, 8192, 16384};  // 1024 << t
+inline constexpr int kTierLarge = kTierCount;  // beyond the last block tier
+inline constexpr int kTierNone = -1;           // nothing kept
+
+// One projection of the current iteration, drawn by the plan kernel.
+struct Plan {
+    ProjectionChoice choice;
+    std::uint32_t m = 0;        // kept points
+    std::uint32_t entries = 0;  // kept entries (pixel classes: pixels)
+    std::uint32_t samples = 0;  // target samples N (sampled targets), else 0
+    int tier = kTierNone;
+    // Sort keys are 32-bit fixed point over the projected cube [key_lo, key_lo + 2^32 / key_scale]:
+    // a resolution of 2^-32 of the projection's range (about 3e-10 in 2D), where float keys
+    // would resolve only 6e-8 near 1, so ties and swaps stay far below the spacing of even 1M
+    // projected points (about 1.4e-6).
+    double key_lo = 0, key_scale = 0;
+};
+
+// State the kernels keep between iterations.
+struct IterationState {
+    unsigned long long iteration;  // the one being computed
+    double adam_bias1, adam_bias2;
+    double displacement;           // RMS displacement of the last step
+};
+
+// Fixed-point offset accumulators: sums of integers do not depend on the order of the atomic
+// additions, so runs are bit-identical for a given seed. 2^-36 resolution, range +-2^27.
+inline constexpr double kAccumulatorScale = 68719476736.0;  // 2^36
+
+struct Params {
+    double* x = nullptr;             // n x dim points
+    unsigned long long* acc = nullptr;  // n x dim offset sums (fixed point, two's complement)
+    double* adam_m = nullptr;
+    double* adam_v = nullptr;
+    double* partial = nullptr;       // per-block squared displacements
+    int n = 0, dim = 2, K = 1;
+    int toroidal = 0;
+    int tile = 0, spp = 1;
+    int classes = 0;
+    const DeviceClass* cls = nullptr;
+    const double* class_cdf = nullptr;
+    const std::uint32_t* instances = nullptr;
+    Plan* plan = nullptr;
+    IterationState* state = nullptr;
+    unsigned long long* iteration = nullptr;  // next iteration to run
+    std::uint64_t seed = 0;
+    double axis_probability = 0;
+    double oversampling = 3;
+    double max_gamma = 16;
+    int offset_correction = 1;
+    int unit_scale = 0;
+    int adam = 0;
+    double step_size = 1, beta1 = 0.9, beta2 = 0.99, epsilon = 1e-8;
+    // Large projections (tier kTierLarge), processed in chunks of `chunk` projections.
+    int chunk = 0;
+    std::size_t stride = 0, target_stride = 0;  // per-projection slots in the chunk buffers
+    int* seg_begin = nullptr;  // K rounded up to a multiple of chunk; the extras stay empty
+    int* seg_end = nullptr;
+    int* tseg_begin = nullptr;
+    int* tseg_end = nullptr;
+    std::uint32_t* keys[2] = {nullptr, nullptr};
+    std::uint32_t* vals[2] = {nullptr, nullptr};
+    std::uint32_t* tkeys[2] = {nullptr, nullptr};
+    std::uint32_t* tvals[2] = {nullptr, nullptr};
+    double* tproj = nullptr;    // target projections, unsorted
+    double* tsorted = nullptr;  // target projections, sorted
+    int step_blocks = 0;
+};
+
+// What a scene needs of the kernels: which tiers can occur, whether the large path can.
+struct LaunchShape {
+    bool tier_used[kTierCount] = {};
+    bool sampled = false;        // some class has a sampled target
+    bool large = false;
+    bool large_sampled = false;
+};
+
+// Shared memory and attributes for the block-sort kernels; call once before launching.
+void configure_kernels();
+
+// Temporary storage the segmented sorts need for one chunk (bytes).
+std::size_t segmented_sort_temp_bytes(const Params& p);
+
+// Enqueues one whole iteration on `stream`.
+void enqueue_iteration(const Params& p, const LaunchShape& shape, void* sort_temp,
+                       std::size_t sort_temp_bytes, cudaStream_t stream);
+
+// Copies coordinates (first, first + 1) of each point into floats `stride` apart.
+void enqueue_copy_xy(const double* x, int n, int dim, int first, float* dst, std::size_t stride,
+                     cudaStream_t stream);
+
+}  // namespace fsot::gpu

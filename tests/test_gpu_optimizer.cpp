@@ -1,0 +1,277 @@
+// The CUDA backend against the CPU backend. Where no CUDA device is present (CI) each test
+// passes with a message saying it was skipped; on the GPU machine they run in full.
+#include <cmath>
+#include <string>
+#include <unistd.h>
+
+#include "app/backend.h"
+#include "core/error.h"
+#include "core/image.h"
+#include "core/optimizer.h"
+#include "core/presets.h"
+#include "tests/catch.h"
+#include "tests/gpu_test_support.h"
+
+using namespace fsot;
+using namespace fsot::test;
+
+namespace {
+
+Scene one_class(std::size_t n, int dim, Boundary boundary = Boundary::Bounded, int K = 16) {
+    Scene s;
+    s.domain.dim = dim;
+    s.domain.boundary = boundary;
+    s.points.count = n;
+    s.classes.push_back(ClassSpec{"all", 1.0, ClassFunction::box(0, 1), TargetSpec::uniform()});
+    s.optimizer.projections = K;
+    s.optimizer.threads = 4;
+    s.optimizer.step_size = 1.0;
+    return s;
+}
+
+// A 16 x 12 grey ramp with a dark band, written once as PGM.
+std::string ramp_image() {
+    static std::string path;
+    if (!path.empty()) return path;
+    path = "/tmp/fsot_gpu_test_ramp_" + std::to_string(::getpid()) + ".pgm";
+    const int w = 16, h = 12;
+    std::vector<unsigned char> px(w * h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) px[y * w + x] = static_cast<unsigned char>(x == 5 ? 3 : 20 + 14 * x + 3 * y);
+    write_image_8bit(path, w, h, 1, px);
+    return path;
+}
+
+struct Case {
+    std::string name;
+    Scene scene;
+};
+
+// Scenes covering every tier and path the CUDA backend has.
+std::vector<Case> comparison_scenes() {
+    std::vector<Case> cases;
+    cases.push_back({"1 class, 2D, 4096 points", one_class(4096, 2)});
+    {
+        Scene s = make_preset("two-class");
+        s.optimizer.projections = 32;
+        cases.push_back({"two-class preset", s});
+    }
+    {
+        Scene s = make_preset("three-class");
+        s.optimizer.projections = 32;
+        cases.push_back({"three-class preset", s});
+    }
+    {
+        Scene s = one_class(3000, 3, Boundary::Toroidal);
+        s.optimizer.axis_probability = 0.3;
+        cases.push_back({"3D toroidal, axis directions", s});
+    }
+    {
+        Scene s = one_class(1000, 5);
+        s.optimizer.rule = StepRule::Adam;
+        s.optimizer.step_size = 0.01;
+        cases.push_back({"5D Adam", s});
+    }
+    cases.push_back({"8D", one_class(500, 8)});
+    cases.push_back({"1D", one_class(64, 1, Boundary::Bounded, 4)});
+    {
+        Scene s = one_class(2000, 2);
+        s.classes[0].function = ClassFunction::smooth({{0, 1}, {0.6, 0.4}, {1, 0.05}});
+        s.classes.push_back(ClassSpec{"lin", 2.0, ClassFunction::linear({{0, 0}, {1, 1}}), TargetSpec::uniform()});
+        s.optimizer.offset_scale = OffsetScale::Unit;
+        cases.push_back({"smooth and linear classes, unit scale", s});
+    }
+    {
+        Scene s = one_class(1500, 2);
+        s.optimizer.offset_correction = false;
+        cases.push_back({"no offset correction", s});
+    }
+    {
+        Scene s;
+        s.domain.boundary = Boundary::Toroidal;
+        s.points.coordinate = ClassCoordinate::Pixel;
+        s.points.tile = 8;
+        s.points.spp = 2;
+        s.points.count = 8 * 8 * 2;
+        s.classes.push_back(ClassSpec{"pixels", 1.0, ClassFunction::pixel_gaussian(1.0), TargetSpec::uniform()});
+        s.optimizer.projections = 64;
+        cases.push_back({"pixel Gaussian classes", s});
+    }
+    {
+        Scene s = one_class(1000, 2);
+        s.classes[0].target = TargetSpec::image(ramp_image());
+        cases.push_back({"image target (block tier)", s});
+    }
+    {
+        Scene s = one_class(800, 3, Boundary::Toroidal);
+        s.classes[0].target = TargetSpec::image(ramp_image(), ImageChannel::Luminance, true, 2.0);
+        cases.push_back({"image target in 3D, toroidal", s});
+    }
+    cases.push_back({"8000 points (tier 3)", one_class(8000, 2, Boundary::Bounded, 8)});
+    cases.push_back({"16000 points (tier 4)", one_class(16000, 2, Boundary::Bounded, 4)});
+    cases.push_back({"20000 points (segmented sort)", one_class(20000, 2, Boundary::Bounded, 4)});
+    {
+        Scene s = one_class(6000, 2, Boundary::Bounded, 4);
+        s.classes[0].target = TargetSpec::image(ramp_image());
+        cases.push_back({"image target, 18000 samples (segmented sort)", s});
+    }
+    return cases;
+}
+
+}  // namespace
+
+TEST_CASE("backend selection: auto falls back to the CPU, cuda fails clearly without a GPU") {
+    Scene s = one_class(64, 2);
+    std::string notice, name;
+    const bool gpu = cuda_available(&name);
+    auto opt = make_optimizer(with_backend(s, BackendChoice::Auto), &notice);
+    INFO(notice);
+    if (gpu) {
+        CHECK(notice.find("CUDA") != std::string::npos);
+        CHECK(opt->description().rfind("cuda", 0) == 0);
+        auto c = make_optimizer(with_backend(s, BackendChoice::Cuda), &notice);
+        CHECK(c->description().find(name) != std::string::npos);
+    } else {
+        CHECK(notice.find("CPU") != std::string::npos);
+        CHECK(opt->description().rfind("cpu", 0) == 0);
+        CHECK_THROWS_AS(make_optimizer(with_backend(s, BackendChoice::Cuda)), Error);
+        std::printf("GPU test note: no CUDA device here; checked the CPU fallback only\n");
+    }
+}
+
+TEST_CASE("gpu: the first iterations match the CPU optimizer on every kind of scene", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    for (const Case& c : comparison_scenes()) {
+        INFO(c.name);
+        auto cpu = make_cpu_optimizer(c.scene);
+        auto gpu = make_optimizer(with_backend(c.scene, BackendChoice::Cuda));
+        const bool torus = c.scene.domain.boundary == Boundary::Toroidal;
+        REQUIRE(max_difference(cpu->points(), gpu->points(), torus) == 0.0);
+        cpu->step(1);
+        gpu->step(1);
+        double d1 = max_difference(cpu->points(), gpu->points(), torus);
+        CHECK(d1 < 1e-9);
+        CHECK(gpu->last_displacement() == Approx(cpu->last_displacement()).epsilon(1e-6));
+        cpu->step(2);
+        gpu->step(2);
+        double d3 = max_difference(cpu->points(), gpu->points(), torus);
+        CHECK(d3 < 1e-8);
+        CHECK(gpu->iteration() == 3);
+        std::printf("gpu vs cpu, %-48s after 1 iteration %.2e, after 3 %.2e\n", c.name.c_str(), d1, d3);
+    }
+}
+
+TEST_CASE("gpu: the same scene and seed give bit-identical points", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    for (Scene s : {make_preset("two-class"), one_class(20000, 2, Boundary::Bounded, 8)}) {
+        s.optimizer.projections = std::min(s.optimizer.projections, 64);
+        s = with_backend(s, BackendChoice::Cuda);
+        auto a = make_optimizer(s), b = make_optimizer(s);
+        a->step(20);
+        b->step(20);
+        CHECK(a->points().coords == b->points().coords);
+        s.optimizer.seed += 1;
+        auto c = make_optimizer(s);
+        c->step(20);
+        CHECK(c->points().coords != a->points().coords);
+    }
+}
+
+TEST_CASE("gpu: points stay inside the domain and finite, in every dimension and boundary", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    for (int d : {1, 2, 3, 5, 8})
+        for (Boundary b : {Boundary::Bounded, Boundary::Toroidal}) {
+            Scene s = with_backend(one_class(300, d, b), BackendChoice::Cuda);
+            s.optimizer.axis_probability = 0.3;
+            s.optimizer.step_size = 4;
+            auto opt = make_optimizer(s);
+            opt->step(30);
+            bool inside = true;
+            for (double x : opt->points().coords) inside = inside && std::isfinite(x) && x >= 0 && x <= 1;
+            INFO("d = " << d << ", " << to_string(b));
+            CHECK(inside);
+            CHECK(opt->last_displacement() > 0);
+        }
+}
+
+TEST_CASE("gpu: in 1D, n points converge to the quantiles (i + 0.5) / n (SGD and Adam)", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    {
+        Scene s = with_backend(one_class(64, 1, Boundary::Bounded, 4), BackendChoice::Cuda);
+        auto opt = make_optimizer(s);
+        opt->step(200);
+        std::vector<double> x = opt->points().coords;
+        std::sort(x.begin(), x.end());
+        for (std::size_t i = 0; i < x.size(); ++i) CHECK(x[i] == Approx((i + 0.5) / 64).margin(1e-9));
+    }
+    {
+        Scene s = with_backend(one_class(32, 1), BackendChoice::Cuda);
+        s.optimizer.rule = StepRule::Adam;
+        s.optimizer.step_size = 0.002;
+        auto opt = make_optimizer(s);
+        opt->step(1500);
+        std::vector<double> x = opt->points().coords;
+        std::sort(x.begin(), x.end());
+        for (std::size_t i = 0; i < x.size(); ++i) CHECK(x[i] == Approx((i + 0.5) / 32).margin(2e-3));
+    }
+}
+
+TEST_CASE("gpu: live scene edits keep the points unless the count changes", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    Scene s = with_backend(make_preset("two-class"), BackendChoice::Cuda);
+    s.optimizer.projections = 8;
+    auto opt = make_optimizer(s);
+    opt->step(5);
+    PointSet before = opt->points();
+    s.classes[0].weight = 3;
+    opt->set_scene(s);
+    CHECK(opt->points().coords == before.coords);
+    CHECK(opt->iteration() == 5);
+    opt->step(3);
+    CHECK(opt->iteration() == 8);
+    s.points.count = 100;
+    opt->set_scene(s);
+    CHECK(opt->points().size() == 100);
+    opt->reset(7);
+    CHECK(opt->iteration() == 0);
+    CHECK(opt->points().coords == white_noise(100, 2, 7).coords);
+    CHECK_THROWS_AS(opt->set_points(PointSet(99, 2)), Error);
+}
+
+// The statistical comparison: independent long runs of the two backends reach the same quality.
+// Tolerances: per-class low-frequency power and SW2 of the mean over three seeds within 25%
+// of each other (the seed-to-seed spread of one backend is about 10-15% here).
+TEST_CASE("gpu: CPU and GPU runs reach the same per-class quality (low-frequency power, SW2)", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    Scene s = make_preset("two-class");
+    s.optimizer.projections = 64;
+    s.optimizer.threads = 0;
+    const int iterations = 400, seeds = 3;
+    const std::vector<std::vector<std::size_t>> subsets = {index_range(0, 512), index_range(512, 1024),
+                                                           index_range(0, 1024)};
+    std::vector<double> lfp[2], sw[2];
+    for (int b = 0; b < 2; ++b) {
+        lfp[b].assign(subsets.size(), 0);
+        sw[b].assign(subsets.size(), 0);
+        for (int seed = 0; seed < seeds; ++seed) {
+            Scene t = with_backend(s, b == 0 ? BackendChoice::Cpu : BackendChoice::Cuda);
+            t.optimizer.seed = 1000 + seed;
+            auto opt = make_optimizer(t);
+            opt->step(iterations);
+            PointSet p = opt->points();
+            for (std::size_t q = 0; q < subsets.size(); ++q) {
+                lfp[b][q] += low_frequency_power(p, subsets[q]) / seeds;
+                sw[b][q] += sliced_w2(p, subsets[q]) / seeds;
+            }
+        }
+    }
+    for (std::size_t q = 0; q < subsets.size(); ++q) {
+        INFO("subset " << q << ": low-frequency power cpu " << lfp[0][q] << " gpu " << lfp[1][q]
+                       << ", SW2 cpu " << sw[0][q] << " gpu " << sw[1][q]);
+        std::printf("two-class subset %zu: LFP cpu %.5f gpu %.5f, SW2 cpu %.3e gpu %.3e\n", q, lfp[0][q],
+                    lfp[1][q], sw[0][q], sw[1][q]);
+        CHECK(lfp[1][q] < 0.05);
+        CHECK(lfp[1][q] == Approx(lfp[0][q]).epsilon(0.25));
+        CHECK(sw[1][q] == Approx(sw[0][q]).epsilon(0.25));
+    }
+}
