@@ -1,6 +1,237 @@
+// The FSOT optimizer on the CPU: K projections per iteration spread over a thread pool, each
+// thread accumulating offsets into its own buffer, summed in thread order (bit-identical results
+// for the same scene, seed and thread count).
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "core/class_members.h"
 #include "core/error.h"
 #include "core/optimizer.h"
+#include "core/projection.h"
+#include "core/projection_sort.h"
+#include "core/sampled_bins.h"
+#include "core/target_distribution.h"
+#include "core/thread_pool.h"
 
 namespace fsot {
-std::unique_ptr<Optimizer> make_cpu_optimizer(const Scene&) { throw Error("not yet"); }
+namespace {
+
+int resolve_threads(int requested) {
+    if (requested > 0) return requested;
+    unsigned hw = std::thread::hardware_concurrency();
+    return hw ? static_cast<int>(hw) : 1;
+}
+
+// Per-thread working memory, reused across projections.
+struct Scratch {
+    std::vector<ProjectedPoint> projected, buffer;  // kept points (or target samples) to sort
+    std::vector<std::uint32_t> counts;
+    std::vector<std::uint32_t> kept;             // pixel-class kept sets
+    std::vector<ProjectedPoint> target_samples;
+    std::vector<double> sorted;                  // sampled targets
+    std::vector<TargetBin> bins;
+    std::vector<double> offsets;                 // n * d accumulator
+};
+
+class CpuOptimizer final : public Optimizer {
+public:
+    explicit CpuOptimizer(const Scene& scene) { set_scene(scene); }
+
+    void set_scene(const Scene& scene) override {
+        scene.validate();
+        std::vector<ClassMembers> members;
+        std::vector<TargetDistribution> targets;
+        std::vector<int> active;
+        for (std::size_t t = 0; t < scene.classes.size(); ++t) {
+            const ClassSpec& c = scene.classes[t];
+            if (c.weight <= 0) continue;  // zero-weight classes cost nothing, not even their image
+            ClassMembers m = build_class_members(scene, c);
+            if (m.weight.empty()) continue;
+            members.push_back(std::move(m));
+            targets.push_back(TargetDistribution::build(c.target, scene.domain.dim, scene.base_dir,
+                                                        "classes[" + std::to_string(t) + "].target"));
+            active.push_back(static_cast<int>(t));
+        }
+        if (members.empty()) throw Error("classes: no class with a positive weight selects any point");
+        const bool keep = points_.size() == scene.points.count && points_.dim == scene.domain.dim;
+        scene_ = scene;
+        members_ = std::move(members);
+        targets_ = std::move(targets);
+        class_cdf_.clear();
+        instances_.clear();
+        double total = 0;
+        for (int t : active) {
+            total += scene.classes[t].weight;
+            class_cdf_.push_back(total);
+        }
+        for (const auto& m : members_) instances_.push_back(m.instances);
+        int threads = resolve_threads(scene.optimizer.threads);
+        if (!pool_ || pool_->size() != threads) pool_ = std::make_unique<ThreadPool>(threads);
+        scratch_.resize(threads);
+        if (!keep) reset(scene.optimizer.seed);
+    }
+
+    void set_points(const PointSet& p) override {
+        if (p.size() != scene_.points.count || p.dim != scene_.domain.dim)
+            throw Error("initial points: " + std::to_string(p.size()) + " points of dimension " +
+                        std::to_string(p.dim) + ", the scene has " + std::to_string(scene_.points.count) +
+                        " of dimension " + std::to_string(scene_.domain.dim));
+        points_ = p;
+        adam_m_.assign(points_.coords.size(), 0.0);
+        adam_v_.assign(points_.coords.size(), 0.0);
+    }
+
+    void reset(std::uint64_t seed) override {
+        set_points(white_noise(scene_.points.count, scene_.domain.dim, seed));
+        iteration_ = 0;
+        last_displacement_ = 0;
+    }
+
+    void step(int iterations) override {
+        for (int it = 0; it < iterations; ++it) {
+            accumulate_offsets();
+            apply_step();
+            ++iteration_;
+        }
+    }
+
+    PointSet points() const override { return points_; }
+    std::uint64_t iteration() const override { return iteration_; }
+    double last_displacement() const override { return last_displacement_; }
+    std::string description() const override {
+        return "cpu (" + std::to_string(pool_->size()) + " thread" + (pool_->size() > 1 ? "s)" : ")");
+    }
+
+private:
+    void accumulate_offsets() {
+        const int K = scene_.optimizer.projections, T = pool_->size();
+        pool_->run([&](int thread) {
+            Scratch& s = scratch_[thread];
+            s.offsets.assign(points_.coords.size(), 0.0);
+            for (int k = thread * K / T; k < (thread + 1) * K / T; ++k) run_projection(k, s);
+        });
+        // Sum the per-thread buffers in thread order, in parallel over points.
+        const std::size_t total = points_.coords.size();
+        pool_->run([&](int thread) {
+            std::size_t lo = thread * total / T, hi = (thread + 1) * total / T;
+            double* acc = scratch_[0].offsets.data();
+            for (int t = 1; t < T; ++t) {
+                const double* o = scratch_[t].offsets.data();
+                for (std::size_t i = lo; i < hi; ++i) acc[i] += o[i];
+            }
+        });
+    }
+
+    void run_projection(int k, Scratch& s) {
+        const OptimizerSettings& o = scene_.optimizer;
+        const int d = scene_.domain.dim;
+        const bool torus = scene_.domain.boundary == Boundary::Toroidal;
+        Philox rng(o.seed, stream_id(Stream::Projection, iteration_), static_cast<std::uint64_t>(k));
+        ProjectionChoice c = choose_projection(rng, class_cdf_.data(), static_cast<int>(class_cdf_.size()),
+                                               instances_.data(), d, torus, o.axis_probability, k, o.projections);
+        KeptSet kept = kept_set(members_[c.class_index], scene_.points, c.z, c.instance, s.kept);
+        const std::size_t m = kept.size;
+        if (m == 0) return;
+
+        s.projected.resize(m);
+        for (std::size_t r = 0; r < m; ++r) {
+            std::uint32_t i = kept.index[r];
+            s.projected[r] = {project(points_.point(i), c.theta, c.shift, d, torus), i};
+        }
+        sort_projected(s.projected, s.buffer, s.counts);
+
+        target_bins(c, m, k, s);
+        const double scale = o.offset_scale == OffsetScale::KeptFraction ? double(m) / double(points_.size()) : 1.0;
+        for (std::size_t r = 0; r < m; ++r) {
+            const std::uint32_t i = s.projected[r].index;
+            const double delta = rank_offset(s.bins[r], s.projected[r].p, scale);
+            double* acc = s.offsets.data() + std::size_t(i) * d;
+            for (int j = 0; j < d; ++j) acc[j] += delta * c.theta[j];
+        }
+    }
+
+    // The m bins of the class's projected target: closed form for uniform targets, else from
+    // c * m samples drawn on the projection's own target stream.
+    void target_bins(const ProjectionChoice& c, std::size_t m, int k, Scratch& s) {
+        const OptimizerSettings& o = scene_.optimizer;
+        const int d = scene_.domain.dim;
+        const bool torus = scene_.domain.boundary == Boundary::Toroidal;
+        const double max_gamma = o.offset_correction ? o.max_offset_correction : 1.0;
+        s.bins.resize(m);
+        const TargetDistribution& target = targets_[c.class_index];
+        if (target.analytic()) {
+            uniform_bins(ProjectedUniformCube(c.theta, d), static_cast<int>(m), max_gamma, s.bins.data());
+        } else {
+            const std::size_t N = static_cast<std::size_t>(std::ceil(o.target_oversampling * double(m)));
+            Philox rng(o.seed, stream_id(Stream::Target, iteration_), static_cast<std::uint64_t>(k));
+            s.target_samples.resize(N);
+            double x[8];
+            for (std::size_t q = 0; q < N; ++q) {
+                target.sample(rng, x);
+                s.target_samples[q] = {project(x, c.theta, c.shift, d, torus), static_cast<std::uint32_t>(q)};
+            }
+            sort_projected(s.target_samples, s.buffer, s.counts);
+            s.sorted.resize(N);
+            for (std::size_t q = 0; q < N; ++q) s.sorted[q] = s.target_samples[q].p;
+            sampled_bins(s.sorted.data(), N, m, max_gamma, s.bins.data());
+        }
+        if (!o.offset_correction)
+            for (auto& b : s.bins) b.gamma = 1.0;
+    }
+
+    void apply_step() {
+        const OptimizerSettings& o = scene_.optimizer;
+        const double inv_k = 1.0 / o.projections;
+        const bool torus = scene_.domain.boundary == Boundary::Toroidal;
+        const double* D = scratch_[0].offsets.data();
+        const std::size_t total = points_.coords.size();
+        const double t = static_cast<double>(iteration_ + 1);
+        const double bias1 = 1 - std::pow(o.adam_beta1, t), bias2 = 1 - std::pow(o.adam_beta2, t);
+        double moved2 = 0;
+        for (std::size_t i = 0; i < total; ++i) {
+            double dir = D[i] * inv_k;  // mean offset: the negative gradient direction
+            double delta;
+            if (o.rule == StepRule::Sgd) {
+                delta = o.step_size * dir;
+            } else {
+                double g = -dir;
+                adam_m_[i] = o.adam_beta1 * adam_m_[i] + (1 - o.adam_beta1) * g;
+                adam_v_[i] = o.adam_beta2 * adam_v_[i] + (1 - o.adam_beta2) * g * g;
+                delta = -o.step_size * (adam_m_[i] / bias1) / (std::sqrt(adam_v_[i] / bias2) + o.adam_epsilon);
+            }
+            double x = points_.coords[i] + delta;
+            if (torus) {
+                x -= std::floor(x);
+                if (x >= 1.0) x = 0.0;  // -tiny rounds up to exactly 1
+            } else {
+                x = std::min(std::max(x, 0.0), 1.0);
+            }
+            moved2 += (x - points_.coords[i]) * (x - points_.coords[i]);
+            points_.coords[i] = x;
+        }
+        last_displacement_ = std::sqrt(moved2 / double(points_.size()));
+    }
+
+    Scene scene_;
+    PointSet points_;
+    std::vector<ClassMembers> members_;
+    std::vector<TargetDistribution> targets_;
+    std::vector<double> class_cdf_;
+    std::vector<std::uint32_t> instances_;
+    std::unique_ptr<ThreadPool> pool_;
+    std::vector<Scratch> scratch_;
+    std::vector<double> adam_m_, adam_v_;
+    std::uint64_t iteration_ = 0;
+    double last_displacement_ = 0;
+};
+
+}  // namespace
+
+PointSet initial_points(const Scene& scene) {
+    return white_noise(scene.points.count, scene.domain.dim, scene.optimizer.seed);
+}
+
+std::unique_ptr<Optimizer> make_cpu_optimizer(const Scene& scene) { return std::make_unique<CpuOptimizer>(scene); }
+
 }  // namespace fsot

@@ -23,18 +23,19 @@ Scene blue_noise() {
     return s;
 }
 
-// Paper Fig. 2 / 8: red = first half, blue = second half, and their union; each class function
-// is 1 on its own half and 1/3 on the other, so each half and the union get weight 1/3.
+// Paper Fig. 2 / 8: red = first half, blue = second half, and their union. Each class function
+// is 1 on its own half and 1/2 on the other, so a projection optimises the union with
+// probability 1/2 and each half with 1/4: the weighting of the authors' code, which this preset
+// is benchmarked against (docs/benchmarks.md).
 Scene two_class() {
     Scene s;
     s.name = "two-class";
     s.points.count = 1024;
-    const double third = 1.0 / 3.0;
-    s.classes.push_back(uniform_class("red", ClassFunction::staircase({{0, 1}, {0.5, third}})));
-    s.classes.push_back(uniform_class("blue", ClassFunction::staircase({{0, third}, {0.5, 1}})));
-    s.optimizer.iterations = 1024;
+    s.classes.push_back(uniform_class("red", ClassFunction::staircase({{0, 1}, {0.5, 0.5}})));
+    s.classes.push_back(uniform_class("blue", ClassFunction::staircase({{0, 0.5}, {0.5, 1}})));
+    s.optimizer.iterations = 4096;
     s.optimizer.projections = 256;
-    s.optimizer.step_size = 2.67;
+    s.optimizer.step_size = 3.0;
     return s;
 }
 

@@ -26,7 +26,7 @@ public:
             if (!seen_.count(it.key())) fail(it.key(), "unknown key");
     }
     [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-        throw Error("scene " + (key.empty() ? path_ : at(key)) + ": " + what);
+        throw Error("scene " + (key.empty() ? (path_.empty() ? "(top level)" : path_) : at(key)) + ": " + what);
     }
     std::string at(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
     bool has(const std::string& key) { seen_.insert(key); return j_.contains(key); }

@@ -1,0 +1,38 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "scene.h"
+
+namespace fsot {
+
+// One class's points ordered by decreasing w (ties in index order), so that the kept set of any
+// threshold z, {i : w(c_i) > z}, is a prefix: found by a binary search, never a scan.
+//
+// Index classes list their point indices directly. A pixel-kernel class stands for T x T
+// classes, one per pixel, that share one kernel: it lists pixel offsets (dx, dy) instead, and
+// the kept set of pixel p is every sample of the pixels p + (dx, dy) (toroidal) of the prefix.
+struct ClassMembers {
+    bool pixel = false;
+    std::vector<std::uint32_t> index;     // Index classes: point indices
+    std::vector<std::int32_t> dx, dy;     // Pixel classes: offsets
+    std::vector<double> weight;           // w, decreasing
+
+    // Number of entries with w > z.
+    std::size_t kept_entries(double z) const;
+    // Instances a class draws from: T * T pixels, or 1.
+    std::uint32_t instances = 1;
+};
+
+ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec);
+
+// The kept point indices for instance `pixel` and threshold z. For index classes this points
+// into `members.index`; pixel classes fill `scratch`.
+struct KeptSet {
+    const std::uint32_t* index = nullptr;
+    std::size_t size = 0;
+};
+KeptSet kept_set(const ClassMembers& members, const PointLayout& layout, double z, std::uint32_t pixel,
+                 std::vector<std::uint32_t>& scratch);
+
+}  // namespace fsot

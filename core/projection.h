@@ -1,0 +1,147 @@
+#pragma once
+// What one FSOT projection draws and computes (paper section 5, appendix B), written once for
+// the CPU and CUDA backends. Random numbers come from the projection's own Philox stream, in
+// this order: class, threshold z, pixel instance, direction, toroidal shift.
+#include <cmath>
+#include <cstdint>
+
+#include "host_device.h"
+#include "philox.h"
+#include "uniform_projection.h"
+
+namespace fsot {
+
+struct ProjectionChoice {
+    int class_index = -1;       // -1: no class drawn (all weights zero)
+    double z = 0;               // subclass threshold
+    std::uint32_t instance = 0; // pixel of a pixel-kernel class
+    double theta[8];            // unit direction
+    double shift[8];            // toroidal shift (zero when bounded)
+};
+
+// A direction: a coordinate axis with probability axis_probability; otherwise in 2D a
+// stratified angle over the half circle (theta and -theta are the same slice), projection k of K
+// in stratum k; in higher dimension a normalised Gaussian vector.
+FSOT_HOST_DEVICE inline void sample_direction(Philox& rng, int dim, double axis_probability, int k, int K,
+                                              double* theta) {
+    double pick = rng.uniform(), u = rng.uniform();
+    for (int j = 0; j < dim; ++j) theta[j] = 0;
+    if (dim == 1) { theta[0] = 1; return; }
+    if (pick < axis_probability) {
+        int axis = static_cast<int>(u * dim);
+        theta[axis < dim ? axis : dim - 1] = 1;
+        return;
+    }
+    if (dim == 2) {
+        double angle = (k + u) / K * 3.14159265358979323846;
+        theta[0] = cos(angle);
+        theta[1] = sin(angle);
+        return;
+    }
+    double norm2 = 0;
+    for (int j = 0; j < dim; j += 2) {  // Box-Muller, two normals per pair of uniforms
+        double r = sqrt(-2 * log(1 - rng.uniform())), a = 2 * 3.14159265358979323846 * rng.uniform();
+        theta[j] = r * cos(a);
+        if (j + 1 < dim) theta[j + 1] = r * sin(a);
+    }
+    for (int j = 0; j < dim; ++j) norm2 += theta[j] * theta[j];
+    double inv = 1 / sqrt(norm2);
+    for (int j = 0; j < dim; ++j) theta[j] *= inv;
+}
+
+// Draws class (probability kappa_t / sum kappa via the cumulative weights), threshold, instance,
+// direction and shift for projection k of K.
+FSOT_HOST_DEVICE inline ProjectionChoice choose_projection(Philox& rng, const double* class_cdf, int classes,
+                                                           const std::uint32_t* instances, int dim, bool toroidal,
+                                                           double axis_probability, int k, int K) {
+    ProjectionChoice c;
+    double u = rng.uniform() * class_cdf[classes - 1];
+    int t = 0;
+    while (t < classes - 1 && !(u < class_cdf[t])) ++t;
+    c.class_index = t;
+    c.z = rng.uniform();
+    c.instance = static_cast<std::uint32_t>(rng.uniform() * instances[t]);
+    if (c.instance >= instances[t]) c.instance = instances[t] - 1;
+    sample_direction(rng, dim, axis_probability, k, K, c.theta);
+    for (int j = 0; j < dim; ++j) c.shift[j] = toroidal ? rng.uniform() : 0.0;
+    return c;
+}
+
+// theta . x, with x shifted and wrapped on the torus when shift is non-zero.
+FSOT_HOST_DEVICE inline double project(const double* x, const double* theta, const double* shift, int dim,
+                                       bool toroidal) {
+    double p = 0;
+    for (int j = 0; j < dim; ++j) {
+        double v = x[j];
+        if (toroidal) { v -= shift[j]; if (v < 0) v += 1; }
+        p += theta[j] * v;
+    }
+    return p;
+}
+
+// Bin j (0-based) of m equal-mass bins of the projected uniform cube, from its edges: the mean
+// b_j = m (M(e_hi) - M(e_lo)) (eq. 15's integral) and the offset correction of eq. 16,
+// gamma_j = (L / m) / (e_hi - e_lo), bounded by max_gamma.
+struct TargetBin {
+    double mean;
+    double gamma;
+};
+
+FSOT_HOST_DEVICE inline TargetBin uniform_bin(const ProjectedUniformCube& cube, double e_lo, double e_hi,
+                                              double moment_lo, double moment_hi, int m, double max_gamma) {
+    TargetBin b;
+    double len = e_hi - e_lo;
+    b.mean = m * (moment_hi - moment_lo);
+    // rounding in the moment difference can put a tiny bin's mean just outside it
+    if (!(b.mean >= e_lo)) b.mean = e_lo;
+    if (!(b.mean <= e_hi)) b.mean = e_hi;
+    double avg = cube.length / m;
+    b.gamma = len > avg / max_gamma ? avg / len : max_gamma;
+    return b;
+}
+
+// All m bins of the projected uniform cube. In 2D the trapezoid's flat middle has bins of equal
+// length whose means are their midpoints, and the upper ramp mirrors the lower one, so only
+// the lower ramp's bins need the closed forms: the optimizer's hot loop stays a few ns per bin.
+FSOT_HOST_DEVICE inline void uniform_bins(const ProjectedUniformCube& cube, int m, double max_gamma, TargetBin* bins) {
+    auto general = [&](int j) {
+        double e_lo, m_lo, e_hi, m_hi;
+        cube.quantile_and_moment(double(j) / m, e_lo, m_lo);
+        cube.quantile_and_moment(double(j + 1) / m, e_hi, m_hi);
+        bins[j] = uniform_bin(cube, e_lo, e_hi, m_lo, m_hi, m, max_gamma);
+    };
+    if (cube.d != 2) {
+        for (int j = 0; j < m; ++j) general(j);
+        return;
+    }
+    const double lo = cube.a[0], hi = cube.a[1];
+    const int ramp = static_cast<int>(lo / (2 * hi) * m);  // bins wholly on each ramp
+    double e_lo, m_lo, e_hi, m_hi;
+    cube.quantile_and_moment(0.0, e_lo, m_lo);
+    const int half = m / 2;
+    const int lower_end = ramp < half ? ramp : half;
+    for (int j = 0; j < lower_end; ++j) {
+        cube.quantile_and_moment(double(j + 1) / m, e_hi, m_hi);
+        bins[j] = uniform_bin(cube, e_lo, e_hi, m_lo, m_hi, m, max_gamma);
+        e_lo = e_hi;
+        m_lo = m_hi;
+    }
+    // mirror: bin m-1-j of Y = offset + S is bin j reflected about offset + L/2
+    const double centre2 = 2 * cube.offset + cube.length;
+    for (int j = 0; j < lower_end; ++j) bins[m - 1 - j] = {centre2 - bins[j].mean, bins[j].gamma};
+    const int first = lower_end, last = m - lower_end;  // [first, last): flat part and its two edge bins
+    if (first >= last) return;
+    general(first);
+    if (last - 1 > first) general(last - 1);
+    const double width = hi / m, gamma = cube.length / hi < max_gamma ? cube.length / hi : max_gamma;
+    const double base = cube.offset + 0.5 * lo;
+    for (int j = first + 1; j < last - 1; ++j) bins[j] = {base + (j + 0.5) * width, gamma};
+}
+
+// The offset of the point of rank j along theta: gamma_j (b_j - p_(j)) times the scale
+// (m/n for kept_fraction, 1 for unit).
+FSOT_HOST_DEVICE inline double rank_offset(const TargetBin& bin, double p, double scale) {
+    return bin.gamma * (bin.mean - p) * scale;
+}
+
+}  // namespace fsot

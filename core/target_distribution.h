@@ -1,0 +1,40 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "density_image.h"
+#include "philox.h"
+#include "target.h"
+
+namespace fsot {
+
+// A scene target made ready for the optimizer: nested mixtures flattened into weighted
+// components, each uniform or an image density (uniform over coordinates beyond the first two).
+// When every component is uniform the target is analytic: its projections are known in closed
+// form (uniform_projection.h) and it is never sampled.
+class TargetDistribution {
+public:
+    // Loads images relative to base_dir; errors name `where` and the file.
+    static TargetDistribution build(const TargetSpec& spec, int dim, const std::string& base_dir,
+                                    const std::string& where);
+
+    bool analytic() const { return analytic_; }
+    int dim() const { return dim_; }
+    // One sample in [0,1]^dim.
+    void sample(Philox& rng, double* x) const;
+
+    struct Component {
+        double weight;                               // normalised
+        std::shared_ptr<const DensityImage> image;   // null: uniform
+    };
+    const std::vector<Component>& components() const { return components_; }
+
+private:
+    int dim_ = 2;
+    bool analytic_ = true;
+    std::vector<Component> components_;
+    std::vector<double> component_cdf_;
+};
+
+}  // namespace fsot

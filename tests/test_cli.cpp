@@ -1,0 +1,71 @@
+#include "tests/catch.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "core/point_io.h"
+
+namespace {
+
+struct Result {
+    int status;
+    std::string err;
+};
+
+Result run_cli(const std::string& args) {
+    std::string err_path = "/tmp/fsot_cli_err_" + std::to_string(::getpid());
+    std::string cmd = std::string(FSOT_CLI) + " " + args + " 2>" + err_path + " >/dev/null";
+    int raw = std::system(cmd.c_str());
+    std::ifstream in(err_path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::remove(err_path.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
+}
+
+bool exists(const std::string& p) { return std::ifstream(p).good(); }
+
+}  // namespace
+
+TEST_CASE("fsot run writes the requested point file") {
+    std::string out = "/tmp/fsot_cli_run_" + std::to_string(::getpid()) + ".csv";
+    Result r = run_cli("run --preset two-class --iterations 8 --projections 16 -o " + out);
+    REQUIRE(r.status == 0);
+    fsot::PointSet p = fsot::read_points(out);
+    CHECK(p.size() == 1024);
+    CHECK(p.dim == 2);
+    std::remove(out.c_str());
+}
+
+TEST_CASE("fsot reports bad input in one line with a non-zero exit and writes nothing") {
+    std::string out = "/tmp/fsot_cli_bad_" + std::to_string(::getpid()) + ".txt";
+    std::string scene = "/tmp/fsot_cli_scene_" + std::to_string(::getpid()) + ".json";
+    std::ofstream(scene) << R"({"fsot_scene": 1, "classes": [{"weight": -2}]})";
+    struct Case {
+        std::string args, message;
+    } cases[] = {
+        {"run " + scene + " -o " + out, "fsot: error: " + scene + ": scene classes[0].weight: must be >= 0\n"},
+        {"run --preset nope -o " + out, "fsot: error: unknown preset 'nope' (known: blue-noise, two-class, three-class)\n"},
+        {"run --preset two-class --iterations -3 -o " + out, "fsot: error: --iterations: -3 is out of range (0 to 1073741824)\n"},
+        {"run --preset two-class --backend gpu -o " + out, "fsot: error: --backend: unknown backend 'gpu' (known: auto, cpu, cuda)\n"},
+        {"run --preset two-class -o " + out + ".xyz", "fsot: error: " + out + ".xyz: unknown point file extension 'xyz' (known: .txt, .csv, .npy, .bin)\n"},
+        {"run /nonexistent.json -o " + out, "fsot: error: cannot read scene file '/nonexistent.json'\n"},
+    };
+    for (const auto& c : cases) {
+        Result r = run_cli(c.args);
+        INFO(c.args);
+        CHECK(r.status == 1);
+        CHECK(r.err == c.message);
+        CHECK(!exists(out));
+    }
+    std::remove(scene.c_str());
+}
+
+TEST_CASE("fsot presets lists the built-in scenes") {
+    Result r = run_cli("presets");
+    CHECK(r.status == 0);
+}

@@ -1,0 +1,142 @@
+#include "tests/catch.h"
+
+#include <cmath>
+#include <complex>
+
+#include "core/error.h"
+#include "core/optimizer.h"
+#include "core/presets.h"
+
+using namespace fsot;
+
+namespace {
+
+Scene one_class(std::size_t n, int dim, Boundary boundary = Boundary::Bounded) {
+    Scene s;
+    s.domain.dim = dim;
+    s.domain.boundary = boundary;
+    s.points.count = n;
+    s.classes.push_back(ClassSpec{"all", 1.0, ClassFunction::box(0, 1), TargetSpec::uniform()});
+    s.optimizer.projections = 16;
+    s.optimizer.threads = 2;
+    s.optimizer.step_size = 1.0;
+    return s;
+}
+
+// Mean periodogram over integer frequencies 0 < |k| < 0.5 sqrt(m), ring by ring (the "how blue"
+// number; white noise ~1). Direct sum: fine for the few hundred frequencies involved.
+double low_frequency_power(const PointSet& p, std::size_t begin, std::size_t end) {
+    const double m = double(end - begin), limit = 0.5 * std::sqrt(m);
+    const int R = static_cast<int>(std::ceil(limit));
+    std::vector<double> ring_sum(R + 1, 0), ring_count(R + 1, 0);
+    for (int ky = -R; ky <= R; ++ky)
+        for (int kx = -R; kx <= R; ++kx) {
+            double r = std::sqrt(double(kx * kx + ky * ky));
+            int ring = static_cast<int>(std::lround(r));
+            if (ring == 0 || ring >= limit) continue;
+            std::complex<double> sum = 0;
+            for (std::size_t i = begin; i < end; ++i)
+                sum += std::polar(1.0, -2 * M_PI * (kx * p.at(i, 0) + ky * p.at(i, 1)));
+            ring_sum[ring] += std::norm(sum) / m;
+            ring_count[ring] += 1;
+        }
+    double total = 0;
+    int rings = 0;
+    for (int q = 1; q <= R; ++q)
+        if (ring_count[q] > 0) { total += ring_sum[q] / ring_count[q]; ++rings; }
+    return total / rings;
+}
+
+}  // namespace
+
+TEST_CASE("in 1D, n points converge to the quantiles (i + 0.5) / n") {
+    Scene s = one_class(64, 1);
+    s.optimizer.projections = 4;
+    auto opt = make_cpu_optimizer(s);
+    opt->step(200);
+    PointSet p = opt->points();
+    std::vector<double> x(p.coords);
+    std::sort(x.begin(), x.end());
+    for (std::size_t i = 0; i < x.size(); ++i) CHECK(x[i] == Approx((i + 0.5) / 64).margin(1e-9));
+}
+
+TEST_CASE("same scene, seed and thread count give bit-identical points") {
+    Scene s = make_preset("two-class");
+    s.optimizer.threads = 2;
+    s.optimizer.projections = 32;
+    auto a = make_cpu_optimizer(s), b = make_cpu_optimizer(s);
+    a->step(20);
+    b->step(20);
+    CHECK(a->points().coords == b->points().coords);
+    s.optimizer.seed += 1;
+    auto c = make_cpu_optimizer(s);
+    c->step(20);
+    CHECK(c->points().coords != a->points().coords);
+}
+
+TEST_CASE("a short two-class run makes each half and the union blue") {
+    Scene s = make_preset("two-class");
+    s.optimizer.threads = 2;
+    auto opt = make_cpu_optimizer(s);
+    PointSet start = opt->points();
+    opt->step(200);
+    PointSet end = opt->points();
+    for (auto [lo, hi] : {std::pair<std::size_t, std::size_t>{0, 512}, {512, 1024}, {0, 1024}}) {
+        double before = low_frequency_power(start, lo, hi), after = low_frequency_power(end, lo, hi);
+        INFO("points " << lo << ".." << hi << ": " << before << " -> " << after);
+        CHECK(before > 0.3);   // white noise: about 1
+        CHECK(after < 0.05);   // blue: an order of magnitude and more below
+    }
+}
+
+TEST_CASE("points stay inside the domain and finite, in every dimension and boundary") {
+    for (int d : {1, 2, 3, 5, 8})
+        for (Boundary b : {Boundary::Bounded, Boundary::Toroidal}) {
+            Scene s = one_class(300, d, b);
+            s.optimizer.axis_probability = 0.3;
+            s.optimizer.step_size = 4;
+            auto opt = make_cpu_optimizer(s);
+            opt->step(30);
+            PointSet p = opt->points();
+            bool inside = true;
+            for (double x : p.coords) inside = inside && std::isfinite(x) && x >= 0 && x <= 1;
+            INFO("d = " << d << ", " << to_string(b));
+            CHECK(inside);
+            CHECK(opt->last_displacement() > 0);
+        }
+}
+
+TEST_CASE("live scene edits keep the points unless the count changes") {
+    Scene s = make_preset("two-class");
+    s.optimizer.projections = 8;
+    auto opt = make_cpu_optimizer(s);
+    opt->step(5);
+    PointSet before = opt->points();
+    s.classes[0].weight = 3;
+    opt->set_scene(s);
+    CHECK(opt->points().coords == before.coords);
+    s.points.count = 100;
+    opt->set_scene(s);
+    CHECK(opt->points().size() == 100);
+}
+
+TEST_CASE("zero-weight classes are skipped; scenes with no usable class are refused") {
+    Scene s = make_preset("two-class");
+    s.classes[1].weight = 0;
+    s.classes[1].target = TargetSpec::image("does-not-exist.png");  // never loaded
+    auto opt = make_cpu_optimizer(s);
+    opt->step(2);
+    s.classes[0].function = ClassFunction::box(0.0006, 0.0009);  // between c_0 and c_1: no point of 1024
+    CHECK_THROWS_AS(make_cpu_optimizer(s), Error);
+}
+
+TEST_CASE("Adam steps also converge in 1D") {
+    Scene s = one_class(32, 1);
+    s.optimizer.rule = StepRule::Adam;
+    s.optimizer.step_size = 0.002;
+    auto opt = make_cpu_optimizer(s);
+    opt->step(1500);
+    std::vector<double> x = opt->points().coords;
+    std::sort(x.begin(), x.end());
+    for (std::size_t i = 0; i < x.size(); ++i) CHECK(x[i] == Approx((i + 0.5) / 32).margin(2e-3));
+}
