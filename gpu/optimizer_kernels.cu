@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "core/sampled_bin.h"
+#include "core/uniform_bin_at.h"
 #include "core/uniform_projection.h"
 #include "gpu/cuda_check.cuh"
 #include "gpu/optimizer_kernels.cuh"
@@ -107,13 +108,13 @@ __global__ void plan_kernel(Params p) {
     plan.samples = c.sampled && plan.m
                        ? static_cast<std::uint32_t>(ceil(p.oversampling * double(plan.m)))
                        : 0;
-    double lo = 0, span = 0;
+    double key_lo = 0, span = 0;
     for (int j = 0; j < p.dim; ++j) {
         const double t = plan.choice.theta[j];
-        if (t < 0) lo += t;
+        if (t < 0) key_lo += t;
         span += fabs(t);
     }
-    plan.key_lo = lo;
+    plan.key_lo = key_lo;
     plan.key_scale = span > 0 ? 4294967296.0 / span : 0.0;
     const std::uint32_t size = plan.samples > plan.m ? plan.samples : plan.m;
     plan.tier = plan.m == 0 ? kTierNone : tier_of(size);
@@ -200,21 +201,14 @@ __global__ void __launch_bounds__(THREADS, 1) block_tier_kernel(Params p, int ti
     const double scale = offset_scale(p, m);
     if (N == 0) {
         const ProjectedUniformCube cube(plan.choice.theta, p.dim);
-        double e_lo = cube.inverse_cdf(double(r0) / double(m));
-        double mom_lo = cube.partial_moment(e_lo);
 #pragma unroll
         for (int i = 0; i < ITEMS; ++i) {
             const std::uint32_t r = r0 + i;
             if (r < m) {
-                const double e_hi = cube.inverse_cdf(double(r + 1) / double(m));
-                const double mom_hi = cube.partial_moment(e_hi);
-                TargetBin bin = uniform_bin(cube, e_lo, e_hi, mom_lo, mom_hi, static_cast<int>(m),
-                                            p.max_gamma);
+                TargetBin bin = uniform_bin_at(cube, static_cast<int>(m), static_cast<int>(r), p.max_gamma);
                 if (!p.offset_correction) bin.gamma = 1.0;
                 const std::uint32_t idx = kept_point(c, plan, vals[i], p.tile, p.spp);
                 accumulate(p, plan, idx, rank_offset(bin, point_projection(p, plan, idx), scale));
-                e_lo = e_hi;
-                mom_lo = mom_hi;
             }
         }
     } else {
@@ -312,19 +306,12 @@ __global__ void __launch_bounds__(kLargeThreads) large_offsets_kernel(Params p, 
          r0 += gridDim.x * kLargeSpan) {
         if (N == 0) {
             const ProjectedUniformCube cube(plan.choice.theta, p.dim);
-            double e_lo = cube.inverse_cdf(double(r0) / double(m));
-            double mom_lo = cube.partial_moment(e_lo);
             for (int i = 0; i < kLargeItems && r0 + i < m; ++i) {
                 const std::uint32_t r = r0 + i;
-                const double e_hi = cube.inverse_cdf(double(r + 1) / double(m));
-                const double mom_hi = cube.partial_moment(e_hi);
-                TargetBin bin = uniform_bin(cube, e_lo, e_hi, mom_lo, mom_hi, static_cast<int>(m),
-                                            p.max_gamma);
+                TargetBin bin = uniform_bin_at(cube, static_cast<int>(m), static_cast<int>(r), p.max_gamma);
                 if (!p.offset_correction) bin.gamma = 1.0;
                 const std::uint32_t idx = kept_point(c, plan, p.vals[1][base + r], p.tile, p.spp);
                 accumulate(p, plan, idx, rank_offset(bin, point_projection(p, plan, idx), scale));
-                e_lo = e_hi;
-                mom_lo = mom_hi;
             }
         } else {
             const double* y = p.tsorted + static_cast<std::size_t>(k - k0) * p.target_stride;

@@ -57,7 +57,7 @@ std::vector<std::size_t> coordinate_range(const Scene& s, double lo, double hi) 
 
 // Mean periodogram over rings 0 < round(|k|) < 0.5 sqrt(m), ring means weighted equally (the
 // analysis API's low_frequency_power()).
-double low_frequency_power(const PowerSpectrum& s) {
+double ring_low_frequency_power(const PowerSpectrum& s) {
     const double limit = 0.5 * std::sqrt(double(s.points));
     std::vector<double> sum(s.radius + 2, 0), count(s.radius + 2, 0);
     for (int ky = -s.radius; ky <= s.radius; ++ky)
@@ -81,7 +81,7 @@ double worst_lfp(const CudaOptimizer& opt, const std::vector<Subset>& subsets, s
     for (const Subset& s : subsets) {
         SpectrumOptions o;
         o.radius = static_cast<int>(std::ceil(0.5 * std::sqrt(double(s.index.size())))) + 1;
-        double v = low_frequency_power(opt.spectrum(s.index, o));
+        double v = ring_low_frequency_power(opt.spectrum(s.index, o));
         worst = std::max(worst, v);
         if (each) each->push_back(v);
     }
