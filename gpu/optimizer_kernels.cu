@@ -10,6 +10,9 @@
 #include <cub/device/device_segmented_sort.cuh>
 
 #include <cmath>
+#include <string>
+
+#include "core/error.h"
 
 #include "core/sampled_bin.h"
 #include "core/uniform_bin_at.h"
@@ -226,8 +229,12 @@ __global__ void __launch_bounds__(THREADS, 1) block_tier_kernel(Params p, int ti
 }
 
 template <int THREADS, int ITEMS>
-void configure_tier() {
+void configure_tier(int optin_limit) {
     using Tier = BlockTier<THREADS, ITEMS>;
+    if (static_cast<int>(Tier::shared_bytes(true)) > optin_limit)
+        throw Error("cuda backend: block tier " + std::to_string(Tier::kCapacity) + " needs " +
+                    std::to_string(Tier::shared_bytes(true)) + " bytes of shared memory, the device has " +
+                    std::to_string(optin_limit));
     FSOT_CUDA_CHECK(cudaFuncSetAttribute(block_tier_kernel<THREADS, ITEMS>,
                                          cudaFuncAttributeMaxDynamicSharedMemorySize,
                                          static_cast<int>(Tier::shared_bytes(true))));
@@ -407,7 +414,10 @@ cudaError_t segmented_sort(const Params& p, int k0, void* temp, std::size_t& tem
 }  // namespace
 
 void configure_kernels() {
-#define FSOT_CONFIGURE(i, T, I) configure_tier<T, I>();
+    int device = 0, optin = 0;
+    FSOT_CUDA_CHECK(cudaGetDevice(&device));
+    FSOT_CUDA_CHECK(cudaDeviceGetAttribute(&optin, cudaDevAttrMaxSharedMemoryPerBlockOptin, device));
+#define FSOT_CONFIGURE(i, T, I) configure_tier<T, I>(optin);
     FSOT_TIERS(FSOT_CONFIGURE)
 #undef FSOT_CONFIGURE
 }
