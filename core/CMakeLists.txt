@@ -12,3 +12,17 @@ endif()
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(fsot_core PRIVATE -Wall -Wextra)
 endif()
+
+# The power spectrum is one dense matrix product of phasor tables: OpenBLAS when pkg-config finds
+# it, otherwise a blocked loop in core/analysis/matrix_product.cpp, so a compiler is enough.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(OPENBLAS QUIET IMPORTED_TARGET openblas)
+endif()
+if(OPENBLAS_FOUND)
+  target_link_libraries(fsot_core PRIVATE PkgConfig::OPENBLAS)
+  target_compile_definitions(fsot_core PRIVATE FSOT_HAVE_BLAS=1)
+  message(STATUS "fsot: spectra use OpenBLAS ${OPENBLAS_VERSION}")
+else()
+  message(STATUS "fsot: OpenBLAS not found: spectra use the plain C++ matrix product")
+endif()

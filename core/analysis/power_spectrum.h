@@ -19,16 +19,23 @@ struct PowerSpectrum {
 };
 
 struct SpectrumOptions {
-    int radius = 0;          // 0: chosen from m (4 sqrt(m), at least 16)
+    int radius = 0;          // 0: default_spectrum_radius(m)
     bool remove_dc = true;   // set P(0) = 0
 };
 
+// 4 sqrt(m) rounded, at least 16 and at most 512 (the cost grows as m R^2: beyond 512 a CPU
+// spectrum takes seconds to minutes; ask for a radius explicitly then).
+int default_spectrum_radius(std::size_t m);
+
+// Throws an Error for fewer than 2 coordinates, no points, or a radius above 4096.
 PowerSpectrum power_spectrum(const PointSet& points, const SpectrumOptions& options = {});
-// Mean of several realisations (Bartlett's method).
+// Mean of several realisations (Bartlett's method); all must share radius and point count.
 PowerSpectrum average_spectra(const std::vector<PowerSpectrum>& spectra);
 
 // Radial average in rings of width 1 in |k|; frequency in units of sqrt(m) (UTK's convention:
 // 1.0 is the frequency of a regular grid of m points; PSA's axis is twice this).
+// Ring r = 1..R holds the grid frequencies with round(|k|) = r (all of them lie inside the
+// grid); the DC ring is left out. A ring whose mean is 0 has anisotropy NaN.
 struct RadialAverage {
     std::vector<double> frequency;      // ring centre / sqrt(m)
     std::vector<double> power;          // mean P over the ring
@@ -38,6 +45,11 @@ struct RadialAverage {
 RadialAverage radial_average(const PowerSpectrum& spectrum);
 
 // Mean radial power over 0 < |k| < 0.5 sqrt(m): one number for "how blue" (lower is bluer).
+// Averaged over rings, not grid points: the grid frequencies with 0 < |k| < 0.5 sqrt(m) are
+// grouped into rings round(|k|) = r, each ring gives its mean, and the ring means are averaged
+// with equal weight (as reading a radial-average plot does). White noise gives 1, jittered
+// sampling about 0.2, good blue noise below 0.01. Throws an Error when the grid has no such
+// frequency (m < 5) or the radius does not reach 0.5 sqrt(m).
 double low_frequency_power(const PowerSpectrum& spectrum);
 
 }  // namespace fsot
