@@ -1,0 +1,80 @@
+#include "core/analysis/integrands.h"
+
+#include <cmath>
+
+#include "core/analysis/projected_target.h"
+#include "core/philox.h"
+
+namespace fsot {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kSigmaMin = 0.1, kSigmaMax = 0.4;
+
+// Stream numbers of the two integrand families, apart from the other analysis streams.
+constexpr std::uint64_t kGaussianStream = 10, kHeavisideStream = 11;
+
+std::vector<double> random_direction(Philox& rng, int dim) {
+    std::vector<double> v(dim);
+    double norm = 0;
+    do {
+        norm = 0;
+        for (int k = 0; k < dim; k += 2) {  // Box-Muller pairs
+            const double r = std::sqrt(-2 * std::log(1 - rng.uniform())), a = 2 * kPi * rng.uniform();
+            v[k] = r * std::cos(a);
+            if (k + 1 < dim) v[k + 1] = r * std::sin(a);
+        }
+        for (double c : v) norm += c * c;
+    } while (norm < 1e-20);
+    for (double& c : v) c /= std::sqrt(norm);
+    return v;
+}
+
+}  // namespace
+
+double GaussianIntegrand::operator()(const double* x) const {
+    double r2 = 0;
+    for (std::size_t k = 0; k < centre.size(); ++k) r2 += (x[k] - centre[k]) * (x[k] - centre[k]);
+    return std::exp(-r2 / (2 * sigma * sigma));
+}
+
+double GaussianIntegrand::integral() const {
+    // Separable: each coordinate contributes the integral of a 1D Gaussian over [0, 1].
+    const double scale = sigma * std::sqrt(2.0);
+    double product = 1;
+    for (double c : centre)
+        product *= sigma * std::sqrt(kPi / 2) * (std::erf((1 - c) / scale) + std::erf(c / scale));
+    return product;
+}
+
+GaussianIntegrand GaussianIntegrand::draw(int dim, std::uint64_t seed, std::uint64_t index) {
+    Philox rng(seed, stream_id(Stream::Analysis, kGaussianStream), index);
+    GaussianIntegrand f;
+    f.centre.resize(dim);
+    for (double& c : f.centre) c = rng.uniform();
+    f.sigma = kSigmaMin + (kSigmaMax - kSigmaMin) * rng.uniform();
+    return f;
+}
+
+double HeavisideIntegrand::operator()(const double* x) const {
+    double s = 0;
+    for (std::size_t k = 0; k < point.size(); ++k) s += (x[k] - point[k]) * normal[k];
+    return s > 0 ? 1.0 : 0.0;
+}
+
+double HeavisideIntegrand::integral() const {
+    double threshold = 0;
+    for (std::size_t k = 0; k < point.size(); ++k) threshold += point[k] * normal[k];
+    return 1 - uniform_projection_cdf(normal.data(), static_cast<int>(normal.size()), threshold);
+}
+
+HeavisideIntegrand HeavisideIntegrand::draw(int dim, std::uint64_t seed, std::uint64_t index) {
+    Philox rng(seed, stream_id(Stream::Analysis, kHeavisideStream), index);
+    HeavisideIntegrand f;
+    f.point.resize(dim);
+    for (double& c : f.point) c = rng.uniform();
+    f.normal = random_direction(rng, dim);
+    return f;
+}
+
+}  // namespace fsot

@@ -1,0 +1,80 @@
+#include "core/analysis/scene_loss.h"
+
+#include <algorithm>
+#include <functional>
+#include <set>
+
+#include "core/analysis/subset.h"
+#include "core/error.h"
+
+namespace fsot {
+namespace {
+
+constexpr std::size_t kMaxLevels = 64;
+
+struct Level {
+    double z;       // representative threshold
+    double weight;  // length of the z interval it stands for
+};
+
+// The z intervals over which the subclass {w > z} stays the same: between consecutive distinct
+// values of w on the points (descending v_1 > v_2 > ... > v_L > v_{L+1} = 0, the subclass for
+// z in [v_{l+1}, v_l) is {w >= v_l}).
+std::vector<Level> subclass_levels(const Scene& scene, const ClassFunction& w) {
+    std::set<double, std::greater<double>> values;
+    for (std::size_t i = 0; i < scene.points.count && values.size() <= kMaxLevels; ++i) {
+        const double v = w(scene.index_coordinate(i));
+        if (v > 0) values.insert(v);
+    }
+    std::vector<Level> levels;
+    if (values.size() > kMaxLevels) {
+        for (std::size_t q = 0; q < kMaxLevels; ++q)
+            levels.push_back({(q + 0.5) / kMaxLevels, 1.0 / kMaxLevels});
+        return levels;
+    }
+    std::vector<double> v(values.begin(), values.end());
+    v.push_back(0.0);
+    for (std::size_t l = 0; l + 1 < v.size(); ++l) levels.push_back({v[l + 1], v[l] - v[l + 1]});
+    return levels;
+}
+
+}  // namespace
+
+ProjectedTarget class_target(const Scene& scene, int class_index) {
+    const TargetSpec& target = scene.classes.at(class_index).target;
+    if (!target.is_uniform())
+        throw Error("classes[" + std::to_string(class_index) +
+                    "].target: sliced Wasserstein distance to image targets is not available yet");
+    return ProjectedTarget::uniform(scene.domain.dim);
+}
+
+double scene_sliced_loss(const Scene& scene, const PointSet& points,
+                         const std::vector<ProjectedTarget>& class_targets,
+                         const SlicedWassersteinOptions& options) {
+    if (scene.points.coordinate != ClassCoordinate::Index)
+        throw Error("scene loss: only index-coordinate scenes are supported");
+    if (class_targets.size() != scene.classes.size())
+        throw Error("scene loss: one target per class is needed");
+    if (points.size() != scene.points.count)
+        throw Error("scene loss: " + std::to_string(points.size()) + " points, the scene has " +
+                    std::to_string(scene.points.count));
+    double total_weight = 0;
+    for (const ClassSpec& c : scene.classes) total_weight += c.weight;
+    const double n = static_cast<double>(points.size());
+    double loss = 0;
+    for (std::size_t t = 0; t < scene.classes.size(); ++t) {
+        if (scene.classes[t].weight == 0) continue;
+        double class_loss = 0;
+        for (const Level& level : subclass_levels(scene, scene.classes[t].function)) {
+            const auto spec = SubsetSpec::subclass(scene, static_cast<int>(t), level.z);
+            const PointSet kept = gather(points, select_subset(scene, spec));
+            if (kept.size() == 0) continue;
+            const double sw2 = sliced_wasserstein_squared(kept, class_targets[t], options);
+            class_loss += level.weight * (static_cast<double>(kept.size()) / n) * sw2;
+        }
+        loss += scene.classes[t].weight / total_weight * class_loss;
+    }
+    return loss;
+}
+
+}  // namespace fsot

@@ -1,0 +1,24 @@
+#pragma once
+#include <vector>
+
+#include "core/analysis/sliced_wasserstein.h"
+#include "core/point_set.h"
+#include "core/scene.h"
+
+namespace fsot {
+
+// The target of class t as the sliced Wasserstein distance sees it: the exact unit cube for
+// uniform targets. Throws an Error for image targets (they need the image sampler).
+ProjectedTarget class_target(const Scene& scene, int class_index);
+
+// The multi-class loss the optimizer minimises (paper eq. 7, subclasses mass-scaled as in
+// eq. 15): sum over classes of kappa_t / sum(kappa) times the integral over z in [0, 1) of
+// (m_z / n) SW2^2(S_{t,z}, mu_t), with S_{t,z} = {i : w_t(c_i) > z} of size m_z.
+// The integral is exact for class functions taking at most 64 distinct values on the points
+// (boxes, staircases: one term per level, weighted by the gap to the next level); others use
+// the midpoint rule on 64 levels of z. Index-coordinate scenes only (an Error otherwise).
+double scene_sliced_loss(const Scene& scene, const PointSet& points,
+                         const std::vector<ProjectedTarget>& class_targets,
+                         const SlicedWassersteinOptions& options = {});
+
+}  // namespace fsot

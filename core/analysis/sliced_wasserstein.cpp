@@ -1,0 +1,105 @@
+#include "core/analysis/sliced_wasserstein.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/philox.h"
+
+namespace fsot {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+void normalise(double* v, int dim) {
+    double norm = 0;
+    for (int k = 0; k < dim; ++k) norm += v[k] * v[k];
+    norm = std::sqrt(norm);
+    for (int k = 0; k < dim; ++k) v[k] /= norm;
+}
+
+// Shift of direction l for toroidal projections: in 2D the R2 low-discrepancy sequence (well
+// spread over the torus for any count), otherwise seeded uniforms.
+void toroidal_shift(int dim, int l, double* shift) {
+    if (dim == 2) {
+        static constexpr double kR2[2] = {0.7548776662466927, 0.5698402909980532};
+        for (int k = 0; k < 2; ++k) shift[k] = std::fmod(0.5 + kR2[k] * (l + 1), 1.0);
+        return;
+    }
+    Philox rng(0x7041d5ULL, stream_id(Stream::Analysis, 2), static_cast<std::uint64_t>(l));
+    for (int k = 0; k < dim; ++k) shift[k] = rng.uniform();
+}
+
+double wasserstein_squared_1d(std::vector<double>& projected, const ProjectedBins& bins) {
+    std::sort(projected.begin(), projected.end());
+    double sum_sq = 0, cross = 0;
+    for (std::size_t j = 0; j < projected.size(); ++j) {
+        sum_sq += projected[j] * projected[j];
+        cross += projected[j] * bins.bin_mean[j];
+    }
+    const double m = static_cast<double>(projected.size());
+    // Clamp rounding: W2^2 is a sum of squares.
+    return std::max(0.0, (sum_sq - 2 * cross) / m + bins.second_moment);
+}
+
+}  // namespace
+
+std::vector<double> stratified_directions(int dim, int count) {
+    if (dim < 1 || count < 1) throw Error("sliced Wasserstein: needs a dimension and directions >= 1");
+    std::vector<double> out(static_cast<std::size_t>(dim) * count, 0.0);
+    Philox rng(0xd1ec7ULL, stream_id(Stream::Analysis, 3), 0);
+    for (int l = 0; l < count; ++l) {
+        double* theta = out.data() + static_cast<std::size_t>(l) * dim;
+        if (dim == 1) {
+            theta[0] = 1;
+        } else if (dim == 2) {
+            const double angle = (l + 0.5) * kPi / count;
+            theta[0] = std::cos(angle);
+            theta[1] = std::sin(angle);
+        } else if (dim == 3) {
+            const double z = (l + 0.5) / count;  // heights uniform on (0, 1): the upper half sphere
+            const double r = std::sqrt(1 - z * z), phi = l * kPi * (3 - std::sqrt(5.0));
+            theta[0] = r * std::cos(phi);
+            theta[1] = r * std::sin(phi);
+            theta[2] = z;
+        } else {
+            for (int k = 0; k < dim; k += 2) {  // Box-Muller pairs
+                const double u = 1 - rng.uniform(), v = rng.uniform();
+                const double radius = std::sqrt(-2 * std::log(u));
+                theta[k] = radius * std::cos(2 * kPi * v);
+                if (k + 1 < dim) theta[k + 1] = radius * std::sin(2 * kPi * v);
+            }
+            normalise(theta, dim);
+        }
+    }
+    return out;
+}
+
+double sliced_wasserstein_squared(const PointSet& points, const ProjectedTarget& target,
+                                  const SlicedWassersteinOptions& options) {
+    if (points.size() == 0) throw Error("sliced Wasserstein: no points");
+    if (points.dim != target.dim())
+        throw Error("sliced Wasserstein: points have " + std::to_string(points.dim) +
+                    " coordinates, the target " + std::to_string(target.dim()));
+    const int dim = points.dim;
+    const std::vector<double> directions = stratified_directions(dim, options.directions);
+    std::vector<double> projected(points.size()), shift(dim, 0.0);
+    double total = 0;
+    for (int l = 0; l < options.directions; ++l) {
+        const double* theta = directions.data() + static_cast<std::size_t>(l) * dim;
+        if (options.toroidal) toroidal_shift(dim, l, shift.data());
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            double p = 0;
+            for (int k = 0; k < dim; ++k) {
+                double x = points.at(i, k) - shift[k];
+                if (options.toroidal) x -= std::floor(x);
+                p += theta[k] * x;
+            }
+            projected[i] = p;
+        }
+        total += wasserstein_squared_1d(projected, target.project(theta, points.size()));
+    }
+    return total / options.directions;
+}
+
+}  // namespace fsot

@@ -1,0 +1,31 @@
+#pragma once
+#include <vector>
+
+#include "core/analysis/projected_target.h"
+#include "core/point_set.h"
+#include "core/scene.h"
+
+namespace fsot {
+
+struct SlicedWassersteinOptions {
+    int directions = 256;
+    // Toroidal domains: project frac(x - s) with a fixed shift s per direction, as toroidal
+    // optimisation does (the target stays the unit cube).
+    bool toroidal = false;
+};
+
+// A fixed, stratified set of unit directions, `dim` numbers each: in 2D the angles
+// (l + 1/2) pi / L over a half circle (theta and -theta give the same distance), in 3D a
+// spherical Fibonacci set on a half sphere, in 1D the axis, above 3D seeded Gaussian directions.
+std::vector<double> stratified_directions(int dim, int count);
+
+// SW2^2 = mean over the directions of W2^2(theta . points, theta . target) between the points
+// (each of mass 1/m) and the target, both probability measures, computed exactly from the
+// target's bin means: W2^2 = (1/m) sum p_(j)^2 - (2/m) sum p_(j) b_j + E[(theta . X)^2].
+// A subclass of m of n points enters the optimizer's loss with mass m/n: (m/n) SW2^2.
+// Its floor is not 0: m points can at best sit at the bin means, leaving the spread of F^-1
+// within each bin (1/(12 m^2) for the unit interval).
+double sliced_wasserstein_squared(const PointSet& points, const ProjectedTarget& target,
+                                  const SlicedWassersteinOptions& options = {});
+
+}  // namespace fsot
