@@ -1,0 +1,29 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/analysis/spectrum_image.h"
+#include "core/analysis/subset_analysis.h"
+
+namespace fsot {
+
+// The files `fsot analyze` writes into a folder (docs/analysis.md), each atomically:
+//   LABEL_spectrum.png   tone-mapped spectrum, DC at the centre (only when `png` is set)
+//   LABEL_spectrum.f32   raw float32 spectrum (see write_spectrum_floats)
+//   LABEL_radial.csv     frequency (units of sqrt(m), UTK), power, anisotropy_db (PSA)
+void write_subset_files(const std::string& dir, const SubsetAnalysis& analysis,
+                        const ToneMapOptions& tone, bool png);
+
+// summary.csv (one row per subset, NaN as "nan") and summary.md (the same table, "n/a", with
+// the conventions spelt out). `title` heads the Markdown file (scene and point files).
+void write_summary(const std::string& dir, const std::vector<SubsetSummary>& rows,
+                   const std::string& title);
+
+// progressive_error.csv: points, gaussian_mse, heaviside_mse at progressive_sample_sizes(m).
+void write_progressive_csv(const std::string& dir, const ProgressiveError& curve);
+
+// Every prefix size up to 64, then 16 per octave, and m itself: fine enough to show the dips of
+// Fig. 15 without writing m rows.
+std::vector<std::size_t> progressive_sample_sizes(std::size_t m);
+
+}  // namespace fsot

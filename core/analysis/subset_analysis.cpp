@@ -1,0 +1,129 @@
+#include "core/analysis/subset_analysis.h"
+
+#include <cmath>
+#include <limits>
+
+#include "core/analysis/discrepancy.h"
+#include "core/analysis/point_measures.h"
+#include "core/error.h"
+
+namespace fsot {
+namespace {
+
+constexpr double kNotApplicable = std::numeric_limits<double>::quiet_NaN();
+
+void check_realisations(const Scene& scene, const std::vector<PointSet>& realisations) {
+    if (realisations.empty()) throw Error("analysis: no point sets");
+    for (std::size_t r = 0; r < realisations.size(); ++r) {
+        if (realisations[r].size() != scene.points.count || realisations[r].dim != scene.domain.dim)
+            throw Error("analysis: point set " + std::to_string(r + 1) + " has " +
+                        std::to_string(realisations[r].size()) + " points of dimension " +
+                        std::to_string(realisations[r].dim) + ", the scene " +
+                        std::to_string(scene.points.count) + " of dimension " +
+                        std::to_string(scene.domain.dim));
+    }
+}
+
+// Running means of the per-realisation scalars.
+struct Means {
+    double nn_min = 0, nn_mean = 0, sw2 = 0, wraparound = 0, centred = 0, gaussian = 0, heaviside = 0;
+};
+
+void add_realisation(const Scene& scene, const PointSet& points, const SubsetSpec& subset,
+                     const AnalysisSettings& settings, double weight, Means& means) {
+    const bool toroidal = scene.domain.boundary == Boundary::Toroidal;
+    const bool uniform = subset_target_is_uniform(scene, subset);
+    if (points.size() >= 2 && points.dim >= 2) {
+        const NearestNeighbour nn = nearest_neighbour_distance(points, toroidal);
+        means.nn_min += weight * nn.min;
+        means.nn_mean += weight * nn.mean;
+    } else {
+        means.nn_min = means.nn_mean = kNotApplicable;
+    }
+    if (uniform) {
+        SlicedWassersteinOptions sliced = settings.sliced;
+        sliced.toroidal = toroidal;
+        means.sw2 += weight * std::sqrt(sliced_wasserstein_squared(
+                                  points, ProjectedTarget::uniform(points.dim), sliced));
+        const IntegrationError e = integration_error(points, settings.integration);
+        means.gaussian += weight * e.gaussian_mse;
+        means.heaviside += weight * e.heaviside_mse;
+    } else {
+        means.sw2 = means.gaussian = means.heaviside = kNotApplicable;
+    }
+    if (uniform && points.size() <= settings.max_discrepancy_points) {
+        means.wraparound += weight * wraparound_l2_discrepancy(points);
+        means.centred += weight * centred_l2_discrepancy(points);
+    } else {
+        means.wraparound = means.centred = kNotApplicable;
+    }
+}
+
+}  // namespace
+
+bool subset_target_is_uniform(const Scene& scene, const SubsetSpec& subset) {
+    if (subset.kind == SubsetSpec::Kind::Subclass)
+        return scene.classes.at(subset.class_index).target.is_uniform();
+    for (const ClassSpec& c : scene.classes)
+        if (!c.target.is_uniform()) return false;
+    return true;
+}
+
+SubsetAnalysis analyze_subset(const Scene& scene, const std::vector<PointSet>& realisations,
+                              const SubsetSpec& subset, const AnalysisSettings& settings) {
+    check_realisations(scene, realisations);
+    const std::vector<std::size_t> indices = select_subset(scene, subset);
+    if (indices.empty()) throw Error("subset " + subset.label() + ": selects no points");
+    SubsetAnalysis out;
+    std::vector<PowerSpectrum> spectra;
+    Means means;
+    const double weight = 1.0 / static_cast<double>(realisations.size());
+    for (const PointSet& points : realisations) {
+        const PointSet kept = gather(points, indices);
+        if (kept.dim >= 2) spectra.push_back(power_spectrum(kept, settings.spectrum));
+        add_realisation(scene, kept, subset, settings, weight, means);
+    }
+    SubsetSummary& s = out.summary;
+    s.label = subset.label();
+    s.points = indices.size();
+    s.realisations = realisations.size();
+    s.low_frequency_power = kNotApplicable;
+    if (!spectra.empty()) {
+        out.spectrum = average_spectra(spectra);
+        out.radial = radial_average(out.spectrum);
+        s.radius = out.spectrum.radius;
+        const double limit = 0.5 * std::sqrt(static_cast<double>(s.points));
+        if (s.points >= 5 && limit <= s.radius + 0.5) s.low_frequency_power = low_frequency_power(out.spectrum);
+    }
+    s.nn_min = means.nn_min;
+    s.nn_mean = means.nn_mean;
+    s.sw2 = means.sw2;
+    s.wraparound_l2 = means.wraparound;
+    s.centred_l2 = means.centred;
+    s.gaussian_mse = means.gaussian;
+    s.heaviside_mse = means.heaviside;
+    return out;
+}
+
+ProgressiveError progressive_error(const std::vector<PointSet>& realisations,
+                                   const IntegrationOptions& options) {
+    if (realisations.empty()) throw Error("progressive error: no point sets");
+    ProgressiveError mean;
+    const double weight = 1.0 / static_cast<double>(realisations.size());
+    for (const PointSet& points : realisations) {
+        const ProgressiveError e = progressive_integration_error(points, options);
+        if (mean.gaussian_mse.empty()) {
+            mean.gaussian_mse.assign(e.gaussian_mse.size(), 0.0);
+            mean.heaviside_mse.assign(e.heaviside_mse.size(), 0.0);
+        }
+        if (e.gaussian_mse.size() != mean.gaussian_mse.size())
+            throw Error("progressive error: the point sets differ in size");
+        for (std::size_t k = 0; k < e.gaussian_mse.size(); ++k) {
+            mean.gaussian_mse[k] += weight * e.gaussian_mse[k];
+            mean.heaviside_mse[k] += weight * e.heaviside_mse[k];
+        }
+    }
+    return mean;
+}
+
+}  // namespace fsot
