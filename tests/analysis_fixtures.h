@@ -3,6 +3,7 @@
 #include <random>
 
 #include "core/point_set.h"
+#include "core/scene.h"
 
 namespace fsot::test {
 
@@ -28,6 +29,21 @@ inline PointSet jittered_grid(int n, unsigned seed) {
             p.at(j * n + i, 1) = (j + u(rng)) / n;
         }
     return p;
+}
+
+// n points in two classes, red = first half, blue = second half: each class function is 1 on
+// its own half and `other` on the other (paper Fig. 2 with other = 1/3).
+inline Scene two_halves_scene(double other, std::size_t n = 1024) {
+    Scene s;
+    s.points.count = n;
+    ClassSpec red, blue;
+    red.name = "red";
+    red.function = ClassFunction::staircase({{0, 1}, {0.5, other}});
+    blue.name = "blue";
+    blue.function = ClassFunction::staircase({{0, other}, {0.5, 1}});
+    s.classes = {red, blue};
+    s.validate();
+    return s;
 }
 
 }  // namespace fsot::test

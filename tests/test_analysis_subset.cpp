@@ -1,6 +1,6 @@
 #include "core/analysis/subset.h"
 #include "core/error.h"
-#include "core/presets.h"
+#include "tests/analysis_fixtures.h"
 #include "tests/catch.h"
 
 using namespace fsot;
@@ -30,8 +30,8 @@ Scene pixel_scene() {
 
 }  // namespace
 
-TEST_CASE("subclasses of the two-class preset select the halves the staircases say") {
-    const Scene scene = make_preset("two-class");  // red: 1 then 1/3; blue: 1/3 then 1
+TEST_CASE("subclasses of a two-class scene select the halves the staircases say") {
+    const Scene scene = test::two_halves_scene(1.0 / 3.0);  // red: 1 then 1/3; blue: 1/3 then 1
     const std::size_t n = scene.points.count, half = n / 2;
     CHECK(select_subset(scene, SubsetSpec::subclass(scene, 0, 0.5)) == range(0, half));
     CHECK(select_subset(scene, SubsetSpec::subclass(scene, 0, 1.0 / 3.0)) == range(0, half));
@@ -55,7 +55,7 @@ TEST_CASE("a pixel-kernel subclass keeps the samples of the pixels around pixel 
 }
 
 TEST_CASE("subsets the scene cannot have are errors") {
-    const Scene scene = make_preset("two-class");
+    const Scene scene = test::two_halves_scene(1.0 / 3.0);
     CHECK_THROWS_AS(select_subset(scene, SubsetSpec::subclass(scene, 2, 0.0)), Error);
     CHECK_THROWS_AS(select_subset(scene, SubsetSpec::subclass(scene, 0, 1.0)), Error);
     CHECK_THROWS_AS(select_subset(scene, SubsetSpec::prefix(0)), Error);
@@ -74,7 +74,7 @@ TEST_CASE("gather copies the selected points in index order") {
 }
 
 TEST_CASE("subset labels and command-line forms") {
-    const Scene scene = make_preset("two-class");
+    const Scene scene = test::two_halves_scene(1.0 / 3.0);
     CHECK(SubsetSpec::all().label() == "all");
     CHECK(SubsetSpec::subclass(scene, 1, 0.5).label() == "class1_blue_z0.5");
     CHECK(SubsetSpec::prefix(256).label() == "prefix_256");
@@ -89,7 +89,7 @@ TEST_CASE("subset labels and command-line forms") {
 }
 
 TEST_CASE("default subsets are the union and each staircase level, without duplicates") {
-    const Scene scene = make_preset("two-class");
+    const Scene scene = test::two_halves_scene(1.0 / 3.0);
     const auto subsets = default_subsets(scene);
     REQUIRE(subsets.size() == 3);  // red's and blue's supports are the union: left out
     CHECK(subsets[0].label() == "all");

@@ -4,7 +4,6 @@
 #include "core/analysis/scene_loss.h"
 #include "core/analysis/sliced_wasserstein.h"
 #include "core/error.h"
-#include "core/presets.h"
 #include "tests/analysis_fixtures.h"
 #include "tests/catch.h"
 
@@ -63,13 +62,15 @@ TEST_CASE("SW2 of points at the exact quantiles of the unit interval is the bin 
           Approx(1.0 / (12.0 * m * m) + 0.003 * 0.003).epsilon(1e-9));
 }
 
-TEST_CASE("SW2 of points all at the centre is the variance of the projected square") {
-    PointSet p(50, 2);
-    for (double& x : p.coords) x = 0.5;
-    // Every unit direction projects the square with variance (theta_x^2 + theta_y^2) / 12.
-    for (int directions : {1, 7, 64})
-        CHECK(sliced_wasserstein_squared(p, ProjectedTarget::uniform(2), {directions, false}) ==
-              Approx(1.0 / 12).epsilon(1e-12));
+TEST_CASE("SW2 of points all at the centre is the variance of the projected cube") {
+    // Every unit direction projects the cube with variance sum theta_k^2 / 12 = 1 / 12.
+    for (int dim : {1, 2, 3, 5}) {
+        PointSet p(50, dim);
+        for (double& x : p.coords) x = 0.5;
+        for (int directions : {1, 7, 64})
+            CHECK(sliced_wasserstein_squared(p, ProjectedTarget::uniform(dim), {directions, false}) ==
+                  Approx(1.0 / 12).epsilon(1e-9));
+    }
 }
 
 TEST_CASE("SW2 matches a numerical W2 on each stratified direction") {
@@ -106,7 +107,7 @@ TEST_CASE("stratified directions are unit vectors over a half space") {
 }
 
 TEST_CASE("the scene loss weighs each subclass by its z interval and kept fraction") {
-    const Scene scene = make_preset("two-class");
+    const Scene scene = test::two_halves_scene(1.0 / 3.0);
     PointSet centre(scene.points.count, 2);
     for (double& x : centre.coords) x = 0.5;
     const std::vector<ProjectedTarget> targets = {class_target(scene, 0), class_target(scene, 1)};

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/analysis/png_output.h"
 #include "core/atomic_file.h"
 
 namespace fsot {
@@ -75,12 +74,10 @@ void write_markdown(std::ostream& out, const std::vector<SubsetSummary>& rows, c
 }  // namespace
 
 void write_subset_files(const std::string& dir, const SubsetAnalysis& analysis,
-                        const ToneMapOptions& tone, bool png) {
+                        const ToneMapOptions& tone, const std::string& image_extension) {
     const std::string base = join(dir, analysis.summary.label);
-    if (png) {
-        const int w = analysis.spectrum.width();
-        write_grey_png(base + "_spectrum.png", w, w, tone_map(analysis.spectrum, tone));
-    }
+    if (!image_extension.empty())
+        write_spectrum_image(base + "_spectrum." + image_extension, analysis.spectrum, tone);
     write_spectrum_floats(base + "_spectrum.f32", analysis.spectrum);
     write_file_atomically(base + "_radial.csv", [&](std::ostream& out) {
         out << "frequency,power,anisotropy_db\n";

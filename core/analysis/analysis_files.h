@@ -8,11 +8,12 @@
 namespace fsot {
 
 // The files `fsot analyze` writes into a folder (docs/analysis.md), each atomically:
-//   LABEL_spectrum.png   tone-mapped spectrum, DC at the centre (only when `png` is set)
+//   LABEL_spectrum.EXT   tone-mapped spectrum, DC at the centre; EXT = image_extension
+//                        ("png" or "pgm"; empty: no image)
 //   LABEL_spectrum.f32   raw float32 spectrum (see write_spectrum_floats)
 //   LABEL_radial.csv     frequency (units of sqrt(m), UTK), power, anisotropy_db (PSA)
 void write_subset_files(const std::string& dir, const SubsetAnalysis& analysis,
-                        const ToneMapOptions& tone, bool png);
+                        const ToneMapOptions& tone, const std::string& image_extension);
 
 // summary.csv (one row per subset, NaN as "nan") and summary.md (the same table, "n/a", with
 // the conventions spelt out). `title` heads the Markdown file (scene and point files).

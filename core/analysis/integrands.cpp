@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "core/analysis/projected_target.h"
 #include "core/philox.h"
+#include "core/uniform_projection.h"
 
 namespace fsot {
 namespace {
@@ -65,7 +65,7 @@ double HeavisideIntegrand::operator()(const double* x) const {
 double HeavisideIntegrand::integral() const {
     double threshold = 0;
     for (std::size_t k = 0; k < point.size(); ++k) threshold += point[k] * normal[k];
-    return 1 - uniform_projection_cdf(normal.data(), static_cast<int>(normal.size()), threshold);
+    return 1 - ProjectedUniformCube(normal.data(), static_cast<int>(normal.size())).cdf(threshold);
 }
 
 HeavisideIntegrand HeavisideIntegrand::draw(int dim, std::uint64_t seed, std::uint64_t index) {

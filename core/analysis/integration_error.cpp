@@ -1,6 +1,5 @@
 #include "core/analysis/integration_error.h"
 
-#include <limits>
 
 #include "core/analysis/integrands.h"
 #include "core/error.h"
@@ -34,23 +33,17 @@ double squared_error(const PointSet& points, const Integrand& f) {
     return error * error;
 }
 
-// The Heaviside integrals need the uniform projection CDF, in closed form for d <= 2 only.
-bool heaviside_available(int dim) { return dim <= 2; }
-
 }  // namespace
 
 IntegrationError integration_error(const PointSet& points, const IntegrationOptions& options) {
     check(points, options);
     IntegrationError out;
-    const bool heaviside = heaviside_available(points.dim);
     for (int j = 0; j < options.integrands; ++j) {
         out.gaussian_mse += squared_error(points, GaussianIntegrand::draw(points.dim, options.seed, j));
-        if (heaviside)
-            out.heaviside_mse += squared_error(points, HeavisideIntegrand::draw(points.dim, options.seed, j));
+        out.heaviside_mse += squared_error(points, HeavisideIntegrand::draw(points.dim, options.seed, j));
     }
     out.gaussian_mse /= options.integrands;
-    out.heaviside_mse = heaviside ? out.heaviside_mse / options.integrands
-                                  : std::numeric_limits<double>::quiet_NaN();
+    out.heaviside_mse /= options.integrands;
     return out;
 }
 
@@ -61,14 +54,11 @@ ProgressiveError progressive_integration_error(const PointSet& points,
     out.gaussian_mse.assign(points.size(), 0.0);
     out.heaviside_mse.assign(points.size(), 0.0);
     const double count = options.integrands;
-    const bool heaviside = heaviside_available(points.dim);
-    if (!heaviside) out.heaviside_mse.assign(points.size(), std::numeric_limits<double>::quiet_NaN());
     for (int j = 0; j < options.integrands; ++j) {
         accumulate_prefix_errors(points, GaussianIntegrand::draw(points.dim, options.seed, j), count,
                                  out.gaussian_mse);
-        if (heaviside)
-            accumulate_prefix_errors(points, HeavisideIntegrand::draw(points.dim, options.seed, j),
-                                     count, out.heaviside_mse);
+        accumulate_prefix_errors(points, HeavisideIntegrand::draw(points.dim, options.seed, j), count,
+                                 out.heaviside_mse);
     }
     return out;
 }

@@ -13,8 +13,7 @@ namespace fsot {
 //   Gaussian  f(x) = exp(-|x - c|^2 / (2 s^2)), c uniform in the cube, s uniform in
 //             [0.1, 0.4] (the integral is a product of erf differences);
 //   Heaviside f(x) = 1 where (x - p) . v > 0, p uniform in the cube, v a uniform direction
-//             (the integral is one minus the uniform projection CDF at p . v; d <= 2 for now,
-//             heaviside_mse is NaN above).
+//             (the integral is one minus the uniform projection CDF at p . v).
 // The integrands are drawn from `seed`: the same seed gives the same integrands for every set.
 struct IntegrationOptions {
     int integrands = 256;

@@ -1,8 +1,10 @@
 #pragma once
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/point_set.h"
+#include "core/target_distribution.h"
 
 namespace fsot {
 
@@ -14,13 +16,15 @@ struct ProjectedBins {
     double second_moment = 0;
 };
 
-// The unit cube [0,1]^d (exact quantiles, d <= 2 in closed form; larger d from dense stratified
-// samples until the shared closed form of core/uniform_projection.h replaces them), or a
+// The unit cube [0,1]^d (exact quantiles and bin means from core/uniform_projection.h), or a
 // measure given by dense samples (image targets: the more samples, the closer to the density).
 class ProjectedTarget {
 public:
     static ProjectedTarget uniform(int dim);
     static ProjectedTarget from_samples(PointSet samples);
+    // Exact when the distribution is analytic (uniform), else `samples` draws from `seed`.
+    static ProjectedTarget from_distribution(const TargetDistribution& target, std::size_t samples,
+                                             std::uint64_t seed);
 
     int dim() const { return dim_; }
     bool exact() const { return samples_.size() == 0; }
@@ -30,9 +34,5 @@ private:
     int dim_ = 2;
     PointSet samples_;  // empty: the exact unit cube
 };
-
-// P(theta . X <= s) for X uniform on [0,1]^d, d <= 2 (an Error above, until the shared closed
-// form of core/uniform_projection.h is used): the volume of the cube below a hyperplane.
-double uniform_projection_cdf(const double* theta, int dim, double s);
 
 }  // namespace fsot

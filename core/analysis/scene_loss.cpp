@@ -40,12 +40,11 @@ std::vector<Level> subclass_levels(const Scene& scene, const ClassFunction& w) {
 
 }  // namespace
 
-ProjectedTarget class_target(const Scene& scene, int class_index) {
-    const TargetSpec& target = scene.classes.at(class_index).target;
-    if (!target.is_uniform())
-        throw Error("classes[" + std::to_string(class_index) +
-                    "].target: sliced Wasserstein distance to image targets is not available yet");
-    return ProjectedTarget::uniform(scene.domain.dim);
+ProjectedTarget class_target(const Scene& scene, int class_index, std::size_t samples) {
+    const std::string where = "classes[" + std::to_string(class_index) + "].target";
+    const TargetDistribution target = TargetDistribution::build(
+        scene.classes.at(class_index).target, scene.domain.dim, scene.base_dir, where);
+    return ProjectedTarget::from_distribution(target, samples, scene.optimizer.seed + class_index);
 }
 
 double scene_sliced_loss(const Scene& scene, const PointSet& points,

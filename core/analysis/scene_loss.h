@@ -8,8 +8,9 @@
 namespace fsot {
 
 // The target of class t as the sliced Wasserstein distance sees it: the exact unit cube for
-// uniform targets. Throws an Error for image targets (they need the image sampler).
-ProjectedTarget class_target(const Scene& scene, int class_index);
+// uniform targets, else `samples` draws from it (images are loaded relative to the scene's
+// folder; a missing image is an Error naming the key and file).
+ProjectedTarget class_target(const Scene& scene, int class_index, std::size_t samples = 1 << 16);
 
 // The multi-class loss the optimizer minimises (paper eq. 7, subclasses mass-scaled as in
 // eq. 15): sum over classes of kappa_t / sum(kappa) times the integral over z in [0, 1) of

@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/image.h"
 
 namespace fsot {
 namespace {
@@ -42,6 +43,23 @@ std::vector<float> tone_map(const PowerSpectrum& spectrum, const ToneMapOptions&
         for (int col = 0; col < w; ++col)
             grey[row * w + col] = static_cast<float>(grey_level(spectrum.at(col - r, r - row), options));
     return grey;
+}
+
+void write_spectrum_image(const std::string& path, const PowerSpectrum& spectrum,
+                          const ToneMapOptions& options) {
+    const std::vector<float> grey = tone_map(spectrum, options);
+    std::vector<unsigned char> bytes(grey.size());
+    for (std::size_t i = 0; i < grey.size(); ++i)
+        bytes[i] = static_cast<unsigned char>(std::lround(255 * grey[i]));
+    write_image_8bit(path, spectrum.width(), spectrum.width(), 1, bytes);
+}
+
+bool png_supported() {
+#ifdef FSOT_HAVE_OIIO
+    return true;
+#else
+    return false;
+#endif
 }
 
 void write_spectrum_floats(const std::string& path, const PowerSpectrum& spectrum) {

@@ -26,6 +26,13 @@ const char* to_string(ToneMap mode);
 // kx = -R: DC at the centre, ky upwards as y is in point plots.
 std::vector<float> tone_map(const PowerSpectrum& spectrum, const ToneMapOptions& options = {});
 
+// The tone-mapped spectrum as an 8-bit grey image: PNG (OpenImageIO builds only) or PGM, by the
+// file's extension; written atomically. Throws an Error naming the file otherwise.
+void write_spectrum_image(const std::string& path, const PowerSpectrum& spectrum,
+                          const ToneMapOptions& options = {});
+// True when this build writes PNG (it has OpenImageIO); PGM is always available.
+bool png_supported();
+
 // The spectrum as raw little-endian float32 values in PowerSpectrum's order (row ky + R from
 // ky = -R, column kx + R), (2R+1)^2 of them, no header. Written atomically.
 void write_spectrum_floats(const std::string& path, const PowerSpectrum& spectrum);

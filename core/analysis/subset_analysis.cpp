@@ -1,9 +1,12 @@
 #include "core/analysis/subset_analysis.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "core/analysis/discrepancy.h"
+#include "core/analysis/scene_loss.h"
 #include "core/analysis/point_measures.h"
 #include "core/error.h"
 
@@ -29,10 +32,9 @@ struct Means {
     double nn_min = 0, nn_mean = 0, sw2 = 0, wraparound = 0, centred = 0, gaussian = 0, heaviside = 0;
 };
 
-void add_realisation(const Scene& scene, const PointSet& points, const SubsetSpec& subset,
-                     const AnalysisSettings& settings, double weight, Means& means) {
+void add_realisation(const Scene& scene, const PointSet& points, const ProjectedTarget* target,
+                     bool uniform, const AnalysisSettings& settings, double weight, Means& means) {
     const bool toroidal = scene.domain.boundary == Boundary::Toroidal;
-    const bool uniform = subset_target_is_uniform(scene, subset);
     if (points.size() >= 2 && points.dim >= 2) {
         const NearestNeighbour nn = nearest_neighbour_distance(points, toroidal);
         means.nn_min += weight * nn.min;
@@ -40,16 +42,19 @@ void add_realisation(const Scene& scene, const PointSet& points, const SubsetSpe
     } else {
         means.nn_min = means.nn_mean = kNotApplicable;
     }
-    if (uniform) {
+    if (target) {
         SlicedWassersteinOptions sliced = settings.sliced;
         sliced.toroidal = toroidal;
-        means.sw2 += weight * std::sqrt(sliced_wasserstein_squared(
-                                  points, ProjectedTarget::uniform(points.dim), sliced));
+        means.sw2 += weight * std::sqrt(sliced_wasserstein_squared(points, *target, sliced));
+    } else {
+        means.sw2 = kNotApplicable;
+    }
+    if (uniform) {
         const IntegrationError e = integration_error(points, settings.integration);
         means.gaussian += weight * e.gaussian_mse;
         means.heaviside += weight * e.heaviside_mse;
     } else {
-        means.sw2 = means.gaussian = means.heaviside = kNotApplicable;
+        means.gaussian = means.heaviside = kNotApplicable;
     }
     if (uniform && points.size() <= settings.max_discrepancy_points) {
         means.wraparound += weight * wraparound_l2_discrepancy(points);
@@ -57,6 +62,18 @@ void add_realisation(const Scene& scene, const PointSet& points, const SubsetSpe
     } else {
         means.wraparound = means.centred = kNotApplicable;
     }
+}
+
+// The subset's target for SW2: its class's target for a subclass, the common uniform target
+// for other subsets; none (SW2 not applicable) for other subsets of non-uniform scenes.
+std::unique_ptr<ProjectedTarget> subset_target(const Scene& scene, const SubsetSpec& subset,
+                                               std::size_t m, const AnalysisSettings& settings) {
+    if (subset.kind == SubsetSpec::Kind::Subclass) {
+        const std::size_t samples = std::max(settings.min_target_samples, 16 * m);
+        return std::make_unique<ProjectedTarget>(class_target(scene, subset.class_index, samples));
+    }
+    if (!subset_target_is_uniform(scene, subset)) return nullptr;
+    return std::make_unique<ProjectedTarget>(ProjectedTarget::uniform(scene.domain.dim));
 }
 
 }  // namespace
@@ -78,10 +95,12 @@ SubsetAnalysis analyze_subset(const Scene& scene, const std::vector<PointSet>& r
     std::vector<PowerSpectrum> spectra;
     Means means;
     const double weight = 1.0 / static_cast<double>(realisations.size());
+    const auto target = subset_target(scene, subset, indices.size(), settings);
+    const bool uniform = subset_target_is_uniform(scene, subset);
     for (const PointSet& points : realisations) {
         const PointSet kept = gather(points, indices);
         if (kept.dim >= 2) spectra.push_back(power_spectrum(kept, settings.spectrum));
-        add_realisation(scene, kept, subset, settings, weight, means);
+        add_realisation(scene, kept, target.get(), uniform, settings, weight, means);
     }
     SubsetSummary& s = out.summary;
     s.label = subset.label();

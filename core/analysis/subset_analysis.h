@@ -18,12 +18,13 @@ struct AnalysisSettings {
     SlicedWassersteinOptions sliced;      // `toroidal` is taken from the scene
     IntegrationOptions integration;
     std::size_t max_discrepancy_points = 16384;  // O(m^2): above this, discrepancies are skipped
+    std::size_t min_target_samples = 1 << 16;    // image targets: max(this, 16 m) samples for SW2
 };
 
 // Every scalar measure of one subset, averaged over the realisations (low-frequency power from
 // the averaged spectrum). A measure that does not apply is NaN: too few points, a non-uniform
-// target (discrepancy, integration error), an image target (SW2, for now), or a subset above
-// max_discrepancy_points (discrepancies).
+// target (discrepancy, integration error; SW2 for subsets other than subclasses), or a subset
+// above max_discrepancy_points (discrepancies).
 struct SubsetSummary {
     std::string label;
     std::size_t points = 0, realisations = 0;
