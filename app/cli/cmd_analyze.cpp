@@ -1,11 +1,145 @@
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
 #include "app/cli/commands.h"
+#include "app/cli/scene_options.h"
+#include "core/analysis/analysis_files.h"
+#include "core/analysis/subset_analysis.h"
 #include "core/error.h"
+#include "core/point_io.h"
 
 namespace fsot::cli {
+namespace {
+
+struct AnalyzeOptions {
+    SceneOptions scene;
+    std::vector<std::string> point_files, subclasses, ranges;
+    std::vector<std::size_t> prefixes;
+    std::string output_dir, tone = "log", image;
+    int radius = 0, directions = 256, integrands = 256;
+    bool keep_dc = false, no_progressive = false, quiet = false;
+};
+
+// Without --scene or --preset, a point file stands alone: one uniform class over all its points.
+Scene standalone_scene(const PointSet& points) {
+    Scene s;
+    s.name = "point set";
+    s.domain.dim = points.dim;
+    s.points.count = points.size();
+    ClassSpec all;
+    all.name = "all";
+    all.function = ClassFunction::box(0, 1);
+    s.classes.push_back(all);
+    s.validate();
+    return s;
+}
+
+// The subsets to analyse, each checked against the scene before any work is done.
+std::vector<SubsetSpec> requested_subsets(const AnalyzeOptions& opt, const Scene& scene) {
+    if (opt.subclasses.empty() && opt.ranges.empty() && opt.prefixes.empty()) return default_subsets(scene);
+    std::vector<SubsetSpec> out = {SubsetSpec::all()};
+    for (const auto& text : opt.subclasses) out.push_back(parse_subclass(scene, text));
+    for (const auto& text : opt.ranges) out.push_back(parse_index_range(text));
+    for (std::size_t k : opt.prefixes) out.push_back(SubsetSpec::prefix(k));
+    for (const SubsetSpec& s : out)
+        if (select_subset(scene, s).empty()) throw Error("subset " + s.label() + ": selects no points");
+    return out;
+}
+
+ToneMap tone_from(const std::string& name) {
+    try {
+        return tone_map_from_string(name);
+    } catch (const Error& e) {
+        throw Error(std::string("--tone: ") + e.what());
+    }
+}
+
+std::string image_extension(const AnalyzeOptions& opt) {
+    if (opt.image == "none") return "";
+    if (opt.image == "png" || opt.image == "pgm") return opt.image;
+    if (!opt.image.empty()) throw Error("--image: unknown format '" + opt.image + "' (known: png, pgm, none)");
+    return png_supported() ? "png" : "pgm";
+}
+
+AnalysisSettings settings_from(const AnalyzeOptions& opt) {
+    if (opt.radius < 0 || opt.radius > 4096) throw Error("--radius: must be 0 (automatic) to 4096");
+    if (opt.directions < 1 || opt.directions > 1 << 16) throw Error("--directions: must be 1 to 65536");
+    if (opt.integrands < 1 || opt.integrands > 1 << 16) throw Error("--integrands: must be 1 to 65536");
+    AnalysisSettings s;
+    s.spectrum.radius = opt.radius;
+    s.spectrum.remove_dc = !opt.keep_dc;
+    s.sliced.directions = opt.directions;
+    s.integration.integrands = opt.integrands;
+    return s;
+}
+
+void make_output_dir(const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+        throw Error("-o " + dir + ": cannot create the output folder");
+}
+
+void analyze(const AnalyzeOptions& opt) {
+    const bool standalone = opt.scene.scene_path.empty() && opt.scene.preset.empty();
+    const Scene scene = standalone ? standalone_scene(read_points(opt.point_files.front()))
+                                   : opt.scene.resolve();
+    ToneMapOptions tone;
+    tone.mode = tone_from(opt.tone);
+    const AnalysisSettings settings = settings_from(opt);
+    const std::string extension = image_extension(opt);
+    std::vector<PointSet> realisations;
+    for (const auto& file : opt.point_files) {
+        realisations.push_back(read_points(file, scene.domain.dim));
+        if (realisations.back().size() != scene.points.count)
+            throw Error(file + ": " + std::to_string(realisations.back().size()) + " points, the scene has " +
+                        std::to_string(scene.points.count) + " (--points changes a preset's count)");
+    }
+    const std::vector<SubsetSpec> subsets = requested_subsets(opt, scene);
+    make_output_dir(opt.output_dir);
+
+    std::vector<SubsetSummary> rows;
+    for (const SubsetSpec& subset : subsets) {
+        const SubsetAnalysis a = analyze_subset(scene, realisations, subset, settings);
+        write_subset_files(opt.output_dir, a, tone, extension);
+        rows.push_back(a.summary);
+        if (!opt.quiet)
+            std::fprintf(stderr, "%s: %zu points, low-frequency power %.4g, nn min %.3g\n",
+                         a.summary.label.c_str(), a.summary.points, a.summary.low_frequency_power,
+                         a.summary.nn_min);
+    }
+    const std::string title = "fsot analyze: " + (scene.name.empty() ? "scene" : scene.name) + ", " +
+                              std::to_string(realisations.size()) + " realisation(s) of " +
+                              std::to_string(scene.points.count) + " points";
+    write_summary(opt.output_dir, rows, title);
+    if (!opt.no_progressive && subset_target_is_uniform(scene, SubsetSpec::all()))
+        write_progressive_csv(opt.output_dir, progressive_error(realisations, settings.integration));
+    if (!opt.quiet) std::fprintf(stderr, "wrote %s/summary.md\n", opt.output_dir.c_str());
+}
+
+}  // namespace
 
 void add_analyze_command(CLI::App& app) {
-    auto* cmd = app.add_subcommand("analyze", "Spectra, radial averages and error measures of a point set");
-    cmd->callback([] { throw Error("fsot analyze is not implemented yet"); });
+    auto opt = std::make_shared<AnalyzeOptions>();
+    auto* cmd = app.add_subcommand(
+        "analyze", "Spectra, radial averages and error measures of point sets, per subset (docs/analysis.md)");
+    cmd->add_option("points", opt->point_files, "Point files: realisations of one scene, averaged")->required();
+    cmd->add_option("--scene", opt->scene.scene_path, "Scene file (JSON) the points were made for");
+    opt->scene.add_to(*cmd, false);
+    cmd->add_option("--subclass", opt->subclasses, "Subclass CLASS:Z (index or name, threshold), repeatable");
+    cmd->add_option("--prefix", opt->prefixes, "Prefix of the first K points, repeatable");
+    cmd->add_option("--range", opt->ranges, "Index range BEGIN:END, repeatable");
+    cmd->add_option("-o,--output", opt->output_dir, "Output folder (created if missing)")->required();
+    cmd->add_option("--radius", opt->radius, "Spectrum radius R (0: 4 sqrt(m), 16 to 512)");
+    cmd->add_flag("--keep-dc", opt->keep_dc, "Keep P(0) = m in the spectrum");
+    cmd->add_option("--tone", opt->tone, "Spectrum image tone map: log or sqrt");
+    cmd->add_option("--image", opt->image, "Spectrum image format: png, pgm or none (default png when available)");
+    cmd->add_option("--directions", opt->directions, "Directions of the sliced Wasserstein distance");
+    cmd->add_option("--integrands", opt->integrands, "Random integrands per family for integration error");
+    cmd->add_flag("--no-progressive", opt->no_progressive, "Skip progressive_error.csv");
+    cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing but errors");
+    cmd->callback([opt] { analyze(*opt); });
 }
 
 }  // namespace fsot::cli

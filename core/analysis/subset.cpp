@@ -165,9 +165,18 @@ SubsetSpec parse_subclass(const Scene& scene, const std::string& text) {
         throw Error("--subclass '" + text + "': expected CLASS:Z, e.g. 1:0.5 or red:0");
     const std::string who = text.substr(0, colon), level = text.substr(colon + 1);
     int t = -1;
-    for (std::size_t k = 0; k < scene.classes.size(); ++k)
+    std::string names;
+    for (std::size_t k = 0; k < scene.classes.size(); ++k) {
         if (scene.classes[k].name == who) t = static_cast<int>(k);
+        names += (k ? ", " : "") + scene.classes[k].name;
+    }
+    const bool numeric = !who.empty() && who.find_first_not_of("0123456789") == std::string::npos;
+    if (t < 0 && !numeric)
+        throw Error("--subclass '" + text + "': no class named '" + who + "' (classes: " + names + ")");
     if (t < 0) t = static_cast<int>(parse_count(who, "--subclass " + text + ": class"));
+    if (t >= static_cast<int>(scene.classes.size()))
+        throw Error("--subclass '" + text + "': class index " + who + " out of range (classes: " +
+                    names + ")");
     char* end = nullptr;
     const double z = std::strtod(level.c_str(), &end);
     if (level.empty() || *end != '\0')
