@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <complex>
 #include <random>
@@ -134,4 +136,19 @@ TEST_CASE("the BLAS and blocked matrix products agree") {
             CHECK(slow[r * cols + c] == Approx(expect).epsilon(1e-12));
         }
     for (std::size_t k = 0; k < fast.size(); ++k) CHECK(fast[k] == Approx(slow[k]).epsilon(1e-12));
+}
+
+// Hidden (run by hand, see docs/analysis.md): a timing on a shared machine is no CI check.
+TEST_CASE("a spectrum of 4096 points on 257 x 257 frequencies takes well under 100 ms", "[.][timing]") {
+    const PointSet p = white_noise(4096, 2, 1);
+    std::vector<double> ms;
+    for (int rep = 0; rep < 7; ++rep) {
+        const auto start = std::chrono::steady_clock::now();
+        const PowerSpectrum s = power_spectrum(p, {128, true});
+        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        REQUIRE(s.width() == 257);
+    }
+    std::sort(ms.begin(), ms.end());
+    WARN("median " << ms[3] << " ms, best " << ms[0] << " ms (" << (product_uses_blas() ? "OpenBLAS" : "blocked loops") << ")");
+    CHECK(ms[3] < 100);
 }

@@ -5,6 +5,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/scene_options.h"
 #include "core/analysis/analysis_files.h"
+#include "core/analysis/scene_loss.h"
 #include "core/analysis/subset_analysis.h"
 #include "core/error.h"
 #include "core/point_io.h"
@@ -57,6 +58,8 @@ ToneMap tone_from(const std::string& name) {
 
 std::string image_extension(const AnalyzeOptions& opt) {
     if (opt.image == "none") return "";
+    if (opt.image == "png" && !png_supported())
+        throw Error("--image png: this build has no OpenImageIO (use --image pgm)");
     if (opt.image == "png" || opt.image == "pgm") return opt.image;
     if (!opt.image.empty()) throw Error("--image: unknown format '" + opt.image + "' (known: png, pgm, none)");
     return png_supported() ? "png" : "pgm";
@@ -79,6 +82,25 @@ void make_output_dir(const std::string& dir) {
     std::filesystem::create_directories(dir, ec);
     if (ec || !std::filesystem::is_directory(dir))
         throw Error("-o " + dir + ": cannot create the output folder");
+}
+
+// The optimizer's own loss, averaged over the realisations (index-coordinate scenes).
+std::vector<std::string> scene_notes(const Scene& scene, const std::vector<PointSet>& realisations,
+                                     const AnalysisSettings& settings) {
+    if (scene.points.coordinate != ClassCoordinate::Index) return {};
+    std::vector<ProjectedTarget> targets;
+    for (std::size_t t = 0; t < scene.classes.size(); ++t)
+        targets.push_back(class_target(scene, static_cast<int>(t), settings.min_target_samples));
+    SlicedWassersteinOptions sliced = settings.sliced;
+    sliced.toroidal = scene.domain.boundary == Boundary::Toroidal;
+    double loss = 0;
+    for (const PointSet& points : realisations)
+        loss += scene_sliced_loss(scene, points, targets, sliced) / static_cast<double>(realisations.size());
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "Scene loss (paper eq. 7, subclasses mass-scaled, %d directions): %.6g", sliced.directions,
+                  loss);
+    return {line};
 }
 
 void analyze(const AnalyzeOptions& opt) {
@@ -112,7 +134,7 @@ void analyze(const AnalyzeOptions& opt) {
     const std::string title = "fsot analyze: " + (scene.name.empty() ? "scene" : scene.name) + ", " +
                               std::to_string(realisations.size()) + " realisation(s) of " +
                               std::to_string(scene.points.count) + " points";
-    write_summary(opt.output_dir, rows, title);
+    write_summary(opt.output_dir, rows, title, scene_notes(scene, realisations, settings));
     if (!opt.no_progressive && subset_target_is_uniform(scene, SubsetSpec::all()))
         write_progressive_csv(opt.output_dir, progressive_error(realisations, settings.integration));
     if (!opt.quiet) std::fprintf(stderr, "wrote %s/summary.md\n", opt.output_dir.c_str());

@@ -48,7 +48,8 @@ void write_csv(std::ostream& out, const std::vector<SubsetSummary>& rows) {
     }
 }
 
-void write_markdown(std::ostream& out, const std::vector<SubsetSummary>& rows, const std::string& title) {
+void write_markdown(std::ostream& out, const std::vector<SubsetSummary>& rows, const std::string& title,
+                    const std::vector<std::string>& notes) {
     out << "# " << title << "\n\n"
         << "| subset | points | realisations | radius |";
     for (const Column& c : kMeasureColumns) out << ' ' << c.name << " |";
@@ -60,6 +61,8 @@ void write_markdown(std::ostream& out, const std::vector<SubsetSummary>& rows, c
         for (const Column& c : kMeasureColumns) out << ' ' << markdown_number(s.*c.field) << " |";
         out << '\n';
     }
+    if (!notes.empty()) out << '\n';
+    for (const std::string& line : notes) out << line << '\n';
     out << "\n- low_frequency_power: mean over rings of the averaged P(k), 0 < |k| < 0.5 sqrt(m)"
            " (white noise 1)\n"
         << "- nn_min, nn_mean: nearest-neighbour distance / sqrt(2 / (sqrt(3) m)) (hexagonal"
@@ -89,10 +92,10 @@ void write_subset_files(const std::string& dir, const SubsetAnalysis& analysis,
 }
 
 void write_summary(const std::string& dir, const std::vector<SubsetSummary>& rows,
-                   const std::string& title) {
+                   const std::string& title, const std::vector<std::string>& notes) {
     write_file_atomically(join(dir, "summary.csv"), [&](std::ostream& out) { write_csv(out, rows); });
     write_file_atomically(join(dir, "summary.md"),
-                          [&](std::ostream& out) { write_markdown(out, rows, title); });
+                          [&](std::ostream& out) { write_markdown(out, rows, title, notes); });
 }
 
 void write_progressive_csv(const std::string& dir, const ProgressiveError& curve) {

@@ -16,9 +16,10 @@ void write_subset_files(const std::string& dir, const SubsetAnalysis& analysis,
                         const ToneMapOptions& tone, const std::string& image_extension);
 
 // summary.csv (one row per subset, NaN as "nan") and summary.md (the same table, "n/a", with
-// the conventions spelt out). `title` heads the Markdown file (scene and point files).
+// the conventions spelt out). `title` heads the Markdown file (scene and point files); `notes`
+// are lines added below the table (measures of the whole scene).
 void write_summary(const std::string& dir, const std::vector<SubsetSummary>& rows,
-                   const std::string& title);
+                   const std::string& title, const std::vector<std::string>& notes = {});
 
 // progressive_error.csv: points, gaussian_mse, heaviside_mse at progressive_sample_sizes(m).
 void write_progressive_csv(const std::string& dir, const ProgressiveError& curve);
