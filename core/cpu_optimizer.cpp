@@ -66,6 +66,13 @@ public:
             class_cdf_.push_back(total);
         }
         for (const auto& m : members_) instances_.push_back(m.instances);
+        pools_.assign(targets_.size(), {});
+        for (std::size_t t = 0; t < targets_.size(); ++t) {
+            if (targets_[t].analytic()) continue;
+            std::size_t largest = members_[t].weight.size() * (members_[t].pixel ? scene.points.spp : 1);
+            pools_[t].resize(static_cast<std::size_t>(std::ceil(scene.optimizer.target_oversampling * largest)) *
+                             scene.domain.dim);
+        }
         int threads = resolve_threads(scene.optimizer.threads);
         if (!pool_ || pool_->size() != threads) pool_ = std::make_unique<ThreadPool>(threads);
         scratch_.resize(threads);
@@ -104,7 +111,30 @@ public:
     }
 
 private:
+    // Sampled targets draw one pool per class and iteration, c times the class's largest kept
+    // set, shared by the iteration's projections: drawing (Philox, CDF inversion) costs more than
+    // projecting and sorting, so this divides the sampling work by about K. Each sample has its
+    // own counter, so the pool does not depend on the thread count.
+    void draw_target_pools() {
+        const OptimizerSettings& o = scene_.optimizer;
+        const int d = scene_.domain.dim, T = pool_->size();
+        for (std::size_t t = 0; t < targets_.size(); ++t) {
+            if (targets_[t].analytic()) continue;
+            const std::size_t N = pools_[t].size() / d;
+            const TargetDistribution& target = targets_[t];
+            pool_->run([&](int thread) {
+                for (std::size_t q = thread * N / T; q < (thread + 1) * N / T; ++q) {
+                    Philox rng(o.seed, stream_id(Stream::Target, iteration_), (std::uint64_t(t) << 40) | q);
+                    double* x = pools_[t].data() + q * d;
+                    if (o.stratified_targets) target.sample_stratified(rng, q, N, x);
+                    else target.sample(rng, x);
+                }
+            });
+        }
+    }
+
     void accumulate_offsets() {
+        draw_target_pools();
         const int K = scene_.optimizer.projections, T = pool_->size();
         pool_->run([&](int thread) {
             Scratch& s = scratch_[thread];
@@ -141,7 +171,7 @@ private:
         }
         sort_projected(s.projected, s.buffer, s.counts);
 
-        target_bins(c, m, k, s);
+        target_bins(c, m, s);
         const double scale = o.offset_scale == OffsetScale::KeptFraction ? double(m) / double(points_.size()) : 1.0;
         for (std::size_t r = 0; r < m; ++r) {
             const std::uint32_t i = s.projected[r].index;
@@ -152,8 +182,8 @@ private:
     }
 
     // The m bins of the class's projected target: closed form for uniform targets, else from
-    // c * m samples drawn on the projection's own target stream.
-    void target_bins(const ProjectionChoice& c, std::size_t m, int k, Scratch& s) {
+    // c * m samples of the class's pool.
+    void target_bins(const ProjectionChoice& c, std::size_t m, Scratch& s) {
         const OptimizerSettings& o = scene_.optimizer;
         const int d = scene_.domain.dim;
         const bool torus = scene_.domain.boundary == Boundary::Toroidal;
@@ -163,12 +193,14 @@ private:
         if (target.analytic()) {
             uniform_bins(ProjectedUniformCube(c.theta, d), static_cast<int>(m), max_gamma, s.bins.data());
         } else {
-            const std::size_t N = static_cast<std::size_t>(std::ceil(o.target_oversampling * double(m)));
-            Philox rng(o.seed, stream_id(Stream::Target, iteration_), static_cast<std::uint64_t>(k));
+            // c * m samples from this iteration's pool of the class: every (pool / N)-th one, which
+            // keeps a stratified pool stratified.
+            const std::vector<double>& pool = pools_[c.class_index];
+            const std::size_t P = pool.size() / d;
+            const std::size_t N = std::min(P, static_cast<std::size_t>(std::ceil(o.target_oversampling * double(m))));
             s.target_samples.resize(N);
-            double x[8];
             for (std::size_t q = 0; q < N; ++q) {
-                target.sample(rng, x);
+                const double* x = pool.data() + (q * P / N) * d;
                 s.target_samples[q] = {project(x, c.theta, c.shift, d, torus), static_cast<std::uint32_t>(q)};
             }
             sort_projected(s.target_samples, s.buffer, s.counts);
@@ -219,6 +251,7 @@ private:
     std::vector<TargetDistribution> targets_;
     std::vector<double> class_cdf_;
     std::vector<std::uint32_t> instances_;
+    std::vector<std::vector<double>> pools_;  // per class: this iteration's target samples (n x d)
     std::unique_ptr<ThreadPool> pool_;
     std::vector<Scratch> scratch_;
     std::vector<double> adam_m_, adam_v_;

@@ -57,12 +57,20 @@ DensityImage make_density_image(const Image& image, ImageChannel channel, bool i
                     " has zero total density: nothing to sample");
     for (double& c : d.cdf) c /= total;
     d.cdf.back() = 1.0;
+    d.guide.resize(d.cdf.size());
+    std::uint32_t pixel = 0;
+    for (std::size_t g = 0; g < d.guide.size(); ++g) {
+        double u = double(g) / double(d.guide.size());
+        while (d.cdf[pixel] <= u) ++pixel;
+        d.guide[g] = pixel;
+    }
     return d;
 }
 
 void DensityImage::sample(double u, double jx, double jy, double* xy) const {
-    auto it = std::upper_bound(cdf.begin(), cdf.end(), u);
-    std::size_t i = std::min<std::size_t>(it - cdf.begin(), cdf.size() - 1);
+    std::size_t g = std::min<std::size_t>(static_cast<std::size_t>(u * guide.size()), guide.size() - 1);
+    std::size_t i = guide[g];
+    while (i + 1 < cdf.size() && cdf[i] <= u) ++i;
     int col = static_cast<int>(i % width), row = static_cast<int>(i / width);
     xy[0] = (col + jx) / width;
     xy[1] = 1.0 - (row + jy) / height;

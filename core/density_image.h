@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,9 @@ namespace fsot {
 struct DensityImage {
     int width = 0, height = 0;
     std::vector<double> cdf;  // inclusive prefix sums of pixel masses, normalised to 1
+    // guide[g] = first pixel whose cdf exceeds g / guide.size(): inverting the CDF starts there
+    // and walks a step or two, instead of a binary search through megabytes of CDF per sample.
+    std::vector<std::uint32_t> guide;
 
     // A sample from the density: pixel by inverting the CDF with u, position jittered (jx, jy).
     void sample(double u, double jx, double jy, double* xy) const;

@@ -45,6 +45,7 @@ struct OptimizerSettings {
     StepRule rule = StepRule::Sgd;
     double adam_beta1 = 0.9, adam_beta2 = 0.99, adam_epsilon = 1e-8;
     double target_oversampling = 3;  // c: sampled targets draw c * m samples
+    bool stratified_targets = true;  // stratify target samples by mass (else independent draws)
     bool offset_correction = true;   // gamma of eq. 16
     double max_offset_correction = 16;  // bound on gamma (tiny bins)
     OffsetScale offset_scale = OffsetScale::KeptFraction;

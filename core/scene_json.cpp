@@ -252,6 +252,7 @@ Scene scene_from_json(const json& j, const std::string& base_dir) {
             x.adam_beta2 = o.number("adam_beta2", x.adam_beta2);
             x.adam_epsilon = o.number("adam_epsilon", x.adam_epsilon);
             x.target_oversampling = o.number("target_oversampling", x.target_oversampling);
+            x.stratified_targets = o.boolean("stratified_targets", x.stratified_targets);
             x.offset_correction = o.boolean("offset_correction", x.offset_correction);
             x.max_offset_correction = o.number("max_offset_correction", x.max_offset_correction);
             x.offset_scale = o.choice("offset_scale", to_string(x.offset_scale), parse_offset_scale);
@@ -297,6 +298,7 @@ json scene_to_json(const Scene& s) {
                       {"adam_beta2", o.adam_beta2},
                       {"adam_epsilon", o.adam_epsilon},
                       {"target_oversampling", o.target_oversampling},
+                      {"stratified_targets", o.stratified_targets},
                       {"offset_correction", o.offset_correction},
                       {"max_offset_correction", o.max_offset_correction},
                       {"offset_scale", to_string(o.offset_scale)},

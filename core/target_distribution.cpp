@@ -1,6 +1,7 @@
 #include "core/target_distribution.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.h"
 
@@ -19,14 +20,13 @@ void flatten(const TargetSpec& spec, double weight, int dim, const std::string& 
     case TargetKind::Uniform: out.push_back({weight, nullptr}); return;
     case TargetKind::Image: {
         std::string file = resolve(base_dir, spec.path);
-        Image img;
+        std::shared_ptr<DensityImage> density;
         try {
-            img = read_image(file);
+            density = std::make_shared<DensityImage>(
+                make_density_image(read_image(file), spec.channel, spec.invert, spec.gamma, file));
         } catch (const Error& e) {
             throw Error(where + ".path: " + e.what());
         }
-        auto density = std::make_shared<DensityImage>(
-            make_density_image(img, spec.channel, spec.invert, spec.gamma, file));
         out.push_back({weight, std::move(density)});
         return;
     }
@@ -59,17 +59,37 @@ TargetDistribution TargetDistribution::build(const TargetSpec& spec, int dim, co
     return t;
 }
 
+namespace {
+
+// Picks the component for u in [0,1) and rescales u to [0,1) within it.
+std::size_t pick(const std::vector<double>& cdf, double& u) {
+    if (cdf.size() == 1) return 0;
+    std::size_t k = std::min<std::size_t>(std::upper_bound(cdf.begin(), cdf.end(), u) - cdf.begin(), cdf.size() - 1);
+    double lo = k ? cdf[k - 1] : 0.0, width = cdf[k] - lo;
+    u = width > 0 ? std::min((u - lo) / width, std::nextafter(1.0, 0.0)) : 0.0;
+    return k;
+}
+
+}  // namespace
+
 void TargetDistribution::sample(Philox& rng, double* x) const {
-    std::size_t k = 0;
-    if (components_.size() > 1) {
-        double u = rng.uniform();
-        k = std::min<std::size_t>(std::upper_bound(component_cdf_.begin(), component_cdf_.end(), u) -
-                                      component_cdf_.begin(), components_.size() - 1);
-    }
-    const auto& c = components_[k];
+    double u = rng.uniform();
+    const auto& c = components_[pick(component_cdf_, u)];
     int first = 0;
     if (c.image) {
-        double u = rng.uniform(), jx = rng.uniform(), jy = rng.uniform();
+        double jx = rng.uniformf(), jy = rng.uniformf();  // 24 bits: ample inside a pixel
+        c.image->sample(u, jx, jy, x);
+        first = 2;
+    }
+    for (int j = first; j < dim_; ++j) x[j] = rng.uniform();
+}
+
+void TargetDistribution::sample_stratified(Philox& rng, std::size_t q, std::size_t N, double* x) const {
+    double u = (double(q) + rng.uniform()) / double(N);
+    const auto& c = components_[pick(component_cdf_, u)];
+    int first = 0;
+    if (c.image) {
+        double jx = rng.uniformf(), jy = rng.uniformf();  // 24 bits: ample inside a pixel
         c.image->sample(u, jx, jy, x);
         first = 2;
     }

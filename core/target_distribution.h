@@ -23,6 +23,10 @@ public:
     int dim() const { return dim_; }
     // One sample in [0,1]^dim.
     void sample(Philox& rng, double* x) const;
+    // Sample q of N stratified by mass: the uniform number that picks the component and the
+    // pixel is (q + xi) / N, so every pixel receives its share of the N samples up to one
+    // (variance of the bin estimates falls accordingly); positions are jittered in the pixel.
+    void sample_stratified(Philox& rng, std::size_t q, std::size_t N, double* x) const;
 
     struct Component {
         double weight;                               // normalised
