@@ -1,9 +1,12 @@
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <unistd.h>
 
 #include "core/analysis/scene_loss.h"
 #include "core/analysis/sliced_wasserstein.h"
 #include "core/error.h"
+#include "core/image.h"
 #include "tests/analysis_fixtures.h"
 #include "tests/catch.h"
 
@@ -115,4 +118,32 @@ TEST_CASE("the scene loss weighs each subclass by its z interval and kept fracti
     // subset at the centre has SW2^2 = 1/12. Loss = (2/3 * 1/2 + 1/3 * 1) / 12 = 1/18.
     CHECK(scene_sliced_loss(scene, centre, targets, {16, false}) == Approx(1.0 / 18).epsilon(1e-12));
     CHECK_THROWS_AS(scene_sliced_loss(scene, PointSet(3, 2), targets), Error);
+}
+
+TEST_CASE("SW2 to an image target measures the distance to the image's density") {
+    // A 2 x 1 image whose left pixel holds all the density: the target is uniform on
+    // [0, 1/2) x [0, 1).
+    const std::string dir = "/tmp/fsot_sw2_image_" + std::to_string(::getpid());
+    std::filesystem::create_directories(dir);
+    write_image_8bit(dir + "/half.pgm", 2, 1, 1, {255, 0});
+    Scene scene;
+    scene.base_dir = dir;
+    scene.points.count = 256;
+    ClassSpec ink;
+    ink.name = "ink";
+    ink.target = TargetSpec::image("half.pgm");
+    scene.classes = {ink};
+    scene.validate();
+    const ProjectedTarget target = class_target(scene, 0, 1 << 16);
+    PointSet left = test::jittered_grid(16, 5), right = left;
+    for (std::size_t i = 0; i < left.size(); ++i) {
+        left.at(i, 0) *= 0.5;
+        right.at(i, 0) = 0.5 + 0.5 * right.at(i, 0);
+    }
+    const double near = sliced_wasserstein_squared(left, target, {32, false});
+    const double far = sliced_wasserstein_squared(right, target, {32, false});
+    CHECK(near < 1e-4);
+    // Shifting by 1/2 along x moves every projection by theta_x / 2: mean theta_x^2 / 4 = 1/8.
+    CHECK(far == Approx(0.125).epsilon(0.02));
+    std::filesystem::remove_all(dir);
 }

@@ -64,13 +64,16 @@ void add_realisation(const Scene& scene, const PointSet& points, const Projected
     }
 }
 
-// The subset's target for SW2: its class's target for a subclass, the common uniform target
-// for other subsets; none (SW2 not applicable) for other subsets of non-uniform scenes.
+// The subset's target for SW2: its class's target for a subclass (and for the union of a
+// one-class scene), the common uniform target for other subsets; none (SW2 not applicable) for
+// other subsets of non-uniform scenes.
 std::unique_ptr<ProjectedTarget> subset_target(const Scene& scene, const SubsetSpec& subset,
                                                std::size_t m, const AnalysisSettings& settings) {
-    if (subset.kind == SubsetSpec::Kind::Subclass) {
+    const bool single_class_union = subset.kind == SubsetSpec::Kind::All && scene.classes.size() == 1;
+    if (subset.kind == SubsetSpec::Kind::Subclass || single_class_union) {
         const std::size_t samples = std::max(settings.min_target_samples, 16 * m);
-        return std::make_unique<ProjectedTarget>(class_target(scene, subset.class_index, samples));
+        const int t = single_class_union ? 0 : subset.class_index;
+        return std::make_unique<ProjectedTarget>(class_target(scene, t, samples));
     }
     if (!subset_target_is_uniform(scene, subset)) return nullptr;
     return std::make_unique<ProjectedTarget>(ProjectedTarget::uniform(scene.domain.dim));

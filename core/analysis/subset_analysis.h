@@ -23,7 +23,8 @@ struct AnalysisSettings {
 
 // Every scalar measure of one subset, averaged over the realisations (low-frequency power from
 // the averaged spectrum). A measure that does not apply is NaN: too few points, a non-uniform
-// target (discrepancy, integration error; SW2 for subsets other than subclasses), or a subset
+// target (discrepancy, integration error; SW2 for subsets other than subclasses and the union
+// of a one-class scene), or a subset
 // above max_discrepancy_points (discrepancies).
 struct SubsetSummary {
     std::string label;
