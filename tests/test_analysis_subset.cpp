@@ -52,6 +52,11 @@ TEST_CASE("a pixel-kernel subclass keeps the samples of the pixels around pixel 
     }
     CHECK(expect.size() == 18);
     CHECK(select_subset(scene, SubsetSpec::subclass(scene, 0, 0.0)) == expect);
+    // A kernel wider than the tile wraps onto itself: radius 2 on a 4-pixel tile keeps the same
+    // pixels once each, as the optimizer does (offset 2 would be offset -2 again).
+    Scene wide = scene;
+    wide.classes[0].function = ClassFunction::pixel_box(2);
+    CHECK(select_subset(wide, SubsetSpec::subclass(wide, 0, 0.0)) == expect);
 }
 
 TEST_CASE("subsets the scene cannot have are errors") {

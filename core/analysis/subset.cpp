@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <set>
 
+#include "core/class_members.h"
 #include "core/error.h"
 
 namespace fsot {
@@ -28,9 +29,6 @@ std::string number_text(double v) {
     return buf;
 }
 
-// Toroidal offset of pixel coordinate p from 0 on a tile of size T, in (-T/2, T/2].
-int toroidal_offset(int p, int tile) { return p <= tile / 2 ? p : p - tile; }
-
 void check_class(const Scene& scene, const SubsetSpec& s) {
     if (s.class_index < 0 || s.class_index >= static_cast<int>(scene.classes.size()))
         throw Error("subset " + s.label() + ": class index " + std::to_string(s.class_index) +
@@ -40,24 +38,17 @@ void check_class(const Scene& scene, const SubsetSpec& s) {
         throw Error("subset " + s.label() + ": threshold z must be in [0, 1)");
 }
 
+// The optimizer's own member lists (core/class_members.h), so that analysis and optimisation
+// agree on every subclass, pixel kernels wider than the tile included; pixel classes take the
+// instance of pixel (0, 0).
 std::vector<std::size_t> select_subclass(const Scene& scene, const SubsetSpec& s) {
     check_class(scene, s);
-    const ClassFunction& w = scene.classes[s.class_index].function;
-    const std::size_t n = scene.points.count;
-    std::vector<std::size_t> kept;
-    if (scene.points.coordinate == ClassCoordinate::Index) {
-        for (std::size_t i = 0; i < n; ++i)
-            if (w(scene.index_coordinate(i)) > s.threshold) kept.push_back(i);
-        return kept;
-    }
-    const std::size_t spp = scene.points.spp, tile = scene.points.tile;
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t pixel = i / spp;
-        const int dx = toroidal_offset(static_cast<int>(pixel % tile), static_cast<int>(tile));
-        const int dy = toroidal_offset(static_cast<int>(pixel / tile), static_cast<int>(tile));
-        if (w.pixel_weight(dx, dy) > s.threshold) kept.push_back(i);
-    }
-    return kept;
+    const ClassMembers members = build_class_members(scene, scene.classes[s.class_index]);
+    std::vector<std::uint32_t> scratch;
+    const KeptSet kept = kept_set(members, scene.points, s.threshold, 0, scratch);
+    std::vector<std::size_t> out(kept.index, kept.index + kept.size);
+    std::sort(out.begin(), out.end());
+    return out;
 }
 
 std::vector<std::size_t> index_sequence(std::size_t begin, std::size_t end) {

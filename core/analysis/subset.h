@@ -26,7 +26,8 @@ struct SubsetSpec {
 };
 
 // Indices (ascending) of the points the scene puts in the subset. For pixel-coordinate classes a
-// subclass is taken around pixel (0, 0). Throws an Error for a class index, threshold or range
+// subclass is taken around pixel (0, 0). Subclasses come from the optimizer's member lists
+// (core/class_members.h), so both agree. Throws an Error for a class index, threshold or range
 // the scene cannot have.
 std::vector<std::size_t> select_subset(const Scene& scene, const SubsetSpec& subset);
 
