@@ -14,11 +14,13 @@ using namespace fsot;
 
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 // P(k) summed term by term, the definition the fast path must reproduce.
 double direct_power(const PointSet& p, int kx, int ky) {
     std::complex<double> s = 0;
     for (std::size_t j = 0; j < p.size(); ++j) {
-        const double angle = -2 * M_PI * (kx * p.at(j, 0) + ky * p.at(j, 1));
+        const double angle = -2 * kPi * (kx * p.at(j, 0) + ky * p.at(j, 1));
         s += std::polar(1.0, angle);
     }
     return std::norm(s) / static_cast<double>(p.size());
@@ -77,7 +79,7 @@ TEST_CASE("white noise averages to 1 away from DC within the statistical error")
     for (std::size_t r = 3; r < radial.power.size(); ++r) {
         // P(k) of white noise is exponential with mean and deviation 1; a ring holds about
         // pi r independent values (k and -k are equal), each averaged over the realisations.
-        const double sigma = 1 / std::sqrt(realisations * M_PI * (r + 1));
+        const double sigma = 1 / std::sqrt(realisations * kPi * (r + 1));
         CHECK(std::abs(radial.power[r] - 1) < 5 * sigma);
         mean_anisotropy += radial.anisotropy_db[r] / (radial.power.size() - 3);
     }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <ostream>
 
 #include "core/atomic_file.h"
 
