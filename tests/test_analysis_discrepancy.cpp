@@ -2,6 +2,7 @@
 #include <random>
 
 #include "core/analysis/discrepancy.h"
+#include "core/analysis/sliced_wasserstein.h"
 #include "tests/analysis_fixtures.h"
 #include "tests/catch.h"
 
@@ -92,4 +93,14 @@ TEST_CASE("stratified sets have lower discrepancy than white noise") {
     const PointSet jittered = test::jittered_grid(16, 2), white = white_noise(256, 2, 2);
     CHECK(wraparound_l2_discrepancy(jittered) < 0.5 * wraparound_l2_discrepancy(white));
     CHECK(centred_l2_discrepancy(jittered) < 0.5 * centred_l2_discrepancy(white));
+}
+
+TEST_CASE("in 1D the centred discrepancy equals the W2 distance to the uniform measure") {
+    // Both are integral (F_m - F)^2 in one dimension for the uniform F: two independent closed
+    // forms (Hickernell's pair sum and the exact quantile bins) must give the same number.
+    for (unsigned seed : {1u, 2u, 3u}) {
+        const PointSet p = white_noise(50 * seed, 1, seed);
+        CHECK(centred_l2_discrepancy(p) ==
+              Approx(std::sqrt(sliced_wasserstein_squared(p, ProjectedTarget::uniform(1)))).epsilon(1e-9));
+    }
 }

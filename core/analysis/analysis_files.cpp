@@ -81,6 +81,7 @@ void write_markdown(std::ostream& out, const std::vector<SubsetSummary>& rows, c
 void write_subset_files(const std::string& dir, const SubsetAnalysis& analysis,
                         const ToneMapOptions& tone, const std::string& image_extension) {
     const std::string base = join(dir, analysis.summary.label);
+    if (analysis.spectrum.power.empty()) return;  // 1D sets have no 2D spectrum
     if (!image_extension.empty())
         write_spectrum_image(base + "_spectrum." + image_extension, analysis.spectrum, tone);
     write_spectrum_floats(base + "_spectrum.f32", analysis.spectrum);

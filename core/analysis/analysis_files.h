@@ -12,6 +12,7 @@ namespace fsot {
 //                        ("png" or "pgm"; empty: no image)
 //   LABEL_spectrum.f32   raw float32 spectrum (see write_spectrum_floats)
 //   LABEL_radial.csv     frequency (units of sqrt(m), UTK), power, anisotropy_db (PSA)
+// (none of them for 1D point sets, which have no 2D spectrum).
 void write_subset_files(const std::string& dir, const SubsetAnalysis& analysis,
                         const ToneMapOptions& tone, const std::string& image_extension);
 
