@@ -19,7 +19,7 @@ Scene blue_noise() {
     s.classes.push_back(uniform_class("all", ClassFunction::box(0, 1)));
     s.optimizer.iterations = 1024;
     s.optimizer.projections = 64;
-    s.optimizer.step_size = 2.0;
+    s.optimizer.step_size = 1.0;
     return s;
 }
 
@@ -49,9 +49,9 @@ Scene three_class() {
     s.classes.push_back(uniform_class("red", ClassFunction::staircase({{0, 1}, {a, b}, {b, a}})));
     s.classes.push_back(uniform_class("green", ClassFunction::staircase({{0, a}, {a, 1}, {b, b}})));
     s.classes.push_back(uniform_class("blue", ClassFunction::staircase({{0, b}, {a, a}, {b, 1}})));
-    s.optimizer.iterations = 1024;
+    s.optimizer.iterations = 2048;
     s.optimizer.projections = 256;
-    s.optimizer.step_size = 3.0;
+    s.optimizer.step_size = 5.0;
     return s;
 }
 

@@ -16,6 +16,9 @@ else()
 endif()
 target_compile_definitions(fsot_tests PRIVATE
   FSOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FSOT_CLI="$<TARGET_FILE:fsot>")
+if(FSOT_HAVE_OIIO)
+  target_compile_definitions(fsot_tests PRIVATE FSOT_HAVE_OIIO=1)
+endif()
 add_dependencies(fsot_tests fsot)
 catch_discover_tests(fsot_tests)
 

@@ -69,3 +69,15 @@ TEST_CASE("fsot presets lists the built-in scenes") {
     Result r = run_cli("presets");
     CHECK(r.status == 0);
 }
+
+TEST_CASE("fsot bench --quick writes its report") {
+    std::string out = "/tmp/fsot_cli_bench_" + std::to_string(::getpid()) + ".md";
+    Result r = run_cli("bench --quick --threads 2 -o " + out);
+    REQUIRE(r.status == 0);
+    std::ifstream in(out);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    CHECK(ss.str().find("## two-class") != std::string::npos);
+    CHECK(ss.str().find("sampled uniform target") != std::string::npos);
+    std::remove(out.c_str());
+}

@@ -105,6 +105,10 @@ TEST_CASE("CMYK channels follow the naive conversion") {
 }
 
 TEST_CASE("the example stippling scene loads its image relative to the scene file") {
+#ifndef FSOT_HAVE_OIIO
+    WARN("skipped: this build has no OpenImageIO to read assets/images/camera.png");
+    return;
+#endif
     Scene s = load_scene(std::string(FSOT_SOURCE_DIR) + "/assets/scenes/stipple-camera.json");
     s.points.count = 500;
     s.optimizer.projections = 8;
