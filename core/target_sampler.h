@@ -1,13 +1,11 @@
 #pragma once
-// Sampling a flattened target (target_distribution.h) from plain arrays, written once for the
-// CPU and the CUDA backend. It draws exactly what TargetDistribution::sample draws, in the same
-// order: a component (one uniform, only when there are several), then for an image component the
-// pixel and its jitter (three uniforms) and one uniform per further coordinate, for a uniform
-// component one uniform per coordinate.
-//
-// Sample q of a projection can start its own generator at the right place of the projection's
-// target stream (philox_at), so the samples can be drawn in parallel, when every sample
-// consumes the same number of uniforms: `fixed_stride` says whether it does.
+// Sampling a flattened target (target_distribution.h) from plain arrays, written once for host
+// and device code: the CUDA backend draws its target pools with it. It draws exactly what
+// TargetDistribution::sample and ::sample_stratified draw, in the same order (one uniform that
+// picks the component and, rescaled within it, the pixel through the guide table; two 24-bit
+// jitters inside the pixel; one uniform per further coordinate; uniform components: one
+// uniform per coordinate). tests/test_target_sampler.cpp checks the identity.
+#include <cstddef>
 #include <cstdint>
 
 #include "host_device.h"
@@ -17,7 +15,9 @@ namespace fsot {
 
 struct SamplerImage {
     int width = 0, height = 0;
-    const double* cdf = nullptr;  // width * height inclusive prefix sums, last = 1; null: uniform
+    const double* cdf = nullptr;           // width * height inclusive prefix sums; null: uniform
+    const std::uint32_t* guide = nullptr;  // DensityImage::guide
+    std::size_t guide_size = 0;
 };
 
 struct TargetSampler {
@@ -26,66 +26,64 @@ struct TargetSampler {
     const double* component_cdf = nullptr;  // cumulative normalised weights, last = 1
     const SamplerImage* images = nullptr;   // one per component
 
-    // Uniforms (doubles) that one sample drawn from component c consumes.
-    FSOT_HOST_DEVICE int draws(int c) const {
-        return (components > 1 ? 1 : 0) + (images[c].cdf ? 3 + (dim - 2) : dim);
-    }
-    // True when every sample consumes the same number of uniforms; then sample q starts at
-    // uniform q * draws(0) of its stream.
-    FSOT_HOST_DEVICE bool fixed_stride() const {
-        for (int c = 1; c < components; ++c)
-            if (draws(c) != draws(0)) return false;
-        return true;
-    }
-    FSOT_HOST_DEVICE int max_draws() const {
-        int m = 0;
-        for (int c = 0; c < components; ++c) m = draws(c) > m ? draws(c) : m;
-        return m;
+    // The component for u in [0,1), with u rescaled to [0,1) within it.
+    FSOT_HOST_DEVICE int pick(double& u) const {
+        if (components == 1) return 0;
+        int lo = 0, hi = components;  // first cumulative weight above u (std::upper_bound)
+        while (lo < hi) {
+            int mid = (lo + hi) / 2;
+            if (component_cdf[mid] > u) hi = mid; else lo = mid + 1;
+        }
+        const int k = lo < components ? lo : components - 1;
+        const double base = k ? component_cdf[k - 1] : 0.0, width = component_cdf[k] - base;
+        const double below_one = 1.0 - 1.1102230246251565e-16;  // nextafter(1, 0)
+        if (width > 0) {
+            const double v = (u - base) / width;
+            u = v < below_one ? v : below_one;
+        } else {
+            u = 0.0;
+        }
+        return k;
     }
 
-    FSOT_HOST_DEVICE void sample(Philox& rng, double* x) const {
-        int c = 0;
-        if (components > 1) {
-            double u = rng.uniform();
-            // first component whose cumulative weight exceeds u (std::upper_bound)
-            int lo = 0, hi = components;
-            while (lo < hi) {
-                int mid = (lo + hi) / 2;
-                if (component_cdf[mid] > u) hi = mid; else lo = mid + 1;
-            }
-            c = lo < components ? lo : components - 1;
-        }
+    // The rest of a sample once the component and its u are known.
+    FSOT_HOST_DEVICE void finish(Philox& rng, int c, double u, double* x) const {
         int first = 0;
         const SamplerImage& img = images[c];
         if (img.cdf) {
-            double u = rng.uniform(), jx = rng.uniform(), jy = rng.uniform();
-            const int cells = img.width * img.height;
-            int lo = 0, hi = cells;
-            while (lo < hi) {
-                int mid = lo + (hi - lo) / 2;
-                if (img.cdf[mid] > u) hi = mid; else lo = mid + 1;
-            }
-            int i = lo < cells ? lo : cells - 1;
-            int col = i % img.width, row = i / img.width;
+            const double jx = rng.uniformf(), jy = rng.uniformf();
+            const std::size_t cells = static_cast<std::size_t>(img.width) * img.height;
+            std::size_t g = static_cast<std::size_t>(u * img.guide_size);
+            if (g > img.guide_size - 1) g = img.guide_size - 1;
+            std::size_t i = img.guide[g];
+            while (i + 1 < cells && img.cdf[i] <= u) ++i;
+            const int col = static_cast<int>(i % img.width), row = static_cast<int>(i / img.width);
             x[0] = (col + jx) / img.width;
             x[1] = 1.0 - (row + jy) / img.height;
             first = 2;
         }
         for (int j = first; j < dim; ++j) x[j] = rng.uniform();
     }
+
+    FSOT_HOST_DEVICE void sample(Philox& rng, double* x) const {
+        double u = rng.uniform();
+        const int c = pick(u);
+        finish(rng, c, u, x);
+    }
+
+    // Sample q of N stratified by mass: u = (q + xi) / N.
+    FSOT_HOST_DEVICE void sample_stratified(Philox& rng, std::size_t q, std::size_t N, double* x) const {
+        double u = (double(q) + rng.uniform()) / double(N);
+        const int c = pick(u);
+        finish(rng, c, u, x);
+    }
 };
 
-// A generator positioned at 32-bit word `word` of the stream (seed, hi, lo): it then draws what
-// Philox(seed, hi, lo) draws after discarding `word` words.
-FSOT_HOST_DEVICE inline Philox philox_at(std::uint64_t seed, std::uint64_t hi, std::uint64_t lo,
-                                         std::uint64_t word) {
-    Philox rng(seed, hi, lo);
-    rng.ctr[0] = static_cast<std::uint32_t>(word >> 2);
-    if (word & 3u) {
-        rng.refill();
-        rng.used = static_cast<int>(word & 3u);
-    }
-    return rng;
+// The generator of sample q of class t's target pool in an iteration (cpu_optimizer.cpp's
+// draw_target_pools: every pool sample has its own counter).
+FSOT_HOST_DEVICE inline Philox pool_sample_rng(std::uint64_t seed, std::uint64_t iteration, int t,
+                                               std::uint64_t q) {
+    return Philox(seed, stream_id(Stream::Target, iteration), (std::uint64_t(t) << 40) | q);
 }
 
 }  // namespace fsot

@@ -34,7 +34,9 @@ struct ClassBuffers {
     DeviceBuffer<std::int32_t> dx, dy;
     DeviceBuffer<double> component_cdf;
     std::vector<DeviceBuffer<double>> image_cdf;
+    std::vector<DeviceBuffer<std::uint32_t>> image_guide;
     DeviceBuffer<SamplerImage> images;
+    DeviceBuffer<double> pool;
 };
 
 class CudaOptimizerImpl final : public CudaOptimizer {
@@ -202,17 +204,21 @@ private:
                 std::vector<SamplerImage> images(comps.size());
                 double sum = 0;
                 b.image_cdf.resize(comps.size());
+                b.image_guide.resize(comps.size());
                 for (std::size_t q = 0; q < comps.size(); ++q) {
                     sum += comps[q].weight;
                     cdf.push_back(sum);
                     if (comps[q].image) {
-                        b.image_cdf[q].upload(comps[q].image->cdf, s);
-                        images[q].width = comps[q].image->width;
-                        images[q].height = comps[q].image->height;
+                        const DensityImage& img = *comps[q].image;
+                        b.image_cdf[q].upload(img.cdf, s);
+                        b.image_guide[q].upload(img.guide, s);
+                        images[q].width = img.width;
+                        images[q].height = img.height;
                         images[q].cdf = b.image_cdf[q].data();
+                        images[q].guide = b.image_guide[q].data();
+                        images[q].guide_size = img.guide.size();
                     }
                 }
-                for (double& v : cdf) v /= sum;
                 cdf.back() = 1.0;
                 b.component_cdf.upload(cdf, s);
                 b.images.upload(images, s);
@@ -220,11 +226,17 @@ private:
                 c.target.components = static_cast<int>(comps.size());
                 c.target.component_cdf = b.component_cdf.data();
                 c.target.images = b.images.data();
-                // strides are decided on the host copy (device pointers only travel)
-                TargetSampler host = c.target;
-                host.images = images.data();
-                c.sample_words = 2 * (host.fixed_stride() ? host.draws(0) : host.max_draws());
+                // the CPU's pool: c times the class's largest kept set
+                const std::size_t largest = m.weight.size() * (m.pixel ? scene_.points.spp : 1);
+                const std::size_t P = static_cast<std::size_t>(
+                    std::ceil(scene_.optimizer.target_oversampling * double(largest)));
+                if (P >= (std::size_t(1) << 32)) throw Error("cuda backend: target pool too large");
+                b.pool.resize(P * dim_);
+                c.pool = b.pool.data();
+                c.pool_size = static_cast<std::uint32_t>(P);
+                shape_.pools.push_back({static_cast<int>(t), c.pool_size});
                 shape_.sampled = true;
+                stream_.sync();  // `images` and `cdf` leave scope
             }
         }
         classes_.upload(classes, s);
@@ -332,6 +344,7 @@ private:
         p.seed = o.seed;
         p.axis_probability = o.axis_probability;
         p.oversampling = o.target_oversampling;
+        p.stratified = o.stratified_targets ? 1 : 0;
         p.max_gamma = o.offset_correction ? o.max_offset_correction : 1.0;
         p.offset_correction = o.offset_correction ? 1 : 0;
         p.unit_scale = o.offset_scale == OffsetScale::Unit ? 1 : 0;

@@ -104,9 +104,7 @@ int resolve_radius(std::size_t m, const SpectrumOptions& options) {
     if (options.radius < 0 || options.radius > 4096)
         throw Error("power spectrum: radius must be 0 (automatic) to 4096");
     if (options.radius > 0) return options.radius;
-    // default_spectrum_radius() of core/analysis (branch analysis): 4 sqrt(m) rounded, 16..512.
-    long r = std::lround(4.0 * std::sqrt(double(m)));
-    return static_cast<int>(std::clamp<long>(r, 16, 512));
+    return default_spectrum_radius(m);
 }
 
 }  // namespace

@@ -50,16 +50,12 @@ __device__ __forceinline__ double point_projection(const Params& p, const Plan& 
                    plan.choice.shift, p.dim, p.toroidal);
 }
 
-// Target sample q of projection k, projected.
+// Target sample q of the N a projection uses: every (P / N)-th sample of the class's pool of P
+// (cpu_optimizer.cpp's target_bins), projected.
 __device__ __forceinline__ double target_projection(const Params& p, const DeviceClass& c,
-                                                    const Plan& plan, std::uint64_t iteration,
-                                                    int k, std::uint32_t q) {
-    Philox rng = philox_at(p.seed, stream_id(Stream::Target, iteration),
-                           static_cast<std::uint64_t>(k),
-                           static_cast<std::uint64_t>(q) * c.sample_words);
-    double xs[8];
-    c.target.sample(rng, xs);
-    return project(xs, plan.choice.theta, plan.choice.shift, p.dim, p.toroidal);
+                                                    const Plan& plan, std::uint32_t q) {
+    const std::size_t at = static_cast<std::size_t>(q) * c.pool_size / plan.samples;
+    return project(c.pool + at * p.dim, plan.choice.theta, plan.choice.shift, p.dim, p.toroidal);
 }
 
 __device__ __forceinline__ void accumulate(const Params& p, const Plan& plan, std::uint32_t i,
@@ -108,9 +104,10 @@ __global__ void plan_kernel(Params p) {
     }
     plan.entries = lo;
     plan.m = c.pixel ? lo * static_cast<std::uint32_t>(p.spp) : lo;
-    plan.samples = c.sampled && plan.m
-                       ? static_cast<std::uint32_t>(ceil(p.oversampling * double(plan.m)))
-                       : 0;
+    if (c.sampled && plan.m) {
+        const double want = ceil(p.oversampling * double(plan.m));
+        plan.samples = want < double(c.pool_size) ? static_cast<std::uint32_t>(want) : c.pool_size;
+    }
     double key_lo = 0, span = 0;
     for (int j = 0; j < p.dim; ++j) {
         const double t = plan.choice.theta[j];
@@ -134,6 +131,19 @@ __global__ void plan_kernel(Params p) {
             p.tseg_end[k] = large ? tb + static_cast<int>(plan.samples) : tb;
         }
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Target pools: one sample per thread, each from its own counter (as the CPU draws them).
+__global__ void pool_kernel(Params p, int t) {
+    const std::uint32_t q = blockIdx.x * blockDim.x + threadIdx.x;
+    const DeviceClass& c = p.cls[t];
+    if (q >= c.pool_size) return;
+    Philox rng = pool_sample_rng(p.seed, p.state->iteration, t, q);
+    double x[8];
+    if (p.stratified) c.target.sample_stratified(rng, q, c.pool_size, x);
+    else c.target.sample(rng, x);
+    for (int j = 0; j < p.dim; ++j) c.pool[static_cast<std::size_t>(q) * p.dim + j] = x[j];
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -165,7 +175,6 @@ __global__ void __launch_bounds__(THREADS, 1) block_tier_kernel(Params p, int ti
     const DeviceClass& c = p.cls[plan.choice.class_index];
     const std::uint32_t m = plan.m, N = plan.samples;
     const std::uint32_t r0 = threadIdx.x * ITEMS;  // blocked arrangement
-    const unsigned long long iteration = p.state->iteration;
     std::uint32_t keys[ITEMS], vals[ITEMS];
 
     if (N > 0) {  // sampled target: draw, project, sort, keep the sorted projections in y
@@ -175,7 +184,7 @@ __global__ void __launch_bounds__(THREADS, 1) block_tier_kernel(Params p, int ti
             vals[i] = q;
             keys[i] = kPadKey;
             if (q < N) {
-                double t = target_projection(p, c, plan, iteration, k, q);
+                double t = target_projection(p, c, plan, q);
                 y[q] = t;
                 keys[i] = key_bits(plan, t);
             }
@@ -278,11 +287,10 @@ __global__ void __launch_bounds__(kLargeThreads) large_target_kernel(Params p, i
     const Plan& plan = p.plan[k];
     if (plan.tier != kTierLarge || plan.samples == 0) return;
     const DeviceClass& c = p.cls[plan.choice.class_index];
-    const unsigned long long iteration = p.state->iteration;
     const std::size_t base = static_cast<std::size_t>(k - k0) * p.target_stride;
     for (std::uint32_t q = blockIdx.x * kLargeThreads + threadIdx.x; q < plan.samples;
          q += gridDim.x * kLargeThreads) {
-        double t = target_projection(p, c, plan, iteration, k, q);
+        double t = target_projection(p, c, plan, q);
         p.tproj[base + q] = t;
         p.tkeys[0][base + q] = key_bits(plan, t);
         p.tvals[0][base + q] = q;
@@ -436,6 +444,10 @@ void enqueue_iteration(const Params& p, const LaunchShape& shape, void* sort_tem
     plan_kernel<<<(p.K + 127) / 128, 128, 0, stream>>>(p);
     FSOT_CUDA_CHECK_LAUNCH();
     FSOT_CUDA_CHECK(cudaMemsetAsync(p.acc, 0, sizeof(unsigned long long) * p.n * p.dim, stream));
+    for (const auto& pool : shape.pools) {
+        pool_kernel<<<(pool.second + 255) / 256, 256, 0, stream>>>(p, pool.first);
+        FSOT_CUDA_CHECK_LAUNCH();
+    }
 
 #define FSOT_LAUNCH(i, T, I) \
     if (shape.tier_used[i]) launch_tier<T, I>(p, i, shape.sampled, stream);

@@ -6,6 +6,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "core/projection.h"
 #include "core/target_sampler.h"
@@ -22,7 +24,8 @@ struct DeviceClass {
     const std::int32_t* dx = nullptr;       // pixel classes: offsets
     const std::int32_t* dy = nullptr;
     TargetSampler target;                   // sampled targets
-    int sample_words = 0;                   // 32-bit words of the target stream per sample
+    double* pool = nullptr;                 // this iteration's target samples, pool_size x dim
+    std::uint32_t pool_size = 0;            // c times the largest kept set (as the CPU's pool)
 };
 
 // Which kernel sorts a projection: the block tiers by capacity, then the segmented device sort.
@@ -36,7 +39,7 @@ struct Plan {
     ProjectionChoice choice;
     std::uint32_t m = 0;        // kept points
     std::uint32_t entries = 0;  // kept entries (pixel classes: pixels)
-    std::uint32_t samples = 0;  // target samples N (sampled targets), else 0
+    std::uint32_t samples = 0;  // target samples N = min(pool, ceil(c m)) (sampled targets), else 0
     int tier = kTierNone;
     // Sort keys are 32-bit fixed point over the projected cube [key_lo, key_lo + 2^32 / key_scale]:
     // a resolution of 2^-32 of the projection's range (about 3e-10 in 2D), where float keys
@@ -75,6 +78,7 @@ struct Params {
     std::uint64_t seed = 0;
     double axis_probability = 0;
     double oversampling = 3;
+    int stratified = 1;
     double max_gamma = 16;
     int offset_correction = 1;
     int unit_scale = 0;
@@ -102,6 +106,7 @@ struct LaunchShape {
     bool sampled = false;        // some class has a sampled target
     bool large = false;
     bool large_sampled = false;
+    std::vector<std::pair<int, std::uint32_t>> pools;  // (class, pool size) per sampled class
 };
 
 // Shared memory and attributes for the block-sort kernels; call once before launching.

@@ -11,6 +11,9 @@
 
 #include "app/backend.h"
 #include "app/cli/commands.h"
+#include "core/analysis/point_measures.h"
+#include "core/analysis/power_spectrum.h"
+#include "core/analysis/subset.h"
 #include "core/class_members.h"
 #include "core/error.h"
 #include "core/optimizer.h"
@@ -55,37 +58,32 @@ std::vector<std::size_t> coordinate_range(const Scene& s, double lo, double hi) 
     return v;
 }
 
-// Mean periodogram over rings 0 < round(|k|) < 0.5 sqrt(m), ring means weighted equally (the
-// analysis API's low_frequency_power()).
-double ring_low_frequency_power(const PowerSpectrum& s) {
-    const double limit = 0.5 * std::sqrt(double(s.points));
-    std::vector<double> sum(s.radius + 2, 0), count(s.radius + 2, 0);
-    for (int ky = -s.radius; ky <= s.radius; ++ky)
-        for (int kx = -s.radius; kx <= s.radius; ++kx) {
-            double r = std::sqrt(double(kx) * kx + double(ky) * ky);
-            int ring = static_cast<int>(std::lround(r));
-            if (ring == 0 || !(r < limit) || ring > s.radius) continue;
-            sum[ring] += s.at(kx, ky);
-            count[ring] += 1;
-        }
-    double total = 0;
-    int rings = 0;
-    for (std::size_t q = 1; q < sum.size(); ++q)
-        if (count[q] > 0) { total += sum[q] / count[q]; ++rings; }
-    return rings ? total / rings : 0.0;
+SpectrumOptions lfp_options(std::size_t m) {
+    SpectrumOptions o;  // just past 0.5 sqrt(m): all low_frequency_power() needs
+    o.radius = static_cast<int>(std::ceil(0.5 * std::sqrt(double(m)))) + 1;
+    return o;
 }
 
-double worst_lfp(const CudaOptimizer& opt, const std::vector<Subset>& subsets, std::vector<double>* each) {
-    double worst = 0;
-    if (each) each->clear();
-    for (const Subset& s : subsets) {
-        SpectrumOptions o;
-        o.radius = static_cast<int>(std::ceil(0.5 * std::sqrt(double(s.index.size())))) + 1;
-        double v = ring_low_frequency_power(opt.spectrum(s.index, o));
-        worst = std::max(worst, v);
-        if (each) each->push_back(v);
-    }
-    return worst;
+// Per-subset low-frequency power (the analysis API's measure) of the GPU's points, from GPU
+// spectra of the device-resident points.
+std::vector<double> gpu_lfp(const CudaOptimizer& opt, const std::vector<Subset>& subsets) {
+    std::vector<double> v;
+    for (const Subset& s : subsets) v.push_back(low_frequency_power(opt.spectrum(s.index, lfp_options(s.index.size()))));
+    return v;
+}
+
+// The same from CPU spectra of host points.
+std::vector<double> cpu_lfp(const PointSet& p, const std::vector<Subset>& subsets) {
+    std::vector<double> v;
+    for (const Subset& s : subsets)
+        v.push_back(low_frequency_power(power_spectrum(gather(p, s.index), lfp_options(s.index.size()))));
+    return v;
+}
+
+double worst(const std::vector<double>& v) {
+    double w = 0;
+    for (double x : v) w = std::max(w, x);
+    return w;
 }
 
 // Mean kept-set size of a projection: sum over classes of kappa_t E_z[m_t(z)].
@@ -117,7 +115,8 @@ std::vector<BenchCase> make_cases(const BenchGpuOptions& opt) {
             c.paper_seconds = name == "4096x1" ? 40 : name == "262144x1" ? 3840 : 0;
             c.budget_seconds = name == "4096x1" ? 0.25 : name == "262144x1" ? 30 : 0;
             c.target_lfp = 0.0059;  // Paulin et al. 2020 at 4096 points (the paper improves on it)
-            if (name != "4096x1") c.scene.optimizer.iterations = 2000;  // the paper's count
+            if (name == "262144x1") c.scene.optimizer.iterations = 2000;  // the paper's count
+            if (name == "1048576x1") c.scene.optimizer.iterations = 1024;
         } else if (name == "4096x7") {
             c.scene = make_preset("three-class");
             c.scene.points.count = 4096;
@@ -132,7 +131,7 @@ std::vector<BenchCase> make_cases(const BenchGpuOptions& opt) {
                          {"BR", join(bl, r)}, {"RGB", coordinate_range(c.scene, 0, 1)}};
             c.paper_seconds = 71;
             c.budget_seconds = 0.5;
-            c.target_lfp = 0.0095;  // the authors' multi-class code, per class (two-class, 4096 it.)
+            c.target_lfp = 0.0095;  // the authors' two-class code per class (reference-implementation.md)
         } else {
             throw Error("bench-gpu: unknown case '" + name + "' (known: 4096x1, 4096x7, 262144x1, 1048576x1)");
         }
@@ -161,8 +160,8 @@ void bench(const BenchGpuOptions& opt) {
     char buf[1024];
     say("# fsot bench-gpu on " + device);
     say("");
-    say("| scene | K x iterations | GPU s | time to target s | budget s | paper s | worst LFP (target) | floor s | x floor | CPU s (measured it.) | CPU/GPU |");
-    say("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    say("| scene | K x iterations | GPU s (ms/it.) | GPU s to goal | budget s | paper s | worst LFP GPU (goal) | worst LFP CPU | NN min GPU | floor s (ms/it.) | x floor | CPU s (it. timed) | CPU/GPU |");
+    say("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
     for (BenchCase& c : make_cases(opt)) {
         const Scene& s = c.scene;
         const int total = s.optimizer.iterations, K = s.optimizer.projections;
@@ -180,22 +179,29 @@ void bench(const BenchGpuOptions& opt) {
         std::vector<int> marks;
         for (int it = 16; it < total; it *= 2) marks.push_back(it);
         marks.push_back(total);
-        double gpu_seconds = 0, to_target = -1, worst = 0;
+        double gpu_seconds = 0, to_target = -1;
         int done = 0;
         std::string curve;
+        std::vector<double> lfp_gpu;
         for (int mark : marks) {
             auto t0 = std::chrono::steady_clock::now();
             gpu->step(mark - done);
             gpu->synchronize();
             gpu_seconds += seconds_since(t0);
             done = mark;
-            worst = worst_lfp(*gpu, c.subsets, nullptr);
-            if (to_target < 0 && worst <= c.target_lfp) to_target = gpu_seconds;
-            std::snprintf(buf, sizeof buf, "%s%d:%.4f", curve.empty() ? "" : " ", mark, worst);
+            lfp_gpu = gpu_lfp(*gpu, c.subsets);
+            if (to_target < 0 && worst(lfp_gpu) <= c.target_lfp) to_target = gpu_seconds;
+            std::snprintf(buf, sizeof buf, "%s%d:%.4f", curve.empty() ? "" : " ", mark, worst(lfp_gpu));
             curve += buf;
         }
-        std::vector<double> each;
-        worst_lfp(*gpu, c.subsets, &each);
+        const PointSet final_points = gpu->points();
+        const NearestNeighbour nn = nearest_neighbour_distance(final_points, s.domain.boundary == Boundary::Toroidal);
+        // One untimed-segment run for the total alone (no checkpoints), for the record.
+        gpu->reset(s.optimizer.seed);
+        auto t_plain = std::chrono::steady_clock::now();
+        gpu->step(total);
+        gpu->synchronize();
+        const double plain_seconds = seconds_since(t_plain);
 
         // Floor: sorting K x E[m] keys per iteration at CUB's rate on this card.
         const double em = mean_kept(s);
@@ -203,11 +209,12 @@ void bench(const BenchGpuOptions& opt) {
         const double per_key = floor.best() / (double(K) * double(s.points.count));
         const double floor_seconds = per_key * K * em * total;
 
-        // CPU on the same scene.
+        // CPU on the same scene (all iterations for small scenes: quality too).
         int cpu_it = opt.cpu_iterations >= 0 ? opt.cpu_iterations
                                               : (s.points.count > 16384 ? opt.large_cpu_iterations : total);
         cpu_it = std::min(cpu_it, total);
         double cpu_seconds = 0;
+        std::string cpu_quality = "-";
         if (cpu_it > 0) {
             Scene cs = s;
             cs.optimizer.backend = BackendChoice::Cpu;
@@ -215,26 +222,31 @@ void bench(const BenchGpuOptions& opt) {
             auto t0 = std::chrono::steady_clock::now();
             cpu->step(cpu_it);
             cpu_seconds = seconds_since(t0) * double(total) / double(cpu_it);
+            if (cpu_it == total) {
+                std::snprintf(buf, sizeof buf, "%.4f", worst(cpu_lfp(cpu->points(), c.subsets)));
+                cpu_quality = buf;
+            }
         }
         std::snprintf(buf, sizeof buf,
-                      "| %s (%zu points) | %d x %d | %.3f | %s | %.2f | %.0f | %.4f (%.4f) | %.4f | %.1f | %.2f (%d) | %.0f |",
-                      c.name.c_str(), s.points.count, K, total, gpu_seconds,
+                      "| %s (%zu points) | %d x %d | %.3f (%.3f) | %s | %.2f | %.0f | %.4f (%.4f) | %s | %.3f | %.3f (%.3f) | %.1f | %.2f (%d) | %.0f |",
+                      c.name.c_str(), s.points.count, K, total, plain_seconds, 1e3 * plain_seconds / total,
                       to_target >= 0 ? std::to_string(to_target).substr(0, 6).c_str() : "not reached",
-                      c.budget_seconds, c.paper_seconds, worst, c.target_lfp, floor_seconds,
-                      gpu_seconds / floor_seconds, cpu_seconds, cpu_it,
-                      cpu_seconds > 0 ? cpu_seconds / gpu_seconds : 0.0);
+                      c.budget_seconds, c.paper_seconds, worst(lfp_gpu), c.target_lfp, cpu_quality.c_str(), nn.min,
+                      floor_seconds, 1e3 * floor_seconds / total, plain_seconds / floor_seconds, cpu_seconds, cpu_it,
+                      cpu_seconds > 0 ? cpu_seconds / plain_seconds : 0.0);
         say(buf);
         std::string detail = "  - " + c.name + ": setup " + std::to_string(setup).substr(0, 5) +
                              " s; mean kept set " + std::to_string(em).substr(0, 8) +
                              "; CUB sort of " + std::to_string(K) + " x " + std::to_string(s.points.count) +
                              ": segmented " + std::to_string(floor.segmented_seconds * 1e3).substr(0, 6) +
                              " ms, radix " + std::to_string(floor.radix_seconds * 1e3).substr(0, 6) +
-                             " ms; LFP by subset:";
-        for (std::size_t q = 0; q < each.size(); ++q) {
-            std::snprintf(buf, sizeof buf, " %s %.4f", c.subsets[q].name.c_str(), each[q]);
+                             " ms; GPU LFP by subset:";
+        for (std::size_t q = 0; q < lfp_gpu.size(); ++q) {
+            std::snprintf(buf, sizeof buf, " %s %.4f", c.subsets[q].name.c_str(), lfp_gpu[q]);
             detail += buf;
         }
-        detail += "; worst LFP by iteration: " + curve;
+        std::snprintf(buf, sizeof buf, "; NN mean %.3f; worst LFP by iteration: ", nn.mean);
+        detail += buf + curve;
         say(detail);
     }
     if (!opt.output.empty()) {

@@ -1,0 +1,69 @@
+// TargetSampler (core/target_sampler.h, the GPU's target sampling) against TargetDistribution
+// (the CPU's): the same samples, bit for bit, from the same generators.
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "core/image.h"
+#include "core/target_distribution.h"
+#include "core/target_sampler.h"
+#include "tests/catch.h"
+
+using namespace fsot;
+
+TEST_CASE("TargetSampler draws what TargetDistribution draws") {
+    const std::string path = "/tmp/fsot_sampler_test_" + std::to_string(::getpid()) + ".pgm";
+    const int w = 13, h = 9;
+    std::vector<unsigned char> px(w * h);
+    for (int i = 0; i < w * h; ++i) px[i] = static_cast<unsigned char>((i * 37) % 251);
+    px[5] = 0;  // an empty pixel
+    write_image_8bit(path, w, h, 1, px);
+
+    TargetSpec mix;
+    mix.kind = TargetKind::Mixture;
+    mix.components.push_back({1.0, TargetSpec::image(path)});
+    mix.components.push_back({1.0, TargetSpec::uniform()});
+    mix.components.push_back({2.0, TargetSpec::image(path, ImageChannel::Luminance, true, 1.5)});
+    for (const TargetSpec& spec : {TargetSpec::image(path), mix})
+        for (int dim : {2, 3, 5}) {
+            TargetDistribution t = TargetDistribution::build(spec, dim, "", "target");
+            std::vector<SamplerImage> images;
+            std::vector<double> cdf;
+            double sum = 0;
+            for (const auto& c : t.components()) {
+                SamplerImage img;
+                if (c.image) {
+                    img.width = c.image->width;
+                    img.height = c.image->height;
+                    img.cdf = c.image->cdf.data();
+                    img.guide = c.image->guide.data();
+                    img.guide_size = c.image->guide.size();
+                }
+                images.push_back(img);
+                sum += c.weight;
+                cdf.push_back(sum);
+            }
+            cdf.back() = 1.0;
+            TargetSampler s;
+            s.dim = dim;
+            s.components = static_cast<int>(images.size());
+            s.component_cdf = cdf.data();
+            s.images = images.data();
+            int differ = 0;
+            const std::size_t N = 3000;
+            for (std::size_t q = 0; q < N; ++q) {
+                double a[8], b[8];
+                Philox r1 = pool_sample_rng(5, 17, 2, q), r2(5, stream_id(Stream::Target, 17), (std::uint64_t(2) << 40) | q);
+                t.sample_stratified(r2, q, N, a);
+                s.sample_stratified(r1, q, N, b);
+                for (int j = 0; j < dim; ++j) differ += a[j] != b[j];
+                Philox r3(9, 1, q), r4(9, 1, q);
+                t.sample(r3, a);
+                s.sample(r4, b);
+                for (int j = 0; j < dim; ++j) differ += a[j] != b[j];
+            }
+            INFO("components " << images.size() << ", dim " << dim);
+            CHECK(differ == 0);
+        }
+    std::remove(path.c_str());
+}
