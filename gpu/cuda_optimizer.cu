@@ -2,6 +2,7 @@
 // graph and replayed; the host sees the points only when it asks for them.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -250,7 +251,7 @@ private:
         const OptimizerSettings& o = scene_.optimizer;
         const int K = o.projections;
         std::size_t max_m = 0, max_n = 0;
-        bool large = false, large_sampled = false;
+        bool large = false, large_sampled = false, large_fixed = true;
         for (std::size_t t = 0; t < members.size(); ++t) {
             const ClassMembers& m = members[t];
             const std::size_t per = m.pixel ? static_cast<std::size_t>(scene_.points.spp) : 1;
@@ -269,6 +270,7 @@ private:
             }
             if (size_hi > below) {
                 large = true;
+                if (lo != hi) large_fixed = false;
                 max_m = std::max(max_m, hi);
                 if (sampled) {
                     large_sampled = true;
@@ -304,8 +306,15 @@ private:
             seg_end_.resize(padded);
             seg_begin_.zero(s);
             seg_end_.zero(s);
+            p.large_radix = large_fixed ? 1 : 0;
+            if (const char* e = std::getenv("FSOT_GPU_LARGE_SORT")) {  // benchmarks compare both
+                if (std::string(e) == "segmented") p.large_radix = 0;
+                if (std::string(e) == "radix") p.large_radix = 1;
+            }
+            while ((1 << p.slot_bits) < p.chunk) ++p.slot_bits;
             for (int b = 0; b < 2; ++b) {
-                keys_[b].resize(p.chunk * max_m);
+                if (p.large_radix) keys64_[b].resize(p.chunk * max_m);
+                else keys_[b].resize(p.chunk * max_m);
                 vals_[b].resize(p.chunk * max_m);
             }
             if (large_sampled) {
@@ -358,6 +367,7 @@ private:
             p.seg_end = seg_end_.data();
             for (int b = 0; b < 2; ++b) {
                 p.keys[b] = keys_[b].data();
+                p.keys64[b] = keys64_[b].data();
                 p.vals[b] = vals_[b].data();
             }
             if (large_sampled) {
@@ -407,6 +417,7 @@ private:
 
     DeviceBuffer<int> seg_begin_, seg_end_, tseg_begin_, tseg_end_;
     DeviceBuffer<std::uint32_t> keys_[2], vals_[2], tkeys_[2], tvals_[2];
+    DeviceBuffer<unsigned long long> keys64_[2];
     DeviceBuffer<double> tproj_, tsorted_;
     DeviceBuffer<unsigned char> sort_temp_;
     std::size_t sort_temp_bytes_ = 0;

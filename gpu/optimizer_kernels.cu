@@ -7,6 +7,7 @@
 // takes the SGD or Adam step.
 #include <cub/block/block_radix_sort.cuh>
 #include <cub/block/block_reduce.cuh>
+#include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_segmented_sort.cuh>
 
 #include <cmath>
@@ -281,6 +282,24 @@ __global__ void __launch_bounds__(kLargeThreads) large_keys_kernel(Params p, int
     }
 }
 
+// The radix variant: every entry of every slot gets a key; entries past the kept set (and slots
+// of projections that are not large) sort last within their slot.
+__global__ void __launch_bounds__(kLargeThreads) large_keys64_kernel(Params p, int k0) {
+    const int k = k0 + blockIdx.y;
+    const Plan& plan = p.plan[k];
+    const std::uint32_t m = plan.tier == kTierLarge ? plan.m : 0;
+    const DeviceClass& c = p.cls[plan.choice.class_index];
+    const std::size_t base = static_cast<std::size_t>(k - k0) * p.stride;
+    const unsigned long long slot = static_cast<unsigned long long>(k - k0) << 32;
+    for (std::uint32_t r = blockIdx.x * kLargeThreads + threadIdx.x; r < p.stride;
+         r += gridDim.x * kLargeThreads) {
+        const std::uint32_t key =
+            r < m ? key_bits(plan, point_projection(p, plan, kept_point(c, plan, r, p.tile, p.spp))) : kPadKey;
+        p.keys64[0][base + r] = slot | key;
+        p.vals[0][base + r] = r;
+    }
+}
+
 __global__ void __launch_bounds__(kLargeThreads) large_target_kernel(Params p, int k0) {
     const int k = k0 + blockIdx.y;
     if (k >= p.K) return;
@@ -430,9 +449,20 @@ void configure_kernels() {
 #undef FSOT_CONFIGURE
 }
 
+static cudaError_t radix_sort(const Params& p, int slots, void* temp, std::size_t& temp_bytes, cudaStream_t stream) {
+    return cub::DeviceRadixSort::SortPairs(temp, temp_bytes, p.keys64[0], p.keys64[1], p.vals[0], p.vals[1],
+                                           static_cast<std::int64_t>(slots) * static_cast<std::int64_t>(p.stride),
+                                           0, 32 + p.slot_bits, stream);
+}
+
 std::size_t segmented_sort_temp_bytes(const Params& p) {
     if (p.chunk <= 0) return 0;
     std::size_t a = 0, b = 0;
+    if (p.large_radix) {
+        FSOT_CUDA_CHECK(radix_sort(p, p.chunk, nullptr, a, nullptr));
+        if (p.tseg_begin) FSOT_CUDA_CHECK(segmented_sort(p, 0, nullptr, b, true, nullptr));
+        return a > b ? a : b;
+    }
     // The offsets must be valid device pointers even for the size query.
     FSOT_CUDA_CHECK(segmented_sort(p, 0, nullptr, a, false, nullptr));
     if (p.tseg_begin) FSOT_CUDA_CHECK(segmented_sort(p, 0, nullptr, b, true, nullptr));
@@ -458,10 +488,16 @@ void enqueue_iteration(const Params& p, const LaunchShape& shape, void* sort_tem
         for (int k0 = 0; k0 < p.K; k0 += p.chunk) {
             const int ks = p.K - k0 < p.chunk ? p.K - k0 : p.chunk;
             const dim3 grid(static_cast<unsigned>((p.stride + kLargeThreads - 1) / kLargeThreads), ks);
-            large_keys_kernel<<<grid, kLargeThreads, 0, stream>>>(p, k0);
-            FSOT_CUDA_CHECK_LAUNCH();
             std::size_t bytes = sort_temp_bytes;
-            FSOT_CUDA_CHECK(segmented_sort(p, k0, sort_temp, bytes, false, stream));
+            if (p.large_radix) {
+                large_keys64_kernel<<<grid, kLargeThreads, 0, stream>>>(p, k0);
+                FSOT_CUDA_CHECK_LAUNCH();
+                FSOT_CUDA_CHECK(radix_sort(p, ks, sort_temp, bytes, stream));
+            } else {
+                large_keys_kernel<<<grid, kLargeThreads, 0, stream>>>(p, k0);
+                FSOT_CUDA_CHECK_LAUNCH();
+                FSOT_CUDA_CHECK(segmented_sort(p, k0, sort_temp, bytes, false, stream));
+            }
             if (shape.large_sampled) {
                 const dim3 tgrid(
                     static_cast<unsigned>((p.target_stride + kLargeThreads - 1) / kLargeThreads), ks);

@@ -91,6 +91,12 @@ struct Params {
     int* seg_end = nullptr;
     int* tseg_begin = nullptr;
     int* tseg_end = nullptr;
+    // Large projections of box classes (every large kept set the same size) sort all of a
+    // chunk's keys in one device-wide radix sort of 64-bit keys (slot << 32 | key), faster than
+    // the segmented sort; kept sets of varying size use the segmented sort.
+    int large_radix = 0;
+    int slot_bits = 0;                  // bits of the slot index (chunk - 1)
+    unsigned long long* keys64[2] = {nullptr, nullptr};
     std::uint32_t* keys[2] = {nullptr, nullptr};
     std::uint32_t* vals[2] = {nullptr, nullptr};
     std::uint32_t* tkeys[2] = {nullptr, nullptr};
