@@ -2,6 +2,7 @@
 #include <memory>
 #include <string>
 
+#include "core/analysis/power_spectrum.h"
 #include "core/optimizer.h"
 
 namespace fsot {
@@ -14,5 +15,10 @@ std::unique_ptr<Optimizer> make_optimizer(const Scene& scene, std::string* notic
 // True when this build has the CUDA backend and a CUDA device is present. Never starts CUDA
 // in a build without it.
 bool cuda_available(std::string* device_name = nullptr);
+
+// power_spectrum() (core/analysis) on the GPU when one is present (cuBLAS, for large sets and live
+// panels), else on the CPU; same contract and results to rounding. `used` receives "cuda" or "cpu".
+PowerSpectrum power_spectrum_on_best_device(const PointSet& points, const SpectrumOptions& options = {},
+                                            std::string* used = nullptr);
 
 }  // namespace fsot

@@ -67,3 +67,17 @@ TEST_CASE("gpu: live spectra of device points equal spectra of the host copy", "
     CHECK(all.points == 1024);
 #endif
 }
+
+TEST_CASE("power spectra on the best device equal the CPU's", "[gpu]") {
+    PointSet p = white_noise(500, 2, 3);
+    SpectrumOptions o;
+    o.radius = 30;
+    std::string used;
+    PowerSpectrum a = power_spectrum_on_best_device(p, o, &used), b = power_spectrum(p, o);
+    INFO("device: " << used);
+    REQUIRE(a.power.size() == b.power.size());
+    double worst = 0;
+    for (std::size_t k = 0; k < a.power.size(); ++k) worst = std::max(worst, std::fabs(a.power[k] - b.power[k]));
+    CHECK(worst < 1e-9);
+    std::printf("spectrum on %s: largest difference from the CPU's %.2e\n", used.c_str(), worst);
+}
