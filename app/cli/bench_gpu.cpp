@@ -115,8 +115,12 @@ std::vector<BenchCase> make_cases(const BenchGpuOptions& opt) {
             c.paper_seconds = name == "4096x1" ? 40 : name == "262144x1" ? 3840 : 0;
             c.budget_seconds = name == "4096x1" ? 0.25 : name == "262144x1" ? 30 : 0;
             c.target_lfp = 0.0059;  // Paulin et al. 2020 at 4096 points (the paper improves on it)
-            if (name == "262144x1") c.scene.optimizer.iterations = 2000;  // the paper's count
-            if (name == "1048576x1") c.scene.optimizer.iterations = 1024;
+            if (name != "4096x1") {
+                // the paper's count; the preset's step (tuned at 4096 points) converges too
+                // slowly for large sets, which take a full step (docs/algorithm.md)
+                c.scene.optimizer.iterations = name == "262144x1" ? 2000 : 3000;
+                c.scene.optimizer.step_size = 2.0;
+            }
         } else if (name == "4096x7") {
             c.scene = make_preset("three-class");
             c.scene.points.count = 4096;
@@ -160,11 +164,31 @@ void bench(const BenchGpuOptions& opt) {
     char buf[1024];
     say("# fsot bench-gpu on " + device);
     say("");
-    say("| scene | K x iterations | GPU s (ms/it.) | GPU s to goal | budget s | paper s | worst LFP GPU (goal) | worst LFP CPU | NN min GPU | floor s (ms/it.) | x floor | CPU s (it. timed) | CPU/GPU |");
-    say("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
+    say("| scene | K x iterations | GPU s (ms/it.) | GPU s to goal | GPU s to CPU quality (5%) | budget s | paper s | worst LFP GPU (goal) | worst LFP CPU | NN min GPU | floor s (ms/it.) | x floor | CPU s (it. timed) | CPU/GPU |");
+    say("| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
     for (BenchCase& c : make_cases(opt)) {
         const Scene& s = c.scene;
         const int total = s.optimizer.iterations, K = s.optimizer.projections;
+        // CPU on the same scene (all iterations for small scenes: quality too).
+        int cpu_it = opt.cpu_iterations >= 0 ? opt.cpu_iterations
+                     : s.points.count > 500000 ? std::min(2, opt.large_cpu_iterations)
+                     : s.points.count > 16384 ? opt.large_cpu_iterations : total;
+        cpu_it = std::min(cpu_it, total);
+        double cpu_seconds = 0, cpu_worst = -1;
+        std::string cpu_quality = "-";
+        if (cpu_it > 0) {
+            Scene cs = s;
+            cs.optimizer.backend = BackendChoice::Cpu;
+            auto cpu = make_cpu_optimizer(cs);
+            auto t0 = std::chrono::steady_clock::now();
+            cpu->step(cpu_it);
+            cpu_seconds = seconds_since(t0) * double(total) / double(cpu_it);
+            if (cpu_it == total) {
+                cpu_worst = worst(cpu_lfp(cpu->points(), c.subsets));
+                std::snprintf(buf, sizeof buf, "%.4f", cpu_worst);
+                cpu_quality = buf;
+            }
+        }
         Scene gs = s;
         gs.optimizer.backend = BackendChoice::Cuda;
         auto t_setup = std::chrono::steady_clock::now();
@@ -179,7 +203,7 @@ void bench(const BenchGpuOptions& opt) {
         std::vector<int> marks;
         for (int it = 16; it < total; it *= 2) marks.push_back(it);
         marks.push_back(total);
-        double gpu_seconds = 0, to_target = -1;
+        double gpu_seconds = 0, to_target = -1, to_cpu = -1;
         int done = 0;
         std::string curve;
         std::vector<double> lfp_gpu;
@@ -191,6 +215,7 @@ void bench(const BenchGpuOptions& opt) {
             done = mark;
             lfp_gpu = gpu_lfp(*gpu, c.subsets);
             if (to_target < 0 && worst(lfp_gpu) <= c.target_lfp) to_target = gpu_seconds;
+            if (to_cpu < 0 && cpu_worst >= 0 && worst(lfp_gpu) <= 1.05 * cpu_worst) to_cpu = gpu_seconds;
             std::snprintf(buf, sizeof buf, "%s%d:%.4f", curve.empty() ? "" : " ", mark, worst(lfp_gpu));
             curve += buf;
         }
@@ -209,28 +234,11 @@ void bench(const BenchGpuOptions& opt) {
         const double per_key = floor.best() / (double(K) * double(s.points.count));
         const double floor_seconds = per_key * K * em * total;
 
-        // CPU on the same scene (all iterations for small scenes: quality too).
-        int cpu_it = opt.cpu_iterations >= 0 ? opt.cpu_iterations
-                                              : (s.points.count > 16384 ? opt.large_cpu_iterations : total);
-        cpu_it = std::min(cpu_it, total);
-        double cpu_seconds = 0;
-        std::string cpu_quality = "-";
-        if (cpu_it > 0) {
-            Scene cs = s;
-            cs.optimizer.backend = BackendChoice::Cpu;
-            auto cpu = make_cpu_optimizer(cs);
-            auto t0 = std::chrono::steady_clock::now();
-            cpu->step(cpu_it);
-            cpu_seconds = seconds_since(t0) * double(total) / double(cpu_it);
-            if (cpu_it == total) {
-                std::snprintf(buf, sizeof buf, "%.4f", worst(cpu_lfp(cpu->points(), c.subsets)));
-                cpu_quality = buf;
-            }
-        }
         std::snprintf(buf, sizeof buf,
-                      "| %s (%zu points) | %d x %d | %.3f (%.3f) | %s | %.2f | %.0f | %.4f (%.4f) | %s | %.3f | %.3f (%.3f) | %.1f | %.2f (%d) | %.0f |",
+                      "| %s (%zu points) | %d x %d | %.3f (%.3f) | %s | %s | %.2f | %.0f | %.4f (%.4f) | %s | %.3f | %.3f (%.3f) | %.1f | %.2f (%d) | %.0f |",
                       c.name.c_str(), s.points.count, K, total, plain_seconds, 1e3 * plain_seconds / total,
                       to_target >= 0 ? std::to_string(to_target).substr(0, 6).c_str() : "not reached",
+                      to_cpu >= 0 ? std::to_string(to_cpu).substr(0, 6).c_str() : cpu_worst >= 0 ? "not reached" : "-",
                       c.budget_seconds, c.paper_seconds, worst(lfp_gpu), c.target_lfp, cpu_quality.c_str(), nn.min,
                       floor_seconds, 1e3 * floor_seconds / total, plain_seconds / floor_seconds, cpu_seconds, cpu_it,
                       cpu_seconds > 0 ? cpu_seconds / plain_seconds : 0.0);
