@@ -122,11 +122,14 @@ private:
             if (targets_[t].analytic()) continue;
             const std::size_t N = pools_[t].size() / d;
             const TargetDistribution& target = targets_[t];
+            double shift[8];
+            Philox shift_rng(o.seed, stream_id(Stream::Target, iteration_), (std::uint64_t(t) << 40) | (1ull << 39));
+            for (int j = 0; j < d; ++j) shift[j] = shift_rng.uniform();
             pool_->run([&](int thread) {
                 for (std::size_t q = thread * N / T; q < (thread + 1) * N / T; ++q) {
                     Philox rng(o.seed, stream_id(Stream::Target, iteration_), (std::uint64_t(t) << 40) | q);
                     double* x = pools_[t].data() + q * d;
-                    if (o.stratified_targets) target.sample_stratified(rng, q, N, x);
+                    if (o.stratified_targets) target.sample_stratified(rng, q, N, shift, x);
                     else target.sample(rng, x);
                 }
             });

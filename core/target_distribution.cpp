@@ -55,6 +55,10 @@ TargetDistribution TargetDistribution::build(const TargetSpec& spec, int dim, co
         if (c.image) t.analytic_ = false;
     }
     for (auto& c : t.components_) c.weight /= total;
+    // R_d: alpha_j = phi^-(j+1) with phi the unique positive root of x^(d+1) = x + 1
+    double phi = 2;
+    for (int it = 0; it < 64; ++it) phi = std::pow(1 + phi, 1.0 / (dim + 1));
+    for (int j = 0; j < dim; ++j) t.kronecker_[j] = std::pow(1 / phi, j + 1);
     for (double& c : t.component_cdf_) c /= total;
     return t;
 }
@@ -84,16 +88,21 @@ void TargetDistribution::sample(Philox& rng, double* x) const {
     for (int j = first; j < dim_; ++j) x[j] = rng.uniform();
 }
 
-void TargetDistribution::sample_stratified(Philox& rng, std::size_t q, std::size_t N, double* x) const {
+void TargetDistribution::sample_stratified(Philox& rng, std::size_t q, std::size_t N, const double* shift,
+                                           double* x) const {
     double u = (double(q) + rng.uniform()) / double(N);
     const auto& c = components_[pick(component_cdf_, u)];
-    int first = 0;
-    if (c.image) {
-        double jx = rng.uniformf(), jy = rng.uniformf();  // 24 bits: ample inside a pixel
-        c.image->sample(u, jx, jy, x);
-        first = 2;
+    double k[8];
+    for (int j = 0; j < dim_; ++j) {
+        double v = shift[j] + double(q % (1u << 26)) * kronecker_[j];
+        k[j] = v - std::floor(v);
     }
-    for (int j = first; j < dim_; ++j) x[j] = rng.uniform();
+    if (c.image) {
+        c.image->sample(u, k[0], k[1], x);
+        for (int j = 2; j < dim_; ++j) x[j] = k[j];
+    } else {
+        for (int j = 0; j < dim_; ++j) x[j] = k[j];
+    }
 }
 
 }  // namespace fsot

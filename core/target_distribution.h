@@ -23,10 +23,13 @@ public:
     int dim() const { return dim_; }
     // One sample in [0,1]^dim.
     void sample(Philox& rng, double* x) const;
-    // Sample q of N stratified by mass: the uniform number that picks the component and the
-    // pixel is (q + xi) / N, so every pixel receives its share of the N samples up to one
-    // (variance of the bin estimates falls accordingly); positions are jittered in the pixel.
-    void sample_stratified(Philox& rng, std::size_t q, std::size_t N, double* x) const;
+    // Sample q of a stratified set of N: the uniform number that picks the component and the
+    // pixel is (q + xi) / N, so every pixel receives its share of the N samples up to one, and
+    // the positions within pixels (and the uniform coordinates) follow the R_d Kronecker
+    // sequence frac(shift + q alpha) (Roberts 2018), so that the consecutive samples that share
+    // a pixel are spread over it too. `shift` (dim numbers in [0,1), one per set) is the random
+    // rotation that keeps the set unbiased.
+    void sample_stratified(Philox& rng, std::size_t q, std::size_t N, const double* shift, double* x) const;
 
     struct Component {
         double weight;                               // normalised
@@ -39,6 +42,7 @@ private:
     bool analytic_ = true;
     std::vector<Component> components_;
     std::vector<double> component_cdf_;
+    double kronecker_[8] = {};
 };
 
 }  // namespace fsot
