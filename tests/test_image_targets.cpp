@@ -116,3 +116,31 @@ TEST_CASE("the example stippling scene loads its image relative to the scene fil
     opt->step(3);
     CHECK(opt->points().size() == 500);
 }
+
+TEST_CASE("stress: a single bright pixel and huge steps keep every coordinate finite") {
+    // all mass in one pixel of 64 x 64: bins of zero length everywhere (gamma at its bound)
+    std::string path = write_pgm("dot", 64, 64, [](double x, double y) {
+        return (std::fabs(x - 0.5) < 0.01 && std::fabs(y - 0.5) < 0.01) ? 1.0 : 0.0;
+    });
+    for (Boundary b : {Boundary::Bounded, Boundary::Toroidal})
+        for (double step : {1.0, 1000.0}) {
+            Scene s = image_scene(path, 300);
+            s.domain.boundary = b;
+            s.optimizer.step_size = step;
+            auto opt = make_cpu_optimizer(s);
+            opt->step(40);
+            PointSet p = opt->points();
+            bool ok = true;
+            for (double x : p.coords) ok = ok && std::isfinite(x) && x >= 0 && x <= 1;
+            INFO(to_string(b) << ", step " << step);
+            CHECK(ok);
+            if (step == 1.0 && b == Boundary::Bounded) {
+                // and the points gather on the dot
+                std::size_t near = 0;
+                for (std::size_t i = 0; i < p.size(); ++i)
+                    near += std::fabs(p.at(i, 0) - 0.5) < 0.05 && std::fabs(p.at(i, 1) - 0.5) < 0.05;
+                CHECK(near > 270);
+            }
+        }
+    std::remove(path.c_str());
+}
