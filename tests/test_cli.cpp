@@ -6,6 +6,7 @@
 #include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vector>
 
 #include "core/point_io.h"
 
@@ -80,4 +81,21 @@ TEST_CASE("fsot bench --quick writes its report") {
     CHECK(ss.str().find("## two-class") != std::string::npos);
     CHECK(ss.str().find("sampled uniform target") != std::string::npos);
     std::remove(out.c_str());
+}
+
+TEST_CASE("fsot run --log writes a decreasing loss against time") {
+    std::string out = "/tmp/fsot_cli_log_" + std::to_string(::getpid());
+    Result r = run_cli("run --preset two-class --iterations 64 --projections 64 --log-every 16 --log " + out +
+                       ".csv -o " + out + ".txt");
+    REQUIRE(r.status == 0);
+    std::ifstream in(out + ".csv");
+    std::string header, line;
+    std::getline(in, header);
+    CHECK(header == "iteration,seconds,loss");
+    std::vector<double> loss;
+    while (std::getline(in, line)) loss.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+    REQUIRE(loss.size() == 5);  // iterations 0, 16, 32, 48, 64
+    CHECK(loss.back() < 0.2 * loss.front());
+    std::remove((out + ".csv").c_str());
+    std::remove((out + ".txt").c_str());
 }

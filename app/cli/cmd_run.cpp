@@ -1,10 +1,13 @@
 #include <chrono>
 #include <cstdio>
+#include <sstream>
 
 #include "app/backend.h"
 #include "app/cli/commands.h"
 #include "app/cli/progress.h"
 #include "app/cli/scene_options.h"
+#include "core/analysis/scene_loss.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/point_io.h"
 
@@ -15,7 +18,39 @@ struct RunOptions {
     SceneOptions scene;
     std::string output = "points.txt";
     std::string init;
+    std::string log;    // CSV of iteration, optimizer seconds, loss
+    int log_every = 0;  // 0: 32 rows over the run
     bool quiet = false;
+};
+
+// Appends (iteration, seconds, loss) rows: the scene's sliced W2 objective (eq. 7), so that a
+// run's error can be plotted against its time. Evaluated outside the timed region.
+class LossLog {
+public:
+    LossLog(const Scene& scene, const std::string& path) : scene_(scene), path_(path) {
+        if (path.empty()) return;
+        if (scene.points.coordinate == ClassCoordinate::Pixel)
+            throw Error("--log: the sliced loss is computed for index-coordinate scenes only");
+        for (std::size_t t = 0; t < scene.classes.size(); ++t)
+            targets_.push_back(class_target(scene, static_cast<int>(t)));
+        text_ << "iteration,seconds,loss\n";
+    }
+    bool enabled() const { return !path_.empty(); }
+    void add(std::uint64_t iteration, double seconds, const PointSet& points) {
+        char row[96];
+        std::snprintf(row, sizeof row, "%llu,%.6f,%.9e\n", static_cast<unsigned long long>(iteration), seconds,
+                      scene_sliced_loss(scene_, points, targets_));
+        text_ << row;
+    }
+    void write() const {
+        if (enabled()) write_file_atomically(path_, [&](std::ostream& out) { out << text_.str(); });
+    }
+
+private:
+    const Scene& scene_;
+    std::string path_;
+    std::vector<ProjectedTarget> targets_;
+    std::ostringstream text_;
 };
 
 void run(const RunOptions& opt) {
@@ -27,18 +62,24 @@ void run(const RunOptions& opt) {
     if (!opt.init.empty()) optimizer->set_points(read_points(opt.init, scene.domain.dim));
 
     const int total = scene.optimizer.iterations;
+    LossLog log(scene, opt.log);
+    const int log_every = opt.log_every > 0 ? opt.log_every : std::max(1, total / 32);
     ProgressBar bar(static_cast<std::uint64_t>(total));
-    auto start = std::chrono::steady_clock::now();
-    const int chunk = 16;
+    double seconds = 0;
+    if (log.enabled()) log.add(0, 0.0, optimizer->points());
+    const int chunk = log.enabled() ? log_every : 16;
     for (int done = 0; done < total;) {
         int now = std::min(chunk, total - done);
+        auto start = std::chrono::steady_clock::now();
         optimizer->step(now);
+        seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         done += now;
         bar.update(static_cast<std::uint64_t>(done));
+        if (log.enabled()) log.add(static_cast<std::uint64_t>(done), seconds, optimizer->points());
     }
     bar.finish();
-    double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     write_points(opt.output, optimizer->points(), scene);
+    log.write();
     if (!opt.quiet)
         std::fprintf(stderr, "%s: %zu points, %d iterations x %d projections in %.3f s (%s) -> %s\n",
                      scene.name.empty() ? "scene" : scene.name.c_str(), scene.points.count, total,
@@ -53,6 +94,8 @@ void add_run_command(CLI::App& app) {
     opt->scene.add_to(*cmd);
     cmd->add_option("-o,--output", opt->output, "Point file to write (.txt, .csv, .npy, .bin)");
     cmd->add_option("--init", opt->init, "Start from this point file instead of white noise");
+    cmd->add_option("--log", opt->log, "Write the loss against iterations and time to this CSV");
+    cmd->add_option("--log-every", opt->log_every, "Iterations between loss rows (default: 32 rows)")->check(CLI::PositiveNumber);
     cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing but errors");
     cmd->callback([opt] { run(*opt); });
 }
