@@ -2,8 +2,11 @@
 // One bin of a point-sampled target, as sampled_bins() (sampled_bins.h) computes all of them:
 // the m bins of N >= m sorted samples y, bin j holding samples [j N / m, (j + 1) N / m), its
 // mean, its edges at the midpoints between neighbouring bins' extreme samples (outer edges: the
-// extreme samples), gamma_j = ((y[N-1] - y[0]) / m) / length, bounded by max_gamma. Written
-// once for the CPU and CUDA backends; bins can be computed independently, in parallel.
+// extreme samples), and gamma_j = ((y[N-1] - y[0]) / m) / (mean bin length over the window of
+// bins around j that holds about 24 samples), bounded by max_gamma. Written once for host and
+// device code; bins can be computed independently, in parallel. tests/test_sampled_bin.cpp
+// checks it against sampled_bins() bit for bit.
+#include <cmath>
 #include <cstddef>
 
 #include "host_device.h"
@@ -21,8 +24,11 @@ FSOT_HOST_DEVICE inline TargetBin sampled_bin(const Samples& y, std::size_t N, s
         std::size_t s = first(b);
         return 0.5 * (y[s - 1] + y[s]);
     };
+    constexpr double kWindowSamples = 24;  // as sampled_bins()
+    const std::size_t w = static_cast<std::size_t>(ceil(0.5 * kWindowSamples * double(m) / double(N)));
     const double avg = (y[N - 1] - y[0]) / m;
-    const double len = edge(j + 1) - edge(j);
+    const std::size_t lo = j > w ? j - w : 0, hi = j + w + 1 < m ? j + w + 1 : m;
+    const double len = (edge(hi) - edge(lo)) / double(hi - lo);
     double sum = 0;
     const std::size_t a = first(j), b = first(j + 1);
     for (std::size_t s = a; s < b; ++s) sum += y[s];

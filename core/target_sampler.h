@@ -1,10 +1,12 @@
 #pragma once
 // Sampling a flattened target (target_distribution.h) from plain arrays, written once for host
 // and device code: the CUDA backend draws its target pools with it. It draws exactly what
-// TargetDistribution::sample and ::sample_stratified draw, in the same order (one uniform that
-// picks the component and, rescaled within it, the pixel through the guide table; two 24-bit
-// jitters inside the pixel; one uniform per further coordinate; uniform components: one
-// uniform per coordinate). tests/test_target_sampler.cpp checks the identity.
+// TargetDistribution::sample and ::sample_stratified draw, in the same order: one uniform that
+// picks the component and, rescaled within it, the pixel through the guide table; then, for
+// independent samples, two 24-bit jitters inside the pixel and one uniform per further
+// coordinate (uniform components: one uniform per coordinate), for stratified ones the R_d
+// Kronecker point frac(shift + q alpha). tests/test_target_sampler.cpp checks the identity.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -25,6 +27,15 @@ struct TargetSampler {
     int components = 1;
     const double* component_cdf = nullptr;  // cumulative normalised weights, last = 1
     const SamplerImage* images = nullptr;   // one per component
+    double kronecker[8] = {};               // R_d alphas (set_kronecker)
+
+    // alpha_j = phi^-(j+1), phi the positive root of x^(d+1) = x + 1 (as TargetDistribution);
+    // call on the host, so the host's pow gives the CPU's numbers.
+    void set_kronecker() {
+        double phi = 2;
+        for (int it = 0; it < 64; ++it) phi = std::pow(1 + phi, 1.0 / (dim + 1));
+        for (int j = 0; j < dim; ++j) kronecker[j] = std::pow(1 / phi, j + 1);
+    }
 
     // The component for u in [0,1), with u rescaled to [0,1) within it.
     FSOT_HOST_DEVICE int pick(double& u) const {
@@ -46,36 +57,47 @@ struct TargetSampler {
         return k;
     }
 
-    // The rest of a sample once the component and its u are known.
-    FSOT_HOST_DEVICE void finish(Philox& rng, int c, double u, double* x) const {
-        int first = 0;
-        const SamplerImage& img = images[c];
-        if (img.cdf) {
-            const double jx = rng.uniformf(), jy = rng.uniformf();
-            const std::size_t cells = static_cast<std::size_t>(img.width) * img.height;
-            std::size_t g = static_cast<std::size_t>(u * img.guide_size);
-            if (g > img.guide_size - 1) g = img.guide_size - 1;
-            std::size_t i = img.guide[g];
-            while (i + 1 < cells && img.cdf[i] <= u) ++i;
-            const int col = static_cast<int>(i % img.width), row = static_cast<int>(i / img.width);
-            x[0] = (col + jx) / img.width;
-            x[1] = 1.0 - (row + jy) / img.height;
-            first = 2;
-        }
-        for (int j = first; j < dim; ++j) x[j] = rng.uniform();
+    // The pixel of u in image component c, and the position (jx, jy) inside it.
+    FSOT_HOST_DEVICE void image_point(const SamplerImage& img, double u, double jx, double jy, double* x) const {
+        const std::size_t cells = static_cast<std::size_t>(img.width) * img.height;
+        std::size_t g = static_cast<std::size_t>(u * img.guide_size);
+        if (g > img.guide_size - 1) g = img.guide_size - 1;
+        std::size_t i = img.guide[g];
+        while (i + 1 < cells && img.cdf[i] <= u) ++i;
+        const int col = static_cast<int>(i % img.width), row = static_cast<int>(i / img.width);
+        x[0] = (col + jx) / img.width;
+        x[1] = 1.0 - (row + jy) / img.height;
     }
 
     FSOT_HOST_DEVICE void sample(Philox& rng, double* x) const {
         double u = rng.uniform();
         const int c = pick(u);
-        finish(rng, c, u, x);
+        int first = 0;
+        if (images[c].cdf) {
+            const double jx = rng.uniformf(), jy = rng.uniformf();
+            image_point(images[c], u, jx, jy, x);
+            first = 2;
+        }
+        for (int j = first; j < dim; ++j) x[j] = rng.uniform();
     }
 
-    // Sample q of N stratified by mass: u = (q + xi) / N.
-    FSOT_HOST_DEVICE void sample_stratified(Philox& rng, std::size_t q, std::size_t N, double* x) const {
+    // Sample q of a stratified set of N: u = (q + xi) / N picks component and pixel; positions
+    // follow frac(shift + q alpha).
+    FSOT_HOST_DEVICE void sample_stratified(Philox& rng, std::size_t q, std::size_t N, const double* shift,
+                                            double* x) const {
         double u = (double(q) + rng.uniform()) / double(N);
         const int c = pick(u);
-        finish(rng, c, u, x);
+        double k[8];
+        for (int j = 0; j < dim; ++j) {
+            const double v = shift[j] + double(q % (1u << 26)) * kronecker[j];
+            k[j] = v - floor(v);
+        }
+        if (images[c].cdf) {
+            image_point(images[c], u, k[0], k[1], x);
+            for (int j = 2; j < dim; ++j) x[j] = k[j];
+        } else {
+            for (int j = 0; j < dim; ++j) x[j] = k[j];
+        }
     }
 };
 
@@ -84,6 +106,13 @@ struct TargetSampler {
 FSOT_HOST_DEVICE inline Philox pool_sample_rng(std::uint64_t seed, std::uint64_t iteration, int t,
                                                std::uint64_t q) {
     return Philox(seed, stream_id(Stream::Target, iteration), (std::uint64_t(t) << 40) | q);
+}
+
+// The pool's random Kronecker shift: dim uniforms from the counter after the samples'.
+FSOT_HOST_DEVICE inline void pool_shift(std::uint64_t seed, std::uint64_t iteration, int t, int dim,
+                                        double* shift) {
+    Philox rng(seed, stream_id(Stream::Target, iteration), (std::uint64_t(t) << 40) | (1ull << 39));
+    for (int j = 0; j < dim; ++j) shift[j] = rng.uniform();
 }
 
 }  // namespace fsot

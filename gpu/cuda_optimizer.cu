@@ -227,6 +227,7 @@ private:
                 c.target.components = static_cast<int>(comps.size());
                 c.target.component_cdf = b.component_cdf.data();
                 c.target.images = b.images.data();
+                c.target.set_kronecker();
                 // the CPU's pool: c times the class's largest kept set
                 const std::size_t largest = m.weight.size() * (m.pixel ? scene_.points.spp : 1);
                 const std::size_t P = static_cast<std::size_t>(

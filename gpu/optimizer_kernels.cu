@@ -142,8 +142,13 @@ __global__ void pool_kernel(Params p, int t) {
     if (q >= c.pool_size) return;
     Philox rng = pool_sample_rng(p.seed, p.state->iteration, t, q);
     double x[8];
-    if (p.stratified) c.target.sample_stratified(rng, q, c.pool_size, x);
-    else c.target.sample(rng, x);
+    if (p.stratified) {
+        double shift[8];
+        pool_shift(p.seed, p.state->iteration, t, p.dim, shift);
+        c.target.sample_stratified(rng, q, c.pool_size, shift, x);
+    } else {
+        c.target.sample(rng, x);
+    }
     for (int j = 0; j < p.dim; ++j) c.pool[static_cast<std::size_t>(q) * p.dim + j] = x[j];
 }
 

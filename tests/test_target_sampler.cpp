@@ -49,13 +49,16 @@ TEST_CASE("TargetSampler draws what TargetDistribution draws") {
             s.components = static_cast<int>(images.size());
             s.component_cdf = cdf.data();
             s.images = images.data();
+            s.set_kronecker();
+            double shift[8];
+            pool_shift(5, 17, 2, dim, shift);
             int differ = 0;
             const std::size_t N = 3000;
             for (std::size_t q = 0; q < N; ++q) {
                 double a[8], b[8];
                 Philox r1 = pool_sample_rng(5, 17, 2, q), r2(5, stream_id(Stream::Target, 17), (std::uint64_t(2) << 40) | q);
-                t.sample_stratified(r2, q, N, a);
-                s.sample_stratified(r1, q, N, b);
+                t.sample_stratified(r2, q, N, shift, a);
+                s.sample_stratified(r1, q, N, shift, b);
                 for (int j = 0; j < dim; ++j) differ += a[j] != b[j];
                 Philox r3(9, 1, q), r4(9, 1, q);
                 t.sample(r3, a);
