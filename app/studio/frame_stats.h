@@ -1,0 +1,30 @@
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace fsot::studio {
+
+// Frame timing: a moving average for the status bar, and, in benchmark mode, every frame's
+// duration for percentiles.
+class FrameStats {
+public:
+    // `work_seconds`: the frame's own work (events, UI, drawing, swap); `interval_seconds`:
+    // time since the previous frame began (includes any pacing sleep).
+    void add(double work_seconds, double interval_seconds, bool record);
+    double average_work_ms() const { return work_ema_ * 1000; }
+    double frames_per_second() const { return interval_ema_ > 0 ? 1.0 / interval_ema_ : 0; }
+
+    struct Summary {
+        std::size_t frames = 0;
+        double mean_ms = 0, p50_ms = 0, p95_ms = 0, max_ms = 0;        // frame work
+        double mean_interval_ms = 0, fps = 0;                          // frame to frame
+    };
+    Summary summary() const;
+
+private:
+    double work_ema_ = 0, interval_ema_ = 0;
+    std::vector<double> work_, interval_;
+};
+
+}  // namespace fsot::studio

@@ -1,0 +1,42 @@
+#pragma once
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace fsot::studio {
+
+// The studio's window: GLFW with an OpenGL 3.3 core context (Mesa llvmpipe under Xvfb as
+// well as real GPUs), Dear ImGui with its GLFW and OpenGL3 backends, and files dropped on
+// the window. One per process; throws an Error when no display or context is available.
+class GlfwWindow {
+public:
+    GlfwWindow(int width, int height, const std::string& title);
+    ~GlfwWindow();
+    GlfwWindow(const GlfwWindow&) = delete;
+    GlfwWindow& operator=(const GlfwWindow&) = delete;
+
+    GLFWwindow* handle() const { return window_; }
+    bool should_close() const;
+    void request_close();
+
+    // Polls events and starts an ImGui frame.
+    void begin_frame();
+    // Draws the ImGui frame into the back buffer (cleared first).
+    void render_ui();
+    void swap();
+
+    int framebuffer_width() const;
+    int framebuffer_height() const;
+    // Position of the client area on the screen and its size in screen coordinates.
+    void client_rect(int* x, int* y, int* width, int* height) const;
+    std::vector<std::string> take_dropped_paths();
+    std::string renderer_name() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+
+private:
+    static void on_drop(GLFWwindow* window, int count, const char** paths);
+    GLFWwindow* window_ = nullptr;
+    std::vector<std::string> dropped_;
+};
+
+}  // namespace fsot::studio

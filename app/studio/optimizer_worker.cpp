@@ -1,0 +1,248 @@
+#include "app/studio/optimizer_worker.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace fsot::studio {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double now_seconds() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
+
+}  // namespace
+
+OptimizerWorker::OptimizerWorker(OptimizerFactory factory)
+    : factory_(std::move(factory)), thread_([this] { run(); }) {}
+
+OptimizerWorker::~OptimizerWorker() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        stop_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+}
+
+void OptimizerWorker::set_scene(std::shared_ptr<const Scene> scene, std::uint64_t revision) {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        pending_scene_ = std::move(scene);
+        pending_revision_ = revision;
+    }
+    wake_.notify_all();
+}
+
+void OptimizerWorker::play() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    running_ = true;
+    status_.running = true;
+}
+
+void OptimizerWorker::pause() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    running_ = false;
+    status_.running = false;
+    batch_requested_ = false;
+    throughput_.clear();
+    status_.iterations_per_second = 0;
+}
+
+bool OptimizerWorker::running() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return running_;
+}
+
+void OptimizerWorker::step(int iterations) {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        pending_steps_ += std::max(0, iterations);
+    }
+    wake_.notify_all();
+}
+
+void OptimizerWorker::reset(std::uint64_t seed) {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        pending_reset_ = seed;
+    }
+    wake_.notify_all();
+}
+
+void OptimizerWorker::set_budget_ms(double ms) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    budget_ms_ = std::clamp(ms, 0.5, 1000.0);
+}
+
+double OptimizerWorker::budget_ms() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return budget_ms_;
+}
+
+void OptimizerWorker::set_fixed_iterations(int per_batch) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    fixed_iterations_ = std::max(0, per_batch);
+}
+
+void OptimizerWorker::request_batch() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!running_) return;
+        batch_requested_ = true;
+    }
+    wake_.notify_all();
+}
+
+void OptimizerWorker::wait_idle() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    idle_.wait(lock, [&] { return !busy_ && !has_work(); });
+}
+
+std::shared_ptr<const PointSnapshot> OptimizerWorker::latest() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return latest_;
+}
+
+OptimizerWorkerStatus OptimizerWorker::status() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return status_;
+}
+
+std::vector<WorkerMessage> OptimizerWorker::take_messages() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return std::exchange(messages_, {});
+}
+
+bool OptimizerWorker::has_work() const {
+    return pending_scene_ || pending_reset_ || pending_steps_ > 0 || (running_ && batch_requested_);
+}
+
+void OptimizerWorker::run() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+        wake_.wait(lock, [&] { return stop_ || has_work(); });
+        if (stop_) return;
+        Work work;
+        work.scene = std::exchange(pending_scene_, nullptr);
+        work.revision = pending_revision_;
+        work.reset_seed = std::exchange(pending_reset_, std::nullopt);
+        work.steps = std::exchange(pending_steps_, 0);
+        work.batch = running_ && batch_requested_;
+        batch_requested_ = false;
+        work.budget_ms = budget_ms_;
+        work.fixed_iterations = fixed_iterations_;
+        busy_ = true;
+        lock.unlock();
+        carry_out(work);
+        lock.lock();
+        busy_ = false;
+        idle_.notify_all();
+    }
+}
+
+void OptimizerWorker::carry_out(const Work& work) {
+    try {
+        bool changed = false;
+        if (work.scene) {
+            apply_scene(*work.scene);
+            revision_ = work.revision;
+            changed = true;
+        }
+        if (optimizer_ && work.reset_seed) {
+            optimizer_->reset(*work.reset_seed);
+            optimize_seconds_ = 0;
+            changed = true;
+        }
+        if (optimizer_ && work.steps > 0) {
+            Clock::time_point start = Clock::now();
+            optimizer_->step(work.steps);
+            optimize_seconds_ += seconds_since(start);
+            changed = true;
+        }
+        if (optimizer_ && work.batch) {
+            run_batch(work);
+            changed = true;
+        }
+        if (changed && optimizer_) publish();
+    } catch (const std::exception& e) {
+        // The optimizer keeps its previous state; the app shows the message and keeps running.
+        post(true, e.what());
+        std::lock_guard<std::mutex> lock(mutex_);
+        running_ = false;
+        status_.running = false;
+    }
+}
+
+void OptimizerWorker::apply_scene(const Scene& scene) {
+    if (optimizer_ && scene.optimizer.backend == backend_) {
+        optimizer_->set_scene(scene);
+        return;
+    }
+    std::string notice;
+    std::unique_ptr<Optimizer> fresh = factory_(scene, &notice);
+    // A backend switch keeps the points when they still fit the scene.
+    if (optimizer_) {
+        PointSet points = optimizer_->points();
+        if (points.size() == scene.points.count && points.dim == scene.domain.dim) fresh->set_points(points);
+    }
+    optimizer_ = std::move(fresh);
+    backend_ = scene.optimizer.backend;
+    optimize_seconds_ = 0;
+    if (!notice.empty()) post(false, notice);
+    std::lock_guard<std::mutex> lock(mutex_);
+    status_.has_optimizer = true;
+    status_.description = optimizer_->description();
+}
+
+void OptimizerWorker::run_batch(const Work& work) {
+    const Clock::time_point start = Clock::now();
+    if (work.fixed_iterations > 0) {
+        optimizer_->step(work.fixed_iterations);
+    } else {
+        // Step in chunks sized from the measured cost of an iteration, so that a batch ends
+        // near the budget without calling step() once per (cheap) iteration.
+        const double budget = work.budget_ms / 1000.0;
+        for (;;) {
+            double elapsed = seconds_since(start);
+            if (elapsed >= budget) break;
+            int chunk = 1;
+            if (seconds_per_iteration_ > 0)
+                chunk = int(std::clamp((budget - elapsed) / seconds_per_iteration_, 1.0, 4096.0));
+            Clock::time_point t = Clock::now();
+            optimizer_->step(chunk);
+            double per = seconds_since(t) / chunk;
+            seconds_per_iteration_ = seconds_per_iteration_ > 0 ? 0.7 * seconds_per_iteration_ + 0.3 * per : per;
+        }
+    }
+    optimize_seconds_ += seconds_since(start);
+}
+
+void OptimizerWorker::publish() {
+    auto snapshot = std::make_shared<PointSnapshot>();
+    snapshot->points = optimizer_->points();
+    snapshot->iteration = optimizer_->iteration();
+    snapshot->displacement = optimizer_->last_displacement();
+    snapshot->scene_revision = revision_;
+    snapshot->optimize_seconds = optimize_seconds_;
+    snapshot->sequence = ++sequence_;
+    const double now = now_seconds();
+    std::lock_guard<std::mutex> lock(mutex_);
+    // Throughput over about the last second of wall time.
+    if (!throughput_.empty() && snapshot->iteration < throughput_.back().second) throughput_.clear();
+    throughput_.push_back({now, snapshot->iteration});
+    while (throughput_.size() > 2 && now - throughput_[1].first >= 1.0) throughput_.pop_front();
+    if (throughput_.size() >= 2 && now > throughput_.front().first)
+        status_.iterations_per_second =
+            double(throughput_.back().second - throughput_.front().second) / (now - throughput_.front().first);
+    latest_ = std::move(snapshot);
+}
+
+void OptimizerWorker::post(bool error, std::string text) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    messages_.push_back({error, std::move(text)});
+}
+
+}  // namespace fsot::studio

@@ -1,0 +1,36 @@
+#include "app/studio/png_file.h"
+
+#include <stb_image_write.h>
+
+#include <filesystem>
+
+#include "core/error.h"
+#include "ui/gl.h"
+
+namespace fsot::studio {
+
+void write_png_rgba(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgba) {
+    if (rgba.size() != std::size_t(width) * height * 4) throw Error("PNG " + path + ": image data has the wrong size");
+    std::error_code ec;
+    std::filesystem::path parent = std::filesystem::path(path).parent_path();
+    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+    if (!stbi_write_png(path.c_str(), width, height, 4, rgba.data(), width * 4))
+        throw Error("cannot write PNG file '" + path + "'");
+}
+
+std::vector<std::uint8_t> read_framebuffer_rgba(int width, int height) {
+    std::vector<std::uint8_t> rows(std::size_t(width) * height * 4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    // GL's row 0 is the bottom of the window.
+    std::vector<std::uint8_t> flipped(rows.size());
+    const std::size_t stride = std::size_t(width) * 4;
+    for (int y = 0; y < height; ++y)
+        std::copy_n(&rows[std::size_t(height - 1 - y) * stride], stride, &flipped[std::size_t(y) * stride]);
+    for (std::size_t i = 3; i < flipped.size(); i += 4) flipped[i] = 255;  // the window is opaque
+    return flipped;
+}
+
+}  // namespace fsot::studio

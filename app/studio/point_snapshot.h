@@ -1,0 +1,19 @@
+#pragma once
+#include <cstdint>
+
+#include "core/point_set.h"
+
+namespace fsot::studio {
+
+// Points the optimizer worker published, immutable once published: the renderer, the
+// spectrum worker and the exporters share one through a shared_ptr without copying.
+struct PointSnapshot {
+    PointSet points;
+    std::uint64_t iteration = 0;
+    double displacement = 0;           // RMS displacement of the last iteration
+    std::uint64_t sequence = 0;        // increases with every publication
+    std::uint64_t scene_revision = 0;  // the document revision the optimizer was given
+    double optimize_seconds = 0;       // time spent stepping since the last reset
+};
+
+}  // namespace fsot::studio

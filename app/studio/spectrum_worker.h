@@ -1,0 +1,78 @@
+#pragma once
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/studio/point_snapshot.h"
+#include "core/analysis/power_spectrum.h"
+#include "core/analysis/subset.h"
+#include "core/scene.h"
+
+namespace fsot::studio {
+
+// A spectrum the UI wants kept current: one open, expanded section.
+struct SpectrumJob {
+    int id = 0;
+    SubsetSpec subset;
+    double resolution = 1.5;  // |k| up to resolution * sqrt(m)
+};
+
+struct SpectrumResult {
+    int id = 0;
+    std::uint64_t snapshot_sequence = 0, iteration = 0, scene_revision = 0;
+    std::size_t points = 0;
+    int width = 0;                    // the image is width x width
+    std::vector<std::uint8_t> rgba;   // the periodogram on a log scale, row 0 = highest k_y
+    RadialAverage radial;
+    double low_frequency_power = 0;
+    double seconds = 0;               // time to compute
+    std::string error;                // set instead of the above when it failed
+};
+
+// Computes spectra off the UI thread on a throttled schedule: each job is recomputed when
+// the points or the scene changed and at least `interval` has passed since it last started.
+// Jobs the UI stops asking for (closed or collapsed sections) cost nothing. The UI keeps
+// showing a job's previous result until the next one is ready.
+class SpectrumWorker {
+public:
+    SpectrumWorker();
+    ~SpectrumWorker();
+    SpectrumWorker(const SpectrumWorker&) = delete;
+    SpectrumWorker& operator=(const SpectrumWorker&) = delete;
+
+    void update(std::vector<SpectrumJob> jobs, std::shared_ptr<const PointSnapshot> points,
+                std::shared_ptr<const Scene> scene, std::uint64_t scene_revision);
+    void set_interval(double seconds);
+    std::shared_ptr<const SpectrumResult> result(int id) const;
+    // Blocks (up to `timeout_seconds`) until every job has a result for the latest points
+    // and scene; returns whether it got there. For headless screenshots and tests.
+    bool wait_current(double timeout_seconds);
+    std::uint64_t results_published() const;
+
+private:
+    using Clock = std::chrono::steady_clock;
+    bool current(const SpectrumJob& job) const;  // with mutex_ held
+    void run();
+
+    mutable std::mutex mutex_;
+    std::condition_variable wake_, done_;
+    bool stop_ = false, busy_ = false;
+    std::vector<SpectrumJob> jobs_;
+    std::shared_ptr<const PointSnapshot> points_;
+    std::shared_ptr<const Scene> scene_;
+    std::uint64_t scene_revision_ = 0;
+    double interval_ = 0.25;
+    std::map<int, std::shared_ptr<const SpectrumResult>> results_;
+    std::map<int, Clock::time_point> last_start_;
+    std::map<int, double> last_resolution_;
+    std::uint64_t published_ = 0;
+    std::thread thread_;  // last: starts after every member above exists
+};
+
+}  // namespace fsot::studio

@@ -1,0 +1,145 @@
+#include "ui/point_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ui/theme.h"
+
+namespace fsot::ui {
+namespace {
+
+constexpr float kCorners[] = {-1, -1, 1, -1, -1, 1, 1, 1};  // a triangle strip
+
+struct NdcMapping {
+    float scale[2], offset[2];
+};
+
+// The unit square -> NDC transform equivalent to `mapping` (pixels, y down).
+NdcMapping ndc_of(const ViewMapping& m) {
+    NdcMapping n;
+    n.scale[0] = float(2 * m.scale / m.width);
+    n.scale[1] = float(2 * m.scale / m.height);
+    n.offset[0] = float(2 * m.origin_x / m.width - 1);
+    n.offset[1] = float(1 - 2 * m.origin_y / m.height);
+    return n;
+}
+
+// The tiles to draw, the set itself last so that it stays on top of its copies.
+template <class F>
+void for_each_tile(bool tiled, F&& draw_tile) {
+    if (tiled)
+        for (int ty = -1; ty <= 1; ++ty)
+            for (int tx = -1; tx <= 1; ++tx)
+                if (tx || ty) draw_tile(float(tx), float(ty), false);
+    draw_tile(0.0f, 0.0f, true);
+}
+
+}  // namespace
+
+PointRenderer::PointRenderer()
+    : point_program_("points.vert", "points.frag"),
+      underlay_program_("underlay.vert", "underlay.frag"),
+      corners_(GlBuffer::create()),
+      point_vao_(GlVertexArray::create()),
+      underlay_vao_(GlVertexArray::create()) {
+    glBindBuffer(GL_ARRAY_BUFFER, corners_.id());
+    glBufferData(GL_ARRAY_BUFFER, sizeof(kCorners), kCorners, GL_STATIC_DRAW);
+    for (GLuint vao : {point_vao_.id(), underlay_vao_.id()}) {
+        glBindVertexArray(vao);
+        glBindBuffer(GL_ARRAY_BUFFER, corners_.id());
+        glEnableVertexAttribArray(0);
+        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    }
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void PointRenderer::draw(const RenderTarget& target, const ViewMapping& mapping,
+                         const PointBuffer& points, const PointDrawStyle& style) {
+    target.bind();
+    clear_domain(target, mapping, style.tiled);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    if (style.underlay && !style.underlay->empty()) draw_underlay(mapping, style);
+    if (points.count() > 0) draw_points(target, mapping, points, style);
+    glBindVertexArray(0);
+    glUseProgram(0);
+    RenderTarget::unbind();
+}
+
+void PointRenderer::clear_domain(const RenderTarget& target, const ViewMapping& mapping, bool tiled) {
+    const Rgb canvas = theme_color(ThemeColor::Canvas), domain = theme_color(ThemeColor::Domain);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(canvas.r, canvas.g, canvas.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    // The domain square (and its tiles) as a lighter rectangle: a scissored clear is the
+    // cheapest rectangle there is.
+    glEnable(GL_SCISSOR_TEST);
+    glClearColor(domain.r, domain.g, domain.b, 1.0f);
+    const int lo = tiled ? -1 : 0, hi = tiled ? 2 : 1;
+    double x0 = mapping.to_pixel_x(lo), x1 = mapping.to_pixel_x(hi);
+    double y0 = mapping.to_pixel_y(hi), y1 = mapping.to_pixel_y(lo);  // pixels, y down
+    int left = int(std::floor(std::max(0.0, x0)));
+    int right = int(std::ceil(std::min(double(target.width()), x1)));
+    int top = int(std::floor(std::max(0.0, y0)));
+    int bottom = int(std::ceil(std::min(double(target.height()), y1)));
+    if (right > left && bottom > top) {
+        glScissor(left, target.height() - bottom, right - left, bottom - top);
+        glClear(GL_COLOR_BUFFER_BIT);
+    }
+    glDisable(GL_SCISSOR_TEST);
+}
+
+void PointRenderer::draw_underlay(const ViewMapping& mapping, const PointDrawStyle& style) {
+    NdcMapping ndc = ndc_of(mapping);
+    const Rgb tint = theme_color(ThemeColor::Underlay);
+    underlay_program_.use();
+    glUniform2fv(underlay_program_.uniform("domain_to_ndc_scale"), 1, ndc.scale);
+    glUniform2fv(underlay_program_.uniform("domain_to_ndc_offset"), 1, ndc.offset);
+    glUniform3f(underlay_program_.uniform("tint"), tint.r, tint.g, tint.b);
+    glUniform1i(underlay_program_.uniform("density"), 0);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, style.underlay->id());
+    glBindVertexArray(underlay_vao_.id());
+    for_each_tile(style.tiled, [&](float tx, float ty, bool main) {
+        glUniform2f(underlay_program_.uniform("tile_offset"), tx, ty);
+        glUniform1f(underlay_program_.uniform("opacity"),
+                    style.underlay_opacity * (main ? 1.0f : style.outer_tile_alpha));
+        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    });
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void PointRenderer::draw_points(const RenderTarget& target, const ViewMapping& mapping,
+                                const PointBuffer& points, const PointDrawStyle& style) {
+    NdcMapping ndc = ndc_of(mapping);
+    // Sprites smaller than a pixel would flicker in and out; 1.5 px keeps every point visible.
+    const float radius = std::max(style.radius_px, 1.5f);
+    point_program_.use();
+    glUniform2fv(point_program_.uniform("domain_to_ndc_scale"), 1, ndc.scale);
+    glUniform2fv(point_program_.uniform("domain_to_ndc_offset"), 1, ndc.offset);
+    glUniform2f(point_program_.uniform("radius_ndc"), 2 * radius / float(target.width()),
+                2 * radius / float(target.height()));
+    glUniform1f(point_program_.uniform("edge_softness"), std::min(1.0f, 1.5f / radius));
+
+    glBindVertexArray(point_vao_.id());
+    glBindBuffer(GL_ARRAY_BUFFER, points.position_buffer());
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glVertexAttribDivisor(1, 1);
+    glBindBuffer(GL_ARRAY_BUFFER, points.color_buffer());
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, nullptr);
+    glVertexAttribDivisor(2, 1);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+
+    for_each_tile(style.tiled, [&](float tx, float ty, bool main) {
+        glUniform2f(point_program_.uniform("tile_offset"), tx, ty);
+        glUniform1f(point_program_.uniform("tile_alpha"), main ? 1.0f : style.outer_tile_alpha);
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(points.count()));
+    });
+}
+
+}  // namespace fsot::ui

@@ -1,0 +1,120 @@
+#include "ui/points_panel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "ui/class_palette.h"
+#include "ui/widgets.h"
+
+namespace fsot::ui {
+namespace {
+
+void toolbar(PointsViewState& state, const Scene& scene, const PointsViewInfo& info) {
+    const float font = ImGui::GetFontSize();
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "Size");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(font * 6);
+    ImGui::SliderFloat("##size", &state.size_factor, 0.25f, 3.0f, "%.2fx", ImGuiSliderFlags_Logarithmic);
+    ImGui::SameLine();
+    if (ImGui::Checkbox("Tile 3x3", &state.tiled)) state.camera = PointViewCamera{};
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("preview the set tiled toroidally (T)");
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!info.has_underlay);
+    ImGui::Checkbox("Target underlay", &state.underlay);
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("Fit")) state.camera = PointViewCamera{};
+    ImGui::SameLine();
+    std::string count = info.shown == info.total ? std::to_string(info.total) + " points"
+                                                 : std::to_string(info.shown) + " of " + std::to_string(info.total) + " points";
+    float tw = ImGui::CalcTextSize(count.c_str()).x;
+    ImGui::SetCursorPosX(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - tw));
+    ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "%s", count.c_str());
+
+    PointFilter& f = state.filter;
+    f.class_visible.resize(scene.classes.size(), true);
+    for (int t = 0; t < int(scene.classes.size()); ++t) {
+        ImGui::PushID(t);
+        Rgb c = class_color(scene.classes[t].name, t);
+        ImGui::PushStyleColor(ImGuiCol_CheckMark, ImVec4(c.r, c.g, c.b, 1));
+        bool visible = f.class_visible[t];
+        if (ImGui::Checkbox(scene.classes[t].name.c_str(), &visible)) f.class_visible[t] = visible;
+        ImGui::PopStyleColor();
+        ImGui::SameLine();
+        ImGui::PopID();
+    }
+    ImGui::TextColored(theme_vec4(ThemeColor::Grid), "|");
+    ImGui::SameLine();
+    ImGui::Checkbox("Only subclass", &f.only_subclass);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("show only the points with w_t(c_i) > z");
+    if (f.only_subclass) {
+        f.subclass_class = std::clamp(f.subclass_class, 0, int(scene.classes.size()) - 1);
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(font * 6);
+        if (ImGui::BeginCombo("##subclass", scene.classes[f.subclass_class].name.c_str())) {
+            for (int t = 0; t < int(scene.classes.size()); ++t)
+                if (ImGui::Selectable(scene.classes[t].name.c_str(), t == f.subclass_class)) f.subclass_class = t;
+            ImGui::EndCombo();
+        }
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(-1);
+        float z = float(f.subclass_threshold);
+        if (ImGui::SliderFloat("##z", &z, 0.0f, 0.999f, "z = %.3f")) f.subclass_threshold = z;
+    } else {
+        ImGui::NewLine();
+    }
+}
+
+// Unit-square outline and, when tiled, the tile seams: a handful of lines over the image.
+void overlay(ImDrawList* draw, ImVec2 origin, const ViewMapping& m, bool tiled) {
+    auto px = [&](double x, double y) { return ImVec2(origin.x + float(m.to_pixel_x(x)), origin.y + float(m.to_pixel_y(y))); };
+    if (tiled)
+        for (int k = -1; k <= 2; ++k) {
+            draw->AddLine(px(k, -1), px(k, 2), theme_u32(ThemeColor::Grid, 0.5f));
+            draw->AddLine(px(-1, k), px(2, k), theme_u32(ThemeColor::Grid, 0.5f));
+        }
+    draw->AddRect(px(0, 1), px(1, 0), theme_u32(ThemeColor::Grid, 0.9f));
+}
+
+}  // namespace
+
+float point_radius_px(const PointsViewState& state, const ViewMapping& mapping, std::size_t n) {
+    double spacing = mapping.scale / std::sqrt(double(std::max<std::size_t>(n, 1)));
+    return std::clamp(float(0.32 * spacing) * state.size_factor, 1.5f, 40.0f);
+}
+
+void points_panel(PointsViewState& state, const Scene& scene, const PointsViewInfo& info, LayoutProbe* probe) {
+    toolbar(state, scene, info);
+    ImVec2 size = ImGui::GetContentRegionAvail();
+    size.x = std::max(size.x, 16.0f);
+    size.y = std::max(size.y, 16.0f);
+    state.view_width = int(size.x);
+    state.view_height = int(size.y);
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("##view", size,
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    // GL textures start at the bottom row: flip v so the image is upright.
+    const ImVec2 corner(origin.x + size.x, origin.y + size.y);
+    draw->AddImage(info.texture, origin, corner, ImVec2(0, 1), ImVec2(1, 0));
+    if (probe) probe->record("points.view", origin, corner);
+    const ImGuiIO& io = ImGui::GetIO();
+    const double w = state.view_width, h = state.view_height;
+    if (ImGui::IsItemActive() && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))
+        pan_by(state.camera, io.MouseDelta.x, io.MouseDelta.y, w, h, state.tiled);
+    if (ImGui::IsItemHovered()) {
+        if (io.MouseWheel != 0)
+            zoom_about(state.camera, io.MousePos.x - origin.x, io.MousePos.y - origin.y,
+                       std::pow(1.15, double(io.MouseWheel)), w, h, state.tiled);
+        if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) state.camera = PointViewCamera{};
+    }
+    draw->PushClipRect(origin, corner, true);
+    overlay(draw, origin, map_view(state.camera, w, h, state.tiled), state.tiled);
+    draw->PopClipRect();
+    const char* hint = "wheel: zoom   drag: pan   double-click: fit";
+    draw->AddText(ImVec2(origin.x + 8, origin.y + size.y - ImGui::GetFontSize() - 6), theme_u32(ThemeColor::TextDim, 0.7f), hint);
+}
+
+}  // namespace fsot::ui

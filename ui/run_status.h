@@ -1,0 +1,24 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace fsot::ui {
+
+// What the panels show about the running optimization; filled by the app from the optimizer
+// worker's latest snapshot and status each frame.
+struct RunStatus {
+    bool running = false;
+    bool has_optimizer = false;
+    std::uint64_t iteration = 0;
+    double iterations_per_second = 0;
+    double displacement = 0;  // RMS point displacement of the last iteration: the error shown
+    double optimize_seconds = 0;
+    std::size_t points = 0;
+    std::string backend;
+    double budget_ms = 8;
+    double frames_per_second = 0;
+    double frame_ms = 0;
+};
+
+}  // namespace fsot::ui

@@ -1,0 +1,63 @@
+#include "ui/status_bar.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cinttypes>
+#include <cstdio>
+
+#include "ui/theme.h"
+
+namespace fsot::ui {
+namespace {
+
+ImVec4 level_color(Notice::Level level) {
+    switch (level) {
+    case Notice::Level::Error: return theme_vec4(ThemeColor::Error);
+    case Notice::Level::Warning: return theme_vec4(ThemeColor::Warning);
+    default: return theme_vec4(ThemeColor::TextDim);
+    }
+}
+
+}  // namespace
+
+void status_bar(StatusBarState& state, const NoticeLog& notices, const RunStatus& run) {
+    char right[160];
+    std::snprintf(right, sizeof right, "%s   it %" PRIu64 "   %.0f it/s   error %.2e   %.0f fps (%.1f ms)",
+                  run.running ? "running" : "paused", run.iteration, run.running ? run.iterations_per_second : 0.0,
+                  run.displacement, run.frames_per_second, run.frame_ms);
+    const float right_w = ImGui::CalcTextSize(right).x;
+    const float avail = ImGui::GetContentRegionAvail().x;
+    if (const Notice* n = notices.latest()) {
+        ImGui::PushClipRect(ImGui::GetCursorScreenPos(),
+                            ImVec2(ImGui::GetCursorScreenPos().x + avail - right_w - 24, ImGui::GetCursorScreenPos().y + 100), true);
+        ImGui::TextColored(level_color(n->level), "%s", n->text.c_str());
+        ImGui::PopClipRect();
+        if (ImGui::IsItemClicked()) state.show_log = true;
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n\n(click for the log)", n->text.c_str());
+    } else {
+        ImGui::TextDisabled("Ready. Drop a scene (.json) or an image on the window.");
+    }
+    ImGui::SameLine(std::max(0.0f, avail - right_w + ImGui::GetStyle().WindowPadding.x));
+    ImGui::TextColored(run.running ? theme_vec4(ThemeColor::Success) : theme_vec4(ThemeColor::TextDim), "%s", right);
+}
+
+void notice_window(StatusBarState& state, const NoticeLog& notices) {
+    if (!state.show_log) return;
+    ImGui::SetNextWindowSize(ImVec2(640, 320), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.5f));
+    if (ImGui::Begin("Log", &state.show_log, ImGuiWindowFlags_NoSavedSettings)) {
+        for (const Notice& n : notices.all()) {
+            ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "%7.1f s", n.time);
+            ImGui::SameLine();
+            ImGui::PushTextWrapPos(0);
+            ImGui::TextColored(n.level == Notice::Level::Info ? ImGui::GetStyleColorVec4(ImGuiCol_Text) : level_color(n.level),
+                               "%s", n.text.c_str());
+            ImGui::PopTextWrapPos();
+        }
+        if (ImGui::GetScrollY() >= ImGui::GetScrollMaxY()) ImGui::SetScrollHereY(1.0f);
+    }
+    ImGui::End();
+}
+
+}  // namespace fsot::ui

@@ -1,0 +1,17 @@
+#pragma once
+#include "ui/notice_log.h"
+#include "ui/run_status.h"
+
+namespace fsot::ui {
+
+struct StatusBarState {
+    bool show_log = false;
+};
+
+// The bottom bar: the latest notice (errors in red; click for the log) on the left, the
+// iteration count, iterations per second, error and frame rate on the right.
+void status_bar(StatusBarState& state, const NoticeLog& notices, const RunStatus& run);
+// The full notice log, when opened from the status bar or the View menu.
+void notice_window(StatusBarState& state, const NoticeLog& notices);
+
+}  // namespace fsot::ui
