@@ -114,14 +114,17 @@ bool curve_editor(const char* id, CurveEditorState& state, ClassFunction& f, std
     bool changed = false;
     if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && nearest >= 0) {
         state.dragging = nearest;
+        state.grab_dx = fr.x(handles[nearest].c) - mouse.x;
+        state.grab_dy = fr.y(handles[nearest].w) - mouse.y;
         ++state.gesture;
     }
     if (state.dragging >= 0 && (!active || !ImGui::IsMouseDown(ImGuiMouseButton_Left))) state.dragging = -1;
     if (state.dragging >= 0 && state.dragging < int(handles.size())) {
-        double c = std::clamp(fr.c_of(mouse.x), 0.0, 1.0);
-        double w = std::clamp(fr.w_of(mouse.y), 0.0, 1.0);
-        if (mouse.y <= fr.y(1) + kSnapPixels) w = 1.0;
-        if (mouse.y >= fr.y(0) - kSnapPixels) w = 0.0;
+        const float hx = mouse.x + state.grab_dx, hy = mouse.y + state.grab_dy;
+        double c = std::clamp(fr.c_of(hx), 0.0, 1.0);
+        double w = std::clamp(fr.w_of(hy), 0.0, 1.0);
+        if (hy <= fr.y(1) + kSnapPixels) w = 1.0;
+        if (hy >= fr.y(0) - kSnapPixels) w = 0.0;
         const std::vector<CurveHandle> before = handles;
         move_handle(f, state.dragging, c, before[state.dragging].moves_w ? w : before[state.dragging].w);
         handles = curve_handles(f);

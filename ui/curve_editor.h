@@ -14,6 +14,7 @@ namespace fsot::ui {
 struct CurveEditorState {
     int dragging = -1;  // handle under the mouse button, or -1
     int gesture = 0;    // counts drags, so that each drag becomes one undo entry
+    float grab_dx = 0, grab_dy = 0;  // handle minus mouse at the press: a click moves nothing
 };
 
 // Draws class function w(c) over the point-index axis and edits it: drag a handle (control

@@ -151,8 +151,10 @@ void function_editor(ClassPanelState& state, const Scene& scene, int t, CommandQ
         if (curve_editor("##curve", state.curve, edited, scene.points.count, ImVec2(-1, height),
                          class_color(spec.name, t), probe, "curve." + std::to_string(t)))
             submit(state, scene, t, edited, "edit curve", "curve." + std::to_string(state.curve.gesture), commands);
-        ImGui::TextDisabled(is_curve(f.kind) ? "Drag points; double-click adds one, right-click removes one."
+        ImGui::PushTextWrapPos(0);
+        ImGui::TextDisabled(is_curve(f.kind) ? "Drag a point to move it; double-click to add one, right-click to remove one."
                                              : "Drag the box's edges.");
+        ImGui::PopTextWrapPos();
         if (state.has_draft) {
             ImGui::PushTextWrapPos(0);
             ImGui::TextColored(theme_vec4(ThemeColor::Warning), "Not applied: %s", state.draft_error.c_str());

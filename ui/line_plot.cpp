@@ -87,13 +87,20 @@ void line_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
     const ImU32 grid = theme_u32(ThemeColor::Grid, 0.45f), label = theme_u32(ThemeColor::TextDim);
     char buf[32];
     auto ticks_for = [](const Range& r, bool log, int target) {
-        if (log && r.hi - r.lo >= 1.0) {
-            std::vector<double> t;
+        if (!log) return linear_ticks(r.lo, r.hi, target);
+        std::vector<double> t;
+        if (r.hi - r.lo >= 1.0) {
             for (double d = std::ceil(r.lo); d <= r.hi; d += std::max(1.0, std::floor((r.hi - r.lo) / target)))
                 t.push_back(d);
             return t;
         }
-        return linear_ticks(r.lo, r.hi, target);
+        // Less than a decade: 1-2-5 steps, as log10 values.
+        for (double decade = std::floor(r.lo); decade <= r.hi; decade += 1)
+            for (double m : {1.0, 2.0, 5.0}) {
+                double v = decade + std::log10(m);
+                if (v >= r.lo && v <= r.hi) t.push_back(v);
+            }
+        return t;
     };
     for (double t : ticks_for(yr, axes.log_y, 4)) {
         float y = sy(t);

@@ -10,7 +10,7 @@ PanelLayout default_layout(ImVec2 pos, ImVec2 size) {
     const float left_w = std::clamp(size.x * 0.25f, 330.0f, 420.0f);
     const float right_w = std::clamp(size.x * 0.27f, 340.0f, 460.0f);
     const float body_h = size.y - status_h;
-    const float optimizer_h = std::min(body_h * 0.42f, font * 19.5f);
+    const float optimizer_h = std::min(body_h * 0.42f, font * 18.2f);
     const float plots_h = std::clamp(body_h * 0.24f, 150.0f, 260.0f);
     const float mid_w = std::max(size.x - left_w - right_w, 200.0f);
 

@@ -62,8 +62,6 @@ void toolbar(PointsViewState& state, const Scene& scene, const PointsViewInfo& i
         ImGui::SetNextItemWidth(-1);
         float z = float(f.subclass_threshold);
         if (ImGui::SliderFloat("##z", &z, 0.0f, 0.999f, "z = %.3f")) f.subclass_threshold = z;
-    } else {
-        ImGui::NewLine();
     }
 }
 

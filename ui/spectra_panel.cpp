@@ -50,10 +50,14 @@ void section_body(const SpectrumSection& section, const Scene& scene, const Spec
     axes.has_reference = true;
     axes.reference_y = 1.0f;
     axes.reference_label = "white noise";
+    const ImVec2 plot_at = ImGui::GetCursorScreenPos();
     line_plot("##radial", series, axes, ImVec2(-1, side));
+    if (probe) probe->record("spectrum." + std::to_string(section.id) + ".plot", plot_at, ImGui::GetItemRectMax());
 
     if (!view.error.empty()) {
+        ImGui::PushTextWrapPos(0);
         ImGui::TextColored(theme_vec4(ThemeColor::Error), "%s", view.error.c_str());
+        ImGui::PopTextWrapPos();
     } else if (view.radial) {
         ImGui::Text("m = %zu", view.points);
         ImGui::SameLine();
@@ -62,15 +66,16 @@ void section_body(const SpectrumSection& section, const Scene& scene, const Spec
         ImGui::Text("%.4f", view.low_frequency_power);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("mean radial power over 0 < |k| < 0.5 sqrt(m): lower is bluer");
         ImGui::SameLine();
-        ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "  it %" PRIu64 ", %.0f ms", view.iteration, view.compute_ms);
+        ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "  it %" PRIu64, view.iteration);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("iteration of these points; computed in %.0f ms", view.compute_ms);
     } else {
         ImGui::TextDisabled("waiting for the first result");
     }
+    if (!view.radial) return;
     const float bw = ImGui::GetFontSize() * 2.6f;
     ImGui::SameLine(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - 2 * bw - ImGui::GetStyle().ItemSpacing.x));
     const std::string slug = subset_slug(scene, section.subset);
     const int id = section.id;
-    ImGui::BeginDisabled(!view.radial);
     if (ImGui::SmallButton("PNG"))
         request_path(prompt, "Export the spectrum image of '" + subset_title(scene, section.subset) + "'",
                      "out/spectrum_" + slug + ".png", "PNG, the periodogram on a log scale",
@@ -80,7 +85,6 @@ void section_body(const SpectrumSection& section, const Scene& scene, const Spec
         request_path(prompt, "Export the radial average of '" + subset_title(scene, section.subset) + "'",
                      "out/spectrum_" + slug + ".csv", "CSV: frequency, power, anisotropy (dB)",
                      [id](const std::string& p) { return Command(ExportSpectrum{id, p}); });
-    ImGui::EndDisabled();
 }
 
 void add_form(SpectraPanelState& state, const Scene& scene) {

@@ -1,1 +1,17 @@
-# placeholder
+# fsot-studio. The library holds everything but main() so that tests can drive the pieces
+# (scene document, workers) directly.
+file(GLOB FSOT_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM FSOT_STUDIO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(fsot_studio STATIC ${FSOT_STUDIO_SOURCES})
+target_link_libraries(fsot_studio PUBLIC fsot_ui fsot_backend glfw CLI11::CLI11 Threads::Threads)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(fsot_studio PRIVATE -Wall -Wextra)
+endif()
+
+add_executable(fsot-studio main.cpp)
+target_link_libraries(fsot-studio PRIVATE fsot_studio)
+
+# TEMPORARY until the analysis library lands on main: without it the spectrum panels say so.
+if(EXISTS ${PROJECT_SOURCE_DIR}/core/analysis/power_spectrum.cpp)
+  target_compile_definitions(fsot_studio PRIVATE FSOT_STUDIO_SPECTRA=1)
+endif()

@@ -1,5 +1,7 @@
 #include "app/studio/glfw_window.h"
 
+#include <utility>
+
 #include "ui/gl.h"
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -50,6 +52,8 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
     ui::apply_theme();
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
+    // Ours sees every press first, then hands the event on to ImGui's.
+    imgui_key_callback_ = glfwSetKeyCallback(window_, on_key);
 }
 
 GlfwWindow::~GlfwWindow() {
@@ -100,6 +104,14 @@ void GlfwWindow::client_rect(int* x, int* y, int* width, int* height) const {
 }
 
 std::vector<std::string> GlfwWindow::take_dropped_paths() { return std::exchange(dropped_, {}); }
+
+std::vector<GlfwWindow::KeyPress> GlfwWindow::take_key_presses() { return std::exchange(presses_, {}); }
+
+void GlfwWindow::on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
+    auto* self = static_cast<GlfwWindow*>(glfwGetWindowUserPointer(window));
+    if (action == GLFW_PRESS) self->presses_.push_back({key, mods});
+    if (self->imgui_key_callback_) self->imgui_key_callback_(window, key, scancode, action, mods);
+}
 
 std::string GlfwWindow::renderer_name() const {
     const GLubyte* name = glGetString(GL_RENDERER);

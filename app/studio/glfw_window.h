@@ -31,12 +31,23 @@ public:
     // Position of the client area on the screen and its size in screen coordinates.
     void client_rect(int* x, int* y, int* width, int* height) const;
     std::vector<std::string> take_dropped_paths();
+
+    // Key presses since the last call, with their modifier bits (GLFW_MOD_*). Kept apart from
+    // ImGui 1.86's key state, which only shows keys still held at the next frame: a press and
+    // release within one frame (fast typing, xdotool) would be lost there.
+    struct KeyPress {
+        int key = 0, mods = 0;
+    };
+    std::vector<KeyPress> take_key_presses();
     std::string renderer_name() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
 private:
     static void on_drop(GLFWwindow* window, int count, const char** paths);
+    static void on_key(GLFWwindow* window, int key, int scancode, int action, int mods);
     GLFWwindow* window_ = nullptr;
     std::vector<std::string> dropped_;
+    std::vector<KeyPress> presses_;
+    void (*imgui_key_callback_)(GLFWwindow*, int, int, int, int) = nullptr;
 };
 
 }  // namespace fsot::studio

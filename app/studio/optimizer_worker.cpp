@@ -1,6 +1,7 @@
 #include "app/studio/optimizer_worker.h"
 
 #include <algorithm>
+#include <utility>
 #include <chrono>
 #include <cmath>
 

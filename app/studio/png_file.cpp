@@ -2,6 +2,8 @@
 
 #include <stb_image_write.h>
 
+#include <algorithm>
+
 #include <filesystem>
 
 #include "core/error.h"

@@ -1,1 +1,32 @@
-# placeholder
+# Studio tests. Unit tests of the parts without a window (scene document, workers, curve
+# edits) run everywhere; the GUI tests run the real fsot-studio window under the display in
+# DISPLAY (Xvfb in CI) and skip, saying so, when there is none.
+file(GLOB FSOT_STUDIO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(fsot_studio_tests ${FSOT_STUDIO_TEST_SOURCES})
+target_link_libraries(fsot_studio_tests PRIVATE fsot_studio)
+if(Catch2_VERSION VERSION_GREATER_EQUAL 3)
+  target_link_libraries(fsot_studio_tests PRIVATE Catch2::Catch2WithMain)
+  target_compile_definitions(fsot_studio_tests PRIVATE FSOT_CATCH3=1)
+else()
+  target_sources(fsot_studio_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/catch_main.cpp)
+  target_link_libraries(fsot_studio_tests PRIVATE Catch2::Catch2)
+endif()
+catch_discover_tests(fsot_studio_tests TEST_PREFIX "studio: ")
+
+# Reads screenshots and layout files for the GUI tests (stb_image comes with ImGui's libstb).
+add_executable(fsot_gui_check gui_check.cpp)
+target_link_libraries(fsot_gui_check PRIVATE fsot_core PkgConfig::IMGUI)
+
+set(GUI_RUN ${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.sh)
+set(GUI_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+function(fsot_gui_test name script)
+  add_test(NAME "gui: ${name}"
+           COMMAND ${GUI_RUN} ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:fsot-studio>
+                   $<TARGET_FILE:fsot_gui_check> ${GUI_WORK}/${name})
+  # 77: no display (or no xdotool): reported as skipped, not passed. One window at a time:
+  # the tests share the display, and xdotool's pointer must not land on another test's window.
+  set_tests_properties("gui: ${name}" PROPERTIES SKIP_RETURN_CODE 77 RESOURCE_LOCK display TIMEOUT 120)
+endfunction()
+fsot_gui_test(screenshot test_screenshot.sh)
+fsot_gui_test(curve_drag_and_save test_curve_drag.sh)
+fsot_gui_test(bad_files_keep_running test_bad_files.sh)

@@ -1,0 +1,29 @@
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+
+#include "app/studio/studio_app.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+    fsot::studio::StudioOptions options;
+    try {
+        options = fsot::studio::parse_studio_options(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        CLI::App help{"fsot-studio"};
+        return help.exit(e);
+    }
+    // Errors inside the app show in its status bar and log; only failing to open a window
+    // at all ends up here.
+    try {
+        fsot::studio::StudioApp app(options);
+        return app.run();
+    } catch (const fsot::Error& e) {
+        std::fprintf(stderr, "fsot-studio: error: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "fsot-studio: internal error: %s\n", e.what());
+        return 2;
+    }
+}

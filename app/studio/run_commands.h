@@ -1,0 +1,19 @@
+#pragma once
+#include <string>
+
+#include "app/studio/studio_context.h"
+
+namespace fsot::studio {
+
+// Carries out the commands the panels pushed this frame. Each runs on its own: one that
+// fails (bad file, refused edit) reports an error notice and the rest still run.
+void run_commands(StudioContext& context);
+
+// What to do with a file dropped on the window: scenes open, images become the selected
+// class's target.
+void handle_dropped_file(StudioContext& context, const std::string& path);
+
+// Hands the document's scene to the optimizer worker when it changed.
+void send_scene(StudioContext& context);
+
+}  // namespace fsot::studio

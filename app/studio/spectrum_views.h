@@ -1,0 +1,30 @@
+#pragma once
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "app/studio/spectrum_worker.h"
+#include "ui/spectra_panel.h"
+#include "ui/texture_image.h"
+
+namespace fsot::studio {
+
+// The UI side of the spectra: a texture per section, refreshed when the worker publishes
+// a new result for it, and the jobs to ask the worker for (open, expanded sections only).
+class SpectrumViews {
+public:
+    void sync(const SpectrumWorker& worker, const std::vector<ui::SpectrumSection>& sections);
+    ui::SpectrumView view(int id) const;
+    std::shared_ptr<const SpectrumResult> result(int id) const;
+
+    static std::vector<SpectrumJob> jobs(const ui::SpectraPanelState& state);
+
+private:
+    struct Entry {
+        std::shared_ptr<const SpectrumResult> result;
+        std::unique_ptr<ui::TextureImage> texture;
+    };
+    std::map<int, Entry> entries_;
+};
+
+}  // namespace fsot::studio

@@ -1,0 +1,233 @@
+#include "app/studio/studio_app.h"
+
+#include <imgui.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "app/studio/png_file.h"
+#include "app/studio/run_commands.h"
+#include "app/studio/shortcuts.h"
+#include "app/studio/studio_ui.h"
+#include "app/studio/test_layout.h"
+#include "core/error.h"
+#include "core/presets.h"
+#include "core/scene_json.h"
+
+namespace fsot::studio {
+namespace {
+
+double clock_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// --spectrum all | class:T | subclass:T:Z
+SubsetSpec parse_subset(const std::string& text, const Scene& scene) {
+    SubsetSpec s;
+    if (text == "all") return s;
+    auto fail = [&] { throw Error("--spectrum '" + text + "': expected all, class:T or subclass:T:Z"); };
+    auto colon = text.find(':');
+    if (colon == std::string::npos) fail();
+    std::string kind = text.substr(0, colon), rest = text.substr(colon + 1);
+    s.kind = SubsetSpec::Kind::Subclass;
+    try {
+        auto second = rest.find(':');
+        s.class_index = std::stoi(rest.substr(0, second));
+        if (kind == "subclass" && second != std::string::npos) s.threshold = std::stod(rest.substr(second + 1));
+        else if (kind != "class") fail();
+    } catch (const std::logic_error&) {
+        fail();
+    }
+    if (s.class_index < 0 || s.class_index >= int(scene.classes.size()))
+        throw Error("--spectrum '" + text + "': the scene has no class " + std::to_string(s.class_index));
+    return s;
+}
+
+}  // namespace
+
+Scene initial_scene(const StudioOptions& o, std::string* path, std::string* error) {
+    Scene scene;
+    path->clear();
+    try {
+        if (!o.scene_path.empty()) {
+            scene = load_scene(o.scene_path);
+            *path = o.scene_path;
+        } else {
+            scene = make_preset(o.preset.empty() ? default_preset_name() : o.preset);
+        }
+    } catch (const Error& e) {
+        *error = e.what();
+        scene = make_preset(default_preset_name());
+        path->clear();
+    }
+    try {
+        if (!o.backend.empty()) scene.optimizer.backend = backend_from_string(o.backend);
+        if (o.points > 0) {
+            if (scene.points.coordinate == ClassCoordinate::Pixel) throw Error("--points: a pixel scene's count is tile * tile * spp");
+            scene.points.count = std::size_t(o.points);
+        }
+        scene.validate();
+    } catch (const Error& e) {
+        *error += (error->empty() ? "" : "; ") + std::string(e.what());
+    }
+    return scene;
+}
+
+StudioApp::StudioApp(const StudioOptions& options)
+    : options_(options), window_(options.width, options.height, "fsot-studio") {
+    std::string path, error;
+    Scene scene = initial_scene(options_, &path, &error);
+    context_ = std::make_unique<StudioContext>(options_, scene, path);
+    StudioContext& c = *context_;
+    if (!error.empty()) c.error(error);
+    if (!options_.spectra.empty()) {
+        c.ui.spectra.sections.clear();
+        for (const std::string& s : options_.spectra) {
+            try {
+                ui::SpectrumSection section;
+                section.id = c.ui.spectra.next_id++;
+                section.subset = parse_subset(s, c.document.scene());
+                c.ui.spectra.sections.push_back(section);
+            } catch (const Error& e) {
+                c.error(e.what());
+            }
+        }
+    }
+    c.note(ui::Notice::Level::Info, "OpenGL renderer: " + window_.renderer_name());
+    send_scene(c);
+    if (!options_.paused) c.optimizer.play();
+}
+
+void StudioApp::frame() {
+    StudioContext& c = *context_;
+    const double start = clock_seconds();
+    const double interval = last_frame_start_ > 0 ? start - last_frame_start_ : 0;
+    last_frame_start_ = start;
+
+    window_.begin_frame();
+    for (const std::string& path : window_.take_dropped_paths()) handle_dropped_file(c, path);
+    for (const WorkerMessage& m : c.optimizer.take_messages())
+        c.note(m.error ? ui::Notice::Level::Error : ui::Notice::Level::Info, m.text);
+
+    // One way: scene -> optimizer -> points -> analysis -> views.
+    auto snapshot = c.optimizer.latest();
+    if (snapshot && snapshot != c.snapshot)
+        c.convergence.add(snapshot->iteration, snapshot->optimize_seconds, snapshot->displacement);
+    c.snapshot = snapshot;
+    const Scene& scene = c.document.scene();
+    c.underlay.update(scene, c.ui.classes.selected);
+    if (std::string e = c.underlay.take_error(); !e.empty()) c.error("target underlay: " + e);
+    c.points_view.sync(c.snapshot.get(), scene, c.document.revision(), c.ui.points.filter);
+    c.spectrum_views.sync(c.spectra, c.ui.spectra.sections);
+
+    draw_ui(c);
+    handle_shortcuts(c, window_.take_key_presses());
+    run_commands(c);
+    if (window_.should_close()) c.quit = true;
+
+    c.spectra.set_interval(c.ui.spectra.refresh_seconds);
+    c.spectra.update(SpectrumViews::jobs(c.ui.spectra), c.snapshot, c.document.shared_scene(), c.document.revision());
+    c.optimizer.request_batch();
+
+    try {
+        c.points_view.render(c.ui.points, c.underlay.texture());
+    } catch (const Error& e) {
+        c.error(e.what());
+    }
+    window_.render_ui();
+    if (!c.screenshot_request.empty()) take_screenshot(std::exchange(c.screenshot_request, {}));
+    if (!options_.test_layout.empty()) {
+        try {
+            write_test_layout(options_.test_layout, c.probe, window_, frame_index_);
+        } catch (const Error& e) {
+            c.error(e.what());
+        }
+    }
+    window_.swap();
+    ++frame_index_;
+
+    const double work = clock_seconds() - start;
+    c.frames.add(work, interval, options_.bench_frames > 0);
+    // Pacing: no vertical sync under Xvfb, and spinning would take CPU from the optimizer.
+    if (options_.max_fps > 0) {
+        double left = 1.0 / options_.max_fps - work;
+        if (left > 0) std::this_thread::sleep_for(std::chrono::duration<double>(left));
+    }
+}
+
+void StudioApp::take_screenshot(const std::string& path) {
+    try {
+        const int w = window_.framebuffer_width(), h = window_.framebuffer_height();
+        write_png_rgba(path, w, h, read_framebuffer_rgba(w, h));
+        context_->note(ui::Notice::Level::Info, "saved a screenshot to " + path);
+    } catch (const Error& e) {
+        context_->error(e.what());
+    }
+}
+
+void StudioApp::run_headless() {
+    StudioContext& c = *context_;
+    // Each frame gets its whole batch, so that N frames mean the same work on any machine.
+    for (int i = 0; i < options_.frames && !c.quit; ++i) {
+        frame();
+        c.optimizer.wait_idle();
+    }
+    c.optimizer.pause();
+    c.optimizer.wait_idle();
+    frame();  // shows the last points and asks for their spectra
+    if (!c.spectra.wait_current(120.0)) c.error("spectra did not finish within 120 s");
+    if (!options_.screenshot.empty()) c.screenshot_request = options_.screenshot;
+    frame();  // draws the finished spectra (and takes the screenshot)
+}
+
+void StudioApp::run_benchmark() {
+    StudioContext& c = *context_;
+    constexpr int kWarmup = 30;
+    for (int i = 0; i < kWarmup; ++i) frame();
+    c.frames = FrameStats{};
+    auto first = c.optimizer.latest();
+    const std::uint64_t it0 = first ? first->iteration : 0;
+    const std::uint64_t spectra0 = c.spectra.results_published();
+    const double t0 = clock_seconds();
+    for (int i = 0; i < options_.bench_frames && !c.quit; ++i) frame();
+    const double seconds = clock_seconds() - t0;
+    auto last = c.optimizer.latest();
+    const std::uint64_t iterations = (last ? last->iteration : 0) - it0;
+    const std::size_t panels = SpectrumViews::jobs(c.ui.spectra).size();
+    const double spectra_per_second = double(c.spectra.results_published() - spectra0) / seconds;
+
+    FrameStats::Summary s = c.frames.summary();
+    nlohmann::json j;
+    j["renderer"] = window_.renderer_name();
+    j["backend"] = c.optimizer.status().description;
+    j["scene"] = c.document.scene().name;
+    j["points"] = c.document.scene().points.count;
+    j["window"] = {options_.width, options_.height};
+    j["frames"] = s.frames;
+    j["frame_ms"] = {{"mean", s.mean_ms}, {"p50", s.p50_ms}, {"p95", s.p95_ms}, {"max", s.max_ms}};
+    j["frames_per_second"] = s.fps;
+    j["budget_ms"] = c.optimizer.budget_ms();
+    j["optimizer_iterations_per_second"] = double(iterations) / seconds;
+    j["spectrum_panels"] = panels;
+    j["spectrum_refreshes_per_second_per_panel"] = panels ? spectra_per_second / double(panels) : 0.0;
+    std::printf("%s\n", j.dump(2).c_str());
+    if (!options_.bench_out.empty()) {
+        std::ofstream out(options_.bench_out);
+        out << j.dump(2) << "\n";
+        if (!out) c.error("cannot write " + options_.bench_out);
+    }
+}
+
+int StudioApp::run() {
+    if (options_.bench_frames > 0) run_benchmark();
+    else if (options_.frames > 0) run_headless();
+    else
+        while (!context_->quit) frame();
+    return 0;
+}
+
+}  // namespace fsot::studio

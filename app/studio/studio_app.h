@@ -1,0 +1,35 @@
+#pragma once
+#include <memory>
+
+#include "app/studio/glfw_window.h"
+#include "app/studio/studio_context.h"
+#include "app/studio/studio_options.h"
+
+namespace fsot::studio {
+
+// The window and the frame loop. One loop serves interactive, headless (--frames,
+// --screenshot) and benchmark (--bench-frames) runs.
+class StudioApp {
+public:
+    explicit StudioApp(const StudioOptions& options);
+    int run();
+
+private:
+    void frame();
+    void run_headless();
+    void run_benchmark();
+    void take_screenshot(const std::string& path);
+
+    StudioOptions options_;
+    GlfwWindow window_;
+    std::unique_ptr<StudioContext> context_;  // after the window: it needs the GL context
+    long frame_index_ = 0;
+    double last_frame_start_ = 0;
+};
+
+// The scene the studio starts with: --scene, else --preset, else the default preset, with
+// --backend and --points applied. A scene that fails to load is reported in the app, which
+// starts on the default preset instead.
+Scene initial_scene(const StudioOptions& options, std::string* path, std::string* error);
+
+}  // namespace fsot::studio

@@ -1,0 +1,111 @@
+#include "app/studio/studio_ui.h"
+
+#include <imgui.h>
+
+#include "core/presets.h"
+#include "ui/panel_layout.h"
+
+namespace fsot::studio {
+namespace {
+
+ui::RunStatus run_status(const StudioContext& c) {
+    ui::RunStatus s;
+    OptimizerWorkerStatus w = c.optimizer.status();
+    s.running = w.running;
+    s.has_optimizer = w.has_optimizer;
+    s.backend = w.description;
+    s.iterations_per_second = w.iterations_per_second;
+    s.budget_ms = c.optimizer.budget_ms();
+    if (c.snapshot) {
+        s.iteration = c.snapshot->iteration;
+        s.displacement = c.snapshot->displacement;
+        s.optimize_seconds = c.snapshot->optimize_seconds;
+        s.points = c.snapshot->points.size();
+    }
+    s.frames_per_second = c.frames.frames_per_second();
+    s.frame_ms = c.frames.average_work_ms();
+    return s;
+}
+
+ui::MenuBarInfo menu_info(const StudioContext& c) {
+    ui::MenuBarInfo m;
+    m.presets = list_presets();
+    m.scene_path = c.document.path();
+    m.save_path = c.options.save_path;
+    m.modified = c.document.modified();
+    m.can_undo = c.document.can_undo();
+    m.can_redo = c.document.can_redo();
+    m.undo_label = c.document.undo_label();
+    m.redo_label = c.document.redo_label();
+    const Scene& scene = c.document.scene();
+    m.selected_class = std::clamp(c.ui.classes.selected, 0, int(scene.classes.size()) - 1);
+    m.selected_class_name = scene.classes[m.selected_class].name;
+    return m;
+}
+
+void record_panel(ui::LayoutProbe* probe, const char* name) {
+    if (probe) probe->record(std::string("panel.") + name, ImGui::GetWindowPos(),
+                             ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
+                                    ImGui::GetWindowPos().y + ImGui::GetWindowSize().y));
+}
+
+}  // namespace
+
+void draw_ui(StudioContext& c) {
+    ui::LayoutProbe* probe = c.options.test_layout.empty() ? nullptr : &c.probe;
+    if (probe) probe->clear();
+    const Scene& scene = c.document.scene();
+    const ui::RunStatus status = run_status(c);
+    UiState& u = c.ui;
+
+    ui::menu_bar(u.menu, menu_info(c), u.points, u.status, c.commands, u.prompt);
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    const ui::PanelLayout layout = ui::default_layout(vp->WorkPos, vp->WorkSize);
+
+    if (ui::begin_panel("Optimizer", layout.optimizer)) {
+        record_panel(probe, "optimizer");
+        ui::run_panel(u.run, status, scene, c.commands);
+    }
+    ImGui::End();
+    if (ui::begin_panel("Classes", layout.classes)) {
+        record_panel(probe, "classes");
+        ui::class_panel(u.classes, scene, c.commands, u.prompt, probe);
+    }
+    ImGui::End();
+
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 6));
+    if (ui::begin_panel("Points", layout.points, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+        record_panel(probe, "points");
+        ui::PointsViewInfo info;
+        info.texture = c.points_view.texture();
+        info.shown = c.points_view.shown();
+        info.total = c.points_view.total();
+        info.has_underlay = c.underlay.available();
+        ui::points_panel(u.points, scene, info, probe);
+    }
+    ImGui::End();
+    ImGui::PopStyleVar();
+
+    if (ui::begin_panel("Convergence", layout.convergence, ImGuiWindowFlags_NoScrollbar)) {
+        record_panel(probe, "convergence");
+        ui::convergence_panel(u.convergence, c.convergence.series());
+    }
+    ImGui::End();
+    if (ui::begin_panel("Spectra", layout.spectra)) {
+        record_panel(probe, "spectra");
+        ui::spectra_panel(u.spectra, scene, [&](int id) { return c.spectrum_views.view(id); }, u.prompt, probe);
+    }
+    ImGui::End();
+
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(10, 5));
+    if (ui::begin_panel("##status", layout.status, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
+        ui::status_bar(u.status, c.notices, status);
+    ImGui::End();
+    ImGui::PopStyleVar();
+
+    ui::notice_window(u.status, c.notices);
+    ui::keys_window(u.menu);
+    ui::draw_path_prompt(u.prompt, c.commands);
+}
+
+}  // namespace fsot::studio

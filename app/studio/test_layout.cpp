@@ -1,0 +1,21 @@
+#include "app/studio/test_layout.h"
+
+#include <nlohmann/json.hpp>
+
+#include "core/atomic_file.h"
+
+namespace fsot::studio {
+
+void write_test_layout(const std::string& path, const ui::LayoutProbe& probe, const GlfwWindow& window, long frame) {
+    nlohmann::json j;
+    int x = 0, y = 0, w = 0, h = 0;
+    window.client_rect(&x, &y, &w, &h);
+    j["frame"] = frame;
+    j["window"] = {{"x", x}, {"y", y}, {"width", w}, {"height", h}};
+    j["rects"] = nlohmann::json::object();
+    for (const auto& [name, r] : probe.rects()) j["rects"][name] = {r.x0, r.y0, r.x1, r.y1};
+    // Atomic, so that a test polling the file never reads half of it.
+    write_file_atomically(path, [&](std::ostream& out) { out << j.dump(1) << "\n"; });
+}
+
+}  // namespace fsot::studio

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Bad input shows as an error in the app, which keeps running: a scene file that does not
+# exist, a spectrum of a class that does not exist. The run still finishes and draws points.
+set -euo pipefail
+studio=$1 check=$2
+echo '{"fsot_scene": 1, "classes": [{"function": {"type": "staircase", "points": [[0, 0.5]]}}]}' > bad.json
+"$studio" --scene missing.json --frames 5 --iterations-per-frame 4 --screenshot missing.png \
+          --test-layout layout.json 2> log_missing.txt
+grep -q "error: cannot read scene file 'missing.json'" log_missing.txt || { cat log_missing.txt; exit 1; }
+"$studio" --scene bad.json --spectrum class:7 --frames 5 --iterations-per-frame 4 --screenshot bad.png \
+          --test-layout layout.json 2> log_bad.txt
+grep -q "error: bad.json: scene classes\[0\].function.points: maximum value is 0.5" log_bad.txt || { cat log_bad.txt; exit 1; }
+grep -q "error: --spectrum 'class:7'" log_bad.txt || { cat log_bad.txt; exit 1; }
+# It fell back to the default scene and drew it.
+"$check" points-visible bad.png layout.json
+echo "errors reported, app kept running"

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Drives the real window with xdotool: drags a control point of the red class's curve down,
+# saves with Ctrl+S, quits with Ctrl+Q, and checks that the saved class function changed.
+set -euo pipefail
+studio=$1 check=$2
+command -v xdotool >/dev/null || { echo "skipped: xdotool is not installed"; exit 77; }
+"$studio" --preset two-class --paused --max-fps 30 --test-layout layout.json --save-path saved.json 2> log.txt &
+pid=$!
+trap 'kill $pid 2>/dev/null || true; cat log.txt' EXIT
+
+wid=$(timeout 60 xdotool search --sync --onlyvisible --name '^fsot-studio$' | head -n 1)
+for _ in $(seq 300); do
+  [ -s layout.json ] && grep -q '"curve.0.handle.1"' layout.json && break
+  sleep 0.1
+done
+read -r x y < <("$check" rect-center layout.json curve.0.handle.1)
+echo "window $wid, dragging control point 1 of class 0 from ($x, $y)"
+xdotool mousemove --window "$wid" "$x" "$y"
+sleep 0.3
+xdotool mousedown 1
+sleep 0.2
+for dy in 8 16 24 32 40 48; do
+  xdotool mousemove --window "$wid" "$x" $((y + dy))
+  sleep 0.05
+done
+sleep 0.2
+xdotool mouseup 1
+sleep 0.3
+# Keys held for a moment, as a person would (the app also catches instant taps).
+xdotool keydown ctrl+s; sleep 0.15; xdotool keyup ctrl+s
+for _ in $(seq 100); do [ -s saved.json ] && break; sleep 0.1; done
+xdotool keydown ctrl+q; sleep 0.15; xdotool keyup ctrl+q
+for _ in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
+if kill -0 $pid 2>/dev/null; then echo "FAIL: Ctrl+Q did not quit the studio"; exit 1; fi
+wait $pid
+[ -s saved.json ] || { echo "FAIL: Ctrl+S saved nothing"; exit 1; }
+trap - EXIT
+cat log.txt
+"$check" function-changed two-class saved.json 0
