@@ -1,0 +1,102 @@
+#include "core/analysis/projected_target.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/philox.h"
+#include "core/uniform_projection.h"
+
+namespace fsot {
+namespace {
+
+// theta . X for X uniform on [0,1]^d: bin means from the exact partial moments,
+// b_j = m (M(F^-1(j/m)) - M(F^-1((j-1)/m))).
+ProjectedBins project_unit_cube(const double* theta, int dim, std::size_t m) {
+    const ProjectedUniformCube cube(theta, dim);
+    double mean = 0, variance = 0;
+    for (int k = 0; k < dim; ++k) {
+        mean += 0.5 * theta[k];
+        variance += theta[k] * theta[k] / 12;
+    }
+    ProjectedBins out;
+    out.second_moment = variance + mean * mean;
+    out.bin_mean.resize(m);
+    double previous = 0, quantile = 0, moment = 0;
+    for (std::size_t j = 0; j < m; ++j) {
+        cube.quantile_and_moment(static_cast<double>(j + 1) / static_cast<double>(m), quantile, moment);
+        out.bin_mean[j] = (moment - previous) * static_cast<double>(m);
+        previous = moment;
+    }
+    return out;
+}
+
+// Bin means of the empirical measure of sorted values t (each of mass 1/N): the quantile
+// function is a step function, so its integral is piecewise linear between the knots i/N.
+ProjectedBins project_sorted_samples(const std::vector<double>& t, std::size_t m) {
+    const std::size_t count = t.size();
+    const double n = static_cast<double>(count);
+    std::vector<double> prefix(count + 1, 0.0);
+    double second = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        prefix[i + 1] = prefix[i] + t[i];
+        second += t[i] * t[i];
+    }
+    auto integral = [&](double u) {
+        const double position = u * n;
+        const std::size_t i = std::min(count - 1, static_cast<std::size_t>(position));
+        return (prefix[i] + (position - static_cast<double>(i)) * t[i]) / n;
+    };
+    ProjectedBins out;
+    out.second_moment = second / n;
+    out.bin_mean.resize(m);
+    double previous = 0;
+    for (std::size_t j = 0; j < m; ++j) {
+        const double next = j + 1 == m ? prefix[count] / n
+                                       : integral(static_cast<double>(j + 1) / static_cast<double>(m));
+        out.bin_mean[j] = (next - previous) * static_cast<double>(m);
+        previous = next;
+    }
+    return out;
+}
+
+}  // namespace
+
+ProjectedTarget ProjectedTarget::uniform(int dim) {
+    if (dim < 1 || dim > 8) throw Error("sliced Wasserstein: dimension must be 1 to 8");
+    ProjectedTarget t;
+    t.dim_ = dim;
+    return t;
+}
+
+ProjectedTarget ProjectedTarget::from_samples(PointSet samples) {
+    if (samples.size() == 0) throw Error("sliced Wasserstein: the target has no samples");
+    ProjectedTarget t;
+    t.dim_ = samples.dim;
+    t.samples_ = std::move(samples);
+    return t;
+}
+
+ProjectedTarget ProjectedTarget::from_distribution(const TargetDistribution& target,
+                                                   std::size_t samples, std::uint64_t seed) {
+    if (target.analytic()) return uniform(target.dim());
+    PointSet drawn(samples, target.dim());
+    Philox rng(seed, stream_id(Stream::Analysis, 1), 0);
+    for (std::size_t i = 0; i < samples; ++i) target.sample(rng, drawn.point(i));
+    return from_samples(std::move(drawn));
+}
+
+ProjectedBins ProjectedTarget::project(const double* theta, std::size_t m) const {
+    if (m == 0) throw Error("sliced Wasserstein: no points");
+    if (exact()) return project_unit_cube(theta, dim_, m);
+    std::vector<double> t(samples_.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        double p = 0;
+        for (int k = 0; k < dim_; ++k) p += theta[k] * samples_.at(i, k);
+        t[i] = p;
+    }
+    std::sort(t.begin(), t.end());
+    return project_sorted_samples(t, m);
+}
+
+}  // namespace fsot
