@@ -102,14 +102,16 @@ void line_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
             }
         return t;
     };
-    for (double t : ticks_for(yr, axes.log_y, 4)) {
+    const int x_ticks = std::max(2, int((p1.x - p0.x) / (font * 3.2f)));
+    const int y_ticks = std::max(2, int((p1.y - p0.y) / (font * 2.2f)));
+    for (double t : ticks_for(yr, axes.log_y, y_ticks)) {
         float y = sy(t);
         draw->AddLine(ImVec2(p0.x, y), ImVec2(p1.x, y), grid);
         format_value(buf, sizeof buf, t, axes.log_y);
         ImVec2 ts = ImGui::CalcTextSize(buf);
         draw->AddText(ImVec2(p0.x - ts.x - 4, y - ts.y / 2), label, buf);
     }
-    for (double t : ticks_for(xr, axes.log_x, 5)) {
+    for (double t : ticks_for(xr, axes.log_x, x_ticks)) {
         float x = sx(t);
         draw->AddLine(ImVec2(x, p0.y), ImVec2(x, p1.y), grid);
         format_value(buf, sizeof buf, t, axes.log_x);
@@ -129,7 +131,8 @@ void line_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
         for (float x = p0.x; x < p1.x; x += 8) draw->AddLine(ImVec2(x, y), ImVec2(std::min(x + 4, p1.x), y), ref);
         if (axes.reference_label[0]) {
             ImVec2 ts = ImGui::CalcTextSize(axes.reference_label);
-            draw->AddText(ImVec2(p1.x - ts.x - 4, y - ts.y - 1), ref, axes.reference_label);
+            // Left of the plot: spectra rise there, so the label stays clear of the curve.
+            draw->AddText(ImVec2(p0.x + 4, y - ts.y - 1), ref, axes.reference_label);
         }
     }
     std::vector<ImVec2> line;

@@ -4,13 +4,14 @@
 
 namespace fsot::ui {
 
-PanelLayout default_layout(ImVec2 pos, ImVec2 size) {
+PanelLayout default_layout(ImVec2 pos, ImVec2 size, float optimizer_height) {
     const float font = ImGui::GetFontSize();
     const float status_h = font + 12;
     const float left_w = std::clamp(size.x * 0.25f, 330.0f, 420.0f);
     const float right_w = std::clamp(size.x * 0.27f, 340.0f, 460.0f);
     const float body_h = size.y - status_h;
-    const float optimizer_h = std::min(body_h * 0.42f, font * 18.2f);
+    const float wanted = optimizer_height > 0 ? optimizer_height : font * 20.5f;
+    const float optimizer_h = std::clamp(wanted, font * 8.0f, body_h * 0.62f);
     const float plots_h = std::clamp(body_h * 0.24f, 150.0f, 260.0f);
     const float mid_w = std::max(size.x - left_w - right_w, 200.0f);
 

@@ -15,7 +15,9 @@ struct PanelLayout {
     PanelRect optimizer, classes, points, convergence, spectra, status;
 };
 
-PanelLayout default_layout(ImVec2 work_pos, ImVec2 work_size);
+// `optimizer_height`: what the optimizer panel's content needs (0: a default), so that it
+// grows when its settings are expanded and the class editor takes the rest.
+PanelLayout default_layout(ImVec2 work_pos, ImVec2 work_size, float optimizer_height = 0);
 
 // Begins a tiled panel window at `rect` (not movable or resizable by the user).
 bool begin_panel(const char* title, const PanelRect& rect, ImGuiWindowFlags extra_flags = 0);

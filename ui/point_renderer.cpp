@@ -54,42 +54,42 @@ PointRenderer::PointRenderer()
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void PointRenderer::draw(const RenderTarget& target, const ViewMapping& mapping,
+void PointRenderer::draw(const GlViewport& viewport, const GlViewport& scissor, const ViewMapping& mapping,
                          const PointBuffer& points, const PointDrawStyle& style) {
-    target.bind();
-    clear_domain(target, mapping, style.tiled);
+    glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
+    clear_domain(viewport, scissor, mapping, style.tiled);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(scissor.x, scissor.y, scissor.width, scissor.height);
     glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     if (style.underlay && !style.underlay->empty()) draw_underlay(mapping, style);
-    if (points.count() > 0) draw_points(target, mapping, points, style);
+    if (points.count() > 0) draw_points(viewport, mapping, points, style);
     glBindVertexArray(0);
     glUseProgram(0);
-    RenderTarget::unbind();
 }
 
-void PointRenderer::clear_domain(const RenderTarget& target, const ViewMapping& mapping, bool tiled) {
-    const Rgb canvas = theme_color(ThemeColor::Canvas), domain = theme_color(ThemeColor::Domain);
-    glDisable(GL_SCISSOR_TEST);
-    glClearColor(canvas.r, canvas.g, canvas.b, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
+void PointRenderer::clear_domain(const GlViewport& viewport, const GlViewport& scissor, const ViewMapping& mapping,
+                                 bool tiled) {
+    const Rgb domain = theme_color(ThemeColor::Domain);
     // The domain square (and its tiles) as a lighter rectangle: a scissored clear is the
     // cheapest rectangle there is.
-    glEnable(GL_SCISSOR_TEST);
-    glClearColor(domain.r, domain.g, domain.b, 1.0f);
     const int lo = tiled ? -1 : 0, hi = tiled ? 2 : 1;
-    double x0 = mapping.to_pixel_x(lo), x1 = mapping.to_pixel_x(hi);
-    double y0 = mapping.to_pixel_y(hi), y1 = mapping.to_pixel_y(lo);  // pixels, y down
-    int left = int(std::floor(std::max(0.0, x0)));
-    int right = int(std::ceil(std::min(double(target.width()), x1)));
-    int top = int(std::floor(std::max(0.0, y0)));
-    int bottom = int(std::ceil(std::min(double(target.height()), y1)));
-    if (right > left && bottom > top) {
-        glScissor(left, target.height() - bottom, right - left, bottom - top);
-        glClear(GL_COLOR_BUFFER_BIT);
-    }
-    glDisable(GL_SCISSOR_TEST);
+    // Mapping pixels are y-down within the viewport; GL's are y-up from its bottom.
+    double x0 = viewport.x + mapping.to_pixel_x(lo), x1 = viewport.x + mapping.to_pixel_x(hi);
+    double y0 = viewport.y + viewport.height - mapping.to_pixel_y(lo);
+    double y1 = viewport.y + viewport.height - mapping.to_pixel_y(hi);
+    int left = int(std::floor(std::max(double(scissor.x), x0)));
+    int right = int(std::ceil(std::min(double(scissor.x + scissor.width), x1)));
+    int bottom = int(std::floor(std::max(double(scissor.y), y0)));
+    int top = int(std::ceil(std::min(double(scissor.y + scissor.height), y1)));
+    if (right <= left || top <= bottom) return;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(left, bottom, right - left, top - bottom);
+    glClearColor(domain.r, domain.g, domain.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
 }
 
 void PointRenderer::draw_underlay(const ViewMapping& mapping, const PointDrawStyle& style) {
@@ -112,7 +112,7 @@ void PointRenderer::draw_underlay(const ViewMapping& mapping, const PointDrawSty
     glBindTexture(GL_TEXTURE_2D, 0);
 }
 
-void PointRenderer::draw_points(const RenderTarget& target, const ViewMapping& mapping,
+void PointRenderer::draw_points(const GlViewport& viewport, const ViewMapping& mapping,
                                 const PointBuffer& points, const PointDrawStyle& style) {
     NdcMapping ndc = ndc_of(mapping);
     // Sprites smaller than a pixel would flicker in and out; 1.5 px keeps every point visible.
@@ -120,8 +120,8 @@ void PointRenderer::draw_points(const RenderTarget& target, const ViewMapping& m
     point_program_.use();
     glUniform2fv(point_program_.uniform("domain_to_ndc_scale"), 1, ndc.scale);
     glUniform2fv(point_program_.uniform("domain_to_ndc_offset"), 1, ndc.offset);
-    glUniform2f(point_program_.uniform("radius_ndc"), 2 * radius / float(target.width()),
-                2 * radius / float(target.height()));
+    glUniform2f(point_program_.uniform("radius_ndc"), 2 * radius / float(viewport.width),
+                2 * radius / float(viewport.height));
     glUniform1f(point_program_.uniform("edge_softness"), std::min(1.0f, 1.5f / radius));
 
     glBindVertexArray(point_vao_.id());

@@ -1,7 +1,6 @@
 #pragma once
 #include "ui/gl_object.h"
 #include "ui/point_buffer.h"
-#include "ui/render_target.h"
 #include "ui/shader_program.h"
 #include "ui/texture_image.h"
 #include "ui/view_mapping.h"
@@ -16,19 +15,26 @@ struct PointDrawStyle {
     float underlay_opacity = 0.55f;
 };
 
-// Draws points as instanced sprites (one quad per point, a disc in the fragment shader) into
-// a render target: the domain square on a darker canvas, the optional target underlay, then
-// the points. Costs one draw call per tile whatever the point count.
+// A rectangle of the current framebuffer in GL's convention (origin at the bottom left).
+struct GlViewport {
+    int x = 0, y = 0, width = 1, height = 1;
+};
+
+// Draws points as instanced sprites (one quad per point, a disc in the fragment shader)
+// straight into a viewport of the current framebuffer, clipped to `scissor`: the domain
+// square (a scissored clear), the optional target underlay, then the points. One draw call
+// per tile whatever the point count. The canvas around the domain is left as it was (the
+// panel's background), so that no pixel is written twice: llvmpipe is fill-rate bound.
 class PointRenderer {
 public:
     PointRenderer();
-    void draw(const RenderTarget& target, const ViewMapping& mapping, const PointBuffer& points,
-              const PointDrawStyle& style);
+    void draw(const GlViewport& viewport, const GlViewport& scissor, const ViewMapping& mapping,
+              const PointBuffer& points, const PointDrawStyle& style);
 
 private:
-    void clear_domain(const RenderTarget& target, const ViewMapping& mapping, bool tiled);
+    void clear_domain(const GlViewport& viewport, const GlViewport& scissor, const ViewMapping& mapping, bool tiled);
     void draw_underlay(const ViewMapping& mapping, const PointDrawStyle& style);
-    void draw_points(const RenderTarget& target, const ViewMapping& mapping, const PointBuffer& points,
+    void draw_points(const GlViewport& viewport, const ViewMapping& mapping, const PointBuffer& points,
                      const PointDrawStyle& style);
 
     ShaderProgram point_program_, underlay_program_;

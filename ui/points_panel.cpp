@@ -94,9 +94,13 @@ void points_panel(PointsViewState& state, const Scene& scene, const PointsViewIn
     ImGui::InvisibleButton("##view", size,
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
     ImDrawList* draw = ImGui::GetWindowDrawList();
-    // GL textures start at the bottom row: flip v so the image is upright.
     const ImVec2 corner(origin.x + size.x, origin.y + size.y);
-    draw->AddImage(info.texture, origin, corner, ImVec2(0, 1), ImVec2(1, 0));
+    state.view_min = origin;
+    state.view_max = corner;
+    if (info.draw) {
+        draw->AddCallback(info.draw, info.draw_data);
+        draw->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+    }
     if (probe) probe->record("points.view", origin, corner);
     const ImGuiIO& io = ImGui::GetIO();
     const double w = state.view_width, h = state.view_height;

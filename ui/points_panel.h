@@ -17,12 +17,16 @@ struct PointsViewState {
     bool underlay = true;      // the target density under the points
     PointFilter filter;
 
-    // Written by the panel each frame for the app, which renders the view at this size.
+    // Written by the panel each frame for the app: where the view is (screen pixels).
+    ImVec2 view_min, view_max;
     int view_width = 0, view_height = 0;
 };
 
 struct PointsViewInfo {
-    ImTextureID texture = nullptr;  // the rendered view
+    // Draws the points into the view rectangle, called back from ImGui's renderer at the
+    // right place in the panel's draw order (the GL state is restored after it).
+    ImDrawCallback draw = nullptr;
+    void* draw_data = nullptr;
     std::size_t shown = 0, total = 0;
     bool has_underlay = false;      // some class has an image target
 };

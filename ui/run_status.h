@@ -12,7 +12,9 @@ struct RunStatus {
     bool has_optimizer = false;
     std::uint64_t iteration = 0;
     double iterations_per_second = 0;
-    double displacement = 0;  // RMS point displacement of the last iteration: the error shown
+    double displacement = 0;  // RMS point displacement of the last iteration
+    bool has_loss = false;
+    double loss = 0;          // the sliced loss of paper eq. 7: the error shown
     double optimize_seconds = 0;
     std::size_t points = 0;
     std::string backend;

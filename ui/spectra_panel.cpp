@@ -60,14 +60,13 @@ void section_body(const SpectrumSection& section, const Scene& scene, const Spec
         ImGui::PopTextWrapPos();
     } else if (view.radial) {
         ImGui::Text("m = %zu", view.points);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("points of iteration %" PRIu64 "; computed in %.0f ms", view.iteration, view.compute_ms);
         ImGui::SameLine();
         ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "  low-freq. power");
         ImGui::SameLine();
         ImGui::Text("%.4f", view.low_frequency_power);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("mean radial power over 0 < |k| < 0.5 sqrt(m): lower is bluer");
-        ImGui::SameLine();
-        ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "  it %" PRIu64, view.iteration);
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip("iteration of these points; computed in %.0f ms", view.compute_ms);
     } else {
         ImGui::TextDisabled("waiting for the first result");
     }

@@ -23,9 +23,9 @@ ImVec4 level_color(Notice::Level level) {
 
 void status_bar(StatusBarState& state, const NoticeLog& notices, const RunStatus& run) {
     char right[160];
-    std::snprintf(right, sizeof right, "%s   it %" PRIu64 "   %.0f it/s   error %.2e   %.0f fps (%.1f ms)",
+    std::snprintf(right, sizeof right, "%s   it %" PRIu64 "   %.0f it/s   loss %.3e   %.0f fps (%.1f ms)",
                   run.running ? "running" : "paused", run.iteration, run.running ? run.iterations_per_second : 0.0,
-                  run.displacement, run.frames_per_second, run.frame_ms);
+                  run.has_loss ? run.loss : 0.0, run.frames_per_second, run.frame_ms);
     const float right_w = ImGui::CalcTextSize(right).x;
     const float avail = ImGui::GetContentRegionAvail().x;
     if (const Notice* n = notices.latest()) {

@@ -11,7 +11,3 @@ endif()
 add_executable(fsot-studio main.cpp)
 target_link_libraries(fsot-studio PRIVATE fsot_studio)
 
-# TEMPORARY until the analysis library lands on main: without it the spectrum panels say so.
-if(EXISTS ${PROJECT_SOURCE_DIR}/core/analysis/power_spectrum.cpp)
-  target_compile_definitions(fsot_studio PRIVATE FSOT_STUDIO_SPECTRA=1)
-endif()

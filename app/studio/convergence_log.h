@@ -12,14 +12,15 @@ namespace fsot::studio {
 class ConvergenceLog {
 public:
     // A reset (the iteration count went down) starts a new log.
-    void add(std::uint64_t iteration, double seconds, double error);
+    void add(std::uint64_t iteration, double seconds, double step);
+    void add_loss(std::uint64_t iteration, double seconds, double loss);
     void clear();
     const ui::ConvergenceSeries& series() const { return series_; }
 
 private:
     static constexpr std::size_t kCapacity = 4096;
     ui::ConvergenceSeries series_;
-    std::uint64_t last_iteration_ = 0;
+    std::uint64_t last_iteration_ = 0, last_loss_iteration_ = 0;
     std::size_t stride_ = 1, skipped_ = 0;
 };
 

@@ -15,6 +15,16 @@ void FrameStats::add(double work, double interval, bool record) {
     }
 }
 
+const char* FrameStats::part_name(Part part) {
+    switch (part) {
+    case Events: return "events";
+    case BuildUi: return "build_ui";
+    case DrawUi: return "draw_ui";
+    case Swap: return "swap";
+    default: return "?";
+    }
+}
+
 FrameStats::Summary FrameStats::summary() const {
     Summary s;
     s.frames = work_.size();

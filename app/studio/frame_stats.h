@@ -22,7 +22,15 @@ public:
     };
     Summary summary() const;
 
+    // Benchmark mode: where a frame's time goes (the GL parts end with glFinish, so that
+    // each part carries its own rendering).
+    enum Part { Events, BuildUi, DrawUi, Swap, PartCount };
+    void add_part(Part part, double seconds) { part_seconds_[part] += seconds; }
+    double part_mean_ms(Part part) const { return work_.empty() ? 0 : part_seconds_[part] / double(work_.size()) * 1000; }
+    static const char* part_name(Part part);
+
 private:
+    double part_seconds_[PartCount] = {};
     double work_ema_ = 0, interval_ema_ = 0;
     std::vector<double> work_, interval_;
 };

@@ -1,5 +1,8 @@
 #include "app/studio/points_view.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "ui/class_palette.h"
 #include "ui/point_style.h"
 
@@ -29,14 +32,40 @@ void PointsView::sync(const PointSnapshot* snapshot, const Scene& scene, std::ui
     colored_filter_ = filter;
 }
 
-void PointsView::render(const ui::PointsViewState& state, const ui::TextureImage* underlay) {
-    target_.resize(state.view_width, state.view_height);
-    ui::ViewMapping mapping = ui::map_view(state.camera, target_.width(), target_.height(), state.tiled);
+void PointsView::prepare(const ui::PointsViewState* state, const ui::TextureImage* underlay) {
+    state_ = state;
+    underlay_ = underlay;
+}
+
+void PointsView::draw_callback(const ImDrawList*, const ImDrawCmd* command) {
+    static_cast<PointsView*>(command->UserCallbackData)->draw(*command);
+}
+
+void PointsView::draw(const ImDrawCmd& command) {
+    if (!state_ || state_->view_width <= 0 || state_->view_height <= 0) return;
+    const ImDrawData* data = ImGui::GetDrawData();
+    const ImVec2 scale = data->FramebufferScale, origin = data->DisplayPos;
+    const float fb_height = data->DisplaySize.y * scale.y;
+    // Screen rectangles (y down) to GL's framebuffer rectangles (y up).
+    auto to_gl = [&](ImVec2 lo, ImVec2 hi) {
+        ui::GlViewport v;
+        v.x = int(std::lround((lo.x - origin.x) * scale.x));
+        v.width = std::max(1, int(std::lround((hi.x - lo.x) * scale.x)));
+        v.height = std::max(1, int(std::lround((hi.y - lo.y) * scale.y)));
+        v.y = int(std::lround(fb_height - (hi.y - origin.y) * scale.y));
+        return v;
+    };
+    const ui::GlViewport viewport = to_gl(state_->view_min, state_->view_max);
+    const ImVec4 clip = command.ClipRect;
+    const ui::GlViewport scissor = to_gl(ImVec2(std::max(clip.x, state_->view_min.x), std::max(clip.y, state_->view_min.y)),
+                                         ImVec2(std::min(clip.z, state_->view_max.x), std::min(clip.w, state_->view_max.y)));
+    // The mapping works in screen units of the view; the renderer scales to its viewport.
+    ui::ViewMapping mapping = ui::map_view(state_->camera, viewport.width, viewport.height, state_->tiled);
     ui::PointDrawStyle style;
-    style.radius_px = ui::point_radius_px(state, mapping, buffer_.count());
-    style.tiled = state.tiled;
-    style.underlay = state.underlay ? underlay : nullptr;
-    renderer_.draw(target_, mapping, buffer_, style);
+    style.radius_px = ui::point_radius_px(*state_, mapping, buffer_.count());
+    style.tiled = state_->tiled;
+    style.underlay = state_->underlay ? underlay_ : nullptr;
+    renderer_.draw(viewport, scissor, mapping, buffer_, style);
 }
 
 }  // namespace fsot::studio

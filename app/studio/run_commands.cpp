@@ -53,6 +53,7 @@ void transport(StudioContext& c, ui::TransportAction action) {
         send_scene(c);
         c.optimizer.reset(c.document.scene().optimizer.seed);
         c.convergence.clear();
+        c.has_loss = false;
         break;
     case ui::TransportAction::Reseed: {
         Scene edited = c.document.scene();
@@ -62,6 +63,7 @@ void transport(StudioContext& c, ui::TransportAction action) {
         send_scene(c);
         c.optimizer.reset(edited.optimizer.seed);
         c.convergence.clear();
+        c.has_loss = false;
         c.note(ui::Notice::Level::Info, "new seed " + std::to_string(edited.optimizer.seed));
         break;
     }

@@ -8,9 +8,8 @@
 namespace fsot::studio {
 
 // The periodogram as an RGBA8 image, (2R+1) pixels square, DC at the centre, k_y upwards
-// (row 0 = +R). Grey level from log10 P over [-2, 1] (white noise, P = 1, shows mid grey),
-// the convention of the papers' spectrum figures. Display only: the values come from
-// core/analysis.
+// (row 0 = +R), grey levels from core/analysis's tone mapping (log scale by default), so
+// that the studio shows and exports the same image as `fsot analyze`.
 std::vector<std::uint8_t> spectrum_rgba(const PowerSpectrum& spectrum);
 
 // Radial average as CSV: frequency (units of sqrt(m)), mean power, anisotropy in dB.

@@ -16,10 +16,6 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
     r->iteration = snapshot.iteration;
     const auto start = std::chrono::steady_clock::now();
     try {
-#ifndef FSOT_STUDIO_SPECTRA
-        (void)scene;
-        throw Error("spectra need the analysis library (not in this build yet)");
-#else
         if (snapshot.points.dim < 2) throw Error("spectra need points of dimension 2 or more");
         PointSet subset = gather(snapshot.points, select_subset(scene, job.subset));
         r->points = subset.size();
@@ -31,7 +27,6 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
         r->rgba = spectrum_rgba(spectrum);
         r->radial = radial_average(spectrum);
         r->low_frequency_power = low_frequency_power(spectrum);
-#endif
     } catch (const std::exception& e) {
         r->error = e.what();
     }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/studio/png_file.h"
+#include "ui/gl.h"
 #include "app/studio/run_commands.h"
 #include "app/studio/shortcuts.h"
 #include "app/studio/studio_ui.h"
@@ -108,7 +109,19 @@ void StudioApp::frame() {
     const double interval = last_frame_start_ > 0 ? start - last_frame_start_ : 0;
     last_frame_start_ = start;
 
+    const bool breakdown = options_.bench_frames > 0;
+    double mark = start;
+    // Benchmark only: finish GL work and charge the time since the last mark to `part`.
+    auto lap = [&](FrameStats::Part part, bool gl) {
+        if (!breakdown) return;
+        if (gl) glFinish();
+        double t = clock_seconds();
+        c.frames.add_part(part, t - mark);
+        mark = t;
+    };
+
     window_.begin_frame();
+    lap(FrameStats::Events, false);
     for (const std::string& path : window_.take_dropped_paths()) handle_dropped_file(c, path);
     for (const WorkerMessage& m : c.optimizer.take_messages())
         c.note(m.error ? ui::Notice::Level::Error : ui::Notice::Level::Info, m.text);
@@ -123,6 +136,12 @@ void StudioApp::frame() {
     if (std::string e = c.underlay.take_error(); !e.empty()) c.error("target underlay: " + e);
     c.points_view.sync(c.snapshot.get(), scene, c.document.revision(), c.ui.points.filter);
     c.spectrum_views.sync(c.spectra, c.ui.spectra.sections);
+    for (const LossSample& l : c.loss.take_samples()) {
+        c.convergence.add_loss(l.iteration, l.seconds, l.loss);
+        c.last_loss = l;
+        c.has_loss = true;
+    }
+    if (std::string e = c.loss.take_error(); !e.empty()) c.note(ui::Notice::Level::Warning, e);
 
     draw_ui(c);
     handle_shortcuts(c, window_.take_key_presses());
@@ -131,14 +150,13 @@ void StudioApp::frame() {
 
     c.spectra.set_interval(c.ui.spectra.refresh_seconds);
     c.spectra.update(SpectrumViews::jobs(c.ui.spectra), c.snapshot, c.document.shared_scene(), c.document.revision());
+    c.loss.update(c.snapshot, c.document.shared_scene(), c.document.revision());
     c.optimizer.request_batch();
+    lap(FrameStats::BuildUi, false);
 
-    try {
-        c.points_view.render(c.ui.points, c.underlay.texture());
-    } catch (const Error& e) {
-        c.error(e.what());
-    }
-    window_.render_ui();
+    c.points_view.prepare(&c.ui.points, c.underlay.texture());
+    window_.render_ui();  // the points are drawn within, from the points panel's callback
+    lap(FrameStats::DrawUi, true);
     if (!c.screenshot_request.empty()) take_screenshot(std::exchange(c.screenshot_request, {}));
     if (!options_.test_layout.empty()) {
         try {
@@ -148,6 +166,7 @@ void StudioApp::frame() {
         }
     }
     window_.swap();
+    lap(FrameStats::Swap, true);
     ++frame_index_;
 
     const double work = clock_seconds() - start;
@@ -180,6 +199,7 @@ void StudioApp::run_headless() {
     c.optimizer.wait_idle();
     frame();  // shows the last points and asks for their spectra
     if (!c.spectra.wait_current(120.0)) c.error("spectra did not finish within 120 s");
+    c.loss.wait_current(60.0);
     if (!options_.screenshot.empty()) c.screenshot_request = options_.screenshot;
     frame();  // draws the finished spectra (and takes the screenshot)
 }
@@ -210,6 +230,8 @@ void StudioApp::run_benchmark() {
     j["frames"] = s.frames;
     j["frame_ms"] = {{"mean", s.mean_ms}, {"p50", s.p50_ms}, {"p95", s.p95_ms}, {"max", s.max_ms}};
     j["frames_per_second"] = s.fps;
+    for (int p = 0; p < FrameStats::PartCount; ++p)
+        j["frame_parts_ms"][FrameStats::part_name(FrameStats::Part(p))] = c.frames.part_mean_ms(FrameStats::Part(p));
     j["budget_ms"] = c.optimizer.budget_ms();
     j["optimizer_iterations_per_second"] = double(iterations) / seconds;
     j["spectrum_panels"] = panels;

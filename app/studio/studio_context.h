@@ -4,6 +4,7 @@
 
 #include "app/studio/convergence_log.h"
 #include "app/studio/frame_stats.h"
+#include "app/studio/loss_worker.h"
 #include "app/studio/optimizer_worker.h"
 #include "app/studio/points_view.h"
 #include "app/studio/scene_document.h"
@@ -35,6 +36,7 @@ struct UiState {
     ui::StatusBarState status;
     ui::MenuBarState menu;
     ui::PathPrompt prompt;
+    float optimizer_height = 0;  // measured each frame: the layout fits the optimizer panel to it
 };
 
 // All of the studio's state, in one owned object (polyscope's lesson about scattered
@@ -46,6 +48,7 @@ struct StudioContext {
     SceneDocument document;
     OptimizerWorker optimizer;
     SpectrumWorker spectra;
+    LossWorker loss;
     ConvergenceLog convergence;
     FrameStats frames;
     ui::NoticeLog notices;
@@ -58,6 +61,8 @@ struct StudioContext {
     TargetUnderlay underlay;
 
     std::shared_ptr<const PointSnapshot> snapshot;  // the latest the worker published
+    bool has_loss = false;
+    LossSample last_loss;
     std::uint64_t sent_revision = 0;                // the scene revision the worker has
     std::string screenshot_request;                 // taken after this frame is drawn
     bool quit = false;

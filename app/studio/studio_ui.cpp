@@ -4,6 +4,7 @@
 
 #include "core/presets.h"
 #include "ui/panel_layout.h"
+#include "ui/theme.h"
 
 namespace fsot::studio {
 namespace {
@@ -22,6 +23,8 @@ ui::RunStatus run_status(const StudioContext& c) {
         s.optimize_seconds = c.snapshot->optimize_seconds;
         s.points = c.snapshot->points.size();
     }
+    s.has_loss = c.has_loss;
+    s.loss = c.last_loss.loss;
     s.frames_per_second = c.frames.frames_per_second();
     s.frame_ms = c.frames.average_work_ms();
     return s;
@@ -60,11 +63,12 @@ void draw_ui(StudioContext& c) {
 
     ui::menu_bar(u.menu, menu_info(c), u.points, u.status, c.commands, u.prompt);
     const ImGuiViewport* vp = ImGui::GetMainViewport();
-    const ui::PanelLayout layout = ui::default_layout(vp->WorkPos, vp->WorkSize);
+    const ui::PanelLayout layout = ui::default_layout(vp->WorkPos, vp->WorkSize, u.optimizer_height);
 
     if (ui::begin_panel("Optimizer", layout.optimizer)) {
         record_panel(probe, "optimizer");
         ui::run_panel(u.run, status, scene, c.commands);
+        u.optimizer_height = ImGui::GetCursorPosY() + ImGui::GetStyle().WindowPadding.y - ImGui::GetStyle().ItemSpacing.y;
     }
     ImGui::End();
     if (ui::begin_panel("Classes", layout.classes)) {
@@ -74,16 +78,21 @@ void draw_ui(StudioContext& c) {
     ImGui::End();
 
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 6));
+    // The panel's background is the canvas around the domain: the renderer then writes
+    // only the domain and the points.
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, ui::theme_vec4(ui::ThemeColor::Canvas));
     if (ui::begin_panel("Points", layout.points, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
         record_panel(probe, "points");
         ui::PointsViewInfo info;
-        info.texture = c.points_view.texture();
+        info.draw = &PointsView::draw_callback;
+        info.draw_data = &c.points_view;
         info.shown = c.points_view.shown();
         info.total = c.points_view.total();
         info.has_underlay = c.underlay.available();
         ui::points_panel(u.points, scene, info, probe);
     }
     ImGui::End();
+    ImGui::PopStyleColor();
     ImGui::PopStyleVar();
 
     if (ui::begin_panel("Convergence", layout.convergence, ImGuiWindowFlags_NoScrollbar)) {
