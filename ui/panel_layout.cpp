@@ -31,7 +31,15 @@ bool begin_panel(const char* title, const PanelRect& rect, ImGuiWindowFlags extr
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
                                    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings |
                                    ImGuiWindowFlags_NoBringToFrontOnFocus | extra_flags;
-    return ImGui::Begin(title, nullptr, flags);
+    // Tiled panels cover the window, so the frame's clear colour is their background: a
+    // transparent WindowBg makes ImGui skip the fill (llvmpipe is fill-rate bound, and a
+    // clear costs next to nothing). Only Begin draws the background.
+    ImVec4 bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+    bg.w = 0.0f;
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, bg);
+    const bool open = ImGui::Begin(title, nullptr, flags);
+    ImGui::PopStyleColor();
+    return open;
 }
 
 }  // namespace fsot::ui

@@ -19,7 +19,8 @@ struct PanelLayout {
 // grows when its settings are expanded and the class editor takes the rest.
 PanelLayout default_layout(ImVec2 work_pos, ImVec2 work_size, float optimizer_height = 0);
 
-// Begins a tiled panel window at `rect` (not movable or resizable by the user).
+// Begins a tiled panel window at `rect` (not movable or resizable by the user). Its
+// background is the framebuffer's clear colour (the style's WindowBg), not a fill.
 bool begin_panel(const char* title, const PanelRect& rect, ImGuiWindowFlags extra_flags = 0);
 
 }  // namespace fsot::ui

@@ -57,7 +57,7 @@ PointRenderer::PointRenderer()
 void PointRenderer::draw(const GlViewport& viewport, const GlViewport& scissor, const ViewMapping& mapping,
                          const PointBuffer& points, const PointDrawStyle& style) {
     glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
-    clear_domain(viewport, scissor, mapping, style.tiled);
+    clear_backgrounds(viewport, scissor, mapping, style.tiled);
     glEnable(GL_SCISSOR_TEST);
     glScissor(scissor.x, scissor.y, scissor.width, scissor.height);
     glEnable(GL_BLEND);
@@ -71,11 +71,14 @@ void PointRenderer::draw(const GlViewport& viewport, const GlViewport& scissor, 
     glUseProgram(0);
 }
 
-void PointRenderer::clear_domain(const GlViewport& viewport, const GlViewport& scissor, const ViewMapping& mapping,
-                                 bool tiled) {
-    const Rgb domain = theme_color(ThemeColor::Domain);
-    // The domain square (and its tiles) as a lighter rectangle: a scissored clear is the
-    // cheapest rectangle there is.
+void PointRenderer::clear_backgrounds(const GlViewport& viewport, const GlViewport& scissor,
+                                      const ViewMapping& mapping, bool tiled) {
+    const Rgb canvas = theme_color(ThemeColor::Canvas), domain = theme_color(ThemeColor::Domain);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(scissor.x, scissor.y, scissor.width, scissor.height);
+    glClearColor(canvas.r, canvas.g, canvas.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    // The domain square (and its tiles) as a lighter rectangle.
     const int lo = tiled ? -1 : 0, hi = tiled ? 2 : 1;
     // Mapping pixels are y-down within the viewport; GL's are y-up from its bottom.
     double x0 = viewport.x + mapping.to_pixel_x(lo), x1 = viewport.x + mapping.to_pixel_x(hi);
@@ -86,7 +89,6 @@ void PointRenderer::clear_domain(const GlViewport& viewport, const GlViewport& s
     int bottom = int(std::floor(std::max(double(scissor.y), y0)));
     int top = int(std::ceil(std::min(double(scissor.y + scissor.height), y1)));
     if (right <= left || top <= bottom) return;
-    glEnable(GL_SCISSOR_TEST);
     glScissor(left, bottom, right - left, top - bottom);
     glClearColor(domain.r, domain.g, domain.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);

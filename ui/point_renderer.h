@@ -23,8 +23,8 @@ struct GlViewport {
 // Draws points as instanced sprites (one quad per point, a disc in the fragment shader)
 // straight into a viewport of the current framebuffer, clipped to `scissor`: the domain
 // square (a scissored clear), the optional target underlay, then the points. One draw call
-// per tile whatever the point count. The canvas around the domain is left as it was (the
-// panel's background), so that no pixel is written twice: llvmpipe is fill-rate bound.
+// per tile whatever the point count. Backgrounds are scissored clears, which cost next to
+// nothing even on a software rasterizer (llvmpipe is fill-rate bound).
 class PointRenderer {
 public:
     PointRenderer();
@@ -32,7 +32,9 @@ public:
               const PointBuffer& points, const PointDrawStyle& style);
 
 private:
-    void clear_domain(const GlViewport& viewport, const GlViewport& scissor, const ViewMapping& mapping, bool tiled);
+    // The canvas (the whole view) and the domain square (with its tiles), as scissored clears.
+    void clear_backgrounds(const GlViewport& viewport, const GlViewport& scissor, const ViewMapping& mapping,
+                           bool tiled);
     void draw_underlay(const ViewMapping& mapping, const PointDrawStyle& style);
     void draw_points(const GlViewport& viewport, const ViewMapping& mapping, const PointBuffer& points,
                      const PointDrawStyle& style);

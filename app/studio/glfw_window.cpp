@@ -1,5 +1,6 @@
 #include "app/studio/glfw_window.h"
 
+#include <cstdint>
 #include <utility>
 
 #include "ui/gl.h"
@@ -70,6 +71,17 @@ void GlfwWindow::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE);
 void GlfwWindow::begin_frame() {
     glfwPollEvents();
     ImGui_ImplOpenGL3_NewFrame();
+    if (!font_filter_set_) {
+        // The backend makes the font atlas in its first NewFrame, with linear filtering.
+        // Glyphs sit on whole pixels, so nearest sampling looks the same and is much cheaper
+        // on a software rasterizer (llvmpipe), where every ImGui pixel samples the atlas.
+        const GLuint atlas = GLuint(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
+        glBindTexture(GL_TEXTURE_2D, atlas);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        font_filter_set_ = true;
+    }
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
 }

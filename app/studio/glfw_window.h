@@ -47,6 +47,7 @@ private:
     GLFWwindow* window_ = nullptr;
     std::vector<std::string> dropped_;
     std::vector<KeyPress> presses_;
+    bool font_filter_set_ = false;
     void (*imgui_key_callback_)(GLFWwindow*, int, int, int, int) = nullptr;
 };
 

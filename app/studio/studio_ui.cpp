@@ -78,9 +78,6 @@ void draw_ui(StudioContext& c) {
     ImGui::End();
 
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 6));
-    // The panel's background is the canvas around the domain: the renderer then writes
-    // only the domain and the points.
-    ImGui::PushStyleColor(ImGuiCol_WindowBg, ui::theme_vec4(ui::ThemeColor::Canvas));
     if (ui::begin_panel("Points", layout.points, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
         record_panel(probe, "points");
         ui::PointsViewInfo info;
@@ -92,7 +89,6 @@ void draw_ui(StudioContext& c) {
         ui::points_panel(u.points, scene, info, probe);
     }
     ImGui::End();
-    ImGui::PopStyleColor();
     ImGui::PopStyleVar();
 
     if (ui::begin_panel("Convergence", layout.convergence, ImGuiWindowFlags_NoScrollbar)) {

@@ -9,8 +9,10 @@ pid=$!
 trap 'kill $pid 2>/dev/null || true; cat log.txt' EXIT
 
 wid=$(timeout 60 xdotool search --sync --onlyvisible --name '^fsot-studio$' | head -n 1)
+# Wait for frame 10 or later: the layout settles in the first frames (the optimizer panel
+# fits its content), moving the curve editor.
 for _ in $(seq 300); do
-  [ -s layout.json ] && grep -q '"curve.0.handle.1"' layout.json && break
+  [ -s layout.json ] && grep -q '"curve.0.handle.1"' layout.json && grep -Eq '"frame": [1-9][0-9]+' layout.json && break
   sleep 0.1
 done
 read -r x y < <("$check" rect-center layout.json curve.0.handle.1)
