@@ -7,8 +7,11 @@
 namespace fsot::studio {
 
 void handle_shortcuts(StudioContext& c, const std::vector<GlfwWindow::KeyPress>& presses) {
-    if (ImGui::GetIO().WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
     auto& q = c.commands;
+    // A screenshot may show an open menu or dialog: F12 works everywhere.
+    for (const GlfwWindow::KeyPress& p : presses)
+        if (p.key == GLFW_KEY_F12) q.push(ui::SaveScreenshot{"out/screenshot.png"});
+    if (ImGui::GetIO().WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
     for (const GlfwWindow::KeyPress& p : presses) {
         const bool ctrl = p.mods & GLFW_MOD_CONTROL, shift = p.mods & GLFW_MOD_SHIFT;
         if (ctrl) {
@@ -38,7 +41,6 @@ void handle_shortcuts(StudioContext& c, const std::vector<GlfwWindow::KeyPress>&
             c.ui.points.camera = ui::PointViewCamera{};
             break;
         case GLFW_KEY_F1: c.ui.menu.show_keys = !c.ui.menu.show_keys; break;
-        case GLFW_KEY_F12: q.push(ui::SaveScreenshot{"out/screenshot.png"}); break;
         }
     }
 }

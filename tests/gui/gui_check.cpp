@@ -4,6 +4,7 @@
 //   fsot_gui_check points-visible SHOT.png LAYOUT.json
 //   fsot_gui_check rect-center LAYOUT.json NAME            prints "x y" (window pixels)
 //   fsot_gui_check function-changed PRESET SAVED.json CLASS
+//   fsot_gui_check function-same PRESET SAVED.json CLASS
 #include <stb_image.h>
 
 #include <cmath>
@@ -148,7 +149,7 @@ int main(int argc, char** argv) {
         std::printf("%d %d\n", (r.x0 + r.x1) / 2, (r.y0 + r.y1) / 2);
         return 0;
     }
-    if (cmd == "function-changed" && argc == 5) {
+    if ((cmd == "function-changed" || cmd == "function-same") && argc == 5) {
         const int t = std::atoi(argv[4]);
         fsot::Scene preset = fsot::make_preset(argv[2]);
         fsot::Scene saved;
@@ -160,7 +161,8 @@ int main(int argc, char** argv) {
         json before = fsot::scene_to_json(preset)["classes"][t]["function"];
         json after = fsot::scene_to_json(saved)["classes"][t]["function"];
         std::printf("before: %s\nafter:  %s\n", before.dump().c_str(), after.dump().c_str());
-        if (before == after) fail("the saved class function is unchanged");
+        if (cmd == "function-changed" && before == after) fail("the saved class function is unchanged");
+        if (cmd == "function-same" && before != after) fail("the saved class function differs from the preset's");
         std::printf("PASS\n");
         return 0;
     }

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Drives the real window with xdotool: drags a control point of the red class's curve down,
-# saves with Ctrl+S, quits with Ctrl+Q, and checks that the saved class function changed.
+# Drives the real window with xdotool: drags a control point of the red class's curve down and
+# saves with Ctrl+S (the saved class function changed); exports the points with Ctrl+E and
+# Enter in the path prompt; undoes the drag with Ctrl+Z and saves again (the function is back);
+# quits with Ctrl+Q.
 set -euo pipefail
 studio=$1 check=$2
 command -v xdotool >/dev/null || { echo "skipped: xdotool is not installed"; exit 77; }
@@ -29,13 +31,26 @@ sleep 0.2
 xdotool mouseup 1
 sleep 0.3
 # Keys held for a moment, as a person would (the app also catches instant taps).
-xdotool keydown ctrl+s; sleep 0.15; xdotool keyup ctrl+s
-for _ in $(seq 100); do [ -s saved.json ] && break; sleep 0.1; done
-xdotool keydown ctrl+q; sleep 0.15; xdotool keyup ctrl+q
+press() { xdotool keydown "$1"; sleep 0.15; xdotool keyup "$1"; sleep 0.3; }
+wait_for() { for _ in $(seq 100); do [ -s "$1" ] && return 0; sleep 0.1; done; echo "FAIL: $2"; exit 1; }
+
+press ctrl+s
+wait_for saved.json "Ctrl+S saved nothing"
+mv saved.json after_drag.json
+press ctrl+e
+press Return
+wait_for out/points.txt "Ctrl+E and Enter exported no points"
+press ctrl+z
+press ctrl+s
+wait_for saved.json "Ctrl+S after Ctrl+Z saved nothing"
+press ctrl+q
 for _ in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
 if kill -0 $pid 2>/dev/null; then echo "FAIL: Ctrl+Q did not quit the studio"; exit 1; fi
 wait $pid
-[ -s saved.json ] || { echo "FAIL: Ctrl+S saved nothing"; exit 1; }
 trap - EXIT
 cat log.txt
-"$check" function-changed two-class saved.json 0
+"$check" function-changed two-class after_drag.json 0
+"$check" function-same two-class saved.json 0
+lines=$(wc -l < out/points.txt)
+[ "$lines" -eq 1024 ] || { echo "FAIL: exported $lines points, expected 1024"; exit 1; }
+echo "PASS: drag, save, export, undo, save"

@@ -1,0 +1,104 @@
+#include "tests/catch.h"
+
+#include <thread>
+
+#include "app/studio/loss_worker.h"
+#include "app/studio/spectrum_worker.h"
+#include "core/analysis/power_spectrum.h"
+#include "core/analysis/subset.h"
+#include "core/presets.h"
+
+using namespace fsot;
+using namespace fsot::studio;
+
+namespace {
+
+std::shared_ptr<const PointSnapshot> snapshot_of(const Scene& scene, std::uint64_t sequence, unsigned seed) {
+    auto s = std::make_shared<PointSnapshot>();
+    s->points = white_noise(scene.points.count, scene.domain.dim, seed);
+    s->sequence = sequence;
+    s->iteration = sequence * 10;
+    s->scene_revision = 1;
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("the spectrum worker computes what core/analysis computes, only for the jobs asked for") {
+    auto scene = std::make_shared<const Scene>(make_preset("two-class"));
+    SpectrumWorker worker;
+    auto points = snapshot_of(*scene, 1, 3);
+    // No jobs (every section closed or collapsed): nothing is computed.
+    worker.update({}, points, scene, 1);
+    REQUIRE(worker.wait_current(30));
+    CHECK(worker.results_published() == 0);
+
+    SpectrumJob all{1, SubsetSpec{}, 1.0};
+    SpectrumJob red{2, SubsetSpec::subclass(*scene, 0, 0.5), 1.0};
+    worker.update({all, red}, points, scene, 1);
+    REQUIRE(worker.wait_current(30));
+    CHECK(worker.results_published() == 2);
+    auto r = worker.result(2);
+    REQUIRE(r);
+    CHECK(r->error.empty());
+    CHECK(r->points == 512);
+    CHECK(r->snapshot_sequence == 1);
+
+    PointSet subset = gather(points->points, select_subset(*scene, red.subset));
+    SpectrumOptions options;
+    options.radius = r->width / 2;
+    PowerSpectrum expected = power_spectrum(subset, options);
+    CHECK(r->low_frequency_power == Approx(low_frequency_power(expected)));
+    CHECK(r->rgba.size() == std::size_t(expected.width()) * expected.width() * 4);
+
+    // Unchanged points: nothing to redo. New points: both again.
+    worker.update({all, red}, points, scene, 1);
+    REQUIRE(worker.wait_current(30));
+    CHECK(worker.results_published() == 2);
+    worker.update({all, red}, snapshot_of(*scene, 2, 4), scene, 1);
+    REQUIRE(worker.wait_current(30));
+    CHECK(worker.results_published() == 4);
+    CHECK(worker.result(1)->snapshot_sequence == 2);
+}
+
+TEST_CASE("the spectrum worker throttles refreshes") {
+    auto scene = std::make_shared<const Scene>(make_preset("two-class"));
+    SpectrumWorker worker;
+    worker.set_interval(10.0);
+    SpectrumJob all{1, SubsetSpec{}, 1.0};
+    worker.update({all}, snapshot_of(*scene, 1, 3), scene, 1);
+    for (int i = 0; i < 200 && worker.results_published() < 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    CHECK(worker.results_published() == 1);
+    worker.update({all}, snapshot_of(*scene, 2, 5), scene, 1);
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    CHECK(worker.results_published() == 1);  // not due for 10 s
+}
+
+TEST_CASE("a bad subset is an error result, not a crash") {
+    auto scene = std::make_shared<const Scene>(make_preset("two-class"));
+    SpectrumWorker worker;
+    SubsetSpec none;
+    none.kind = SubsetSpec::Kind::IndexRange;
+    none.begin = 5;
+    none.end = 6;
+    worker.update({{7, none, 1.0}}, snapshot_of(*scene, 1, 3), scene, 1);
+    REQUIRE(worker.wait_current(30));
+    REQUIRE(worker.result(7));
+    CHECK_FALSE(worker.result(7)->error.empty());
+}
+
+TEST_CASE("the loss worker measures the sliced loss of new points, off the caller's thread") {
+    auto scene = std::make_shared<const Scene>(make_preset("two-class"));
+    LossWorker worker(32);
+    worker.set_interval(0);
+    worker.update(snapshot_of(*scene, 1, 3), scene, 1);
+    REQUIRE(worker.wait_current(60));
+    auto samples = worker.take_samples();
+    REQUIRE(samples.size() == 1);
+    CHECK(samples[0].iteration == 10);
+    CHECK(samples[0].loss > 0);
+    CHECK(worker.take_error().empty());
+    worker.update(snapshot_of(*scene, 1, 3), scene, 1);  // same points: no new sample
+    REQUIRE(worker.wait_current(60));
+    CHECK(worker.take_samples().empty());
+}
