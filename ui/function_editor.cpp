@@ -146,7 +146,7 @@ void function_editor(ClassPanelState& state, const Scene& scene, int t, CommandQ
         ImGui::SameLine();
         presets_popup(state, scene, t, commands);
 
-        const float height = ImGui::GetFontSize() * 11;
+        const float height = ImGui::GetFontSize() * 9.5f;
         ClassFunction edited = f;
         if (curve_editor("##curve", state.curve, edited, scene.points.count, ImVec2(-1, height),
                          class_color(spec.name, t), probe, "curve." + std::to_string(t)))

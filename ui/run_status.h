@@ -18,7 +18,7 @@ struct RunStatus {
     double optimize_seconds = 0;
     std::size_t points = 0;
     std::string backend;
-    double budget_ms = 8;
+    double budget_ms = 16;
     double frames_per_second = 0;
     double frame_ms = 0;
 };

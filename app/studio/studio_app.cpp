@@ -132,6 +132,11 @@ void StudioApp::frame() {
         c.convergence.add(snapshot->iteration, snapshot->optimize_seconds, snapshot->displacement);
     c.snapshot = snapshot;
     const Scene& scene = c.document.scene();
+    // Sections name classes by index: a class added or removed makes a fresh default set.
+    if (scene.classes.size() != c.sections_class_count) {
+        if (c.sections_class_count != 0 && c.options.spectra.empty()) ui::reset_sections(c.ui.spectra, scene);
+        c.sections_class_count = scene.classes.size();
+    }
     c.underlay.update(scene, c.ui.classes.selected);
     if (std::string e = c.underlay.take_error(); !e.empty()) c.error("target underlay: " + e);
     c.points_view.sync(c.snapshot.get(), scene, c.document.revision(), c.ui.points.filter);

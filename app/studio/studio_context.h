@@ -64,6 +64,7 @@ struct StudioContext {
     bool has_loss = false;
     LossSample last_loss;
     std::uint64_t sent_revision = 0;                // the scene revision the worker has
+    std::size_t sections_class_count = 0;           // classes the spectrum sections were made for
     std::string screenshot_request;                 // taken after this frame is drawn
     bool quit = false;
 

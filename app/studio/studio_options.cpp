@@ -13,7 +13,7 @@ StudioOptions parse_studio_options(int argc, char** argv) {
     app.add_option("--backend", o.backend, "Optimizer backend: auto, cpu or cuda (overrides the scene)");
     app.add_option("--points", o.points, "Override the scene's point count");
     app.add_option("--size", size, "Window size, WxH (default 1440x900)");
-    app.add_option("--budget", o.budget_ms, "Optimizer time per frame in ms (default 8)");
+    app.add_option("--budget", o.budget_ms, "Optimizer time per frame in ms (default 16)");
     app.add_option("--iterations-per-frame", o.iterations_per_frame, "Fixed iterations per frame instead of a time budget");
     app.add_flag("--paused", o.paused, "Start paused");
     app.add_flag("--tile", o.tiled, "Start with the 3x3 tiling preview");

@@ -11,7 +11,7 @@ struct StudioOptions {
     std::string backend;             // --backend auto|cpu|cuda, overrides the scene's
     long long points = 0;            // --points: override the scene's point count
     int width = 1440, height = 900;  // --size WxH
-    double budget_ms = 8;            // --budget: optimizer time per frame
+    double budget_ms = 16;           // --budget: optimizer time per frame
     int iterations_per_frame = 0;    // --iterations-per-frame: fixed batches instead of a budget
     bool paused = false;             // --paused: start without optimizing
     bool tiled = false;              // --tile: start with the 3x3 tiling preview
