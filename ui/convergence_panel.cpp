@@ -7,8 +7,8 @@
 
 namespace fsot::ui {
 
-void convergence_panel(ConvergencePanelState& state, const ConvergenceSeries& s) {
-    const bool loss = state.measure == 0;
+void convergence_panel(ConvergencePanelState& state, const ConvergenceSeries& s, bool loss_available) {
+    const bool loss = loss_available && state.measure == 0;
     const std::vector<float>& it = loss ? s.loss_iteration : s.iteration;
     const std::vector<float>& sec = loss ? s.loss_seconds : s.seconds;
     const std::vector<float>& value = loss ? s.loss : s.step;
@@ -31,7 +31,10 @@ void convergence_panel(ConvergencePanelState& state, const ConvergenceSeries& s)
     line_plot("##by_time", {{&sec, &value, color, name}}, by_time, ImVec2(w, h));
 
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 8);
-    ImGui::Combo("##measure", &state.measure, "Sliced loss\0RMS step\0");
+    ImGui::BeginDisabled(!loss_available);
+    int shown = loss ? 0 : 1;
+    if (ImGui::Combo("##measure", &shown, "Sliced loss\0RMS step\0")) state.measure = shown;
+    ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::Checkbox("Log x", &state.log_x);
     ImGui::SameLine();

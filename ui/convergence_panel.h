@@ -15,7 +15,8 @@ struct ConvergencePanelState {
     int measure = 0;  // 0: sliced loss, 1: RMS step
 };
 
-// Error against iterations and against optimizer time, side by side.
-void convergence_panel(ConvergencePanelState& state, const ConvergenceSeries& series);
+// Error against iterations and against optimizer time, side by side. Without a loss (pixel
+// classes) only the RMS step is offered.
+void convergence_panel(ConvergencePanelState& state, const ConvergenceSeries& series, bool loss_available);
 
 }  // namespace fsot::ui

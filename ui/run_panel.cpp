@@ -39,7 +39,8 @@ void stats_table(const RunStatus& s) {
     };
     row("Iteration", "%" PRIu64, s.iteration);
     row("Iterations / s", "%.0f", s.running ? s.iterations_per_second : 0.0);
-    if (s.has_loss) row("Error (sliced loss)", "%.4e", s.loss);
+    if (s.loss_unavailable) row("Error (sliced loss)", "%s", "n/a for pixel classes");
+    else if (s.has_loss) row("Error (sliced loss)", "%.4e", s.loss);
     else row("Error (sliced loss)", "%s", "measuring...");
     row("RMS step", "%.3e", s.displacement);
     row("Points", "%zu", s.points);

@@ -22,10 +22,12 @@ ImVec4 level_color(Notice::Level level) {
 }  // namespace
 
 void status_bar(StatusBarState& state, const NoticeLog& notices, const RunStatus& run) {
-    char right[160];
-    std::snprintf(right, sizeof right, "%s   it %" PRIu64 "   %.0f it/s   loss %.3e   %.0f fps (%.1f ms)",
+    char loss[32] = "loss n/a";
+    if (run.has_loss && !run.loss_unavailable) std::snprintf(loss, sizeof loss, "loss %.3e", run.loss);
+    char right[192];
+    std::snprintf(right, sizeof right, "%s   it %" PRIu64 "   %.0f it/s   %s   %.0f fps (%.1f ms)",
                   run.running ? "running" : "paused", run.iteration, run.running ? run.iterations_per_second : 0.0,
-                  run.has_loss ? run.loss : 0.0, run.frames_per_second, run.frame_ms);
+                  loss, run.frames_per_second, run.frame_ms);
     const float right_w = ImGui::CalcTextSize(right).x;
     const float avail = ImGui::GetContentRegionAvail().x;
     if (const Notice* n = notices.latest()) {

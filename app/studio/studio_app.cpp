@@ -155,7 +155,9 @@ void StudioApp::frame() {
 
     c.spectra.set_interval(c.ui.spectra.refresh_seconds);
     c.spectra.update(SpectrumViews::jobs(c.ui.spectra), c.snapshot, c.document.shared_scene(), c.document.revision());
-    c.loss.update(c.snapshot, c.document.shared_scene(), c.document.revision());
+    // The loss is defined for index-coordinate classes (core/analysis/scene_loss.h).
+    if (c.document.scene().points.coordinate == ClassCoordinate::Index)
+        c.loss.update(c.snapshot, c.document.shared_scene(), c.document.revision());
     c.optimizer.request_batch();
     lap(FrameStats::BuildUi, false);
 

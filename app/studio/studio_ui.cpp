@@ -24,6 +24,7 @@ ui::RunStatus run_status(const StudioContext& c) {
         s.points = c.snapshot->points.size();
     }
     s.has_loss = c.has_loss;
+    s.loss_unavailable = c.document.scene().points.coordinate == ClassCoordinate::Pixel;
     s.loss = c.last_loss.loss;
     s.frames_per_second = c.frames.frames_per_second();
     s.frame_ms = c.frames.average_work_ms();
@@ -93,7 +94,7 @@ void draw_ui(StudioContext& c) {
 
     if (ui::begin_panel("Convergence", layout.convergence, ImGuiWindowFlags_NoScrollbar)) {
         record_panel(probe, "convergence");
-        ui::convergence_panel(u.convergence, c.convergence.series());
+        ui::convergence_panel(u.convergence, c.convergence.series(), !status.loss_unavailable);
     }
     ImGui::End();
     if (ui::begin_panel("Spectra", layout.spectra)) {
