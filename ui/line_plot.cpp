@@ -89,17 +89,22 @@ void line_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
     auto ticks_for = [](const Range& r, bool log, int target) {
         if (!log) return linear_ticks(r.lo, r.hi, target);
         std::vector<double> t;
-        if (r.hi - r.lo >= 1.0) {
+        if (r.hi - r.lo >= 2.0) {
             for (double d = std::ceil(r.lo); d <= r.hi; d += std::max(1.0, std::floor((r.hi - r.lo) / target)))
                 t.push_back(d);
             return t;
         }
-        // Less than a decade: 1-2-5 steps, as log10 values.
-        for (double decade = std::floor(r.lo); decade <= r.hi; decade += 1)
-            for (double m : {1.0, 2.0, 5.0}) {
-                double v = decade + std::log10(m);
-                if (v >= r.lo && v <= r.hi) t.push_back(v);
-            }
+        // Up to two decades: 1-2-5 steps, or 1-3, or decades, whichever fits (log10 values).
+        const std::vector<std::vector<double>> steps = {{1, 2, 5}, {1, 3}, {1}};
+        for (const auto& mantissas : steps) {
+            t.clear();
+            for (double decade = std::floor(r.lo); decade <= r.hi; decade += 1)
+                for (double m : mantissas) {
+                    double v = decade + std::log10(m);
+                    if (v >= r.lo && v <= r.hi) t.push_back(v);
+                }
+            if (int(t.size()) <= target + 1) break;
+        }
         return t;
     };
     const int x_ticks = std::max(2, int((p1.x - p0.x) / (font * 3.2f)));

@@ -71,8 +71,14 @@ void section_body(const SpectrumSection& section, const Scene& scene, const Spec
         ImGui::TextDisabled("waiting for the first result");
     }
     if (!view.radial) return;
-    const float bw = ImGui::GetFontSize() * 2.6f;
-    ImGui::SameLine(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - 2 * bw - ImGui::GetStyle().ItemSpacing.x));
+    // The export buttons go to the right of the line, or under it when the line is full.
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float buttons = ImGui::CalcTextSize("PNG").x + ImGui::CalcTextSize("CSV").x + 4 * style.FramePadding.x +
+                          style.ItemSpacing.x;
+    const float right = ImGui::GetWindowContentRegionMax().x - buttons;
+    const float used = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;
+    if (used + style.ItemSpacing.x <= right) ImGui::SameLine(right);
+    else ImGui::SetCursorPosX(right);
     const std::string slug = subset_slug(scene, section.subset);
     const int id = section.id;
     if (ImGui::SmallButton("PNG"))
