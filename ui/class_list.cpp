@@ -8,20 +8,23 @@
 namespace fsot::ui {
 
 void class_list(ClassPanelState& state, const Scene& scene, CommandQueue& commands) {
-    const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingFixedFit;
+    const ImGuiTableFlags flags =
+        ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingFixedFit;
     int remove = -1;
     if (ImGui::BeginTable("##classes", 4, flags)) {
         const float font = ImGui::GetFontSize();
         ImGui::TableSetupColumn("##color", ImGuiTableColumnFlags_WidthFixed, font * 1.1f);
         ImGui::TableSetupColumn("Name", ImGuiTableColumnFlags_WidthStretch);
         ImGui::TableSetupColumn("Weight", ImGuiTableColumnFlags_WidthFixed, font * 4.6f);
-        ImGui::TableSetupColumn("##remove", ImGuiTableColumnFlags_WidthFixed, ImGui::GetFrameHeight());
+        ImGui::TableSetupColumn("##remove", ImGuiTableColumnFlags_WidthFixed,
+                                ImGui::GetFrameHeight());
         for (int t = 0; t < int(scene.classes.size()); ++t) {
             const ClassSpec& c = scene.classes[t];
             ImGui::PushID(t);
             ImGui::TableNextRow();
             if (t == state.selected)
-                ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0, theme_u32(ThemeColor::Accent, 0.18f));
+                ImGui::TableSetBgColor(ImGuiTableBgTarget_RowBg0,
+                                       theme_u32(ThemeColor::Accent, 0.18f));
             ImGui::TableSetColumnIndex(0);
             color_swatch(class_color(c.name, t), font * 0.8f);
             if (ImGui::IsItemClicked()) state.selected = t;
@@ -31,7 +34,8 @@ void class_list(ClassPanelState& state, const Scene& scene, CommandQueue& comman
             if (ImGui::InputText("##name", &name)) {
                 Scene edited = scene;
                 edited.classes[t].name = name;
-                commands.push(EditScene{edited, "rename class", "rename." + std::to_string(state.gesture)});
+                commands.push(
+                    EditScene{edited, "rename class", "rename." + std::to_string(state.gesture)});
             }
             if (ImGui::IsItemActivated()) {
                 ++state.gesture;
@@ -40,16 +44,19 @@ void class_list(ClassPanelState& state, const Scene& scene, CommandQueue& comman
             ImGui::TableSetColumnIndex(2);
             float weight = float(c.weight);
             ImGui::SetNextItemWidth(-1);
-            if (ImGui::DragFloat("##weight", &weight, 0.01f, 0.0f, 100.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp)) {
+            if (ImGui::DragFloat("##weight", &weight, 0.01f, 0.0f, 100.0f, "%.2f",
+                                 ImGuiSliderFlags_AlwaysClamp)) {
                 Scene edited = scene;
                 edited.classes[t].weight = weight;
-                commands.push(EditScene{edited, "class weight", "weight." + std::to_string(state.gesture)});
+                commands.push(
+                    EditScene{edited, "class weight", "weight." + std::to_string(state.gesture)});
             }
             if (ImGui::IsItemActivated()) {
                 ++state.gesture;
                 state.selected = t;
             }
-            if (ImGui::IsItemHovered()) ImGui::SetTooltip("kappa: how often this class is optimized (0 = never)");
+            if (ImGui::IsItemHovered())
+                ImGui::SetTooltip("kappa: how often this class is optimized (0 = never)");
             ImGui::TableSetColumnIndex(3);
             ImGui::BeginDisabled(scene.classes.size() <= 1);
             if (ImGui::Button("x", ImVec2(ImGui::GetFrameHeight(), 0))) remove = t;
@@ -63,14 +70,15 @@ void class_list(ClassPanelState& state, const Scene& scene, CommandQueue& comman
         Scene edited = scene;
         edited.classes.erase(edited.classes.begin() + remove);
         commands.push(EditScene{edited, "remove class " + scene.classes[remove].name, ""});
-        if (state.selected >= int(edited.classes.size())) state.selected = int(edited.classes.size()) - 1;
+        if (state.selected >= int(edited.classes.size()))
+            state.selected = int(edited.classes.size()) - 1;
     }
     if (ImGui::Button("Add class")) {
         Scene edited = scene;
         ClassSpec c;
         c.name = "class " + std::to_string(scene.classes.size());
         c.function = scene.points.coordinate == ClassCoordinate::Pixel ? ClassFunction::pixel_box(0)
-                                                                        : ClassFunction::box(0, 1);
+                                                                       : ClassFunction::box(0, 1);
         edited.classes.push_back(c);
         commands.push(EditScene{edited, "add class", ""});
         state.selected = int(edited.classes.size()) - 1;

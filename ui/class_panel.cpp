@@ -15,20 +15,23 @@ void points_settings(ClassPanelState& state, const Scene& scene, CommandQueue& c
     const float label_w = ImGui::GetFontSize() * 5.5f;
     if (scene.points.coordinate == ClassCoordinate::Pixel) {
         row_label("Points", label_w);
-        ImGui::Text("%zu  (%d x %d pixels, %d per pixel)", scene.points.count, scene.points.tile, scene.points.tile,
-                    scene.points.spp);
+        ImGui::Text("%zu  (%d x %d pixels, %d per pixel)", scene.points.count, scene.points.tile,
+                    scene.points.tile, scene.points.spp);
         return;
     }
-    if (!ImGui::IsAnyItemActive() || state.count_edit <= 0) state.count_edit = int(scene.points.count);
+    if (!ImGui::IsAnyItemActive() || state.count_edit <= 0)
+        state.count_edit = int(scene.points.count);
     row_label("Points", label_w);
     const float w = ImGui::GetContentRegionAvail().x;
     ImGui::SetNextItemWidth(w * 0.55f);
-    if (ImGui::InputInt("##count", &state.count_edit, 256, 4096, ImGuiInputTextFlags_EnterReturnsTrue)) {
+    if (ImGui::InputInt("##count", &state.count_edit, 256, 4096,
+                        ImGuiInputTextFlags_EnterReturnsTrue)) {
         Scene edited = scene;
         edited.points.count = std::size_t(std::max(1, state.count_edit));
         commands.push(EditScene{edited, "point count", ""});
     }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Enter applies; a new count restarts from white noise");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Enter applies; a new count restarts from white noise");
     ImGui::SameLine();
     int dim = scene.domain.dim;
     ImGui::SetNextItemWidth(-1);
@@ -42,8 +45,8 @@ void points_settings(ClassPanelState& state, const Scene& scene, CommandQueue& c
 
 }  // namespace
 
-void class_panel(ClassPanelState& state, const Scene& scene, CommandQueue& commands, PathPrompt& prompt,
-                 LayoutProbe* probe) {
+void class_panel(ClassPanelState& state, const Scene& scene, CommandQueue& commands,
+                 PathPrompt& prompt, LayoutProbe* probe) {
     state.selected = std::clamp(state.selected, 0, int(scene.classes.size()) - 1);
     points_settings(state, scene, commands);
     section_title("Classes");

@@ -28,16 +28,16 @@ struct ClassPanelState {
     std::string image_path;  // the target image path being typed
     int image_path_class = -1;
     bool image_path_editing = false;
-    int count_edit = 0;      // the point count being typed
+    int count_edit = 0;  // the point count being typed
 
-    std::string sizes_key;   // what `sizes` was computed for
+    std::string sizes_key;  // what `sizes` was computed for
     std::vector<SubclassSize> sizes;
 };
 
 // The class editor: the scene's point count and classes (add, remove, rename, weight), the
 // selected class's function (type, presets, the curve widget, its subclass sizes) and its
 // target (uniform, an image channel, a mixture).
-void class_panel(ClassPanelState& state, const Scene& scene, CommandQueue& commands, PathPrompt& prompt,
-                 LayoutProbe* probe);
+void class_panel(ClassPanelState& state, const Scene& scene, CommandQueue& commands,
+                 PathPrompt& prompt, LayoutProbe* probe);
 
 }  // namespace fsot::ui

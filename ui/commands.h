@@ -13,8 +13,12 @@ namespace fsot::ui {
 // That keeps the data flow one way: scene -> optimizer -> points -> analysis -> views.
 
 enum class TransportAction { Play, Pause, TogglePlay, Step, Reset, Reseed };
-struct Transport { TransportAction action; };
-struct SetStepBudget { double milliseconds; };
+struct Transport {
+    TransportAction action;
+};
+struct SetStepBudget {
+    double milliseconds;
+};
 
 // A new version of the whole scene. Consecutive edits that carry the same non-empty gesture
 // (one drag of a control point, one slider drag) make a single undo entry.
@@ -26,26 +30,42 @@ struct EditScene {
 struct Undo {};
 struct Redo {};
 
-struct LoadPreset { std::string name; };
-struct OpenScene { std::string path; };
-struct SaveScene { std::string path; };  // empty: the current file (or the default path)
-struct ExportPoints { std::string path; };         // format from the extension
-struct ExportSpectrum { int panel_id; std::string path; };  // .png image or .csv radial average
-struct SaveScreenshot { std::string path; };
-struct SetTargetImage { int class_index; std::string path; };  // checked by loading it
+struct LoadPreset {
+    std::string name;
+};
+struct OpenScene {
+    std::string path;
+};
+struct SaveScene {
+    std::string path;
+};  // empty: the current file (or the default path)
+struct ExportPoints {
+    std::string path;
+};  // format from the extension
+struct ExportSpectrum {
+    int panel_id;
+    std::string path;
+};  // .png image or .csv radial average
+struct SaveScreenshot {
+    std::string path;
+};
+struct SetTargetImage {
+    int class_index;
+    std::string path;
+};  // checked by loading it
 struct Quit {};
 
-using Command = std::variant<Transport, SetStepBudget, EditScene, Undo, Redo, LoadPreset, OpenScene,
-                             SaveScene, ExportPoints, ExportSpectrum, SaveScreenshot, SetTargetImage,
-                             Quit>;
+using Command =
+    std::variant<Transport, SetStepBudget, EditScene, Undo, Redo, LoadPreset, OpenScene, SaveScene,
+                 ExportPoints, ExportSpectrum, SaveScreenshot, SetTargetImage, Quit>;
 
 class CommandQueue {
-public:
+  public:
     void push(Command command) { commands_.push_back(std::move(command)); }
     std::vector<Command> take() { return std::exchange(commands_, {}); }
     bool empty() const { return commands_.empty(); }
 
-private:
+  private:
     std::vector<Command> commands_;
 };
 

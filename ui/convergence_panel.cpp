@@ -7,7 +7,8 @@
 
 namespace fsot::ui {
 
-void convergence_panel(ConvergencePanelState& state, const ConvergenceSeries& s, bool loss_available) {
+void convergence_panel(ConvergencePanelState& state, const ConvergenceSeries& s,
+                       bool loss_available) {
     const bool loss = loss_available && state.measure == 0;
     const std::vector<float>& it = loss ? s.loss_iteration : s.iteration;
     const std::vector<float>& sec = loss ? s.loss_seconds : s.seconds;
@@ -38,11 +39,14 @@ void convergence_panel(ConvergencePanelState& state, const ConvergenceSeries& s,
     ImGui::SameLine();
     ImGui::Checkbox("Log x", &state.log_x);
     ImGui::SameLine();
-    ImGui::TextDisabled(loss ? "the loss the optimizer minimises (paper eq. 7)" : "RMS displacement per iteration");
+    ImGui::TextDisabled(loss ? "the loss the optimizer minimises (paper eq. 7)"
+                             : "RMS displacement per iteration");
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip(loss ? "sum over classes t of kappa_t / sum kappa times the integral over z of (m_z / n) SW2^2,\n"
-                                 "measured on 64 directions a few times a second, off the UI thread"
-                               : "root-mean-square displacement of the points in the last iteration");
+        ImGui::SetTooltip(
+            loss ? "sum over classes t of kappa_t / sum kappa times the integral over z of (m_z / "
+                   "n) SW2^2,\n"
+                   "measured on 64 directions a few times a second, off the UI thread"
+                 : "root-mean-square displacement of the points in the last iteration");
 }
 
 }  // namespace fsot::ui

@@ -23,8 +23,10 @@ std::vector<CurveHandle> curve_handles(const ClassFunction& f) {
 
 void move_handle(ClassFunction& f, int index, double c, double w) {
     if (f.kind == ClassFunctionKind::Box) {
-        if (index == 0) f.lo = std::clamp(c, 0.0, f.hi - kMinControlGap);
-        else if (index == 1) f.hi = std::clamp(c, f.lo + kMinControlGap, 1.0);
+        if (index == 0)
+            f.lo = std::clamp(c, 0.0, f.hi - kMinControlGap);
+        else if (index == 1)
+            f.hi = std::clamp(c, f.lo + kMinControlGap, 1.0);
         return;
     }
     if (!is_curve(f.kind) || index < 0 || index >= int(f.points.size())) return;
@@ -60,7 +62,8 @@ void convert_function(ClassFunction& f, ClassFunctionKind kind) {
         if (is_curve(f.kind) && !f.points.empty()) {
             double wmax = 0;
             for (const auto& p : f.points) wmax = std::max(wmax, p.w);
-            auto first = std::find_if(f.points.begin(), f.points.end(), [&](auto& p) { return p.w == wmax; });
+            auto first = std::find_if(f.points.begin(), f.points.end(),
+                                      [&](auto& p) { return p.w == wmax; });
             lo = first->c;
             auto next = std::find_if(first, f.points.end(), [&](auto& p) { return p.w < wmax; });
             hi = next == f.points.end() ? 1.0 : next->c;
@@ -93,11 +96,16 @@ void normalise_function(ClassFunction& f) {
 
 const char* to_string(CurvePreset preset) {
     switch (preset) {
-    case CurvePreset::Constant: return "Constant (box)";
-    case CurvePreset::RampUp: return "Ramp up";
-    case CurvePreset::RampDown: return "Ramp down (progressive)";
-    case CurvePreset::StaircaseEqual: return "Staircase, equal steps";
-    case CurvePreset::StaircasePowerOf2: return "Staircase, powers of 2";
+        case CurvePreset::Constant:
+            return "Constant (box)";
+        case CurvePreset::RampUp:
+            return "Ramp up";
+        case CurvePreset::RampDown:
+            return "Ramp down (progressive)";
+        case CurvePreset::StaircaseEqual:
+            return "Staircase, equal steps";
+        case CurvePreset::StaircasePowerOf2:
+            return "Staircase, powers of 2";
     }
     return "?";
 }
@@ -105,24 +113,28 @@ const char* to_string(CurvePreset preset) {
 ClassFunction make_curve_preset(CurvePreset preset, int steps) {
     steps = std::max(1, steps);
     switch (preset) {
-    case CurvePreset::Constant: return ClassFunction::box(0, 1);
-    case CurvePreset::RampUp: return ClassFunction::linear({{0, 0}, {1, 1}});
-    case CurvePreset::RampDown: return ClassFunction::linear({{0, 1}, {1, 0}});
-    case CurvePreset::StaircaseEqual: {
-        std::vector<ControlPoint> p;
-        for (int j = 0; j < steps; ++j) p.push_back({double(j) / steps, double(steps - j) / steps});
-        return ClassFunction::staircase(p);
-    }
-    case CurvePreset::StaircasePowerOf2: {
-        // Step j >= 1 starts at c = 2^(j - steps), step 0 at 0: the subclass just below step
-        // j's value is the first 2^(j + 1 - steps) of the points.
-        std::vector<ControlPoint> p;
-        for (int j = 0; j < steps; ++j) {
-            double c = j == 0 ? 0.0 : std::ldexp(1.0, j - steps);
-            p.push_back({c, double(steps - j) / steps});
+        case CurvePreset::Constant:
+            return ClassFunction::box(0, 1);
+        case CurvePreset::RampUp:
+            return ClassFunction::linear({{0, 0}, {1, 1}});
+        case CurvePreset::RampDown:
+            return ClassFunction::linear({{0, 1}, {1, 0}});
+        case CurvePreset::StaircaseEqual: {
+            std::vector<ControlPoint> p;
+            for (int j = 0; j < steps; ++j)
+                p.push_back({double(j) / steps, double(steps - j) / steps});
+            return ClassFunction::staircase(p);
         }
-        return ClassFunction::staircase(p);
-    }
+        case CurvePreset::StaircasePowerOf2: {
+            // Step j >= 1 starts at c = 2^(j - steps), step 0 at 0: the subclass just below step
+            // j's value is the first 2^(j + 1 - steps) of the points.
+            std::vector<ControlPoint> p;
+            for (int j = 0; j < steps; ++j) {
+                double c = j == 0 ? 0.0 : std::ldexp(1.0, j - steps);
+                p.push_back({c, double(steps - j) / steps});
+            }
+            return ClassFunction::staircase(p);
+        }
     }
     return ClassFunction::box(0, 1);
 }

@@ -33,11 +33,11 @@ void convert_function(ClassFunction& f, ClassFunctionKind kind);
 void normalise_function(ClassFunction& f);
 
 enum class CurvePreset {
-    Constant,          // box over [0, 1): every point in one subclass
-    RampUp,            // linear 0 -> 1: every suffix is a subclass
-    RampDown,          // linear 1 -> 0: every prefix is a subclass (progressive)
-    StaircaseEqual,    // k decreasing steps of equal length: k nested prefixes
-    StaircasePowerOf2, // k decreasing steps at c = 2^-j: prefixes doubling in size
+    Constant,           // box over [0, 1): every point in one subclass
+    RampUp,             // linear 0 -> 1: every suffix is a subclass
+    RampDown,           // linear 1 -> 0: every prefix is a subclass (progressive)
+    StaircaseEqual,     // k decreasing steps of equal length: k nested prefixes
+    StaircasePowerOf2,  // k decreasing steps at c = 2^-j: prefixes doubling in size
 };
 const char* to_string(CurvePreset preset);
 // `steps` is used by the staircases (at least 1).

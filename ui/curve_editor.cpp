@@ -31,27 +31,27 @@ std::vector<ImVec2> outline(const ClassFunction& f, const CurveFrame& fr) {
         pts.push_back(ImVec2(fr.x(c), fr.y(w)));
     };
     switch (f.kind) {
-    case ClassFunctionKind::Box:
-        pts.push_back(ImVec2(fr.x(0), fr.y(0)));
-        step_to(f.lo, 1);
-        step_to(f.hi, 0);
-        pts.push_back(ImVec2(fr.x(1), fr.y(0)));
-        break;
-    case ClassFunctionKind::Staircase:
-        pts.push_back(ImVec2(fr.x(0), fr.y(0)));
-        for (const auto& p : f.points) step_to(p.c, p.w);
-        pts.push_back(ImVec2(fr.x(1), pts.back().y));
-        break;
-    case ClassFunctionKind::Linear:
-        pts.push_back(ImVec2(fr.x(0), fr.y(f(0.0))));
-        for (const auto& p : f.points) pts.push_back(ImVec2(fr.x(p.c), fr.y(p.w)));
-        pts.push_back(ImVec2(fr.x(1), fr.y(f(1.0))));
-        break;
-    default:
-        for (int k = 0; k <= kSmoothSamples; ++k) {
-            double c = double(k) / kSmoothSamples;
-            pts.push_back(ImVec2(fr.x(c), fr.y(f(std::min(c, 1.0 - 1e-12)))));
-        }
+        case ClassFunctionKind::Box:
+            pts.push_back(ImVec2(fr.x(0), fr.y(0)));
+            step_to(f.lo, 1);
+            step_to(f.hi, 0);
+            pts.push_back(ImVec2(fr.x(1), fr.y(0)));
+            break;
+        case ClassFunctionKind::Staircase:
+            pts.push_back(ImVec2(fr.x(0), fr.y(0)));
+            for (const auto& p : f.points) step_to(p.c, p.w);
+            pts.push_back(ImVec2(fr.x(1), pts.back().y));
+            break;
+        case ClassFunctionKind::Linear:
+            pts.push_back(ImVec2(fr.x(0), fr.y(f(0.0))));
+            for (const auto& p : f.points) pts.push_back(ImVec2(fr.x(p.c), fr.y(p.w)));
+            pts.push_back(ImVec2(fr.x(1), fr.y(f(1.0))));
+            break;
+        default:
+            for (int k = 0; k <= kSmoothSamples; ++k) {
+                double c = double(k) / kSmoothSamples;
+                pts.push_back(ImVec2(fr.x(c), fr.y(f(std::min(c, 1.0 - 1e-12)))));
+            }
     }
     return pts;
 }
@@ -85,8 +85,9 @@ bool same_handles(const std::vector<CurveHandle>& a, const std::vector<CurveHand
 
 }  // namespace
 
-bool curve_editor(const char* id, CurveEditorState& state, ClassFunction& f, std::size_t point_count,
-                  ImVec2 size, Rgb color, LayoutProbe* probe, const std::string& probe_name) {
+bool curve_editor(const char* id, CurveEditorState& state, ClassFunction& f,
+                  std::size_t point_count, ImVec2 size, Rgb color, LayoutProbe* probe,
+                  const std::string& probe_name) {
     ImGui::PushID(id);
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -96,7 +97,8 @@ bool curve_editor(const char* id, CurveEditorState& state, ClassFunction& f, std
     fr.p0 = ImVec2(origin.x + font * 2.2f, origin.y + font * 0.6f);
     fr.p1 = ImVec2(origin.x + size.x - font * 0.8f, origin.y + size.y - font * 1.5f);
 
-    ImGui::InvisibleButton("##curve", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+    ImGui::InvisibleButton("##curve", size,
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
     const bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
     const ImVec2 mouse = ImGui::GetIO().MousePos;
 
@@ -118,7 +120,8 @@ bool curve_editor(const char* id, CurveEditorState& state, ClassFunction& f, std
         state.grab_dy = fr.y(handles[nearest].w) - mouse.y;
         ++state.gesture;
     }
-    if (state.dragging >= 0 && (!active || !ImGui::IsMouseDown(ImGuiMouseButton_Left))) state.dragging = -1;
+    if (state.dragging >= 0 && (!active || !ImGui::IsMouseDown(ImGuiMouseButton_Left)))
+        state.dragging = -1;
     if (state.dragging >= 0 && state.dragging < int(handles.size())) {
         const float hx = mouse.x + state.grab_dx, hy = mouse.y + state.grab_dy;
         double c = std::clamp(fr.c_of(hx), 0.0, 1.0);
@@ -126,11 +129,13 @@ bool curve_editor(const char* id, CurveEditorState& state, ClassFunction& f, std
         if (hy <= fr.y(1) + kSnapPixels) w = 1.0;
         if (hy >= fr.y(0) - kSnapPixels) w = 0.0;
         const std::vector<CurveHandle> before = handles;
-        move_handle(f, state.dragging, c, before[state.dragging].moves_w ? w : before[state.dragging].w);
+        move_handle(f, state.dragging, c,
+                    before[state.dragging].moves_w ? w : before[state.dragging].w);
         handles = curve_handles(f);
         changed = !same_handles(before, handles);
     } else if (hovered && nearest < 0 && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
-        double c = std::clamp(fr.c_of(mouse.x), 0.0, 1.0), w = std::clamp(fr.w_of(mouse.y), 0.0, 1.0);
+        double c = std::clamp(fr.c_of(mouse.x), 0.0, 1.0),
+               w = std::clamp(fr.w_of(mouse.y), 0.0, 1.0);
         if (insert_control_point(f, c, w) >= 0) {
             changed = true;
             ++state.gesture;
@@ -146,14 +151,16 @@ bool curve_editor(const char* id, CurveEditorState& state, ClassFunction& f, std
     }
 
     // Drawing: background, axes, area under the curve, the curve, the handles.
-    draw->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), theme_u32(ThemeColor::Canvas), 4.0f);
+    draw->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y),
+                        theme_u32(ThemeColor::Canvas), 4.0f);
     draw_axes(draw, fr, point_count);
     const ImU32 line = ImGui::ColorConvertFloat4ToU32(ImVec4(color.r, color.g, color.b, 1.0f));
     const ImU32 fill = ImGui::ColorConvertFloat4ToU32(ImVec4(color.r, color.g, color.b, 0.16f));
     std::vector<ImVec2> pts = outline(f, fr);
     for (std::size_t k = 0; k + 1 < pts.size(); ++k)
         if (pts[k + 1].x > pts[k].x)
-            draw->AddQuadFilled(pts[k], pts[k + 1], ImVec2(pts[k + 1].x, fr.y(0)), ImVec2(pts[k].x, fr.y(0)), fill);
+            draw->AddQuadFilled(pts[k], pts[k + 1], ImVec2(pts[k + 1].x, fr.y(0)),
+                                ImVec2(pts[k].x, fr.y(0)), fill);
     draw->AddPolyline(pts.data(), int(pts.size()), line, 0, 2.0f);
     draw->AddRect(fr.p0, fr.p1, theme_u32(ThemeColor::Grid, 0.9f));
 
@@ -162,23 +169,29 @@ bool curve_editor(const char* id, CurveEditorState& state, ClassFunction& f, std
         ImVec2 p(fr.x(handles[k].c), fr.y(handles[k].w));
         bool on = k == lit;
         if (handles[k].moves_w) {
-            draw->AddCircleFilled(p, kHandleRadius + (on ? 1.5f : 0.0f), on ? IM_COL32(255, 255, 255, 255) : line, 16);
-            draw->AddCircle(p, kHandleRadius + (on ? 1.5f : 0.0f), IM_COL32(20, 20, 24, 255), 16, 1.5f);
+            draw->AddCircleFilled(p, kHandleRadius + (on ? 1.5f : 0.0f),
+                                  on ? IM_COL32(255, 255, 255, 255) : line, 16);
+            draw->AddCircle(p, kHandleRadius + (on ? 1.5f : 0.0f), IM_COL32(20, 20, 24, 255), 16,
+                            1.5f);
         } else {
             ImVec2 a(p.x - 4, p.y - 9), b(p.x + 4, p.y + 9);
             draw->AddRectFilled(a, b, on ? IM_COL32(255, 255, 255, 255) : line, 2.0f);
             draw->AddRect(a, b, IM_COL32(20, 20, 24, 255), 2.0f, 0, 1.5f);
         }
-        if (probe) probe->record(probe_name + ".handle." + std::to_string(k), ImVec2(p.x - 3, p.y - 3), ImVec2(p.x + 3, p.y + 3));
+        if (probe)
+            probe->record(probe_name + ".handle." + std::to_string(k), ImVec2(p.x - 3, p.y - 3),
+                          ImVec2(p.x + 3, p.y + 3));
     }
     if (probe) probe->record(probe_name + ".area", fr.p0, fr.p1);
 
     if (lit >= 0 && lit < int(handles.size())) {
         const CurveHandle& h = handles[lit];
         ImGui::BeginTooltip();
-        ImGui::Text("c = %.4f  (point %zu of %zu)", h.c, std::size_t(h.c * double(point_count)), point_count);
+        ImGui::Text("c = %.4f  (point %zu of %zu)", h.c, std::size_t(h.c * double(point_count)),
+                    point_count);
         if (h.moves_w) ImGui::Text("w = %.4f", h.w);
-        ImGui::TextDisabled(handles[lit].moves_w ? "drag to move, right-click to remove" : "drag to move the edge");
+        ImGui::TextDisabled(handles[lit].moves_w ? "drag to move, right-click to remove"
+                                                 : "drag to move the edge");
         ImGui::EndTooltip();
     }
     ImGui::PopID();

@@ -1,8 +1,8 @@
 #pragma once
+#include <imgui.h>
+
 #include <cstddef>
 #include <string>
-
-#include <imgui.h>
 
 #include "core/class_function.h"
 #include "ui/layout_probe.h"
@@ -12,8 +12,8 @@ namespace fsot::ui {
 
 // What the curve widget remembers between frames (owned by the panel's state, never static).
 struct CurveEditorState {
-    int dragging = -1;  // handle under the mouse button, or -1
-    int gesture = 0;    // counts drags, so that each drag becomes one undo entry
+    int dragging = -1;               // handle under the mouse button, or -1
+    int gesture = 0;                 // counts drags, so that each drag becomes one undo entry
     float grab_dx = 0, grab_dy = 0;  // handle minus mouse at the press: a click moves nothing
 };
 
@@ -24,7 +24,8 @@ struct CurveEditorState {
 //
 // `probe`, when given, receives the screen rectangles "<probe_name>.area" and
 // "<probe_name>.handle.<k>" for tests that drive the window.
-bool curve_editor(const char* id, CurveEditorState& state, ClassFunction& f, std::size_t point_count,
-                  ImVec2 size, Rgb color, LayoutProbe* probe = nullptr, const std::string& probe_name = "");
+bool curve_editor(const char* id, CurveEditorState& state, ClassFunction& f,
+                  std::size_t point_count, ImVec2 size, Rgb color, LayoutProbe* probe = nullptr,
+                  const std::string& probe_name = "");
 
 }  // namespace fsot::ui

@@ -14,18 +14,23 @@ constexpr ClassFunctionKind kIndexKinds[] = {ClassFunctionKind::Box, ClassFuncti
                                              ClassFunctionKind::Linear, ClassFunctionKind::Smooth};
 const char* kind_label(ClassFunctionKind k) {
     switch (k) {
-    case ClassFunctionKind::Box: return "Box";
-    case ClassFunctionKind::Staircase: return "Staircase";
-    case ClassFunctionKind::Linear: return "Linear";
-    case ClassFunctionKind::Smooth: return "Smooth (monotone cubic)";
-    default: return to_string(k);
+        case ClassFunctionKind::Box:
+            return "Box";
+        case ClassFunctionKind::Staircase:
+            return "Staircase";
+        case ClassFunctionKind::Linear:
+            return "Linear";
+        case ClassFunctionKind::Smooth:
+            return "Smooth (monotone cubic)";
+        default:
+            return to_string(k);
     }
 }
 
 // Sends `f` as class t's new function if the loader's validation accepts it; otherwise keeps
 // it as the draft with the reason.
-void submit(ClassPanelState& state, const Scene& scene, int t, const ClassFunction& f, const char* what,
-            const std::string& gesture, CommandQueue& commands) {
+void submit(ClassPanelState& state, const Scene& scene, int t, const ClassFunction& f,
+            const char* what, const std::string& gesture, CommandQueue& commands) {
     try {
         f.validate("classes[" + std::to_string(t) + "].function");
     } catch (const Error& e) {
@@ -63,7 +68,8 @@ void subclass_summary(ClassPanelState& state, const Scene& scene, const ClassFun
     std::string line;
     char buf[64];
     for (const auto& s : state.sizes) {
-        std::snprintf(buf, sizeof buf, "%sz=%.3g: %zu", line.empty() ? "" : "   ", s.threshold, s.size);
+        std::snprintf(buf, sizeof buf, "%sz=%.3g: %zu", line.empty() ? "" : "   ", s.threshold,
+                      s.size);
         line += buf;
     }
     ImGui::PushTextWrapPos(0);
@@ -71,8 +77,8 @@ void subclass_summary(ClassPanelState& state, const Scene& scene, const ClassFun
     ImGui::PopTextWrapPos();
 }
 
-void pixel_kernel_editor(ClassPanelState& state, const Scene& scene, int t, const ClassFunction& current,
-                         CommandQueue& commands) {
+void pixel_kernel_editor(ClassPanelState& state, const Scene& scene, int t,
+                         const ClassFunction& current, CommandQueue& commands) {
     const float label_w = ImGui::GetFontSize() * 7.5f;
     ClassFunction f = current;
     bool changed = false;
@@ -81,7 +87,8 @@ void pixel_kernel_editor(ClassPanelState& state, const Scene& scene, int t, cons
     if (f.kind != ClassFunctionKind::PixelBox) {
         row_label("Sigma (px)", label_w);
         float sigma = float(f.sigma);
-        if (ImGui::DragFloat("##sigma", &sigma, 0.01f, 0.1f, 16.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp)) {
+        if (ImGui::DragFloat("##sigma", &sigma, 0.01f, 0.1f, 16.0f, "%.2f",
+                             ImGuiSliderFlags_AlwaysClamp)) {
             f.sigma = sigma;
             changed = true;
         }
@@ -90,7 +97,8 @@ void pixel_kernel_editor(ClassPanelState& state, const Scene& scene, int t, cons
     if (f.kind == ClassFunctionKind::PixelGaussianPerceptual) {
         row_label("Perceptual sigma", label_w);
         float ps = float(f.perceptual_sigma);
-        if (ImGui::DragFloat("##psigma", &ps, 0.01f, 0.1f, 16.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp)) {
+        if (ImGui::DragFloat("##psigma", &ps, 0.01f, 0.1f, 16.0f, "%.2f",
+                             ImGuiSliderFlags_AlwaysClamp)) {
             f.perceptual_sigma = ps;
             changed = true;
         }
@@ -103,7 +111,9 @@ void pixel_kernel_editor(ClassPanelState& state, const Scene& scene, int t, cons
         changed = true;
     }
     if (ImGui::IsItemActivated()) ++state.gesture;
-    if (changed) submit(state, scene, t, f, "pixel kernel", "kernel." + std::to_string(state.gesture), commands);
+    if (changed)
+        submit(state, scene, t, f, "pixel kernel", "kernel." + std::to_string(state.gesture),
+               commands);
 }
 
 void presets_popup(ClassPanelState& state, const Scene& scene, int t, CommandQueue& commands) {
@@ -116,7 +126,8 @@ void presets_popup(ClassPanelState& state, const Scene& scene, int t, CommandQue
                           CurvePreset::StaircaseEqual, CurvePreset::StaircasePowerOf2}) {
         if (ImGui::Selectable(to_string(p))) {
             ++state.gesture;
-            submit(state, scene, t, make_curve_preset(p, state.preset_steps), "function preset", "", commands);
+            submit(state, scene, t, make_curve_preset(p, state.preset_steps), "function preset", "",
+                   commands);
         }
     }
     ImGui::EndPopup();
@@ -124,7 +135,8 @@ void presets_popup(ClassPanelState& state, const Scene& scene, int t, CommandQue
 
 }  // namespace
 
-void function_editor(ClassPanelState& state, const Scene& scene, int t, CommandQueue& commands, LayoutProbe* probe) {
+void function_editor(ClassPanelState& state, const Scene& scene, int t, CommandQueue& commands,
+                     LayoutProbe* probe) {
     const ClassSpec& spec = scene.classes[t];
     if (state.has_draft && state.draft_class != t) state.has_draft = false;
     if (is_pixel_kernel(spec.function.kind)) {
@@ -150,14 +162,18 @@ void function_editor(ClassPanelState& state, const Scene& scene, int t, CommandQ
         ClassFunction edited = f;
         if (curve_editor("##curve", state.curve, edited, scene.points.count, ImVec2(-1, height),
                          class_color(spec.name, t), probe, "curve." + std::to_string(t)))
-            submit(state, scene, t, edited, "edit curve", "curve." + std::to_string(state.curve.gesture), commands);
+            submit(state, scene, t, edited, "edit curve",
+                   "curve." + std::to_string(state.curve.gesture), commands);
         ImGui::PushTextWrapPos(0);
-        ImGui::TextDisabled(is_curve(f.kind) ? "Drag a point to move it; double-click to add one, right-click to remove one."
-                                             : "Drag the box's edges.");
+        ImGui::TextDisabled(
+            is_curve(f.kind)
+                ? "Drag a point to move it; double-click to add one, right-click to remove one."
+                : "Drag the box's edges.");
         ImGui::PopTextWrapPos();
         if (state.has_draft) {
             ImGui::PushTextWrapPos(0);
-            ImGui::TextColored(theme_vec4(ThemeColor::Warning), "Not applied: %s", state.draft_error.c_str());
+            ImGui::TextColored(theme_vec4(ThemeColor::Warning), "Not applied: %s",
+                               state.draft_error.c_str());
             ImGui::PopTextWrapPos();
             if (ImGui::SmallButton("Normalise (max = 1)")) {
                 ClassFunction g = state.draft;

@@ -9,7 +9,7 @@ namespace fsot::ui {
 // current context; destroyed with the owner.
 template <class Kind>
 class GlObject {
-public:
+  public:
     GlObject() = default;
     static GlObject create() {
         GlObject o;
@@ -35,7 +35,7 @@ public:
         id_ = 0;
     }
 
-private:
+  private:
     GLuint id_ = 0;
 };
 

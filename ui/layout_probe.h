@@ -1,8 +1,8 @@
 #pragma once
+#include <imgui.h>
+
 #include <map>
 #include <string>
-
-#include <imgui.h>
 
 namespace fsot::ui {
 
@@ -10,15 +10,17 @@ namespace fsot::ui {
 // UI is built. The app writes them to a file in --test-layout mode so that a test driving the
 // real window with xdotool knows where to click; panels skip recording when given none.
 class LayoutProbe {
-public:
+  public:
     struct Rect {
         float x0, y0, x1, y1;
     };
-    void record(const std::string& name, ImVec2 min, ImVec2 max) { rects_[name] = {min.x, min.y, max.x, max.y}; }
+    void record(const std::string& name, ImVec2 min, ImVec2 max) {
+        rects_[name] = {min.x, min.y, max.x, max.y};
+    }
     void clear() { rects_.clear(); }
     const std::map<std::string, Rect>& rects() const { return rects_; }
 
-private:
+  private:
     std::map<std::string, Rect> rects_;
 };
 

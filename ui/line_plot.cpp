@@ -39,14 +39,18 @@ std::vector<double> linear_ticks(double lo, double hi, int target) {
 void format_value(char* buf, std::size_t size, double v, bool log) {
     if (log) v = std::pow(10.0, v);
     double a = std::abs(v);
-    if (a != 0 && (a < 1e-2 || a >= 1e5)) std::snprintf(buf, size, "%.0e", v);
-    else if (a >= 100 || v == std::round(v)) std::snprintf(buf, size, "%.0f", v);
-    else std::snprintf(buf, size, "%.2g", v);
+    if (a != 0 && (a < 1e-2 || a >= 1e5))
+        std::snprintf(buf, size, "%.0e", v);
+    else if (a >= 100 || v == std::round(v))
+        std::snprintf(buf, size, "%.0f", v);
+    else
+        std::snprintf(buf, size, "%.2g", v);
 }
 
 }  // namespace
 
-void line_plot(const char* id, const std::vector<PlotSeries>& series, const PlotAxes& axes, ImVec2 size) {
+void line_plot(const char* id, const std::vector<PlotSeries>& series, const PlotAxes& axes,
+               ImVec2 size) {
     ImGui::PushID(id);
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -55,8 +59,10 @@ void line_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
     const bool hovered = ImGui::IsItemHovered();
     const float font = ImGui::GetFontSize();
     const float left = font * 3.0f, bottom = font * 1.5f, top = font * 0.5f, right = font * 0.6f;
-    const ImVec2 p0(origin.x + left, origin.y + top), p1(origin.x + size.x - right, origin.y + size.y - bottom);
-    draw->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y), theme_u32(ThemeColor::Canvas), 4.0f);
+    const ImVec2 p0(origin.x + left, origin.y + top),
+        p1(origin.x + size.x - right, origin.y + size.y - bottom);
+    draw->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y),
+                        theme_u32(ThemeColor::Canvas), 4.0f);
 
     Range xr, yr;
     for (const auto& s : series)
@@ -75,8 +81,14 @@ void line_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
         ImGui::PopID();
         return;
     }
-    if (xr.hi - xr.lo < 1e-12) { xr.lo -= 0.5; xr.hi += 0.5; }
-    if (yr.hi - yr.lo < 1e-12) { yr.lo -= 0.5; yr.hi += 0.5; }
+    if (xr.hi - xr.lo < 1e-12) {
+        xr.lo -= 0.5;
+        xr.hi += 0.5;
+    }
+    if (yr.hi - yr.lo < 1e-12) {
+        yr.lo -= 0.5;
+        yr.hi += 0.5;
+    }
     const double pad = (yr.hi - yr.lo) * 0.06;
     yr.lo -= pad;
     yr.hi += pad;
@@ -90,7 +102,8 @@ void line_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
         if (!log) return linear_ticks(r.lo, r.hi, target);
         std::vector<double> t;
         if (r.hi - r.lo >= 2.0) {
-            for (double d = std::ceil(r.lo); d <= r.hi; d += std::max(1.0, std::floor((r.hi - r.lo) / target)))
+            for (double d = std::ceil(r.lo); d <= r.hi;
+                 d += std::max(1.0, std::floor((r.hi - r.lo) / target)))
                 t.push_back(d);
             return t;
         }
@@ -133,7 +146,8 @@ void line_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
     if (axes.has_reference) {
         float y = sy(to_axis(axes.reference_y, axes.log_y));
         const ImU32 ref = theme_u32(ThemeColor::Reference, 0.8f);
-        for (float x = p0.x; x < p1.x; x += 8) draw->AddLine(ImVec2(x, y), ImVec2(std::min(x + 4, p1.x), y), ref);
+        for (float x = p0.x; x < p1.x; x += 8)
+            draw->AddLine(ImVec2(x, y), ImVec2(std::min(x + 4, p1.x), y), ref);
         if (axes.reference_label[0]) {
             ImVec2 ts = ImGui::CalcTextSize(axes.reference_label);
             // Left of the plot: spectra rise there, so the label stays clear of the curve.

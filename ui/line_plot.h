@@ -1,8 +1,8 @@
 #pragma once
+#include <imgui.h>
+
 #include <string>
 #include <vector>
-
-#include <imgui.h>
 
 namespace fsot::ui {
 
@@ -26,6 +26,7 @@ struct PlotAxes {
 // A small 2D line plot drawn with the window's draw list: frame, grid with tick labels, the
 // series, an optional reference line, and the values under the cursor in a tooltip. Axis
 // ranges follow the data. Nothing to keep between frames.
-void line_plot(const char* id, const std::vector<PlotSeries>& series, const PlotAxes& axes, ImVec2 size);
+void line_plot(const char* id, const std::vector<PlotSeries>& series, const PlotAxes& axes,
+               ImVec2 size);
 
 }  // namespace fsot::ui

@@ -12,12 +12,18 @@ struct Key {
     const char* action;
 };
 constexpr Key kKeys[] = {
-    {"Space", "play / pause"},          {"S", "one iteration (when paused)"},
-    {"R", "reset to white noise"},      {"T", "toggle the 3x3 tiling preview"},
-    {"F", "fit the points view"},       {"Ctrl+Z / Ctrl+Y", "undo / redo a scene edit"},
-    {"Ctrl+O", "open a scene"},         {"Ctrl+S", "save the scene"},
-    {"Ctrl+E", "export the points"},    {"F12", "save a screenshot"},
-    {"F1", "this window"},              {"Ctrl+Q", "quit"},
+    {"Space", "play / pause"},
+    {"S", "one iteration (when paused)"},
+    {"R", "reset to white noise"},
+    {"T", "toggle the 3x3 tiling preview"},
+    {"F", "fit the points view"},
+    {"Ctrl+Z / Ctrl+Y", "undo / redo a scene edit"},
+    {"Ctrl+O", "open a scene"},
+    {"Ctrl+S", "save the scene"},
+    {"Ctrl+E", "export the points"},
+    {"F12", "save a screenshot"},
+    {"F1", "this window"},
+    {"Ctrl+Q", "quit"},
     {"Mouse wheel", "zoom the points view about the cursor"},
     {"Drag", "pan the points view; move curve control points"},
     {"Double-click", "fit the view; add a control point on a curve"},
@@ -27,20 +33,25 @@ constexpr Key kKeys[] = {
 void file_menu(const MenuBarInfo& info, CommandQueue& commands, PathPrompt& prompt) {
     if (!ImGui::BeginMenu("File")) return;
     if (ImGui::MenuItem("Open scene...", "Ctrl+O"))
-        request_path(prompt, "Open a scene file", info.scene_path, "JSON, as written by fsot and fsot-studio",
+        request_path(prompt, "Open a scene file", info.scene_path,
+                     "JSON, as written by fsot and fsot-studio",
                      [](const std::string& p) { return Command(OpenScene{p}); });
     if (ImGui::MenuItem("Save scene", "Ctrl+S")) commands.push(SaveScene{""});
     if (ImGui::MenuItem("Save scene as..."))
-        request_path(prompt, "Save the scene as", info.scene_path.empty() ? info.save_path : info.scene_path, "",
+        request_path(prompt, "Save the scene as",
+                     info.scene_path.empty() ? info.save_path : info.scene_path, "",
                      [](const std::string& p) { return Command(SaveScene{p}); });
     ImGui::Separator();
     const int t = info.selected_class;
     if (ImGui::MenuItem(("Target image for '" + info.selected_class_name + "'...").c_str()))
         request_path(prompt, "Target image for class '" + info.selected_class_name + "'", "",
                      "PNG, JPEG, EXR, PGM/PPM, PFM (or drop the file on the window)",
-                     [t](const std::string& p) { return Command(SetTargetImage{t, p}); });
+                     [t](const std::string& p) {
+                         return Command(SetTargetImage{t, p});
+                     });
     if (ImGui::MenuItem("Export points...", "Ctrl+E"))
-        request_path(prompt, "Export the points", "out/points.txt", ".txt, .csv, .npy or .bin (from the extension)",
+        request_path(prompt, "Export the points", "out/points.txt",
+                     ".txt, .csv, .npy or .bin (from the extension)",
                      [](const std::string& p) { return Command(ExportPoints{p}); });
     if (ImGui::MenuItem("Save screenshot...", "F12"))
         request_path(prompt, "Save a screenshot of the window", "out/screenshot.png", "PNG",
@@ -52,13 +63,15 @@ void file_menu(const MenuBarInfo& info, CommandQueue& commands, PathPrompt& prom
 
 }  // namespace
 
-void menu_bar(MenuBarState& state, const MenuBarInfo& info, PointsViewState& view, StatusBarState& status,
-              CommandQueue& commands, PathPrompt& prompt) {
+void menu_bar(MenuBarState& state, const MenuBarInfo& info, PointsViewState& view,
+              StatusBarState& status, CommandQueue& commands, PathPrompt& prompt) {
     if (!ImGui::BeginMainMenuBar()) return;
     file_menu(info, commands, prompt);
     if (ImGui::BeginMenu("Edit")) {
-        if (ImGui::MenuItem(("Undo " + info.undo_label).c_str(), "Ctrl+Z", false, info.can_undo)) commands.push(Undo{});
-        if (ImGui::MenuItem(("Redo " + info.redo_label).c_str(), "Ctrl+Y", false, info.can_redo)) commands.push(Redo{});
+        if (ImGui::MenuItem(("Undo " + info.undo_label).c_str(), "Ctrl+Z", false, info.can_undo))
+            commands.push(Undo{});
+        if (ImGui::MenuItem(("Redo " + info.redo_label).c_str(), "Ctrl+Y", false, info.can_redo))
+            commands.push(Redo{});
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Presets")) {
@@ -93,7 +106,8 @@ void menu_bar(MenuBarState& state, const MenuBarInfo& info, PointsViewState& vie
 
 void keys_window(MenuBarState& state) {
     if (!state.show_keys) return;
-    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
+                            ImVec2(0.5f, 0.5f));
     if (ImGui::Begin("Keys and mouse", &state.show_keys,
                      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
         if (ImGui::BeginTable("##keys", 2, ImGuiTableFlags_RowBg)) {

@@ -15,14 +15,14 @@ struct Notice {
 };
 
 class NoticeLog {
-public:
+  public:
     void add(Notice::Level level, std::string text, double time);
     const std::vector<Notice>& all() const { return notices_; }
     const Notice* latest() const { return notices_.empty() ? nullptr : &notices_.back(); }
     std::uint64_t count() const { return total_; }  // increases with every notice
     std::uint64_t errors() const { return errors_; }
 
-private:
+  private:
     std::vector<Notice> notices_;
     std::uint64_t total_ = 0, errors_ = 0;
 };

@@ -23,7 +23,9 @@ void draw_path_prompt(PathPrompt& prompt, CommandQueue& commands) {
     ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Always);
     const ImVec2 center = ImGui::GetMainViewport()->GetCenter();
     ImGui::SetNextWindowPos(center, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    if (!ImGui::BeginPopupModal(popup, nullptr, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize)) return;
+    if (!ImGui::BeginPopupModal(popup, nullptr,
+                                ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize))
+        return;
     ImGui::TextUnformatted(prompt.title.c_str());
     if (!prompt.hint.empty()) ImGui::TextDisabled("%s", prompt.hint.c_str());
     ImGui::Spacing();
@@ -32,10 +34,12 @@ void draw_path_prompt(PathPrompt& prompt, CommandQueue& commands) {
     bool confirm = ImGui::InputText("##path", &prompt.path, ImGuiInputTextFlags_EnterReturnsTrue);
     ImGui::Spacing();
     const float w = 90;
-    ImGui::SetCursorPosX(ImGui::GetWindowWidth() - 2 * w - ImGui::GetStyle().ItemSpacing.x - ImGui::GetStyle().WindowPadding.x);
+    ImGui::SetCursorPosX(ImGui::GetWindowWidth() - 2 * w - ImGui::GetStyle().ItemSpacing.x -
+                         ImGui::GetStyle().WindowPadding.x);
     confirm |= ImGui::Button("OK", ImVec2(w, 0));
     ImGui::SameLine();
-    bool cancel = ImGui::Button("Cancel", ImVec2(w, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+    bool cancel = ImGui::Button("Cancel", ImVec2(w, 0)) ||
+                  ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
     if (confirm && !prompt.path.empty() && prompt.make) {
         commands.push(prompt.make(prompt.path));
         ImGui::CloseCurrentPopup();

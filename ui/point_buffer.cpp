@@ -12,7 +12,8 @@ void PointBuffer::resize(std::size_t count) {
     glBindBuffer(GL_ARRAY_BUFFER, positions_.id());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(count * 2 * sizeof(float)), nullptr, GL_STREAM_DRAW);
     glBindBuffer(GL_ARRAY_BUFFER, colors_.id());
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(count * sizeof(std::uint32_t)), nullptr, GL_DYNAMIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(count * sizeof(std::uint32_t)), nullptr,
+                 GL_DYNAMIC_DRAW);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
@@ -37,7 +38,8 @@ void PointBuffer::upload_colors(const std::vector<std::uint32_t>& rgba) {
         throw Error("point colours: " + std::to_string(rgba.size()) + " colours for " +
                     std::to_string(count_) + " points");
     glBindBuffer(GL_ARRAY_BUFFER, colors_.id());
-    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(rgba.size() * sizeof(std::uint32_t)), rgba.data());
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(rgba.size() * sizeof(std::uint32_t)),
+                    rgba.data());
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 

@@ -21,7 +21,7 @@ namespace fsot::ui {
 // it before the renderer draws: a buffer left mapped while GL reads it is undefined
 // behaviour. The renderer cannot tell which path filled the buffer.
 class PointBuffer {
-public:
+  public:
     PointBuffer();
 
     // Sizes both buffers for `count` points (contents undefined until written).
@@ -34,7 +34,7 @@ public:
     GLuint color_buffer() const { return colors_.id(); }
     std::size_t count() const { return count_; }
 
-private:
+  private:
     GlBuffer positions_, colors_;
     std::size_t count_ = 0;
     std::vector<float> staging_;  // reused between uploads

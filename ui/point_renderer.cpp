@@ -54,8 +54,9 @@ PointRenderer::PointRenderer()
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void PointRenderer::draw(const GlViewport& viewport, const GlViewport& scissor, const ViewMapping& mapping,
-                         const PointBuffer& points, const PointDrawStyle& style) {
+void PointRenderer::draw(const GlViewport& viewport, const GlViewport& scissor,
+                         const ViewMapping& mapping, const PointBuffer& points,
+                         const PointDrawStyle& style) {
     glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
     clear_backgrounds(viewport, scissor, mapping, style.tiled);
     glEnable(GL_SCISSOR_TEST);

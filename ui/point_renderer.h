@@ -9,8 +9,8 @@ namespace fsot::ui {
 
 struct PointDrawStyle {
     float radius_px = 3.0f;
-    bool tiled = false;             // draw the 3x3 toroidal tiling around the set
-    float outer_tile_alpha = 0.35f; // how strongly the eight copies show
+    bool tiled = false;                      // draw the 3x3 toroidal tiling around the set
+    float outer_tile_alpha = 0.35f;          // how strongly the eight copies show
     const TextureImage* underlay = nullptr;  // target density under the points, or none
     float underlay_opacity = 0.55f;
 };
@@ -26,18 +26,18 @@ struct GlViewport {
 // per tile whatever the point count. Backgrounds are scissored clears, which cost next to
 // nothing even on a software rasterizer (llvmpipe is fill-rate bound).
 class PointRenderer {
-public:
+  public:
     PointRenderer();
     void draw(const GlViewport& viewport, const GlViewport& scissor, const ViewMapping& mapping,
               const PointBuffer& points, const PointDrawStyle& style);
 
-private:
+  private:
     // The canvas (the whole view) and the domain square (with its tiles), as scissored clears.
-    void clear_backgrounds(const GlViewport& viewport, const GlViewport& scissor, const ViewMapping& mapping,
-                           bool tiled);
+    void clear_backgrounds(const GlViewport& viewport, const GlViewport& scissor,
+                           const ViewMapping& mapping, bool tiled);
     void draw_underlay(const ViewMapping& mapping, const PointDrawStyle& style);
-    void draw_points(const GlViewport& viewport, const ViewMapping& mapping, const PointBuffer& points,
-                     const PointDrawStyle& style);
+    void draw_points(const GlViewport& viewport, const ViewMapping& mapping,
+                     const PointBuffer& points, const PointDrawStyle& style);
 
     ShaderProgram point_program_, underlay_program_;
     GlBuffer corners_;

@@ -16,7 +16,8 @@ void toolbar(PointsViewState& state, const Scene& scene, const PointsViewInfo& i
     ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "Size");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(font * 6);
-    ImGui::SliderFloat("##size", &state.size_factor, 0.25f, 3.0f, "%.2fx", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("##size", &state.size_factor, 0.25f, 3.0f, "%.2fx",
+                       ImGuiSliderFlags_Logarithmic);
     ImGui::SameLine();
     if (ImGui::Checkbox("Tile 3x3", &state.tiled)) state.camera = PointViewCamera{};
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("preview the set tiled toroidally (T)");
@@ -28,9 +29,11 @@ void toolbar(PointsViewState& state, const Scene& scene, const PointsViewInfo& i
     if (ImGui::Button("Fit")) state.camera = PointViewCamera{};
     ImGui::SameLine();
     std::string count = info.shown == info.total ? std::to_string(info.total) + " points"
-                                                 : std::to_string(info.shown) + " of " + std::to_string(info.total) + " points";
+                                                 : std::to_string(info.shown) + " of " +
+                                                       std::to_string(info.total) + " points";
     float tw = ImGui::CalcTextSize(count.c_str()).x;
-    ImGui::SetCursorPosX(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - tw));
+    ImGui::SetCursorPosX(
+        std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - tw));
     ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "%s", count.c_str());
 
     PointFilter& f = state.filter;
@@ -55,7 +58,8 @@ void toolbar(PointsViewState& state, const Scene& scene, const PointsViewInfo& i
         ImGui::SetNextItemWidth(font * 6);
         if (ImGui::BeginCombo("##subclass", scene.classes[f.subclass_class].name.c_str())) {
             for (int t = 0; t < int(scene.classes.size()); ++t)
-                if (ImGui::Selectable(scene.classes[t].name.c_str(), t == f.subclass_class)) f.subclass_class = t;
+                if (ImGui::Selectable(scene.classes[t].name.c_str(), t == f.subclass_class))
+                    f.subclass_class = t;
             ImGui::EndCombo();
         }
         ImGui::SameLine();
@@ -67,7 +71,9 @@ void toolbar(PointsViewState& state, const Scene& scene, const PointsViewInfo& i
 
 // Unit-square outline and, when tiled, the tile seams: a handful of lines over the image.
 void overlay(ImDrawList* draw, ImVec2 origin, const ViewMapping& m, bool tiled) {
-    auto px = [&](double x, double y) { return ImVec2(origin.x + float(m.to_pixel_x(x)), origin.y + float(m.to_pixel_y(y))); };
+    auto px = [&](double x, double y) {
+        return ImVec2(origin.x + float(m.to_pixel_x(x)), origin.y + float(m.to_pixel_y(y)));
+    };
     if (tiled)
         for (int k = -1; k <= 2; ++k) {
             draw->AddLine(px(k, -1), px(k, 2), theme_u32(ThemeColor::Grid, 0.5f));
@@ -83,7 +89,8 @@ float point_radius_px(const PointsViewState& state, const ViewMapping& mapping, 
     return std::clamp(float(0.32 * spacing) * state.size_factor, 1.5f, 40.0f);
 }
 
-void points_panel(PointsViewState& state, const Scene& scene, const PointsViewInfo& info, LayoutProbe* probe) {
+void points_panel(PointsViewState& state, const Scene& scene, const PointsViewInfo& info,
+                  LayoutProbe* probe) {
     toolbar(state, scene, info);
     ImVec2 size = ImGui::GetContentRegionAvail();
     size.x = std::max(size.x, 16.0f);
@@ -92,7 +99,8 @@ void points_panel(PointsViewState& state, const Scene& scene, const PointsViewIn
     state.view_height = int(size.y);
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("##view", size,
-                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight | ImGuiButtonFlags_MouseButtonMiddle);
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                               ImGuiButtonFlags_MouseButtonMiddle);
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImVec2 corner(origin.x + size.x, origin.y + size.y);
     state.view_min = origin;
@@ -116,7 +124,8 @@ void points_panel(PointsViewState& state, const Scene& scene, const PointsViewIn
     overlay(draw, origin, map_view(state.camera, w, h, state.tiled), state.tiled);
     draw->PopClipRect();
     const char* hint = "wheel: zoom   drag: pan   double-click: fit";
-    draw->AddText(ImVec2(origin.x + 8, origin.y + size.y - ImGui::GetFontSize() - 6), theme_u32(ThemeColor::TextDim, 0.7f), hint);
+    draw->AddText(ImVec2(origin.x + 8, origin.y + size.y - ImGui::GetFontSize() - 6),
+                  theme_u32(ThemeColor::TextDim, 0.7f), hint);
 }
 
 }  // namespace fsot::ui

@@ -1,7 +1,7 @@
 #pragma once
-#include <cstddef>
-
 #include <imgui.h>
+
+#include <cstddef>
 
 #include "core/scene.h"
 #include "ui/layout_probe.h"
@@ -28,7 +28,7 @@ struct PointsViewInfo {
     ImDrawCallback draw = nullptr;
     void* draw_data = nullptr;
     std::size_t shown = 0, total = 0;
-    bool has_underlay = false;      // some class has an image target
+    bool has_underlay = false;  // some class has an image target
 };
 
 // Sprite radius in pixels: about a third of the mean spacing of n points at this zoom, so
@@ -38,6 +38,7 @@ float point_radius_px(const PointsViewState& state, const ViewMapping& mapping, 
 // The points view: toolbar (size, tiling, underlay, fit; per-class visibility, "only this
 // subclass") above the rendered image; wheel zooms about the cursor, drag pans, double-click
 // fits.
-void points_panel(PointsViewState& state, const Scene& scene, const PointsViewInfo& info, LayoutProbe* probe);
+void points_panel(PointsViewState& state, const Scene& scene, const PointsViewInfo& info,
+                  LayoutProbe* probe);
 
 }  // namespace fsot::ui

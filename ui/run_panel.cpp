@@ -39,9 +39,12 @@ void stats_table(const RunStatus& s) {
     };
     row("Iteration", "%" PRIu64, s.iteration);
     row("Iterations / s", "%.0f", s.running ? s.iterations_per_second : 0.0);
-    if (s.loss_unavailable) row("Error (sliced loss)", "%s", "n/a for pixel classes");
-    else if (s.has_loss) row("Error (sliced loss)", "%.4e", s.loss);
-    else row("Error (sliced loss)", "%s", "measuring...");
+    if (s.loss_unavailable)
+        row("Error (sliced loss)", "%s", "n/a for pixel classes");
+    else if (s.has_loss)
+        row("Error (sliced loss)", "%.4e", s.loss);
+    else
+        row("Error (sliced loss)", "%s", "measuring...");
     row("RMS step", "%.3e", s.displacement);
     row("Points", "%zu", s.points);
     row("Optimizing for", "%.1f s", s.optimize_seconds);
@@ -49,8 +52,10 @@ void stats_table(const RunStatus& s) {
     ImGui::TableSetColumnIndex(0);
     ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "Backend");
     ImGui::TableSetColumnIndex(1);
-    if (s.has_optimizer) ImGui::TextUnformatted(s.backend.c_str());
-    else ImGui::TextColored(theme_vec4(ThemeColor::Warning), "none (see the status bar)");
+    if (s.has_optimizer)
+        ImGui::TextUnformatted(s.backend.c_str());
+    else
+        ImGui::TextColored(theme_vec4(ThemeColor::Warning), "none (see the status bar)");
     ImGui::EndTable();
 }
 
@@ -102,7 +107,8 @@ void settings(RunPanelState& state, const Scene& scene, CommandQueue& commands) 
     }
     row_label("Seed", label_w);
     int seed = int(o.seed & 0x7fffffff);
-    if (ImGui::InputInt("##seed", &seed, 1, 100, ImGuiInputTextFlags_EnterReturnsTrue) && seed >= 0) {
+    if (ImGui::InputInt("##seed", &seed, 1, 100, ImGuiInputTextFlags_EnterReturnsTrue) &&
+        seed >= 0) {
         o.seed = std::uint64_t(seed);
         changed = true;
         gesture.clear();
@@ -112,15 +118,18 @@ void settings(RunPanelState& state, const Scene& scene, CommandQueue& commands) 
 
 }  // namespace
 
-void run_panel(RunPanelState& state, const RunStatus& status, const Scene& scene, CommandQueue& commands) {
+void run_panel(RunPanelState& state, const RunStatus& status, const Scene& scene,
+               CommandQueue& commands) {
     transport_row(status, commands);
     ImGui::Spacing();
     float budget = float(status.budget_ms);
     ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 7.0f);
-    if (ImGui::SliderFloat("Budget / frame", &budget, 1.0f, 60.0f, "%.0f ms")) commands.push(SetStepBudget{budget});
-    help_marker("Optimizer time granted per UI frame. The optimizer runs on its own thread, so the "
-                "window stays responsive; a larger budget converges faster, a smaller one leaves "
-                "more CPU for drawing.");
+    if (ImGui::SliderFloat("Budget / frame", &budget, 1.0f, 60.0f, "%.0f ms"))
+        commands.push(SetStepBudget{budget});
+    help_marker(
+        "Optimizer time granted per UI frame. The optimizer runs on its own thread, so the "
+        "window stays responsive; a larger budget converges faster, a smaller one leaves "
+        "more CPU for drawing.");
     ImGui::Spacing();
     stats_table(status);
     ImGui::Spacing();

@@ -11,6 +11,7 @@ struct RunPanelState {
 
 // Play, pause, single step, reset, reseed; the per-frame step budget; iteration count,
 // iterations per second and the current error; the scene's optimizer settings.
-void run_panel(RunPanelState& state, const RunStatus& status, const Scene& scene, CommandQueue& commands);
+void run_panel(RunPanelState& state, const RunStatus& status, const Scene& scene,
+               CommandQueue& commands);
 
 }  // namespace fsot::ui

@@ -14,8 +14,9 @@ struct RunStatus {
     double iterations_per_second = 0;
     double displacement = 0;  // RMS point displacement of the last iteration
     bool has_loss = false;
-    bool loss_unavailable = false;  // pixel-coordinate scenes: the loss is defined for index classes
-    double loss = 0;          // the sliced loss of paper eq. 7: the error shown
+    bool loss_unavailable =
+        false;        // pixel-coordinate scenes: the loss is defined for index classes
+    double loss = 0;  // the sliced loss of paper eq. 7: the error shown
     double optimize_seconds = 0;
     std::size_t points = 0;
     std::string backend;

@@ -54,7 +54,8 @@ std::string subset_slug(const Scene& scene, const SubsetSpec& subset);
 void reset_sections(SpectraPanelState& state, const Scene& scene);
 
 // Export buttons ask for a path through `prompt`, which pushes ExportSpectrum commands.
-void spectra_panel(SpectraPanelState& state, const Scene& scene, const std::function<SpectrumView(int)>& view_of,
-                   PathPrompt& prompt, LayoutProbe* probe);
+void spectra_panel(SpectraPanelState& state, const Scene& scene,
+                   const std::function<SpectrumView(int)>& view_of, PathPrompt& prompt,
+                   LayoutProbe* probe);
 
 }  // namespace fsot::ui

@@ -13,9 +13,12 @@ namespace {
 
 ImVec4 level_color(Notice::Level level) {
     switch (level) {
-    case Notice::Level::Error: return theme_vec4(ThemeColor::Error);
-    case Notice::Level::Warning: return theme_vec4(ThemeColor::Warning);
-    default: return theme_vec4(ThemeColor::TextDim);
+        case Notice::Level::Error:
+            return theme_vec4(ThemeColor::Error);
+        case Notice::Level::Warning:
+            return theme_vec4(ThemeColor::Warning);
+        default:
+            return theme_vec4(ThemeColor::TextDim);
     }
 }
 
@@ -23,16 +26,20 @@ ImVec4 level_color(Notice::Level level) {
 
 void status_bar(StatusBarState& state, const NoticeLog& notices, const RunStatus& run) {
     char loss[32] = "loss n/a";
-    if (run.has_loss && !run.loss_unavailable) std::snprintf(loss, sizeof loss, "loss %.3e", run.loss);
+    if (run.has_loss && !run.loss_unavailable)
+        std::snprintf(loss, sizeof loss, "loss %.3e", run.loss);
     char right[192];
     std::snprintf(right, sizeof right, "%s   it %" PRIu64 "   %.0f it/s   %s   %.0f fps (%.1f ms)",
-                  run.running ? "running" : "paused", run.iteration, run.running ? run.iterations_per_second : 0.0,
-                  loss, run.frames_per_second, run.frame_ms);
+                  run.running ? "running" : "paused", run.iteration,
+                  run.running ? run.iterations_per_second : 0.0, loss, run.frames_per_second,
+                  run.frame_ms);
     const float right_w = ImGui::CalcTextSize(right).x;
     const float avail = ImGui::GetContentRegionAvail().x;
     if (const Notice* n = notices.latest()) {
         ImGui::PushClipRect(ImGui::GetCursorScreenPos(),
-                            ImVec2(ImGui::GetCursorScreenPos().x + avail - right_w - 24, ImGui::GetCursorScreenPos().y + 100), true);
+                            ImVec2(ImGui::GetCursorScreenPos().x + avail - right_w - 24,
+                                   ImGui::GetCursorScreenPos().y + 100),
+                            true);
         ImGui::TextColored(level_color(n->level), "%s", n->text.c_str());
         ImGui::PopClipRect();
         if (ImGui::IsItemClicked()) state.show_log = true;
@@ -41,19 +48,24 @@ void status_bar(StatusBarState& state, const NoticeLog& notices, const RunStatus
         ImGui::TextDisabled("Ready. Drop a scene (.json) or an image on the window.");
     }
     ImGui::SameLine(std::max(0.0f, avail - right_w + ImGui::GetStyle().WindowPadding.x));
-    ImGui::TextColored(run.running ? theme_vec4(ThemeColor::Success) : theme_vec4(ThemeColor::TextDim), "%s", right);
+    ImGui::TextColored(
+        run.running ? theme_vec4(ThemeColor::Success) : theme_vec4(ThemeColor::TextDim), "%s",
+        right);
 }
 
 void notice_window(StatusBarState& state, const NoticeLog& notices) {
     if (!state.show_log) return;
     ImGui::SetNextWindowSize(ImVec2(640, 320), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_FirstUseEver, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_FirstUseEver,
+                            ImVec2(0.5f, 0.5f));
     if (ImGui::Begin("Log", &state.show_log, ImGuiWindowFlags_NoSavedSettings)) {
         for (const Notice& n : notices.all()) {
             ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "%7.1f s", n.time);
             ImGui::SameLine();
             ImGui::PushTextWrapPos(0);
-            ImGui::TextColored(n.level == Notice::Level::Info ? ImGui::GetStyleColorVec4(ImGuiCol_Text) : level_color(n.level),
+            ImGui::TextColored(n.level == Notice::Level::Info
+                                   ? ImGui::GetStyleColorVec4(ImGuiCol_Text)
+                                   : level_color(n.level),
                                "%s", n.text.c_str());
             ImGui::PopTextWrapPos();
         }

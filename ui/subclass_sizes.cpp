@@ -4,7 +4,8 @@
 
 namespace fsot::ui {
 
-std::vector<SubclassSize> subclass_sizes(const Scene& scene, const ClassFunction& f, int max_levels) {
+std::vector<SubclassSize> subclass_sizes(const Scene& scene, const ClassFunction& f,
+                                         int max_levels) {
     std::vector<SubclassSize> out;
     if (is_pixel_kernel(f.kind) || scene.points.coordinate != ClassCoordinate::Index) return out;
     const std::size_t n = scene.points.count;

@@ -16,6 +16,7 @@ struct SubclassSize {
 
 // Index-coordinate classes only (pixel kernels return an empty list). At most `max_levels`
 // entries, ordered by increasing threshold (decreasing size).
-std::vector<SubclassSize> subclass_sizes(const Scene& scene, const ClassFunction& f, int max_levels = 8);
+std::vector<SubclassSize> subclass_sizes(const Scene& scene, const ClassFunction& f,
+                                         int max_levels = 8);
 
 }  // namespace fsot::ui

@@ -7,7 +7,8 @@
 namespace fsot::ui {
 namespace {
 
-constexpr const char* kChannels = "Luminance\0Red\0Green\0Blue\0Alpha\0Cyan\0Magenta\0Yellow\0Black (K)\0";
+constexpr const char* kChannels =
+    "Luminance\0Red\0Green\0Blue\0Alpha\0Cyan\0Magenta\0Yellow\0Black (K)\0";
 
 // Channel, invert and gamma of an image target; returns true when one changed.
 bool image_options(ClassPanelState& state, TargetSpec& t, float label_w) {
@@ -31,7 +32,8 @@ bool image_options(ClassPanelState& state, TargetSpec& t, float label_w) {
     return changed;
 }
 
-void mixture_editor(ClassPanelState& state, const Scene& scene, int class_index, CommandQueue& commands) {
+void mixture_editor(ClassPanelState& state, const Scene& scene, int class_index,
+                    CommandQueue& commands) {
     Scene edited = scene;
     TargetSpec& target = edited.classes[class_index].target;
     bool changed = false;
@@ -45,7 +47,8 @@ void mixture_editor(ClassPanelState& state, const Scene& scene, int class_index,
         ImGui::SameLine();
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5);
         float w = float(comp.weight);
-        if (ImGui::DragFloat("weight", &w, 0.01f, 0.0f, 100.0f, "%.2f", ImGuiSliderFlags_AlwaysClamp)) {
+        if (ImGui::DragFloat("weight", &w, 0.01f, 0.0f, 100.0f, "%.2f",
+                             ImGuiSliderFlags_AlwaysClamp)) {
             comp.weight = w;
             changed = true;
         }
@@ -60,8 +63,9 @@ void mixture_editor(ClassPanelState& state, const Scene& scene, int class_index,
         }
         if (comp.target.kind == TargetKind::Image) {
             ImGui::SetNextItemWidth(-1);
-            changed |= ImGui::InputTextWithHint("##path", "image path (Enter to apply)", &comp.target.path,
-                                                ImGuiInputTextFlags_EnterReturnsTrue);
+            changed |=
+                ImGui::InputTextWithHint("##path", "image path (Enter to apply)", &comp.target.path,
+                                         ImGuiInputTextFlags_EnterReturnsTrue);
             changed |= image_options(state, comp.target, ImGui::GetFontSize() * 5);
         }
         ImGui::PopID();
@@ -74,17 +78,21 @@ void mixture_editor(ClassPanelState& state, const Scene& scene, int class_index,
         target.components.push_back({1.0, TargetSpec::uniform()});
         changed = true;
     }
-    if (changed) commands.push(EditScene{edited, "mixture target", "mixture." + std::to_string(state.gesture)});
+    if (changed)
+        commands.push(
+            EditScene{edited, "mixture target", "mixture." + std::to_string(state.gesture)});
 }
 
 }  // namespace
 
-void target_editor(ClassPanelState& state, const Scene& scene, int t, CommandQueue& commands, PathPrompt& prompt) {
+void target_editor(ClassPanelState& state, const Scene& scene, int t, CommandQueue& commands,
+                   PathPrompt& prompt) {
     const float label_w = ImGui::GetFontSize() * 5.5f;
     const TargetSpec& current = scene.classes[t].target;
     row_label("Target", label_w);
     int kind = int(current.kind);
-    if (ImGui::Combo("##target", &kind, "Uniform\0Image channel\0Mixture\0") && kind != int(current.kind)) {
+    if (ImGui::Combo("##target", &kind, "Uniform\0Image channel\0Mixture\0") &&
+        kind != int(current.kind)) {
         Scene edited = scene;
         TargetSpec& target = edited.classes[t].target;
         if (kind == int(TargetKind::Uniform)) {
@@ -92,13 +100,17 @@ void target_editor(ClassPanelState& state, const Scene& scene, int t, CommandQue
         } else if (kind == int(TargetKind::Mixture)) {
             TargetSpec mix;
             mix.kind = TargetKind::Mixture;
-            mix.components.push_back({1.0, current.kind == TargetKind::Image ? current : TargetSpec::uniform()});
+            mix.components.push_back(
+                {1.0, current.kind == TargetKind::Image ? current : TargetSpec::uniform()});
             target = mix;
         } else {
             // An image target needs a path: ask for it; SetTargetImage switches the type.
-            request_path(prompt, "Target image for class '" + scene.classes[t].name + "'", state.image_path,
+            request_path(prompt, "Target image for class '" + scene.classes[t].name + "'",
+                         state.image_path,
                          "PNG, JPEG, EXR, PGM/PPM, PFM; relative to the scene file's folder",
-                         [t](const std::string& path) { return Command(SetTargetImage{t, path}); });
+                         [t](const std::string& path) {
+                             return Command(SetTargetImage{t, path});
+                         });
         }
         if (kind != int(TargetKind::Image)) commands.push(EditScene{edited, "target type", ""});
     }
@@ -109,13 +121,14 @@ void target_editor(ClassPanelState& state, const Scene& scene, int t, CommandQue
             state.image_path_class = t;
         }
         row_label("Image", label_w);
-        if (ImGui::InputTextWithHint("##image", "path, or drop an image on the window", &state.image_path,
-                                     ImGuiInputTextFlags_EnterReturnsTrue))
+        if (ImGui::InputTextWithHint("##image", "path, or drop an image on the window",
+                                     &state.image_path, ImGuiInputTextFlags_EnterReturnsTrue))
             commands.push(SetTargetImage{t, state.image_path});
         state.image_path_editing = ImGui::IsItemActive();
         Scene edited = scene;
         if (image_options(state, edited.classes[t].target, label_w))
-            commands.push(EditScene{edited, "image target", "image." + std::to_string(state.gesture)});
+            commands.push(
+                EditScene{edited, "image target", "image." + std::to_string(state.gesture)});
     } else if (current.kind == TargetKind::Mixture) {
         mixture_editor(state, scene, t, commands);
     }

@@ -29,7 +29,8 @@ void zoom_about(PointViewCamera& camera, double px, double py, double factor, do
     camera.center_y = y + (py - before.height / 2) / scale;
 }
 
-void pan_by(PointViewCamera& camera, double dx, double dy, double width, double height, bool tiled) {
+void pan_by(PointViewCamera& camera, double dx, double dy, double width, double height,
+            bool tiled) {
     double scale = map_view(camera, width, height, tiled).scale;
     camera.center_x -= dx / scale;
     camera.center_y += dy / scale;

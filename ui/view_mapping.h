@@ -12,7 +12,7 @@ struct PointViewCamera {
 // The camera resolved for a view of `width` x `height` pixels: domain (x, y), y upwards, to
 // pixel (px, py), py downwards.
 struct ViewMapping {
-    double scale = 1;               // pixels per domain unit
+    double scale = 1;                   // pixels per domain unit
     double origin_x = 0, origin_y = 0;  // pixel of domain point (0, 0)
     double width = 1, height = 1;
 

@@ -27,8 +27,9 @@ void help_marker(const char* text) {
 void color_swatch(Rgb color, float size) {
     ImVec2 p = ImGui::GetCursorScreenPos();
     float pad = (ImGui::GetFrameHeight() - size) / 2;
-    ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(p.x, p.y + pad), ImVec2(p.x + size, p.y + pad + size),
-                                              ImGui::ColorConvertFloat4ToU32(ImVec4(color.r, color.g, color.b, 1)), 3.0f);
+    ImGui::GetWindowDrawList()->AddRectFilled(
+        ImVec2(p.x, p.y + pad), ImVec2(p.x + size, p.y + pad + size),
+        ImGui::ColorConvertFloat4ToU32(ImVec4(color.r, color.g, color.b, 1)), 3.0f);
     ImGui::Dummy(ImVec2(size, ImGui::GetFrameHeight()));
 }
 
@@ -48,16 +49,20 @@ void section_title(const char* title) {
     ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "%s", title);
     ImVec2 p = ImGui::GetCursorScreenPos();
     float w = ImGui::GetContentRegionAvail().x;
-    ImGui::GetWindowDrawList()->AddLine(ImVec2(p.x, p.y - 2), ImVec2(p.x + w, p.y - 2), theme_u32(ThemeColor::Grid, 0.6f));
+    ImGui::GetWindowDrawList()->AddLine(ImVec2(p.x, p.y - 2), ImVec2(p.x + w, p.y - 2),
+                                        theme_u32(ThemeColor::Grid, 0.6f));
     ImGui::Spacing();
 }
 
 std::string compact_count(double v) {
     char buf[32];
     double a = std::abs(v);
-    if (a >= 1e6) std::snprintf(buf, sizeof buf, "%.3gM", v / 1e6);
-    else if (a >= 1e4) std::snprintf(buf, sizeof buf, "%.3gk", v / 1e3);
-    else std::snprintf(buf, sizeof buf, "%.0f", v);
+    if (a >= 1e6)
+        std::snprintf(buf, sizeof buf, "%.3gM", v / 1e6);
+    else if (a >= 1e4)
+        std::snprintf(buf, sizeof buf, "%.3gk", v / 1e3);
+    else
+        std::snprintf(buf, sizeof buf, "%.0f", v);
     return buf;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
-#include <string>
-
 #include <imgui.h>
+
+#include <string>
 
 #include "ui/theme.h"
 

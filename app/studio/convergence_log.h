@@ -10,14 +10,14 @@ namespace fsot::studio {
 // thinned (every other sample dropped when full) so memory and drawing stay bounded while
 // the whole run stays visible.
 class ConvergenceLog {
-public:
+  public:
     // A reset (the iteration count went down) starts a new log.
     void add(std::uint64_t iteration, double seconds, double step);
     void add_loss(std::uint64_t iteration, double seconds, double loss);
     void clear();
     const ui::ConvergenceSeries& series() const { return series_; }
 
-private:
+  private:
     static constexpr std::size_t kCapacity = 4096;
     ui::ConvergenceSeries series_;
     std::uint64_t last_iteration_ = 0, last_loss_iteration_ = 0;

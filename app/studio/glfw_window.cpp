@@ -22,13 +22,17 @@ std::string& last_glfw_error() {
     return message;
 }
 
-void on_glfw_error(int, const char* description) { last_glfw_error() = description ? description : "?"; }
+void on_glfw_error(int, const char* description) {
+    last_glfw_error() = description ? description : "?";
+}
 
 }  // namespace
 
 GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
     glfwSetErrorCallback(on_glfw_error);
-    if (!glfwInit()) throw Error("cannot open a window (no display? set DISPLAY or run under Xvfb): " + last_glfw_error());
+    if (!glfwInit())
+        throw Error("cannot open a window (no display? set DISPLAY or run under Xvfb): " +
+                    last_glfw_error());
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -117,7 +121,9 @@ void GlfwWindow::client_rect(int* x, int* y, int* width, int* height) const {
 
 std::vector<std::string> GlfwWindow::take_dropped_paths() { return std::exchange(dropped_, {}); }
 
-std::vector<GlfwWindow::KeyPress> GlfwWindow::take_key_presses() { return std::exchange(presses_, {}); }
+std::vector<GlfwWindow::KeyPress> GlfwWindow::take_key_presses() {
+    return std::exchange(presses_, {});
+}
 
 void GlfwWindow::on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
     auto* self = static_cast<GlfwWindow*>(glfwGetWindowUserPointer(window));

@@ -10,7 +10,7 @@ namespace fsot::studio {
 // well as real GPUs), Dear ImGui with its GLFW and OpenGL3 backends, and files dropped on
 // the window. One per process; throws an Error when no display or context is available.
 class GlfwWindow {
-public:
+  public:
     GlfwWindow(int width, int height, const std::string& title);
     ~GlfwWindow();
     GlfwWindow(const GlfwWindow&) = delete;
@@ -41,7 +41,7 @@ public:
     std::vector<KeyPress> take_key_presses();
     std::string renderer_name() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
-private:
+  private:
     static void on_drop(GLFWwindow* window, int count, const char** paths);
     static void on_key(GLFWwindow* window, int key, int scancode, int action, int mods);
     GLFWwindow* window_ = nullptr;

@@ -18,8 +18,8 @@ LossWorker::~LossWorker() {
     thread_.join();
 }
 
-void LossWorker::update(std::shared_ptr<const PointSnapshot> points, std::shared_ptr<const Scene> scene,
-                        std::uint64_t scene_revision) {
+void LossWorker::update(std::shared_ptr<const PointSnapshot> points,
+                        std::shared_ptr<const Scene> scene, std::uint64_t scene_revision) {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         points_ = std::move(points);
@@ -46,7 +46,8 @@ std::string LossWorker::take_error() {
 
 bool LossWorker::current() const {
     // A scene whose loss failed is not retried until it changes.
-    return !points_ || !scene_ || points_->sequence == measured_sequence_ || failed_revision_ == scene_revision_;
+    return !points_ || !scene_ || points_->sequence == measured_sequence_ ||
+           failed_revision_ == scene_revision_;
 }
 
 bool LossWorker::wait_current(double timeout_seconds) {
@@ -54,7 +55,8 @@ bool LossWorker::wait_current(double timeout_seconds) {
     const double saved = interval_;
     interval_ = 0;  // waiting means now: the throttle must not hold the measurement back
     wake_.notify_all();
-    bool ok = done_.wait_for(lock, std::chrono::duration<double>(timeout_seconds), [&] { return !busy_ && current(); });
+    bool ok = done_.wait_for(lock, std::chrono::duration<double>(timeout_seconds),
+                             [&] { return !busy_ && current(); });
     interval_ = saved;
     return ok;
 }
@@ -68,8 +70,8 @@ void LossWorker::run() {
             wake_.wait(lock);
             continue;
         }
-        const Clock::time_point due =
-            last_start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(interval_));
+        const Clock::time_point due = last_start_ + std::chrono::duration_cast<Clock::duration>(
+                                                        std::chrono::duration<double>(interval_));
         if (Clock::now() < due) {
             wake_.wait_until(lock, due);
             continue;
@@ -85,7 +87,8 @@ void LossWorker::run() {
         try {
             if (targets_revision_ != revision || targets_.size() != scene->classes.size()) {
                 targets_.clear();
-                for (int t = 0; t < int(scene->classes.size()); ++t) targets_.push_back(class_target(*scene, t));
+                for (int t = 0; t < int(scene->classes.size()); ++t)
+                    targets_.push_back(class_target(*scene, t));
                 targets_revision_ = revision;
             }
             SlicedWassersteinOptions options;

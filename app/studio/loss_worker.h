@@ -26,7 +26,7 @@ struct LossSample {
 // the class targets are rebuilt only when the scene changes. Pixel-coordinate scenes have
 // no loss (one error message says so).
 class LossWorker {
-public:
+  public:
     explicit LossWorker(int directions = 64);
     ~LossWorker();
     LossWorker(const LossWorker&) = delete;
@@ -41,7 +41,7 @@ public:
     // Blocks (up to `timeout_seconds`) until the latest points have been measured.
     bool wait_current(double timeout_seconds);
 
-private:
+  private:
     using Clock = std::chrono::steady_clock;
     bool current() const;  // with mutex_ held
     void run();

@@ -1,9 +1,9 @@
 #include "app/studio/optimizer_worker.h"
 
 #include <algorithm>
-#include <utility>
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 #include "core/error.h"
 
@@ -11,8 +11,12 @@ namespace fsot::studio {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-double now_seconds() { return std::chrono::duration<double>(Clock::now().time_since_epoch()).count(); }
+double seconds_since(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
+double now_seconds() {
+    return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
+}
 
 }  // namespace
 
@@ -187,7 +191,8 @@ void OptimizerWorker::apply_scene(const Scene& scene) {
     // A backend switch keeps the points when they still fit the scene.
     if (optimizer_) {
         PointSet points = optimizer_->points();
-        if (points.size() == scene.points.count && points.dim == scene.domain.dim) fresh->set_points(points);
+        if (points.size() == scene.points.count && points.dim == scene.domain.dim)
+            fresh->set_points(points);
     }
     optimizer_ = std::move(fresh);
     backend_ = scene.optimizer.backend;
@@ -215,7 +220,8 @@ void OptimizerWorker::run_batch(const Work& work) {
             Clock::time_point t = Clock::now();
             optimizer_->step(chunk);
             double per = seconds_since(t) / chunk;
-            seconds_per_iteration_ = seconds_per_iteration_ > 0 ? 0.7 * seconds_per_iteration_ + 0.3 * per : per;
+            seconds_per_iteration_ =
+                seconds_per_iteration_ > 0 ? 0.7 * seconds_per_iteration_ + 0.3 * per : per;
         }
     }
     optimize_seconds_ += seconds_since(start);
@@ -232,12 +238,14 @@ void OptimizerWorker::publish() {
     const double now = now_seconds();
     std::lock_guard<std::mutex> lock(mutex_);
     // Throughput over about the last second of wall time.
-    if (!throughput_.empty() && snapshot->iteration < throughput_.back().second) throughput_.clear();
+    if (!throughput_.empty() && snapshot->iteration < throughput_.back().second)
+        throughput_.clear();
     throughput_.push_back({now, snapshot->iteration});
     while (throughput_.size() > 2 && now - throughput_[1].first >= 1.0) throughput_.pop_front();
     if (throughput_.size() >= 2 && now > throughput_.front().first)
         status_.iterations_per_second =
-            double(throughput_.back().second - throughput_.front().second) / (now - throughput_.front().first);
+            double(throughput_.back().second - throughput_.front().second) /
+            (now - throughput_.front().first);
     latest_ = std::move(snapshot);
 }
 

@@ -15,7 +15,8 @@
 
 namespace fsot::studio {
 
-using OptimizerFactory = std::function<std::unique_ptr<Optimizer>(const Scene&, std::string* notice)>;
+using OptimizerFactory =
+    std::function<std::unique_ptr<Optimizer>(const Scene&, std::string* notice)>;
 
 struct WorkerMessage {
     bool error = false;
@@ -34,7 +35,7 @@ struct OptimizerWorkerStatus {
 // worker steps for the time budget (or a fixed iteration count), then publishes a snapshot
 // of the points. Commands are applied between batches; the latest scene wins.
 class OptimizerWorker {
-public:
+  public:
     explicit OptimizerWorker(OptimizerFactory factory);
     ~OptimizerWorker();
     OptimizerWorker(const OptimizerWorker&) = delete;
@@ -63,7 +64,7 @@ public:
     OptimizerWorkerStatus status() const;
     std::vector<WorkerMessage> take_messages();
 
-private:
+  private:
     struct Work {
         std::shared_ptr<const Scene> scene;
         std::uint64_t revision = 0;

@@ -3,7 +3,6 @@
 #include <stb_image_write.h>
 
 #include <algorithm>
-
 #include <filesystem>
 
 #include "core/error.h"
@@ -11,8 +10,10 @@
 
 namespace fsot::studio {
 
-void write_png_rgba(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgba) {
-    if (rgba.size() != std::size_t(width) * height * 4) throw Error("PNG " + path + ": image data has the wrong size");
+void write_png_rgba(const std::string& path, int width, int height,
+                    const std::vector<std::uint8_t>& rgba) {
+    if (rgba.size() != std::size_t(width) * height * 4)
+        throw Error("PNG " + path + ": image data has the wrong size");
     std::error_code ec;
     std::filesystem::path parent = std::filesystem::path(path).parent_path();
     if (!parent.empty()) std::filesystem::create_directories(parent, ec);
@@ -30,7 +31,8 @@ std::vector<std::uint8_t> read_framebuffer_rgba(int width, int height) {
     std::vector<std::uint8_t> flipped(rows.size());
     const std::size_t stride = std::size_t(width) * 4;
     for (int y = 0; y < height; ++y)
-        std::copy_n(&rows[std::size_t(height - 1 - y) * stride], stride, &flipped[std::size_t(y) * stride]);
+        std::copy_n(&rows[std::size_t(height - 1 - y) * stride], stride,
+                    &flipped[std::size_t(y) * stride]);
     for (std::size_t i = 3; i < flipped.size(); i += 4) flipped[i] = 255;  // the window is opaque
     return flipped;
 }

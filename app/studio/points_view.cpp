@@ -18,7 +18,8 @@ void PointsView::sync(const PointSnapshot* snapshot, const Scene& scene, std::ui
     if (revision == colored_revision_ && n == colored_count_ && filter == colored_filter_) return;
     std::vector<std::uint32_t> colors;
     if (n == scene.points.count) {
-        if (revision != colored_revision_ || strongest_.size() != n) strongest_ = ui::strongest_classes(scene);
+        if (revision != colored_revision_ || strongest_.size() != n)
+            strongest_ = ui::strongest_classes(scene);
         colors = ui::point_colors(scene, strongest_, filter);
     } else {
         // The optimizer has not caught up with a new point count yet: neutral until it has.
@@ -57,10 +58,12 @@ void PointsView::draw(const ImDrawCmd& command) {
     };
     const ui::GlViewport viewport = to_gl(state_->view_min, state_->view_max);
     const ImVec4 clip = command.ClipRect;
-    const ui::GlViewport scissor = to_gl(ImVec2(std::max(clip.x, state_->view_min.x), std::max(clip.y, state_->view_min.y)),
-                                         ImVec2(std::min(clip.z, state_->view_max.x), std::min(clip.w, state_->view_max.y)));
+    const ui::GlViewport scissor =
+        to_gl(ImVec2(std::max(clip.x, state_->view_min.x), std::max(clip.y, state_->view_min.y)),
+              ImVec2(std::min(clip.z, state_->view_max.x), std::min(clip.w, state_->view_max.y)));
     // The mapping works in screen units of the view; the renderer scales to its viewport.
-    ui::ViewMapping mapping = ui::map_view(state_->camera, viewport.width, viewport.height, state_->tiled);
+    ui::ViewMapping mapping =
+        ui::map_view(state_->camera, viewport.width, viewport.height, state_->tiled);
     ui::PointDrawStyle style;
     style.radius_px = ui::point_radius_px(*state_, mapping, buffer_.count());
     style.tiled = state_->tiled;

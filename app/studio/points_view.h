@@ -1,8 +1,8 @@
 #pragma once
+#include <imgui.h>
+
 #include <cstdint>
 #include <vector>
-
-#include <imgui.h>
 
 #include "app/studio/point_snapshot.h"
 #include "core/scene.h"
@@ -16,7 +16,7 @@ namespace fsot::studio {
 // (positions) and with the scene and filter (colours), and draws the points where the panel
 // put its view, from within ImGui's rendering (a draw-list callback): no offscreen copy.
 class PointsView {
-public:
+  public:
     PointsView() = default;
     // Uploads what changed since the last call; cheap when nothing did.
     void sync(const PointSnapshot* snapshot, const Scene& scene, std::uint64_t scene_revision,
@@ -30,7 +30,7 @@ public:
     std::size_t shown() const { return shown_; }
     std::size_t total() const { return buffer_.count(); }
 
-private:
+  private:
     void draw(const ImDrawCmd& command);
 
     ui::PointRenderer renderer_;

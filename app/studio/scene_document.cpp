@@ -18,7 +18,8 @@ void SceneDocument::set(Scene scene) {
     ++revision_;
 }
 
-void SceneDocument::apply(const Scene& edited, const std::string& what, const std::string& gesture) {
+void SceneDocument::apply(const Scene& edited, const std::string& what,
+                          const std::string& gesture) {
     Scene next = checked(edited);
     if (scene_to_json(next) == scene_to_json(*scene_) && next.base_dir == scene_->base_dir) return;
     history_.record(*scene_, what, gesture);

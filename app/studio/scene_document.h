@@ -12,7 +12,7 @@ namespace fsot::studio {
 // which validates exactly as a scene file is read (the scene is written to its JSON form and
 // read back by the loader), so the studio can never hold a scene the CLI would refuse.
 class SceneDocument {
-public:
+  public:
     explicit SceneDocument(const Scene& scene, std::string path = "");
 
     const Scene& scene() const { return *scene_; }
@@ -39,7 +39,7 @@ public:
     const std::string& path() const { return path_; }
     bool modified() const { return revision_ != saved_revision_; }
 
-private:
+  private:
     void set(Scene scene);
 
     std::shared_ptr<const Scene> scene_;

@@ -2,7 +2,8 @@
 
 namespace fsot::studio {
 
-void SceneHistory::record(const Scene& before, const std::string& what, const std::string& gesture) {
+void SceneHistory::record(const Scene& before, const std::string& what,
+                          const std::string& gesture) {
     redo_.clear();
     const bool continues = !gesture.empty() && gesture == last_gesture_ && !undo_.empty();
     last_gesture_ = gesture;

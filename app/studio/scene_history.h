@@ -10,7 +10,7 @@ namespace fsot::studio {
 // Undo and redo of scene edits: whole-scene snapshots (scenes are small). Consecutive edits
 // that share a non-empty gesture (one drag, one slider pull) make a single entry.
 class SceneHistory {
-public:
+  public:
     // Records the scene as it was before an edit called `what`.
     void record(const Scene& before, const std::string& what, const std::string& gesture);
     bool can_undo() const { return !undo_.empty(); }
@@ -22,7 +22,7 @@ public:
     Scene redo(const Scene& current);
     void clear();
 
-private:
+  private:
     struct Entry {
         Scene scene;
         std::string what;

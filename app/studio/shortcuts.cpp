@@ -16,31 +16,54 @@ void handle_shortcuts(StudioContext& c, const std::vector<GlfwWindow::KeyPress>&
         const bool ctrl = p.mods & GLFW_MOD_CONTROL, shift = p.mods & GLFW_MOD_SHIFT;
         if (ctrl) {
             switch (p.key) {
-            case GLFW_KEY_Z: q.push(shift ? ui::Command(ui::Redo{}) : ui::Command(ui::Undo{})); break;
-            case GLFW_KEY_Y: q.push(ui::Redo{}); break;
-            case GLFW_KEY_S: q.push(ui::SaveScene{""}); break;
-            case GLFW_KEY_Q: q.push(ui::Quit{}); break;
-            case GLFW_KEY_O:
-                ui::request_path(c.ui.prompt, "Open a scene file", c.document.path(), "JSON, as written by fsot and fsot-studio",
-                                 [](const std::string& path) { return ui::Command(ui::OpenScene{path}); });
-                break;
-            case GLFW_KEY_E:
-                ui::request_path(c.ui.prompt, "Export the points", "out/points.txt", ".txt, .csv, .npy or .bin (from the extension)",
-                                 [](const std::string& path) { return ui::Command(ui::ExportPoints{path}); });
-                break;
+                case GLFW_KEY_Z:
+                    q.push(shift ? ui::Command(ui::Redo{}) : ui::Command(ui::Undo{}));
+                    break;
+                case GLFW_KEY_Y:
+                    q.push(ui::Redo{});
+                    break;
+                case GLFW_KEY_S:
+                    q.push(ui::SaveScene{""});
+                    break;
+                case GLFW_KEY_Q:
+                    q.push(ui::Quit{});
+                    break;
+                case GLFW_KEY_O:
+                    ui::request_path(
+                        c.ui.prompt, "Open a scene file", c.document.path(),
+                        "JSON, as written by fsot and fsot-studio",
+                        [](const std::string& path) { return ui::Command(ui::OpenScene{path}); });
+                    break;
+                case GLFW_KEY_E:
+                    ui::request_path(c.ui.prompt, "Export the points", "out/points.txt",
+                                     ".txt, .csv, .npy or .bin (from the extension)",
+                                     [](const std::string& path) {
+                                         return ui::Command(ui::ExportPoints{path});
+                                     });
+                    break;
             }
             continue;
         }
         switch (p.key) {
-        case GLFW_KEY_SPACE: q.push(ui::Transport{ui::TransportAction::TogglePlay}); break;
-        case GLFW_KEY_S: q.push(ui::Transport{ui::TransportAction::Step}); break;
-        case GLFW_KEY_R: q.push(ui::Transport{ui::TransportAction::Reset}); break;
-        case GLFW_KEY_F: c.ui.points.camera = ui::PointViewCamera{}; break;
-        case GLFW_KEY_T:
-            c.ui.points.tiled = !c.ui.points.tiled;
-            c.ui.points.camera = ui::PointViewCamera{};
-            break;
-        case GLFW_KEY_F1: c.ui.menu.show_keys = !c.ui.menu.show_keys; break;
+            case GLFW_KEY_SPACE:
+                q.push(ui::Transport{ui::TransportAction::TogglePlay});
+                break;
+            case GLFW_KEY_S:
+                q.push(ui::Transport{ui::TransportAction::Step});
+                break;
+            case GLFW_KEY_R:
+                q.push(ui::Transport{ui::TransportAction::Reset});
+                break;
+            case GLFW_KEY_F:
+                c.ui.points.camera = ui::PointViewCamera{};
+                break;
+            case GLFW_KEY_T:
+                c.ui.points.tiled = !c.ui.points.tiled;
+                c.ui.points.camera = ui::PointViewCamera{};
+                break;
+            case GLFW_KEY_F1:
+                c.ui.menu.show_keys = !c.ui.menu.show_keys;
+                break;
         }
     }
 }

@@ -24,8 +24,8 @@ void write_radial_csv(const std::string& path, const RadialAverage& r) {
     write_file_atomically(path, [&](std::ostream& out) {
         out << "frequency,power,anisotropy_db\n" << std::setprecision(9);
         for (std::size_t i = 0; i < r.frequency.size(); ++i)
-            out << r.frequency[i] << ',' << r.power[i] << ',' << (i < r.anisotropy_db.size() ? r.anisotropy_db[i] : 0.0)
-                << '\n';
+            out << r.frequency[i] << ',' << r.power[i] << ','
+                << (i < r.anisotropy_db.size() ? r.anisotropy_db[i] : 0.0) << '\n';
     });
 }
 

@@ -4,7 +4,8 @@
 
 namespace fsot::studio {
 
-void SpectrumViews::sync(const SpectrumWorker& worker, const std::vector<ui::SpectrumSection>& sections) {
+void SpectrumViews::sync(const SpectrumWorker& worker,
+                         const std::vector<ui::SpectrumSection>& sections) {
     for (const auto& s : sections) {
         auto latest = worker.result(s.id);
         if (!latest) continue;
@@ -19,7 +20,8 @@ void SpectrumViews::sync(const SpectrumWorker& worker, const std::vector<ui::Spe
     }
     // Forget sections that were closed.
     for (auto it = entries_.begin(); it != entries_.end();)
-        it = std::any_of(sections.begin(), sections.end(), [&](auto& s) { return s.id == it->first; })
+        it = std::any_of(sections.begin(), sections.end(),
+                         [&](auto& s) { return s.id == it->first; })
                  ? std::next(it)
                  : entries_.erase(it);
 }

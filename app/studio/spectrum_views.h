@@ -12,14 +12,14 @@ namespace fsot::studio {
 // The UI side of the spectra: a texture per section, refreshed when the worker publishes
 // a new result for it, and the jobs to ask the worker for (open, expanded sections only).
 class SpectrumViews {
-public:
+  public:
     void sync(const SpectrumWorker& worker, const std::vector<ui::SpectrumSection>& sections);
     ui::SpectrumView view(int id) const;
     std::shared_ptr<const SpectrumResult> result(int id) const;
 
     static std::vector<SpectrumJob> jobs(const ui::SpectraPanelState& state);
 
-private:
+  private:
     struct Entry {
         std::shared_ptr<const SpectrumResult> result;
         std::unique_ptr<ui::TextureImage> texture;

@@ -9,7 +9,8 @@
 namespace fsot::studio {
 namespace {
 
-std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnapshot& snapshot, const Scene& scene) {
+std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnapshot& snapshot,
+                                        const Scene& scene) {
     auto r = std::make_shared<SpectrumResult>();
     r->id = job.id;
     r->snapshot_sequence = snapshot.sequence;
@@ -21,7 +22,8 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
         r->points = subset.size();
         if (subset.size() < 2) throw Error("this subset has fewer than 2 points");
         SpectrumOptions options;
-        options.radius = std::max(8, int(std::lround(job.resolution * std::sqrt(double(subset.size())))));
+        options.radius =
+            std::max(8, int(std::lround(job.resolution * std::sqrt(double(subset.size())))));
         PowerSpectrum spectrum = power_spectrum(subset, options);
         r->width = spectrum.width();
         r->rgba = spectrum_rgba(spectrum);
@@ -47,7 +49,8 @@ SpectrumWorker::~SpectrumWorker() {
     thread_.join();
 }
 
-void SpectrumWorker::update(std::vector<SpectrumJob> jobs, std::shared_ptr<const PointSnapshot> points,
+void SpectrumWorker::update(std::vector<SpectrumJob> jobs,
+                            std::shared_ptr<const PointSnapshot> points,
                             std::shared_ptr<const Scene> scene, std::uint64_t scene_revision) {
     {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -80,14 +83,16 @@ bool SpectrumWorker::current(const SpectrumJob& job) const {
     auto it = results_.find(job.id);
     if (it == results_.end()) return false;
     auto res = last_resolution_.find(job.id);
-    return it->second->snapshot_sequence == points_->sequence && it->second->scene_revision == scene_revision_ &&
-           res != last_resolution_.end() && res->second == job.resolution;
+    return it->second->snapshot_sequence == points_->sequence &&
+           it->second->scene_revision == scene_revision_ && res != last_resolution_.end() &&
+           res->second == job.resolution;
 }
 
 bool SpectrumWorker::wait_current(double timeout_seconds) {
     std::unique_lock<std::mutex> lock(mutex_);
     auto all_current = [&] {
-        return !busy_ && std::all_of(jobs_.begin(), jobs_.end(), [&](const SpectrumJob& j) { return current(j); });
+        return !busy_ && std::all_of(jobs_.begin(), jobs_.end(),
+                                     [&](const SpectrumJob& j) { return current(j); });
     };
     // Waiting means "now": the throttle must not delay a job that is already due.
     double saved = interval_;
@@ -109,10 +114,11 @@ void SpectrumWorker::run() {
         for (const SpectrumJob& job : jobs_) {
             if (current(job)) continue;
             auto last = last_start_.find(job.id);
-            Clock::time_point due = last == last_start_.end()
-                                        ? now
-                                        : last->second + std::chrono::duration_cast<Clock::duration>(
-                                                             std::chrono::duration<double>(interval_));
+            Clock::time_point due =
+                last == last_start_.end()
+                    ? now
+                    : last->second + std::chrono::duration_cast<Clock::duration>(
+                                         std::chrono::duration<double>(interval_));
             if (due < due_at) {
                 due_at = due;
                 next = &job;

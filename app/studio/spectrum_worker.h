@@ -27,12 +27,12 @@ struct SpectrumResult {
     int id = 0;
     std::uint64_t snapshot_sequence = 0, iteration = 0, scene_revision = 0;
     std::size_t points = 0;
-    int width = 0;                    // the image is width x width
-    std::vector<std::uint8_t> rgba;   // the periodogram on a log scale, row 0 = highest k_y
+    int width = 0;                   // the image is width x width
+    std::vector<std::uint8_t> rgba;  // the periodogram on a log scale, row 0 = highest k_y
     RadialAverage radial;
     double low_frequency_power = 0;
-    double seconds = 0;               // time to compute
-    std::string error;                // set instead of the above when it failed
+    double seconds = 0;  // time to compute
+    std::string error;   // set instead of the above when it failed
 };
 
 // Computes spectra off the UI thread on a throttled schedule: each job is recomputed when
@@ -40,7 +40,7 @@ struct SpectrumResult {
 // Jobs the UI stops asking for (closed or collapsed sections) cost nothing. The UI keeps
 // showing a job's previous result until the next one is ready.
 class SpectrumWorker {
-public:
+  public:
     SpectrumWorker();
     ~SpectrumWorker();
     SpectrumWorker(const SpectrumWorker&) = delete;
@@ -55,7 +55,7 @@ public:
     bool wait_current(double timeout_seconds);
     std::uint64_t results_published() const;
 
-private:
+  private:
     using Clock = std::chrono::steady_clock;
     bool current(const SpectrumJob& job) const;  // with mutex_ held
     void run();

@@ -5,12 +5,10 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <thread>
 
-#include <nlohmann/json.hpp>
-
 #include "app/studio/png_file.h"
-#include "ui/gl.h"
 #include "app/studio/run_commands.h"
 #include "app/studio/shortcuts.h"
 #include "app/studio/studio_ui.h"
@@ -18,19 +16,23 @@
 #include "core/error.h"
 #include "core/presets.h"
 #include "core/scene_json.h"
+#include "ui/gl.h"
 
 namespace fsot::studio {
 namespace {
 
 double clock_seconds() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
 }
 
 // --spectrum all | class:T | subclass:T:Z
 SubsetSpec parse_subset(const std::string& text, const Scene& scene) {
     SubsetSpec s;
     if (text == "all") return s;
-    auto fail = [&] { throw Error("--spectrum '" + text + "': expected all, class:T or subclass:T:Z"); };
+    auto fail = [&] {
+        throw Error("--spectrum '" + text + "': expected all, class:T or subclass:T:Z");
+    };
     auto colon = text.find(':');
     if (colon == std::string::npos) fail();
     std::string kind = text.substr(0, colon), rest = text.substr(colon + 1);
@@ -38,13 +40,16 @@ SubsetSpec parse_subset(const std::string& text, const Scene& scene) {
     try {
         auto second = rest.find(':');
         s.class_index = std::stoi(rest.substr(0, second));
-        if (kind == "subclass" && second != std::string::npos) s.threshold = std::stod(rest.substr(second + 1));
-        else if (kind != "class") fail();
+        if (kind == "subclass" && second != std::string::npos)
+            s.threshold = std::stod(rest.substr(second + 1));
+        else if (kind != "class")
+            fail();
     } catch (const std::logic_error&) {
         fail();
     }
     if (s.class_index < 0 || s.class_index >= int(scene.classes.size()))
-        throw Error("--spectrum '" + text + "': the scene has no class " + std::to_string(s.class_index));
+        throw Error("--spectrum '" + text + "': the scene has no class " +
+                    std::to_string(s.class_index));
     return s;
 }
 
@@ -68,7 +73,8 @@ Scene initial_scene(const StudioOptions& o, std::string* path, std::string* erro
     try {
         if (!o.backend.empty()) scene.optimizer.backend = backend_from_string(o.backend);
         if (o.points > 0) {
-            if (scene.points.coordinate == ClassCoordinate::Pixel) throw Error("--points: a pixel scene's count is tile * tile * spp");
+            if (scene.points.coordinate == ClassCoordinate::Pixel)
+                throw Error("--points: a pixel scene's count is tile * tile * spp");
             scene.points.count = std::size_t(o.points);
         }
         scene.validate();
@@ -134,7 +140,8 @@ void StudioApp::frame() {
     const Scene& scene = c.document.scene();
     // Sections name classes by index: a class added or removed makes a fresh default set.
     if (scene.classes.size() != c.sections_class_count) {
-        if (c.sections_class_count != 0 && c.options.spectra.empty()) ui::reset_sections(c.ui.spectra, scene);
+        if (c.sections_class_count != 0 && c.options.spectra.empty())
+            ui::reset_sections(c.ui.spectra, scene);
         c.sections_class_count = scene.classes.size();
     }
     c.underlay.update(scene, c.ui.classes.selected);
@@ -154,7 +161,8 @@ void StudioApp::frame() {
     if (window_.should_close()) c.quit = true;
 
     c.spectra.set_interval(c.ui.spectra.refresh_seconds);
-    c.spectra.update(SpectrumViews::jobs(c.ui.spectra), c.snapshot, c.document.shared_scene(), c.document.revision());
+    c.spectra.update(SpectrumViews::jobs(c.ui.spectra), c.snapshot, c.document.shared_scene(),
+                     c.document.revision());
     // The loss is defined for index-coordinate classes (core/analysis/scene_loss.h).
     if (c.document.scene().points.coordinate == ClassCoordinate::Index)
         c.loss.update(c.snapshot, c.document.shared_scene(), c.document.revision());
@@ -238,11 +246,13 @@ void StudioApp::run_benchmark() {
     j["frame_ms"] = {{"mean", s.mean_ms}, {"p50", s.p50_ms}, {"p95", s.p95_ms}, {"max", s.max_ms}};
     j["frames_per_second"] = s.fps;
     for (int p = 0; p < FrameStats::PartCount; ++p)
-        j["frame_parts_ms"][FrameStats::part_name(FrameStats::Part(p))] = c.frames.part_mean_ms(FrameStats::Part(p));
+        j["frame_parts_ms"][FrameStats::part_name(FrameStats::Part(p))] =
+            c.frames.part_mean_ms(FrameStats::Part(p));
     j["budget_ms"] = c.optimizer.budget_ms();
     j["optimizer_iterations_per_second"] = double(iterations) / seconds;
     j["spectrum_panels"] = panels;
-    j["spectrum_refreshes_per_second_per_panel"] = panels ? spectra_per_second / double(panels) : 0.0;
+    j["spectrum_refreshes_per_second_per_panel"] =
+        panels ? spectra_per_second / double(panels) : 0.0;
     std::printf("%s\n", j.dump(2).c_str());
     if (!options_.bench_out.empty()) {
         std::ofstream out(options_.bench_out);
@@ -252,8 +262,10 @@ void StudioApp::run_benchmark() {
 }
 
 int StudioApp::run() {
-    if (options_.bench_frames > 0) run_benchmark();
-    else if (options_.frames > 0) run_headless();
+    if (options_.bench_frames > 0)
+        run_benchmark();
+    else if (options_.frames > 0)
+        run_headless();
     else
         while (!context_->quit) frame();
     return 0;

@@ -10,11 +10,11 @@ namespace fsot::studio {
 // The window and the frame loop. One loop serves interactive, headless (--frames,
 // --screenshot) and benchmark (--bench-frames) runs.
 class StudioApp {
-public:
+  public:
     explicit StudioApp(const StudioOptions& options);
     int run();
 
-private:
+  private:
     void frame();
     void run_headless();
     void run_benchmark();

@@ -9,12 +9,14 @@ namespace fsot::studio {
 namespace {
 
 double clock_seconds() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
 }
 
 }  // namespace
 
-StudioContext::StudioContext(const StudioOptions& opts, const Scene& scene, const std::string& scene_path)
+StudioContext::StudioContext(const StudioOptions& opts, const Scene& scene,
+                             const std::string& scene_path)
     : options(opts),
       document(scene, scene_path),
       optimizer([](const Scene& s, std::string* notice) { return make_optimizer(s, notice); }),
@@ -31,7 +33,8 @@ double StudioContext::now() const { return clock_seconds() - start_; }
 void StudioContext::note(ui::Notice::Level level, const std::string& text) {
     notices.add(level, text, now());
     // The terminal gets every notice too: headless runs and CI logs have no status bar.
-    std::fprintf(stderr, "fsot-studio: %s%s\n", level == ui::Notice::Level::Error ? "error: " : "", text.c_str());
+    std::fprintf(stderr, "fsot-studio: %s%s\n", level == ui::Notice::Level::Error ? "error: " : "",
+                 text.c_str());
 }
 
 }  // namespace fsot::studio

@@ -63,16 +63,16 @@ struct StudioContext {
     std::shared_ptr<const PointSnapshot> snapshot;  // the latest the worker published
     bool has_loss = false;
     LossSample last_loss;
-    std::uint64_t sent_revision = 0;                // the scene revision the worker has
-    std::size_t sections_class_count = 0;           // classes the spectrum sections were made for
-    std::string screenshot_request;                 // taken after this frame is drawn
+    std::uint64_t sent_revision = 0;       // the scene revision the worker has
+    std::size_t sections_class_count = 0;  // classes the spectrum sections were made for
+    std::string screenshot_request;        // taken after this frame is drawn
     bool quit = false;
 
     double now() const;  // seconds since start, for notices
     void note(ui::Notice::Level level, const std::string& text);
     void error(const std::string& text) { note(ui::Notice::Level::Error, text); }
 
-private:
+  private:
     double start_;
 };
 

@@ -48,9 +48,10 @@ ui::MenuBarInfo menu_info(const StudioContext& c) {
 }
 
 void record_panel(ui::LayoutProbe* probe, const char* name) {
-    if (probe) probe->record(std::string("panel.") + name, ImGui::GetWindowPos(),
-                             ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
-                                    ImGui::GetWindowPos().y + ImGui::GetWindowSize().y));
+    if (probe)
+        probe->record(std::string("panel.") + name, ImGui::GetWindowPos(),
+                      ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowSize().x,
+                             ImGui::GetWindowPos().y + ImGui::GetWindowSize().y));
 }
 
 }  // namespace
@@ -64,12 +65,14 @@ void draw_ui(StudioContext& c) {
 
     ui::menu_bar(u.menu, menu_info(c), u.points, u.status, c.commands, u.prompt);
     const ImGuiViewport* vp = ImGui::GetMainViewport();
-    const ui::PanelLayout layout = ui::default_layout(vp->WorkPos, vp->WorkSize, u.optimizer_height);
+    const ui::PanelLayout layout =
+        ui::default_layout(vp->WorkPos, vp->WorkSize, u.optimizer_height);
 
     if (ui::begin_panel("Optimizer", layout.optimizer)) {
         record_panel(probe, "optimizer");
         ui::run_panel(u.run, status, scene, c.commands);
-        u.optimizer_height = ImGui::GetCursorPosY() + ImGui::GetStyle().WindowPadding.y - ImGui::GetStyle().ItemSpacing.y;
+        u.optimizer_height = ImGui::GetCursorPosY() + ImGui::GetStyle().WindowPadding.y -
+                             ImGui::GetStyle().ItemSpacing.y;
     }
     ImGui::End();
     if (ui::begin_panel("Classes", layout.classes)) {
@@ -79,7 +82,8 @@ void draw_ui(StudioContext& c) {
     ImGui::End();
 
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 6));
-    if (ui::begin_panel("Points", layout.points, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
+    if (ui::begin_panel("Points", layout.points,
+                        ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse)) {
         record_panel(probe, "points");
         ui::PointsViewInfo info;
         info.draw = &PointsView::draw_callback;
@@ -99,12 +103,14 @@ void draw_ui(StudioContext& c) {
     ImGui::End();
     if (ui::begin_panel("Spectra", layout.spectra)) {
         record_panel(probe, "spectra");
-        ui::spectra_panel(u.spectra, scene, [&](int id) { return c.spectrum_views.view(id); }, u.prompt, probe);
+        ui::spectra_panel(
+            u.spectra, scene, [&](int id) { return c.spectrum_views.view(id); }, u.prompt, probe);
     }
     ImGui::End();
 
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(10, 5));
-    if (ui::begin_panel("##status", layout.status, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
+    if (ui::begin_panel("##status", layout.status,
+                        ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
         ui::status_bar(u.status, c.notices, status);
     ImGui::End();
     ImGui::PopStyleVar();

@@ -40,12 +40,14 @@ UnderlayImage density_of(const TargetDistribution& target) {
     double peak = *std::max_element(density.begin(), density.end());
     out.values.resize(density.size());
     for (std::size_t i = 0; i < density.size(); ++i)
-        out.values[i] = std::uint8_t(peak > 0 ? std::clamp(density[i] / peak, 0.0, 1.0) * 255 + 0.5 : 0);
+        out.values[i] =
+            std::uint8_t(peak > 0 ? std::clamp(density[i] / peak, 0.0, 1.0) * 255 + 0.5 : 0);
     return out;
 }
 
 int class_for_underlay(const Scene& scene, int preferred) {
-    if (preferred >= 0 && preferred < int(scene.classes.size()) && !scene.classes[preferred].target.is_uniform())
+    if (preferred >= 0 && preferred < int(scene.classes.size()) &&
+        !scene.classes[preferred].target.is_uniform())
         return preferred;
     for (int t = 0; t < int(scene.classes.size()); ++t)
         if (!scene.classes[t].target.is_uniform()) return t;
@@ -58,8 +60,9 @@ UnderlayImage make_underlay(const Scene& scene, int class_index) {
     const int t = class_for_underlay(scene, class_index);
     if (t < 0 || scene.domain.dim < 2) return {};
     try {
-        TargetDistribution target = TargetDistribution::build(scene.classes[t].target, scene.domain.dim, scene.base_dir,
-                                                              "classes[" + std::to_string(t) + "].target");
+        TargetDistribution target =
+            TargetDistribution::build(scene.classes[t].target, scene.domain.dim, scene.base_dir,
+                                      "classes[" + std::to_string(t) + "].target");
         return density_of(target);
     } catch (const std::exception& e) {
         UnderlayImage none;
@@ -69,21 +72,25 @@ UnderlayImage make_underlay(const Scene& scene, int class_index) {
 }
 
 void TargetUnderlay::update(const Scene& scene, int class_index) {
-    if (loading_.valid() && loading_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    if (loading_.valid() &&
+        loading_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
         UnderlayImage image = loading_.get();
         has_image_ = image.width > 0;
         if (has_image_) texture_.upload_r8(image.width, image.height, image.values, true);
         error_ = image.error;
     }
     const int t = class_for_underlay(scene, class_index);
-    std::string key = t < 0 ? "" : scene.base_dir + "|" + scene_to_json(scene)["classes"][t]["target"].dump();
-    if (key == key_ || loading_.valid()) return;  // unchanged, or a load is on its way (then retried)
+    std::string key =
+        t < 0 ? "" : scene.base_dir + "|" + scene_to_json(scene)["classes"][t]["target"].dump();
+    if (key == key_ || loading_.valid())
+        return;  // unchanged, or a load is on its way (then retried)
     key_ = key;
     if (t < 0) {
         has_image_ = false;
         return;
     }
-    loading_ = std::async(std::launch::async, [scene, class_index] { return make_underlay(scene, class_index); });
+    loading_ = std::async(std::launch::async,
+                          [scene, class_index] { return make_underlay(scene, class_index); });
 }
 
 }  // namespace fsot::studio

@@ -24,7 +24,7 @@ UnderlayImage make_underlay(const Scene& scene, int class_index);
 // Loads the underlay off the UI thread whenever the targets change; the view keeps the
 // previous texture until the new one is ready (a target image can take a while to read).
 class TargetUnderlay {
-public:
+  public:
     // Call once a frame; starts a load when the scene's targets or the class changed.
     void update(const Scene& scene, int class_index);
     // Null when there is nothing to show.
@@ -33,7 +33,7 @@ public:
     // Error of the last load, once (for the notice log).
     std::string take_error() { return std::exchange(error_, {}); }
 
-private:
+  private:
     std::string key_;
     std::future<UnderlayImage> loading_;
     ui::TextureImage texture_;

@@ -10,9 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "core/presets.h"
 #include "core/scene_json.h"
@@ -56,8 +55,8 @@ json load_json(const std::string& path) {
 Rect rect(const json& layout, const std::string& name, const Shot* clip = nullptr) {
     if (!layout["rects"].contains(name)) fail("the layout has no widget '" + name + "'");
     const json& r = layout["rects"][name];
-    Rect out{int(std::ceil(r[0].get<double>())), int(std::ceil(r[1].get<double>())), int(r[2].get<double>()),
-             int(r[3].get<double>())};
+    Rect out{int(std::ceil(r[0].get<double>())), int(std::ceil(r[1].get<double>())),
+             int(r[2].get<double>()), int(r[3].get<double>())};
     if (clip) {
         out.x0 = std::max(out.x0, 0);
         out.y0 = std::max(out.y0, 0);
@@ -86,10 +85,12 @@ bool bright(int r, int g, int b) { return r + g + b > 240; }
 void check_points(const Shot& shot, const json& layout, bool two_colours) {
     Rect view = rect(layout, "points.view", &shot);
     if (view.area() < 100 * 100) fail("the points view is too small");
-    double red = fraction(shot, view, reddish), blue = fraction(shot, view, bluish), lit = fraction(shot, view, bright);
-    std::printf("points view %dx%d: %.1f%% red, %.1f%% blue, %.1f%% lit\n", view.x1 - view.x0, view.y1 - view.y0,
-                100 * red, 100 * blue, 100 * lit);
-    if (two_colours && (red < 0.02 || blue < 0.02)) fail("the points view does not show both classes' points");
+    double red = fraction(shot, view, reddish), blue = fraction(shot, view, bluish),
+           lit = fraction(shot, view, bright);
+    std::printf("points view %dx%d: %.1f%% red, %.1f%% blue, %.1f%% lit\n", view.x1 - view.x0,
+                view.y1 - view.y0, 100 * red, 100 * blue, 100 * lit);
+    if (two_colours && (red < 0.02 || blue < 0.02))
+        fail("the points view does not show both classes' points");
     if (lit < 0.03) fail("the points view shows almost nothing");
 }
 
@@ -97,7 +98,9 @@ void check_spectra(const Shot& shot, const json& layout) {
     int images = 0;
     for (auto it = layout["rects"].begin(); it != layout["rects"].end(); ++it) {
         const std::string name = it.key();
-        if (name.rfind("spectrum.", 0) != 0 || name.size() < 6 || name.substr(name.size() - 6) != ".image") continue;
+        if (name.rfind("spectrum.", 0) != 0 || name.size() < 6 ||
+            name.substr(name.size() - 6) != ".image")
+            continue;
         Rect r = rect(layout, name, &shot);
         double sum = 0, sum2 = 0, centre = 0;
         long n = 0, nc = 0;
@@ -123,8 +126,9 @@ void check_spectra(const Shot& shot, const json& layout) {
         if (!(centre < mean)) fail(name + ": the low frequencies are not darker than average");
         const std::string plot = name.substr(0, name.size() - 6) + ".plot";
         Rect pr = rect(layout, plot, &shot);
-        double line = fraction(shot, pr, [](int r, int g, int b) { return b > 150 && b > r + 40; }) +
-                      fraction(shot, pr, reddish);
+        double line =
+            fraction(shot, pr, [](int r, int g, int b) { return b > 150 && b > r + 40; }) +
+            fraction(shot, pr, reddish);
         std::printf("%s: %.2f%% curve pixels\n", plot.c_str(), 100 * line);
         if (line < 0.002) fail(plot + " shows no curve");
         ++images;
@@ -161,8 +165,10 @@ int main(int argc, char** argv) {
         json before = fsot::scene_to_json(preset)["classes"][t]["function"];
         json after = fsot::scene_to_json(saved)["classes"][t]["function"];
         std::printf("before: %s\nafter:  %s\n", before.dump().c_str(), after.dump().c_str());
-        if (cmd == "function-changed" && before == after) fail("the saved class function is unchanged");
-        if (cmd == "function-same" && before != after) fail("the saved class function differs from the preset's");
+        if (cmd == "function-changed" && before == after)
+            fail("the saved class function is unchanged");
+        if (cmd == "function-same" && before != after)
+            fail("the saved class function differs from the preset's");
         std::printf("PASS\n");
         return 0;
     }

@@ -1,5 +1,3 @@
-#include "tests/catch.h"
-
 #include <thread>
 
 #include "app/studio/loss_worker.h"
@@ -7,13 +5,15 @@
 #include "core/analysis/power_spectrum.h"
 #include "core/analysis/subset.h"
 #include "core/presets.h"
+#include "tests/catch.h"
 
 using namespace fsot;
 using namespace fsot::studio;
 
 namespace {
 
-std::shared_ptr<const PointSnapshot> snapshot_of(const Scene& scene, std::uint64_t sequence, unsigned seed) {
+std::shared_ptr<const PointSnapshot> snapshot_of(const Scene& scene, std::uint64_t sequence,
+                                                 unsigned seed) {
     auto s = std::make_shared<PointSnapshot>();
     s->points = white_noise(scene.points.count, scene.domain.dim, seed);
     s->sequence = sequence;
@@ -67,7 +67,8 @@ TEST_CASE("the spectrum worker throttles refreshes") {
     worker.set_interval(10.0);
     SpectrumJob all{1, SubsetSpec{}, 1.0};
     worker.update({all}, snapshot_of(*scene, 1, 3), scene, 1);
-    for (int i = 0; i < 200 && worker.results_published() < 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (int i = 0; i < 200 && worker.results_published() < 1; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
     CHECK(worker.results_published() == 1);
     worker.update({all}, snapshot_of(*scene, 2, 5), scene, 1);
     std::this_thread::sleep_for(std::chrono::milliseconds(300));

@@ -1,6 +1,5 @@
-#include "tests/catch.h"
-
 #include "core/presets.h"
+#include "tests/catch.h"
 #include "ui/curve_edit.h"
 #include "ui/point_style.h"
 #include "ui/subclass_sizes.h"
@@ -46,8 +45,8 @@ TEST_CASE("switching function types keeps the shape where it can") {
 }
 
 TEST_CASE("curve presets are valid and give the subclasses they promise") {
-    for (CurvePreset p : {CurvePreset::Constant, CurvePreset::RampUp, CurvePreset::RampDown, CurvePreset::StaircaseEqual,
-                          CurvePreset::StaircasePowerOf2})
+    for (CurvePreset p : {CurvePreset::Constant, CurvePreset::RampUp, CurvePreset::RampDown,
+                          CurvePreset::StaircaseEqual, CurvePreset::StaircasePowerOf2})
         CHECK_NOTHROW(make_curve_preset(p, 4).validate(to_string(p)));
     Scene scene = make_preset("blue-noise");
     scene.points.count = 1024;

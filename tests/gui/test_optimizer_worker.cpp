@@ -1,10 +1,9 @@
-#include "tests/catch.h"
-
 #include <atomic>
 
 #include "app/studio/optimizer_worker.h"
 #include "core/error.h"
 #include "core/presets.h"
+#include "tests/catch.h"
 
 using namespace fsot;
 using fsot::studio::OptimizerWorker;
@@ -13,11 +12,13 @@ namespace {
 
 // Counts calls; points move by a fixed amount per iteration so that tests can see steps.
 class CountingOptimizer : public Optimizer {
-public:
-    explicit CountingOptimizer(const Scene& s) : scene_(s), points_(white_noise(s.points.count, s.domain.dim, 1)) {}
+  public:
+    explicit CountingOptimizer(const Scene& s)
+        : scene_(s), points_(white_noise(s.points.count, s.domain.dim, 1)) {}
     void set_scene(const Scene& s) override {
         ++scene_updates;
-        if (s.points.count != scene_.points.count) points_ = white_noise(s.points.count, s.domain.dim, 2);
+        if (s.points.count != scene_.points.count)
+            points_ = white_noise(s.points.count, s.domain.dim, 2);
         scene_ = s;
     }
     void set_points(const PointSet& p) override { points_ = p; }
@@ -32,7 +33,7 @@ public:
     std::string description() const override { return "counting"; }
     int scene_updates = 0;
 
-private:
+  private:
     Scene scene_;
     PointSet points_;
     std::uint64_t iteration_ = 0;
@@ -93,7 +94,8 @@ TEST_CASE("a time budget bounds a batch") {
     CHECK(worker.latest()->optimize_seconds < 1.0);
 }
 
-TEST_CASE("live scene edits reach the same optimizer, a new backend makes a new one keeping the points") {
+TEST_CASE(
+    "live scene edits reach the same optimizer, a new backend makes a new one keeping the points") {
     std::atomic<int> created{0};
     OptimizerWorker worker(counting(&created));
     Scene s = make_preset("two-class");

@@ -1,11 +1,10 @@
-#include "tests/catch.h"
-
 #include <cstdio>
 
 #include "app/studio/scene_document.h"
 #include "core/error.h"
 #include "core/presets.h"
 #include "core/scene_json.h"
+#include "tests/catch.h"
 
 using namespace fsot;
 using fsot::studio::SceneDocument;
