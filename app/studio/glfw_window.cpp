@@ -53,7 +53,7 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title) {
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;  // the layout is fixed and every run starts the same
-    io.ConfigFlags |= ImGuiConfigFlags_NavEnableKeyboard;
+    // No keyboard navigation: Space would both press the focused button and toggle play.
     ui::apply_theme();
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");

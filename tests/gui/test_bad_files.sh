@@ -14,3 +14,8 @@ grep -q "error: --spectrum 'class:7'" log_bad.txt || { cat log_bad.txt; exit 1; 
 # It fell back to the default scene and drew it.
 "$check" points-visible bad.png layout.json
 echo "errors reported, app kept running"
+# A backend this build does not have: the error shows, the window still runs and draws.
+"$studio" --preset two-class --backend cuda --frames 3 --screenshot cuda.png --test-layout layout.json 2> log_cuda.txt
+grep -q "error: backend cuda: this build has no CUDA backend\|error: backend cuda: no CUDA device" log_cuda.txt || { cat log_cuda.txt; exit 1; }
+[ -s cuda.png ] || { echo "FAIL: no screenshot after the backend error"; exit 1; }
+echo "backend error reported, app kept running"
