@@ -123,9 +123,13 @@ void points_panel(PointsViewState& state, const Scene& scene, const PointsViewIn
     draw->PushClipRect(origin, corner, true);
     overlay(draw, origin, map_view(state.camera, w, h, state.tiled), state.tiled);
     draw->PopClipRect();
-    const char* hint = "wheel: zoom   drag: pan   double-click: fit";
-    draw->AddText(ImVec2(origin.x + 8, origin.y + size.y - ImGui::GetFontSize() - 6),
-                  theme_u32(ThemeColor::TextDim, 0.7f), hint);
+    // The mouse hint shows while the mouse is over the view, so it never covers points in
+    // screenshots.
+    if (ImGui::IsItemHovered()) {
+        const char* hint = "wheel: zoom   drag: pan   double-click: fit";
+        draw->AddText(ImVec2(origin.x + 8, origin.y + size.y - ImGui::GetFontSize() - 6),
+                      theme_u32(ThemeColor::TextDim, 0.8f), hint);
+    }
 }
 
 }  // namespace fsot::ui

@@ -1,5 +1,6 @@
 #include "app/studio/glfw_window.h"
 
+#include <cfloat>
 #include <cstdint>
 #include <utility>
 
@@ -87,6 +88,7 @@ void GlfwWindow::begin_frame() {
         font_filter_set_ = true;
     }
     ImGui_ImplGlfw_NewFrame();
+    if (ignore_mouse_) ImGui::GetIO().MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
     ImGui::NewFrame();
 }
 

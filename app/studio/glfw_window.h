@@ -22,6 +22,9 @@ class GlfwWindow {
 
     // Polls events and starts an ImGui frame.
     void begin_frame();
+    // Headless runs: the pointer (wherever Xvfb put it) must not hover anything, so that
+    // screenshots do not depend on it.
+    void ignore_mouse(bool ignore) { ignore_mouse_ = ignore; }
     // Draws the ImGui frame into the back buffer (cleared first).
     void render_ui();
     void swap();
@@ -48,6 +51,7 @@ class GlfwWindow {
     std::vector<std::string> dropped_;
     std::vector<KeyPress> presses_;
     bool font_filter_set_ = false;
+    bool ignore_mouse_ = false;
     void (*imgui_key_callback_)(GLFWwindow*, int, int, int, int) = nullptr;
 };
 

@@ -86,6 +86,7 @@ Scene initial_scene(const StudioOptions& o, std::string* path, std::string* erro
 
 StudioApp::StudioApp(const StudioOptions& options)
     : options_(options), window_(options.width, options.height, "fsot-studio") {
+    window_.ignore_mouse(options_.headless());
     std::string path, error;
     Scene scene = initial_scene(options_, &path, &error);
     context_ = std::make_unique<StudioContext>(options_, scene, path);
