@@ -100,6 +100,11 @@ void bench(const BenchOptions& opt) {
     say("");
     std::snprintf(buf, sizeof buf, "CPU: %s, %d hardware threads; runs use %d threads.", cpu_name().c_str(), hw, threads);
     say(buf);
+    {
+        std::ifstream load("/proc/loadavg");
+        std::string one;
+        if (load >> one) say("Load average at the start: " + one + " (other jobs on the machine inflate the times).");
+    }
     say("");
 
     // 1. The figure: two-class, 1024 points, K = 256, 4096 iterations.
