@@ -1,0 +1,13 @@
+# fsot-studio. The library holds everything but main() so that tests can drive the pieces
+# (scene document, workers) directly.
+file(GLOB FSOT_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM FSOT_STUDIO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(fsot_studio STATIC ${FSOT_STUDIO_SOURCES})
+target_link_libraries(fsot_studio PUBLIC fsot_ui fsot_backend glfw CLI11::CLI11 Threads::Threads)
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(fsot_studio PRIVATE -Wall -Wextra)
+endif()
+
+add_executable(fsot-studio main.cpp)
+target_link_libraries(fsot-studio PRIVATE fsot_studio)
+

@@ -1,0 +1,74 @@
+#include "app/studio/points_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ui/class_palette.h"
+#include "ui/point_style.h"
+
+namespace fsot::studio {
+
+void PointsView::sync(const PointSnapshot* snapshot, const Scene& scene, std::uint64_t revision,
+                      const ui::PointFilter& filter) {
+    if (snapshot && snapshot->sequence != drawn_sequence_) {
+        buffer_.upload_positions(snapshot->points);
+        drawn_sequence_ = snapshot->sequence;
+    }
+    const std::size_t n = buffer_.count();
+    if (revision == colored_revision_ && n == colored_count_ && filter == colored_filter_) return;
+    std::vector<std::uint32_t> colors;
+    if (n == scene.points.count) {
+        if (revision != colored_revision_ || strongest_.size() != n)
+            strongest_ = ui::strongest_classes(scene);
+        colors = ui::point_colors(scene, strongest_, filter);
+    } else {
+        // The optimizer has not caught up with a new point count yet: neutral until it has.
+        colors.assign(n, ui::pack_rgba8({0.55f, 0.56f, 0.60f}));
+    }
+    shown_ = 0;
+    for (std::uint32_t c : colors) shown_ += (c >> 24) != 0;
+    buffer_.upload_colors(colors);
+    colored_revision_ = revision;
+    colored_count_ = n;
+    colored_filter_ = filter;
+}
+
+void PointsView::prepare(const ui::PointsViewState* state, const ui::TextureImage* underlay) {
+    state_ = state;
+    underlay_ = underlay;
+}
+
+void PointsView::draw_callback(const ImDrawList*, const ImDrawCmd* command) {
+    static_cast<PointsView*>(command->UserCallbackData)->draw(*command);
+}
+
+void PointsView::draw(const ImDrawCmd& command) {
+    if (!state_ || state_->view_width <= 0 || state_->view_height <= 0) return;
+    const ImDrawData* data = ImGui::GetDrawData();
+    const ImVec2 scale = data->FramebufferScale, origin = data->DisplayPos;
+    const float fb_height = data->DisplaySize.y * scale.y;
+    // Screen rectangles (y down) to GL's framebuffer rectangles (y up).
+    auto to_gl = [&](ImVec2 lo, ImVec2 hi) {
+        ui::GlViewport v;
+        v.x = int(std::lround((lo.x - origin.x) * scale.x));
+        v.width = std::max(1, int(std::lround((hi.x - lo.x) * scale.x)));
+        v.height = std::max(1, int(std::lround((hi.y - lo.y) * scale.y)));
+        v.y = int(std::lround(fb_height - (hi.y - origin.y) * scale.y));
+        return v;
+    };
+    const ui::GlViewport viewport = to_gl(state_->view_min, state_->view_max);
+    const ImVec4 clip = command.ClipRect;
+    const ui::GlViewport scissor =
+        to_gl(ImVec2(std::max(clip.x, state_->view_min.x), std::max(clip.y, state_->view_min.y)),
+              ImVec2(std::min(clip.z, state_->view_max.x), std::min(clip.w, state_->view_max.y)));
+    // The mapping works in screen units of the view; the renderer scales to its viewport.
+    ui::ViewMapping mapping =
+        ui::map_view(state_->camera, viewport.width, viewport.height, state_->tiled);
+    ui::PointDrawStyle style;
+    style.radius_px = ui::point_radius_px(*state_, mapping, buffer_.count());
+    style.tiled = state_->tiled;
+    style.underlay = state_->underlay ? underlay_ : nullptr;
+    renderer_.draw(viewport, scissor, mapping, buffer_, style);
+}
+
+}  // namespace fsot::studio

@@ -1,0 +1,28 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace fsot::ui {
+
+// What the panels show about the running optimization; filled by the app from the optimizer
+// worker's latest snapshot and status each frame.
+struct RunStatus {
+    bool running = false;
+    bool has_optimizer = false;
+    std::uint64_t iteration = 0;
+    double iterations_per_second = 0;
+    double displacement = 0;  // RMS point displacement of the last iteration
+    bool has_loss = false;
+    bool loss_unavailable =
+        false;        // pixel-coordinate scenes: the loss is defined for index classes
+    double loss = 0;  // the sliced loss of paper eq. 7: the error shown
+    double optimize_seconds = 0;
+    std::size_t points = 0;
+    std::string backend;
+    double budget_ms = 16;
+    double frames_per_second = 0;
+    double frame_ms = 0;
+};
+
+}  // namespace fsot::ui
