@@ -121,16 +121,15 @@ private:
         for (std::size_t t = 0; t < targets_.size(); ++t) {
             if (targets_[t].analytic()) continue;
             const std::size_t N = pools_[t].size() / d;
-            const TargetDistribution& target = targets_[t];
+            const TargetSampler sampler = targets_[t].sampler();
             double shift[8];
-            Philox shift_rng(o.seed, stream_id(Stream::Target, iteration_), (std::uint64_t(t) << 40) | (1ull << 39));
-            for (int j = 0; j < d; ++j) shift[j] = shift_rng.uniform();
+            pool_shift(o.seed, iteration_, static_cast<int>(t), d, shift);
             pool_->run([&](int thread) {
                 for (std::size_t q = thread * N / T; q < (thread + 1) * N / T; ++q) {
-                    Philox rng(o.seed, stream_id(Stream::Target, iteration_), (std::uint64_t(t) << 40) | q);
+                    Philox rng = pool_sample_rng(o.seed, iteration_, static_cast<int>(t), q);
                     double* x = pools_[t].data() + q * d;
-                    if (o.stratified_targets) target.sample_stratified(rng, q, N, shift, x);
-                    else target.sample(rng, x);
+                    if (o.stratified_targets) sampler.sample_stratified(rng, q, N, shift, x);
+                    else sampler.sample(rng, x);
                 }
             });
         }

@@ -40,15 +40,17 @@ Scene two_class() {
 }
 
 // Paper Fig. 9: three colours in thirds of the index range; each colour's staircase nests its
-// own third in its pair with the next colour, in all points: R, G, B, RG, GB, BR and RGB.
+// own third in its pair with the next colour, in all points: R, G, B, RG, GB, BR and RGB. The
+// levels (1 on the own third, 4/7 on the pair's other third, 1/7 on the rest) give each of the
+// seven subsets the same weight 1/7: threshold z < 1/7 keeps all points, z < 4/7 the pair.
 Scene three_class() {
     Scene s;
     s.name = "three-class";
     s.points.count = 2049;
-    const double a = 1.0 / 3.0, b = 2.0 / 3.0;
-    s.classes.push_back(uniform_class("red", ClassFunction::staircase({{0, 1}, {a, b}, {b, a}})));
-    s.classes.push_back(uniform_class("green", ClassFunction::staircase({{0, a}, {a, 1}, {b, b}})));
-    s.classes.push_back(uniform_class("blue", ClassFunction::staircase({{0, b}, {a, a}, {b, 1}})));
+    const double a = 1.0 / 3.0, b = 2.0 / 3.0, pair = 4.0 / 7.0, rest = 1.0 / 7.0;
+    s.classes.push_back(uniform_class("red", ClassFunction::staircase({{0, 1}, {a, pair}, {b, rest}})));
+    s.classes.push_back(uniform_class("green", ClassFunction::staircase({{0, rest}, {a, 1}, {b, pair}})));
+    s.classes.push_back(uniform_class("blue", ClassFunction::staircase({{0, pair}, {a, rest}, {b, 1}})));
     s.optimizer.iterations = 2048;
     s.optimizer.projections = 256;
     s.optimizer.step_size = 5.0;

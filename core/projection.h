@@ -100,42 +100,62 @@ FSOT_HOST_DEVICE inline TargetBin uniform_bin(const ProjectedUniformCube& cube, 
     return b;
 }
 
+// How the m bins of the projected unit square (d = 2, a trapezoid) split: `lower_end` bins
+// wholly on each ramp (the upper ramp's bins mirror the lower's about offset + L/2, centre2 =
+// 2 offset + L), then [first, last): the flat part, whose two edge bins may straddle a ramp and
+// use the general formula, and whose inner bins have equal lengths `width` and means at their
+// midpoints base + (j + 1/2) width, all with the same gamma.
+struct TrapezoidBins {
+    int lower_end, first, last;
+    double width, gamma, base, centre2;
+};
+
+FSOT_HOST_DEVICE inline TrapezoidBins trapezoid_bins(const ProjectedUniformCube& cube, int m, double max_gamma) {
+    const double lo = cube.a[0], hi = cube.a[1];
+    const int ramp = static_cast<int>(lo / (2 * hi) * m);
+    const int half = m / 2;
+    TrapezoidBins t;
+    t.lower_end = ramp < half ? ramp : half;
+    t.first = t.lower_end;
+    t.last = m - t.lower_end;
+    t.width = hi / m;
+    t.gamma = cube.length / hi < max_gamma ? cube.length / hi : max_gamma;
+    t.base = cube.offset + 0.5 * lo;
+    t.centre2 = 2 * cube.offset + cube.length;
+    return t;
+}
+
+// Bin j from the quantiles and moments at j/m and (j+1)/m (any dimension).
+FSOT_HOST_DEVICE inline TargetBin general_uniform_bin(const ProjectedUniformCube& cube, int m, int j, double max_gamma) {
+    double e_lo, m_lo, e_hi, m_hi;
+    cube.quantile_and_moment(double(j) / m, e_lo, m_lo);
+    cube.quantile_and_moment(double(j + 1) / m, e_hi, m_hi);
+    return uniform_bin(cube, e_lo, e_hi, m_lo, m_hi, m, max_gamma);
+}
+
 // All m bins of the projected uniform cube. In 2D the trapezoid's flat middle has bins of equal
 // length whose means are their midpoints, and the upper ramp mirrors the lower one, so only
-// the lower ramp's bins need the closed forms: the optimizer's hot loop stays a few ns per bin.
+// the lower ramp's bins need the closed forms (walked in order, each edge computed once): the
+// optimizer's hot loop stays a few ns per bin. uniform_bin_at.h gives any one bin alone.
 FSOT_HOST_DEVICE inline void uniform_bins(const ProjectedUniformCube& cube, int m, double max_gamma, TargetBin* bins) {
-    auto general = [&](int j) {
-        double e_lo, m_lo, e_hi, m_hi;
-        cube.quantile_and_moment(double(j) / m, e_lo, m_lo);
-        cube.quantile_and_moment(double(j + 1) / m, e_hi, m_hi);
-        bins[j] = uniform_bin(cube, e_lo, e_hi, m_lo, m_hi, m, max_gamma);
-    };
     if (cube.d != 2) {
-        for (int j = 0; j < m; ++j) general(j);
+        for (int j = 0; j < m; ++j) bins[j] = general_uniform_bin(cube, m, j, max_gamma);
         return;
     }
-    const double lo = cube.a[0], hi = cube.a[1];
-    const int ramp = static_cast<int>(lo / (2 * hi) * m);  // bins wholly on each ramp
+    const TrapezoidBins t = trapezoid_bins(cube, m, max_gamma);
     double e_lo, m_lo, e_hi, m_hi;
     cube.quantile_and_moment(0.0, e_lo, m_lo);
-    const int half = m / 2;
-    const int lower_end = ramp < half ? ramp : half;
-    for (int j = 0; j < lower_end; ++j) {
+    for (int j = 0; j < t.lower_end; ++j) {
         cube.quantile_and_moment(double(j + 1) / m, e_hi, m_hi);
         bins[j] = uniform_bin(cube, e_lo, e_hi, m_lo, m_hi, m, max_gamma);
+        bins[m - 1 - j] = {t.centre2 - bins[j].mean, bins[j].gamma};
         e_lo = e_hi;
         m_lo = m_hi;
     }
-    // mirror: bin m-1-j of Y = offset + S is bin j reflected about offset + L/2
-    const double centre2 = 2 * cube.offset + cube.length;
-    for (int j = 0; j < lower_end; ++j) bins[m - 1 - j] = {centre2 - bins[j].mean, bins[j].gamma};
-    const int first = lower_end, last = m - lower_end;  // [first, last): flat part and its two edge bins
-    if (first >= last) return;
-    general(first);
-    if (last - 1 > first) general(last - 1);
-    const double width = hi / m, gamma = cube.length / hi < max_gamma ? cube.length / hi : max_gamma;
-    const double base = cube.offset + 0.5 * lo;
-    for (int j = first + 1; j < last - 1; ++j) bins[j] = {base + (j + 0.5) * width, gamma};
+    if (t.first >= t.last) return;
+    bins[t.first] = general_uniform_bin(cube, m, t.first, max_gamma);
+    if (t.last - 1 > t.first) bins[t.last - 1] = general_uniform_bin(cube, m, t.last - 1, max_gamma);
+    for (int j = t.first + 1; j < t.last - 1; ++j) bins[j] = {t.base + (j + 0.5) * t.width, t.gamma};
 }
 
 // The offset of the point of rank j along theta: gamma_j (b_j - p_(j)) times the scale

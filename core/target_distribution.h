@@ -6,6 +6,7 @@
 #include "density_image.h"
 #include "philox.h"
 #include "target.h"
+#include "target_sampler.h"
 
 namespace fsot {
 
@@ -21,15 +22,11 @@ public:
 
     bool analytic() const { return analytic_; }
     int dim() const { return dim_; }
-    // One sample in [0,1]^dim.
-    void sample(Philox& rng, double* x) const;
-    // Sample q of a stratified set of N: the uniform number that picks the component and the
-    // pixel is (q + xi) / N, so every pixel receives its share of the N samples up to one, and
-    // the positions within pixels (and the uniform coordinates) follow the R_d Kronecker
-    // sequence frac(shift + q alpha) (Roberts 2018), so that the consecutive samples that share
-    // a pixel are spread over it too. `shift` (dim numbers in [0,1), one per set) is the random
-    // rotation that keeps the set unbiased.
-    void sample_stratified(Philox& rng, std::size_t q, std::size_t N, const double* shift, double* x) const;
+
+    // The sampler over this target's arrays (core/target_sampler.h, shared with the CUDA
+    // backend): sample(rng, x) draws one sample, sample_stratified(rng, q, N, shift, x) sample q
+    // of a stratified set of N. Valid while this object lives; cheap to make.
+    TargetSampler sampler() const;
 
     struct Component {
         double weight;                               // normalised
@@ -42,7 +39,7 @@ private:
     bool analytic_ = true;
     std::vector<Component> components_;
     std::vector<double> component_cdf_;
-    double kronecker_[8] = {};
+    std::vector<SamplerImage> sampler_images_;  // views of the components' images
 };
 
 }  // namespace fsot

@@ -1,5 +1,6 @@
-// TargetSampler (core/target_sampler.h, the GPU's target sampling) against TargetDistribution
-// (the CPU's): the same samples, bit for bit, from the same generators.
+// TargetSampler (core/target_sampler.h) over arrays built by hand, as the CUDA backend builds
+// them on the device, against TargetDistribution::sampler() (the CPU's): the same samples, bit
+// for bit, from the same generators.
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -11,7 +12,7 @@
 
 using namespace fsot;
 
-TEST_CASE("TargetSampler draws what TargetDistribution draws") {
+TEST_CASE("a TargetSampler over copied arrays draws what TargetDistribution draws") {
     const std::string path = "/tmp/fsot_sampler_test_" + std::to_string(::getpid()) + ".pgm";
     const int w = 13, h = 9;
     std::vector<unsigned char> px(w * h);
@@ -44,6 +45,7 @@ TEST_CASE("TargetSampler draws what TargetDistribution draws") {
                 cdf.push_back(sum);
             }
             cdf.back() = 1.0;
+            const TargetSampler cpu = t.sampler();
             TargetSampler s;
             s.dim = dim;
             s.components = static_cast<int>(images.size());
@@ -57,11 +59,11 @@ TEST_CASE("TargetSampler draws what TargetDistribution draws") {
             for (std::size_t q = 0; q < N; ++q) {
                 double a[8], b[8];
                 Philox r1 = pool_sample_rng(5, 17, 2, q), r2(5, stream_id(Stream::Target, 17), (std::uint64_t(2) << 40) | q);
-                t.sample_stratified(r2, q, N, shift, a);
+                cpu.sample_stratified(r2, q, N, shift, a);
                 s.sample_stratified(r1, q, N, shift, b);
                 for (int j = 0; j < dim; ++j) differ += a[j] != b[j];
                 Philox r3(9, 1, q), r4(9, 1, q);
-                t.sample(r3, a);
+                cpu.sample(r3, a);
                 s.sample(r4, b);
                 for (int j = 0; j < dim; ++j) differ += a[j] != b[j];
             }

@@ -82,7 +82,8 @@ ProjectedTarget ProjectedTarget::from_distribution(const TargetDistribution& tar
     if (target.analytic()) return uniform(target.dim());
     PointSet drawn(samples, target.dim());
     Philox rng(seed, stream_id(Stream::Analysis, 1), 0);
-    for (std::size_t i = 0; i < samples; ++i) target.sample(rng, drawn.point(i));
+    const TargetSampler sampler = target.sampler();
+    for (std::size_t i = 0; i < samples; ++i) sampler.sample(rng, drawn.point(i));
     return from_samples(std::move(drawn));
 }
 
