@@ -1,8 +1,8 @@
 #include "tests/catch.h"
 
 #include <cmath>
-#include <complex>
 
+#include "core/analysis/power_spectrum.h"
 #include "core/error.h"
 #include "core/optimizer.h"
 #include "core/presets.h"
@@ -23,28 +23,12 @@ Scene one_class(std::size_t n, int dim, Boundary boundary = Boundary::Bounded) {
     return s;
 }
 
-// Mean periodogram over integer frequencies 0 < |k| < 0.5 sqrt(m), ring by ring (the "how blue"
-// number; white noise ~1). Direct sum: fine for the few hundred frequencies involved.
+// The analysis module's "how blue" number (ring-mean power over 0 < |k| < 0.5 sqrt(m); white
+// noise ~1) of points [begin, end).
 double low_frequency_power(const PointSet& p, std::size_t begin, std::size_t end) {
-    const double m = double(end - begin), limit = 0.5 * std::sqrt(m);
-    const int R = static_cast<int>(std::ceil(limit));
-    std::vector<double> ring_sum(R + 1, 0), ring_count(R + 1, 0);
-    for (int ky = -R; ky <= R; ++ky)
-        for (int kx = -R; kx <= R; ++kx) {
-            double r = std::sqrt(double(kx * kx + ky * ky));
-            int ring = static_cast<int>(std::lround(r));
-            if (ring == 0 || ring >= limit) continue;
-            std::complex<double> sum = 0;
-            for (std::size_t i = begin; i < end; ++i)
-                sum += std::polar(1.0, -2 * M_PI * (kx * p.at(i, 0) + ky * p.at(i, 1)));
-            ring_sum[ring] += std::norm(sum) / m;
-            ring_count[ring] += 1;
-        }
-    double total = 0;
-    int rings = 0;
-    for (int q = 1; q <= R; ++q)
-        if (ring_count[q] > 0) { total += ring_sum[q] / ring_count[q]; ++rings; }
-    return total / rings;
+    PointSet part(end - begin, p.dim);
+    std::copy(p.point(begin), p.point(end), part.coords.begin());
+    return fsot::low_frequency_power(power_spectrum(part));
 }
 
 }  // namespace
