@@ -50,7 +50,7 @@ public:
             if (m.weight.empty()) continue;
             members.push_back(std::move(m));
             targets.push_back(TargetDistribution::build(c.target, scene.domain.dim, scene.base_dir,
-                                                        "classes[" + std::to_string(t) + "].target"));
+                                                        "classes[" + std::to_string(t) + "].target", &images_));
             active.push_back(static_cast<int>(t));
         }
         if (members.empty()) throw Error("classes: no class with a positive weight selects any point");
@@ -251,6 +251,7 @@ private:
     PointSet points_;
     std::vector<ClassMembers> members_;
     std::vector<TargetDistribution> targets_;
+    DensityImageCache images_;  // live edits keep their loaded images
     std::vector<double> class_cdf_;
     std::vector<std::uint32_t> instances_;
     std::vector<std::vector<double>> pools_;  // per class: this iteration's target samples (n x d)

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <sys/stat.h>
 
 #include "core/error.h"
 
@@ -13,17 +15,21 @@ std::string resolve(const std::string& base_dir, const std::string& path) {
     return base_dir + "/" + path;
 }
 
+std::shared_ptr<const DensityImage> load_density(const std::string& file, const TargetSpec& spec) {
+    return std::make_shared<DensityImage>(
+        make_density_image(read_image(file), spec.channel, spec.invert, spec.gamma, file));
+}
+
 void flatten(const TargetSpec& spec, double weight, int dim, const std::string& base_dir, const std::string& where,
-             std::vector<TargetDistribution::Component>& out) {
+             DensityImageCache* cache, std::vector<TargetDistribution::Component>& out) {
     if (weight <= 0) return;
     switch (spec.kind) {
     case TargetKind::Uniform: out.push_back({weight, nullptr}); return;
     case TargetKind::Image: {
         std::string file = resolve(base_dir, spec.path);
-        std::shared_ptr<DensityImage> density;
+        std::shared_ptr<const DensityImage> density;
         try {
-            density = std::make_shared<DensityImage>(
-                make_density_image(read_image(file), spec.channel, spec.invert, spec.gamma, file));
+            density = cache ? cache->get(file, spec) : load_density(file, spec);
         } catch (const Error& e) {
             throw Error(where + ".path: " + e.what());
         }
@@ -35,7 +41,7 @@ void flatten(const TargetSpec& spec, double weight, int dim, const std::string& 
         for (const auto& c : spec.components) total += std::max(0.0, c.weight);
         for (std::size_t k = 0; k < spec.components.size(); ++k)
             flatten(spec.components[k].target, weight * spec.components[k].weight / total, dim, base_dir,
-                    where + ".components[" + std::to_string(k) + "].target", out);
+                    where + ".components[" + std::to_string(k) + "].target", cache, out);
         return;
     }
     }
@@ -43,11 +49,31 @@ void flatten(const TargetSpec& spec, double weight, int dim, const std::string& 
 
 }  // namespace
 
+std::shared_ptr<const DensityImage> DensityImageCache::get(const std::string& file, const TargetSpec& spec) {
+    struct stat info {};
+    const long long mtime = ::stat(file.c_str(), &info) == 0 ? static_cast<long long>(info.st_mtime) : -1;
+    char settings[96];
+    std::snprintf(settings, sizeof settings, "|%lld|%s|%d|%.17g", mtime, to_string(spec.channel), spec.invert ? 1 : 0,
+                  spec.gamma);
+    const std::string key = file + settings;
+    for (auto it = entries_.begin(); it != entries_.end(); ++it)
+        if (it->key == key) {
+            Entry hit = *it;  // move to the back: most recently used
+            entries_.erase(it);
+            entries_.push_back(hit);
+            return hit.image;
+        }
+    std::shared_ptr<const DensityImage> image = load_density(file, spec);
+    if (entries_.size() == kCapacity) entries_.erase(entries_.begin());
+    entries_.push_back({key, image});
+    return image;
+}
+
 TargetDistribution TargetDistribution::build(const TargetSpec& spec, int dim, const std::string& base_dir,
-                                             const std::string& where) {
+                                             const std::string& where, DensityImageCache* cache) {
     TargetDistribution t;
     t.dim_ = dim;
-    flatten(spec, 1.0, dim, base_dir, where, t.components_);
+    flatten(spec, 1.0, dim, base_dir, where, cache, t.components_);
     double total = 0;
     for (const auto& c : t.components_) {
         total += c.weight;
@@ -56,18 +82,21 @@ TargetDistribution TargetDistribution::build(const TargetSpec& spec, int dim, co
     }
     for (auto& c : t.components_) {
         c.weight /= total;
-        SamplerImage view;
-        if (c.image) {
-            view.width = c.image->width;
-            view.height = c.image->height;
-            view.cdf = c.image->cdf.data();
-            view.guide = c.image->guide.data();
-            view.guide_size = c.image->guide.size();
-        }
-        t.sampler_images_.push_back(view);
+        t.sampler_images_.push_back(c.image ? sampler_image(*c.image, c.image->cdf.data(), c.image->guide.data())
+                                            : SamplerImage{});
     }
     for (double& c : t.component_cdf_) c /= total;
     return t;
+}
+
+SamplerImage sampler_image(const DensityImage& image, const double* cdf, const std::uint32_t* guide) {
+    SamplerImage view;
+    view.width = image.width;
+    view.height = image.height;
+    view.cdf = cdf;
+    view.guide = guide;
+    view.guide_size = image.guide.size();
+    return view;
 }
 
 TargetSampler TargetDistribution::sampler() const {

@@ -10,15 +10,37 @@
 
 namespace fsot {
 
+// Density images already loaded, keyed by file, modification time and channel settings, so that
+// live scene edits (a weight, a curve, another class's target) do not re-read and re-integrate
+// every image. Holds the few most recently used.
+class DensityImageCache {
+public:
+    // The density of `spec` (an image target) read from `file`; throws an Error naming the file.
+    std::shared_ptr<const DensityImage> get(const std::string& file, const TargetSpec& spec);
+
+private:
+    static constexpr std::size_t kCapacity = 8;
+    struct Entry {
+        std::string key;
+        std::shared_ptr<const DensityImage> image;
+    };
+    std::vector<Entry> entries_;  // least recently used first
+};
+
+// A TargetSampler view of `image` whose CDF and guide table are at `cdf` and `guide`: the
+// image's own vectors on the CPU, their device copies on the GPU.
+SamplerImage sampler_image(const DensityImage& image, const double* cdf, const std::uint32_t* guide);
+
 // A scene target made ready for the optimizer: nested mixtures flattened into weighted
 // components, each uniform or an image density (uniform over coordinates beyond the first two).
 // When every component is uniform the target is analytic: its projections are known in closed
 // form (uniform_projection.h) and it is never sampled.
 class TargetDistribution {
 public:
-    // Loads images relative to base_dir; errors name `where` and the file.
+    // Loads images relative to base_dir (through `cache` when given); errors name `where` and
+    // the file.
     static TargetDistribution build(const TargetSpec& spec, int dim, const std::string& base_dir,
-                                    const std::string& where);
+                                    const std::string& where, DensityImageCache* cache = nullptr);
 
     bool analytic() const { return analytic_; }
     int dim() const { return dim_; }
@@ -33,6 +55,8 @@ public:
         std::shared_ptr<const DensityImage> image;   // null: uniform
     };
     const std::vector<Component>& components() const { return components_; }
+    // Cumulative normalised component weights (the last is exactly 1): TargetSampler's array.
+    const std::vector<double>& component_cdf() const { return component_cdf_; }
 
 private:
     int dim_ = 2;

@@ -71,7 +71,7 @@ public:
             if (m.weight.empty()) continue;
             members.push_back(std::move(m));
             targets.push_back(TargetDistribution::build(c.target, scene.domain.dim, scene.base_dir,
-                                                        "classes[" + std::to_string(t) + "].target"));
+                                                        "classes[" + std::to_string(t) + "].target", &images_));
             total += c.weight;
             class_cdf.push_back(total);
         }
@@ -201,27 +201,17 @@ private:
             targets_analytic_.push_back(target.analytic());
             if (c.sampled) {
                 const auto& comps = target.components();
-                std::vector<double> cdf;
                 std::vector<SamplerImage> images(comps.size());
-                double sum = 0;
                 b.image_cdf.resize(comps.size());
                 b.image_guide.resize(comps.size());
                 for (std::size_t q = 0; q < comps.size(); ++q) {
-                    sum += comps[q].weight;
-                    cdf.push_back(sum);
-                    if (comps[q].image) {
-                        const DensityImage& img = *comps[q].image;
-                        b.image_cdf[q].upload(img.cdf, s);
-                        b.image_guide[q].upload(img.guide, s);
-                        images[q].width = img.width;
-                        images[q].height = img.height;
-                        images[q].cdf = b.image_cdf[q].data();
-                        images[q].guide = b.image_guide[q].data();
-                        images[q].guide_size = img.guide.size();
-                    }
+                    if (!comps[q].image) continue;
+                    const DensityImage& img = *comps[q].image;
+                    b.image_cdf[q].upload(img.cdf, s);
+                    b.image_guide[q].upload(img.guide, s);
+                    images[q] = sampler_image(img, b.image_cdf[q].data(), b.image_guide[q].data());
                 }
-                cdf.back() = 1.0;
-                b.component_cdf.upload(cdf, s);
+                b.component_cdf.upload(target.component_cdf(), s);
                 b.images.upload(images, s);
                 c.target.dim = dim_;
                 c.target.components = static_cast<int>(comps.size());
@@ -405,6 +395,7 @@ private:
     int dim_ = 0;
     std::uint64_t iteration_ = 0;
     std::vector<bool> targets_analytic_;
+    DensityImageCache images_;  // live edits keep their loaded images
 
     std::vector<ClassBuffers> class_buffers_;
     DeviceBuffer<gpu::DeviceClass> classes_;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <fstream>
 #include <unistd.h>
+#include <utime.h>
+#include <ctime>
 
 #include "core/density_image.h"
 #include "core/error.h"
@@ -142,5 +144,26 @@ TEST_CASE("stress: a single bright pixel and huge steps keep every coordinate fi
                 CHECK(near > 270);
             }
         }
+    std::remove(path.c_str());
+}
+
+TEST_CASE("live edits reuse loaded images until the file or its settings change") {
+    std::string path = write_pgm("cached", 8, 8, [](double x, double) { return x; });
+    DensityImageCache cache;
+    TargetSpec spec = TargetSpec::image(path);
+    auto first = TargetDistribution::build(spec, 2, "", "t", &cache).components()[0].image;
+    auto again = TargetDistribution::build(spec, 2, "", "t", &cache).components()[0].image;
+    CHECK(first == again);  // not read twice
+    spec.invert = true;
+    auto inverted = TargetDistribution::build(spec, 2, "", "t", &cache).components()[0].image;
+    CHECK(inverted != first);
+    spec.invert = false;
+    // a rewritten file (later modification time) is read again
+    write_pgm("cached", 8, 8, [](double, double y) { return y; });
+    struct utimbuf later {0, ::time(nullptr) + 10};
+    REQUIRE(::utime(path.c_str(), &later) == 0);
+    auto reread = TargetDistribution::build(spec, 2, "", "t", &cache).components()[0].image;
+    CHECK(reread != first);
+    CHECK(reread->mass(7, 0) < first->mass(7, 0));  // top-right pixel: dense in x, sparse in y
     std::remove(path.c_str());
 }

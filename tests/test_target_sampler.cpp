@@ -28,23 +28,19 @@ TEST_CASE("a TargetSampler over copied arrays draws what TargetDistribution draw
     for (const TargetSpec& spec : {TargetSpec::image(path), mix})
         for (int dim : {2, 3, 5}) {
             TargetDistribution t = TargetDistribution::build(spec, dim, "", "target");
-            std::vector<SamplerImage> images;
-            std::vector<double> cdf;
-            double sum = 0;
+            // copies of every array, as the CUDA backend uploads them
+            std::vector<std::vector<double>> cdfs;
+            std::vector<std::vector<std::uint32_t>> guides;
             for (const auto& c : t.components()) {
-                SamplerImage img;
-                if (c.image) {
-                    img.width = c.image->width;
-                    img.height = c.image->height;
-                    img.cdf = c.image->cdf.data();
-                    img.guide = c.image->guide.data();
-                    img.guide_size = c.image->guide.size();
-                }
-                images.push_back(img);
-                sum += c.weight;
-                cdf.push_back(sum);
+                cdfs.push_back(c.image ? c.image->cdf : std::vector<double>{});
+                guides.push_back(c.image ? c.image->guide : std::vector<std::uint32_t>{});
             }
-            cdf.back() = 1.0;
+            std::vector<SamplerImage> images;
+            for (std::size_t k = 0; k < t.components().size(); ++k)
+                images.push_back(t.components()[k].image
+                                     ? sampler_image(*t.components()[k].image, cdfs[k].data(), guides[k].data())
+                                     : SamplerImage{});
+            std::vector<double> cdf = t.component_cdf();
             const TargetSampler cpu = t.sampler();
             TargetSampler s;
             s.dim = dim;
