@@ -264,10 +264,6 @@ private:
 
 }  // namespace
 
-PointSet initial_points(const Scene& scene) {
-    return white_noise(scene.points.count, scene.domain.dim, scene.optimizer.seed);
-}
-
 std::unique_ptr<Optimizer> make_cpu_optimizer(const Scene& scene) { return std::make_unique<CpuOptimizer>(scene); }
 
 }  // namespace fsot

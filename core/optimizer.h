@@ -33,9 +33,6 @@ public:
     virtual std::string description() const = 0;
 };
 
-// Initial points of a scene: white noise from the scene's seed.
-PointSet initial_points(const Scene& scene);
-
 std::unique_ptr<Optimizer> make_cpu_optimizer(const Scene& scene);
 
 }  // namespace fsot
