@@ -32,6 +32,8 @@ public:
     virtual void synchronize() const = 0;
     // Writes coordinates (first, first + 1) of every point as floats into device memory at
     // `device_dst`, `stride_floats` apart (e.g. a mapped OpenGL vertex buffer); waits until done.
+    // Where coordinate first + 1 does not exist (a 1D set) it writes 0.5: the middle of the
+    // square, where viewers draw a line of points.
     virtual void copy_xy_to_device(float* device_dst, std::size_t stride_floats,
                                    int first = 0) const = 0;
     // Power spectrum of the points with the given indices (empty: all points), on the GPU.

@@ -425,7 +425,7 @@ __global__ void copy_xy_kernel(const double* x, int n, int dim, int first, float
     if (i >= n) return;
     dst[i * stride] = static_cast<float>(x[static_cast<std::size_t>(i) * dim + first]);
     dst[i * stride + 1] =
-        first + 1 < dim ? static_cast<float>(x[static_cast<std::size_t>(i) * dim + first + 1]) : 0.f;
+        first + 1 < dim ? static_cast<float>(x[static_cast<std::size_t>(i) * dim + first + 1]) : 0.5f;
 }
 
 cudaError_t segmented_sort(const Params& p, int k0, void* temp, std::size_t& temp_bytes,

@@ -32,3 +32,9 @@ if(FSOT_HAVE_CUDA)
   target_link_libraries(fsot_tests PRIVATE fsot_gpu)
   target_compile_definitions(fsot_tests PRIVATE FSOT_HAVE_CUDA=1)
 endif()
+
+# CUDA-OpenGL interop, where the build has it and EGL is there for a headless context.
+find_package(OpenGL QUIET COMPONENTS OpenGL EGL)
+if(TARGET fsot_gpu_gl AND TARGET OpenGL::EGL AND TARGET OpenGL::OpenGL)
+  add_subdirectory(gpu_gl)
+endif()

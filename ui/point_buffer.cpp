@@ -11,6 +11,7 @@ void PointBuffer::resize(std::size_t count) {
     count_ = count;
     glBindBuffer(GL_ARRAY_BUFFER, positions_.id());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(count * 2 * sizeof(float)), nullptr, GL_STREAM_DRAW);
+    ++position_storage_;
     glBindBuffer(GL_ARRAY_BUFFER, colors_.id());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(count * sizeof(std::uint32_t)), nullptr,
                  GL_DYNAMIC_DRAW);
@@ -29,6 +30,7 @@ void PointBuffer::upload_positions(const PointSet& points) {
     glBindBuffer(GL_ARRAY_BUFFER, positions_.id());
     // Orphan, then fill: the driver need not wait for draws still reading the old data.
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(n * 2 * sizeof(float)), nullptr, GL_STREAM_DRAW);
+    ++position_storage_;
     glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(n * 2 * sizeof(float)), staging_.data());
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 }

@@ -14,12 +14,11 @@ namespace fsot::ui {
 // Positions arrive by the host-copy path, `upload_positions`, from a snapshot the optimizer
 // worker published: the CPU backend's only path and every backend's fallback.
 //
-// Interop hook for the CUDA backend (pbrt-v4's CUDAOutputBuffer pattern): `position_buffer()`
-// is a plain GL buffer of `count()` float pairs sized by `resize`. A device-side writer
-// registers it once (cudaGraphicsGLRegisterBuffer, write-discard), and per published
-// snapshot maps it on the optimizer's stream, converts the device points into it, and unmaps
-// it before the renderer draws: a buffer left mapped while GL reads it is undefined
-// behaviour. The renderer cannot tell which path filled the buffer.
+// With the CUDA backend they may instead be written on the device (CUDA-OpenGL interop,
+// app/studio/points_view.cpp): `position_buffer()` is a plain GL buffer of `count()` float
+// pairs sized by `resize`, which CUDA registers, maps, fills and unmaps before the renderer
+// draws. A registration holds for one storage of the buffer: `position_storage()` changes
+// whenever the storage is re-specified. The renderer cannot tell which path filled it.
 class PointBuffer {
   public:
     PointBuffer();
@@ -33,10 +32,12 @@ class PointBuffer {
     GLuint position_buffer() const { return positions_.id(); }
     GLuint color_buffer() const { return colors_.id(); }
     std::size_t count() const { return count_; }
+    std::uint64_t position_storage() const { return position_storage_; }
 
   private:
     GlBuffer positions_, colors_;
     std::size_t count_ = 0;
+    std::uint64_t position_storage_ = 0;  // counts glBufferData calls on the positions
     std::vector<float> staging_;  // reused between uploads
 };
 

@@ -8,6 +8,15 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(fsot_studio PRIVATE -Wall -Wextra)
 endif()
 
+# With the CUDA backend and OpenGL's headers, points are drawn through CUDA-OpenGL interop.
+if(TARGET fsot_gpu_gl)
+  target_link_libraries(fsot_studio PUBLIC fsot_gpu_gl)
+  target_compile_definitions(fsot_studio PRIVATE FSOT_HAVE_CUDA=1 FSOT_HAVE_CUDA_GL=1)
+elseif(FSOT_HAVE_CUDA)
+  target_link_libraries(fsot_studio PUBLIC fsot_gpu)
+  target_compile_definitions(fsot_studio PRIVATE FSOT_HAVE_CUDA=1)
+endif()
+
 add_executable(fsot-studio main.cpp)
 target_link_libraries(fsot-studio PRIVATE fsot_studio)
 

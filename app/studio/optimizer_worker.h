@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "app/studio/device_positions_source.h"
 #include "app/studio/point_snapshot.h"
 #include "core/optimizer.h"
 
@@ -54,6 +55,9 @@ class OptimizerWorker {
     // > 0: each batch runs exactly this many iterations instead of a time budget
     // (deterministic headless runs).
     void set_fixed_iterations(int per_batch);
+    // On: snapshots of the CUDA backend also carry the points' device copy (for CUDA-OpenGL
+    // interop drawing). Off by default; no effect with other backends.
+    void set_device_positions(bool on);
 
     // Grants one batch (call once a frame). Ignored while paused or while a batch is pending.
     void request_batch();
@@ -90,6 +94,7 @@ class OptimizerWorker {
     double optimize_seconds_ = 0;
     double seconds_per_iteration_ = 0;  // moving average, sizes the step calls of a batch
     std::uint64_t sequence_ = 0;
+    DevicePositionsSource device_positions_;
 
     mutable std::mutex mutex_;
     std::condition_variable wake_, idle_;
@@ -100,6 +105,7 @@ class OptimizerWorker {
     int pending_steps_ = 0;
     double budget_ms_ = 8.0;
     int fixed_iterations_ = 0;
+    bool want_device_positions_ = false;
     std::shared_ptr<const PointSnapshot> latest_;
     OptimizerWorkerStatus status_;
     std::deque<std::pair<double, std::uint64_t>> throughput_;  // (time, iteration) samples

@@ -1,7 +1,12 @@
 #pragma once
 #include <cstdint>
+#include <memory>
 
 #include "core/point_set.h"
+
+namespace fsot {
+class DevicePositions;  // gpu/device_positions.h
+}
 
 namespace fsot::studio {
 
@@ -14,6 +19,9 @@ struct PointSnapshot {
     std::uint64_t sequence = 0;        // increases with every publication
     std::uint64_t scene_revision = 0;  // the document revision the optimizer was given
     double optimize_seconds = 0;       // time spent stepping since the last reset
+    // The same points' x, y on the GPU, for drawing through CUDA-OpenGL interop: set only with
+    // the CUDA backend while the points view draws that way (OptimizerWorker::set_device_positions).
+    std::shared_ptr<const DevicePositions> device_positions;
 };
 
 }  // namespace fsot::studio

@@ -3,15 +3,53 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
 #include "ui/class_palette.h"
 #include "ui/point_style.h"
+#if FSOT_HAVE_CUDA_GL
+#include "gpu/device_positions.h"
+#include "gpu/gl_interop.h"
+#endif
 
 namespace fsot::studio {
+
+PointsView::PointsView() = default;
+PointsView::~PointsView() = default;
+
+#if FSOT_HAVE_CUDA_GL
+bool PointsView::write_device_positions(const DevicePositions& positions) {
+    if (interop_failed_) return false;
+    try {
+        if (!interop_) {
+            std::string why;
+            if (!gl_context_on_cuda_device(&why)) throw Error(why);
+        }
+        buffer_.resize(positions.size());
+        if (!interop_ || interop_storage_ != buffer_.position_storage()) {
+            interop_.reset();
+            interop_ = std::make_unique<GlBufferInterop>(buffer_.position_buffer(), positions.bytes());
+            interop_storage_ = buffer_.position_storage();
+        }
+        interop_->write(positions.data(), positions.bytes());
+    } catch (const Error& e) {
+        interop_.reset();
+        interop_failed_ = true;
+        error_ = std::string("points are drawn through the host: ") + e.what();
+        return false;
+    }
+    if (device_writes_++ == 0)
+        notice_ = "points are drawn from the CUDA device buffer (CUDA-OpenGL interop)";
+    return true;
+}
+#else
+bool PointsView::write_device_positions(const DevicePositions&) { return false; }
+#endif
 
 void PointsView::sync(const PointSnapshot* snapshot, const Scene& scene, std::uint64_t revision,
                       const ui::PointFilter& filter) {
     if (snapshot && snapshot->sequence != drawn_sequence_) {
-        buffer_.upload_positions(snapshot->points);
+        if (!(snapshot->device_positions && write_device_positions(*snapshot->device_positions)))
+            buffer_.upload_positions(snapshot->points);
         drawn_sequence_ = snapshot->sequence;
     }
     const std::size_t n = buffer_.count();

@@ -2,6 +2,9 @@
 #include <imgui.h>
 
 #include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "app/studio/point_snapshot.h"
@@ -10,14 +13,23 @@
 #include "ui/point_renderer.h"
 #include "ui/points_panel.h"
 
+namespace fsot {
+class DevicePositions;
+class GlBufferInterop;  // gpu/gl_interop.h
+}  // namespace fsot
+
 namespace fsot::studio {
 
 // The GL side of the points view: keeps the point buffer in step with the latest snapshot
 // (positions) and with the scene and filter (colours), and draws the points where the panel
 // put its view, from within ImGui's rendering (a draw-list callback): no offscreen copy.
+// Snapshots that carry a device copy of the points (CUDA backend) are written into the
+// position buffer on the GPU through CUDA-OpenGL interop; where that cannot work (the GL
+// context is not on the CUDA device) the view says so once and uploads from the host.
 class PointsView {
   public:
-    PointsView() = default;
+    PointsView();
+    ~PointsView();
     // Uploads what changed since the last call; cheap when nothing did.
     void sync(const PointSnapshot* snapshot, const Scene& scene, std::uint64_t scene_revision,
               const ui::PointFilter& filter);
@@ -29,9 +41,15 @@ class PointsView {
 
     std::size_t shown() const { return shown_; }
     std::size_t total() const { return buffer_.count(); }
+    // True once positions have come through CUDA-OpenGL interop and it has not failed since.
+    bool drawing_from_device() const { return device_writes_ > 0 && !interop_failed_; }
+    // What the view has to say about the interop path (once each): a notice and an error.
+    std::string take_notice() { return std::exchange(notice_, {}); }
+    std::string take_error() { return std::exchange(error_, {}); }
 
   private:
     void draw(const ImDrawCmd& command);
+    bool write_device_positions(const DevicePositions& positions);
 
     ui::PointRenderer renderer_;
     ui::PointBuffer buffer_;
@@ -42,6 +60,13 @@ class PointsView {
     ui::PointFilter colored_filter_;
     std::vector<int> strongest_;
     std::size_t shown_ = 0;
+
+    // Destroyed before buffer_ (declared after it): unregistered while the buffer exists.
+    std::unique_ptr<GlBufferInterop> interop_;
+    std::uint64_t interop_storage_ = 0;
+    std::uint64_t device_writes_ = 0;
+    bool interop_failed_ = false;
+    std::string notice_, error_;
 };
 
 }  // namespace fsot::studio

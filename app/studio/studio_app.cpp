@@ -148,6 +148,11 @@ void StudioApp::frame() {
     c.underlay.update(scene, c.ui.classes.selected);
     if (std::string e = c.underlay.take_error(); !e.empty()) c.error("target underlay: " + e);
     c.points_view.sync(c.snapshot.get(), scene, c.document.revision(), c.ui.points.filter);
+    if (std::string n = c.points_view.take_notice(); !n.empty()) c.note(ui::Notice::Level::Info, n);
+    if (std::string e = c.points_view.take_error(); !e.empty()) {
+        c.note(ui::Notice::Level::Warning, e);
+        c.optimizer.set_device_positions(false);
+    }
     c.spectrum_views.sync(c.spectra, c.ui.spectra.sections);
     for (const LossSample& l : c.loss.take_samples()) {
         c.convergence.add_loss(l.iteration, l.seconds, l.loss);

@@ -23,6 +23,10 @@ StudioContext::StudioContext(const StudioOptions& opts, const Scene& scene,
       start_(clock_seconds()) {
     optimizer.set_budget_ms(options.budget_ms);
     optimizer.set_fixed_iterations(options.iterations_per_frame);
+#if FSOT_HAVE_CUDA_GL
+    // Tried with the first CUDA snapshot; the points view falls back to the host if it fails.
+    optimizer.set_device_positions(true);
+#endif
     ui::reset_sections(ui.spectra, document.scene());
     ui.points.tiled = options.tiled;
     if (options.spectrum_resolution > 0) ui.spectra.resolution = float(options.spectrum_resolution);
