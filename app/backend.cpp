@@ -65,4 +65,28 @@ PowerSpectrum power_spectrum_on_best_device(const PointSet& points, const Spectr
     return power_spectrum(points, options);
 }
 
+SpectrumFunction spectrum_function(const std::string& device, std::size_t points,
+                                   std::string* used) {
+    if (device != "auto" && device != "cpu" && device != "cuda")
+        throw Error("--device: unknown device '" + device + "' (known: auto, cpu, cuda)");
+    const bool gpu = device == "cuda" || (device == "auto" && points >= 16384 && cuda_available());
+    if (device == "cuda" && !cuda_available())
+        throw Error("--device cuda: no CUDA device is present or this build has no CUDA backend");
+    if (used) *used = gpu ? "cuda" : "cpu";
+#ifdef FSOT_HAVE_CUDA
+    if (gpu)
+        return [](const PointSet& p, const SpectrumOptions& o) { return cuda_power_spectrum(p, o); };
+#endif
+    return [](const PointSet& p, const SpectrumOptions& o) { return power_spectrum(p, o); };
+}
+
+bool runs_on_gpu(const Optimizer& optimizer) {
+#ifdef FSOT_HAVE_CUDA
+    return dynamic_cast<const CudaOptimizer*>(&optimizer) != nullptr;
+#else
+    (void)optimizer;
+    return false;
+#endif
+}
+
 }  // namespace fsot

@@ -1,4 +1,6 @@
 #pragma once
+#include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -20,5 +22,15 @@ bool cuda_available(std::string* device_name = nullptr);
 // panels), else on the CPU; same contract and results to rounding. `used` receives "cuda" or "cpu".
 PowerSpectrum power_spectrum_on_best_device(const PointSet& points, const SpectrumOptions& options = {},
                                             std::string* used = nullptr);
+
+// Where `fsot analyze` takes spectra: `device` is "cpu", "cuda" (throws an Error without a GPU)
+// or "auto": the GPU when one is present and the scene has at least 16384 points (below that
+// the CPU is done before CUDA would have started). `used` receives "cpu" or "cuda".
+using SpectrumFunction = std::function<PowerSpectrum(const PointSet&, const SpectrumOptions&)>;
+SpectrumFunction spectrum_function(const std::string& device, std::size_t points,
+                                   std::string* used = nullptr);
+
+// True when `optimizer` is the CUDA backend's (its points live on a GPU).
+bool runs_on_gpu(const Optimizer& optimizer);
 
 }  // namespace fsot

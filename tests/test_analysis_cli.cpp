@@ -125,6 +125,8 @@ TEST_CASE("fsot analyze reports bad input in one line and writes nothing") {
          "fsot: error: --subclass 'green:0': no class named 'green' (classes: red, blue)\n"},
         {points + " --prefix 101 -o " + out, "fsot: error: subset prefix_101: prefix size must be 1 to 100\n"},
         {points + " --tone lin -o " + out, "fsot: error: --tone: unknown tone map 'lin' (known: log, sqrt)\n"},
+        {points + " --device gpu -o " + out,
+         "fsot: error: --device: unknown device 'gpu' (known: auto, cpu, cuda)\n"},
     };
     for (const auto& c : cases) {
         const CliResult r = run_fsot("analyze " + c.args);
@@ -133,4 +135,27 @@ TEST_CASE("fsot analyze reports bad input in one line and writes nothing") {
         CHECK(r.err == c.message);
         CHECK(!std::filesystem::exists(out + "/summary.csv"));
     }
+}
+
+TEST_CASE("fsot analyze takes spectra on the device asked for, with the same results") {
+    TempDir dir;
+    const std::string points = dir.path + "/p.txt";
+    write_points(points, white_noise(500, 2, 4), Scene{});
+    const CliResult cpu = run_fsot("analyze " + points + " --device cpu -o " + dir.path + "/cpu");
+    REQUIRE(cpu.status == 0);
+    CHECK(cpu.err.find("(spectra on the CPU)") != std::string::npos);
+    const CliResult cuda = run_fsot("analyze " + points + " --device cuda -o " + dir.path + "/cuda");
+    if (cuda.status != 0) {
+        // No GPU (CI): a clear refusal, and nothing written.
+        CHECK(cuda.err ==
+              "fsot: error: --device cuda: no CUDA device is present or this build has no CUDA backend\n");
+        CHECK(!std::filesystem::exists(dir.path + "/cuda/summary.csv"));
+        return;
+    }
+    CHECK(cuda.err.find("(spectra on the GPU)") != std::string::npos);
+    const auto a = read_csv(dir.path + "/cpu/summary.csv"), b = read_csv(dir.path + "/cuda/summary.csv");
+    REQUIRE(a.size() == b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+        CHECK(std::stod(a[i].at("low_frequency_power")) ==
+              Approx(std::stod(b[i].at("low_frequency_power"))).epsilon(1e-9));
 }

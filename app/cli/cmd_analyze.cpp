@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "app/backend.h"
 #include "app/cli/commands.h"
 #include "app/cli/scene_options.h"
 #include "core/analysis/analysis_files.h"
@@ -17,7 +18,7 @@ struct AnalyzeOptions {
     SceneOptions scene;
     std::vector<std::string> point_files, subclasses, ranges;
     std::vector<std::size_t> prefixes;
-    std::string output_dir, tone = "log", image;
+    std::string output_dir, tone = "log", image, device = "auto";
     int radius = 0, directions = 256, integrands = 256;
     bool keep_dc = false, no_progressive = false, quiet = false;
 };
@@ -109,7 +110,9 @@ void analyze(const AnalyzeOptions& opt) {
                                    : opt.scene.resolve();
     ToneMapOptions tone;
     tone.mode = tone_from(opt.tone);
-    const AnalysisSettings settings = settings_from(opt);
+    AnalysisSettings settings = settings_from(opt);
+    std::string spectra_on;
+    settings.spectrum_function = spectrum_function(opt.device, scene.points.count, &spectra_on);
     const std::string extension = image_extension(opt);
     std::vector<PointSet> realisations;
     for (const auto& file : opt.point_files) {
@@ -137,7 +140,9 @@ void analyze(const AnalyzeOptions& opt) {
     write_summary(opt.output_dir, rows, title, scene_notes(scene, realisations, settings));
     if (!opt.no_progressive && subset_target_is_uniform(scene, SubsetSpec::all()))
         write_progressive_csv(opt.output_dir, progressive_error(realisations, settings.integration));
-    if (!opt.quiet) std::fprintf(stderr, "wrote %s/summary.md\n", opt.output_dir.c_str());
+    if (!opt.quiet)
+        std::fprintf(stderr, "wrote %s/summary.md (spectra on the %s)\n", opt.output_dir.c_str(),
+                     spectra_on == "cuda" ? "GPU" : "CPU");
 }
 
 }  // namespace
@@ -155,6 +160,8 @@ void add_analyze_command(CLI::App& app) {
     cmd->add_option("-o,--output", opt->output_dir, "Output folder (created if missing)")->required();
     cmd->add_option("--radius", opt->radius, "Spectrum radius R (0: 4 sqrt(m), 16 to 512)");
     cmd->add_flag("--keep-dc", opt->keep_dc, "Keep P(0) = m in the spectrum");
+    cmd->add_option("--device", opt->device,
+                    "Spectra on: auto (the GPU from 16384 points when present), cpu or cuda");
     cmd->add_option("--tone", opt->tone, "Spectrum image tone map: log or sqrt");
     cmd->add_option("--image", opt->image, "Spectrum image format: png, pgm or none (default png when available)");
     cmd->add_option("--directions", opt->directions, "Directions of the sliced Wasserstein distance");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "app/backend.h"
 #include "core/error.h"
 
 namespace fsot::studio {
@@ -240,6 +241,7 @@ void OptimizerWorker::publish() {
     snapshot->scene_revision = revision_;
     snapshot->optimize_seconds = optimize_seconds_;
     snapshot->sequence = ++sequence_;
+    snapshot->on_gpu = runs_on_gpu(*optimizer_);
     bool device_positions;
     {
         std::lock_guard<std::mutex> lock(mutex_);

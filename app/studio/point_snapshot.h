@@ -22,6 +22,7 @@ struct PointSnapshot {
     // The same points' x, y on the GPU, for drawing through CUDA-OpenGL interop: set only with
     // the CUDA backend while the points view draws that way (OptimizerWorker::set_device_positions).
     std::shared_ptr<const DevicePositions> device_positions;
+    bool on_gpu = false;  // the optimizer runs on a CUDA device: spectra are taken there too
 };
 
 }  // namespace fsot::studio

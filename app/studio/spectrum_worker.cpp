@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/backend.h"
 #include "app/studio/spectrum_image.h"
 #include "core/error.h"
 
@@ -24,7 +25,9 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
         SpectrumOptions options;
         options.radius =
             std::max(8, int(std::lround(job.resolution * std::sqrt(double(subset.size())))));
-        PowerSpectrum spectrum = power_spectrum(subset, options);
+        // On the GPU only when the optimizer is there already: a CPU run never starts CUDA.
+        PowerSpectrum spectrum = snapshot.on_gpu ? power_spectrum_on_best_device(subset, options)
+                                                 : power_spectrum(subset, options);
         r->width = spectrum.width();
         r->rgba = spectrum_rgba(spectrum);
         r->radial = radial_average(spectrum);

@@ -102,7 +102,10 @@ SubsetAnalysis analyze_subset(const Scene& scene, const std::vector<PointSet>& r
     const bool uniform = subset_target_is_uniform(scene, subset);
     for (const PointSet& points : realisations) {
         const PointSet kept = gather(points, indices);
-        if (kept.dim >= 2) spectra.push_back(power_spectrum(kept, settings.spectrum));
+        if (kept.dim >= 2)
+            spectra.push_back(settings.spectrum_function
+                                  ? settings.spectrum_function(kept, settings.spectrum)
+                                  : power_spectrum(kept, settings.spectrum));
         add_realisation(scene, kept, target.get(), uniform, settings, weight, means);
     }
     SubsetSummary& s = out.summary;

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -15,6 +16,9 @@ namespace fsot {
 // What `fsot analyze` computes for each subset.
 struct AnalysisSettings {
     SpectrumOptions spectrum;
+    // How spectra are computed: power_spectrum() on the CPU unless set (the CLI passes the GPU's
+    // when one is present: app/backend.h). Same contract either way.
+    std::function<PowerSpectrum(const PointSet&, const SpectrumOptions&)> spectrum_function;
     SlicedWassersteinOptions sliced;      // `toroidal` is taken from the scene
     IntegrationOptions integration;
     std::size_t max_discrepancy_points = 16384;  // O(m^2): above this, discrepancies are skipped
