@@ -6,6 +6,15 @@ if(FSOT_HAVE_CUDA)
   target_compile_definitions(fsot_backend PRIVATE FSOT_HAVE_CUDA=1)
 endif()
 
+# fsot_egl: a headless OpenGL context (EGL), for the studio's offscreen mode and the interop
+# tests; where EGL and OpenGL's headers are.
+find_package(OpenGL QUIET COMPONENTS OpenGL EGL)
+if(TARGET OpenGL::EGL AND TARGET OpenGL::OpenGL)
+  add_library(fsot_egl STATIC egl_context.cpp)
+  target_include_directories(fsot_egl PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(fsot_egl PUBLIC OpenGL::OpenGL OpenGL::EGL)
+endif()
+
 file(GLOB FSOT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(fsot ${FSOT_CLI_SOURCES})
 target_link_libraries(fsot PRIVATE fsot_backend CLI11::CLI11)

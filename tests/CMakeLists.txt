@@ -34,7 +34,6 @@ if(FSOT_HAVE_CUDA)
 endif()
 
 # CUDA-OpenGL interop, where the build has it and EGL is there for a headless context.
-find_package(OpenGL QUIET COMPONENTS OpenGL EGL)
-if(TARGET fsot_gpu_gl AND TARGET OpenGL::EGL AND TARGET OpenGL::OpenGL)
+if(TARGET fsot_gpu_gl AND TARGET fsot_egl)
   add_subdirectory(gpu_gl)
 endif()

@@ -2,10 +2,19 @@
 # (scene document, workers) directly.
 file(GLOB FSOT_STUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM FSOT_STUDIO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+if(NOT TARGET fsot_egl)
+  list(REMOVE_ITEM FSOT_STUDIO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/egl_offscreen_window.cpp)
+endif()
 add_library(fsot_studio STATIC ${FSOT_STUDIO_SOURCES})
 target_link_libraries(fsot_studio PUBLIC fsot_ui fsot_backend glfw CLI11::CLI11 Threads::Threads)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(fsot_studio PRIVATE -Wall -Wextra)
+endif()
+
+# --offscreen: an EGL framebuffer instead of a window.
+if(TARGET fsot_egl)
+  target_link_libraries(fsot_studio PUBLIC fsot_egl)
+  target_compile_definitions(fsot_studio PRIVATE FSOT_HAVE_EGL=1)
 endif()
 
 # With the CUDA backend and OpenGL's headers, points are drawn through CUDA-OpenGL interop.

@@ -1,7 +1,6 @@
 #include "app/studio/glfw_window.h"
 
 #include <cfloat>
-#include <cstdint>
 #include <utility>
 
 #include "ui/gl.h"
@@ -76,17 +75,7 @@ void GlfwWindow::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE);
 void GlfwWindow::begin_frame() {
     glfwPollEvents();
     ImGui_ImplOpenGL3_NewFrame();
-    if (!font_filter_set_) {
-        // The backend makes the font atlas in its first NewFrame, with linear filtering.
-        // Glyphs sit on whole pixels, so nearest sampling looks the same and is much cheaper
-        // on a software rasterizer (llvmpipe), where every ImGui pixel samples the atlas.
-        const GLuint atlas = GLuint(reinterpret_cast<std::uintptr_t>(ImGui::GetIO().Fonts->TexID));
-        glBindTexture(GL_TEXTURE_2D, atlas);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glBindTexture(GL_TEXTURE_2D, 0);
-        font_filter_set_ = true;
-    }
+    set_font_filter();
     ImGui_ImplGlfw_NewFrame();
     if (ignore_mouse_) ImGui::GetIO().MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
     ImGui::NewFrame();
@@ -123,7 +112,7 @@ void GlfwWindow::client_rect(int* x, int* y, int* width, int* height) const {
 
 std::vector<std::string> GlfwWindow::take_dropped_paths() { return std::exchange(dropped_, {}); }
 
-std::vector<GlfwWindow::KeyPress> GlfwWindow::take_key_presses() {
+std::vector<Window::KeyPress> GlfwWindow::take_key_presses() {
     return std::exchange(presses_, {});
 }
 
@@ -131,11 +120,6 @@ void GlfwWindow::on_key(GLFWwindow* window, int key, int scancode, int action, i
     auto* self = static_cast<GlfwWindow*>(glfwGetWindowUserPointer(window));
     if (action == GLFW_PRESS) self->presses_.push_back({key, mods});
     if (self->imgui_key_callback_) self->imgui_key_callback_(window, key, scancode, action, mods);
-}
-
-std::string GlfwWindow::renderer_name() const {
-    const GLubyte* name = glGetString(GL_RENDERER);
-    return name ? reinterpret_cast<const char*>(name) : "unknown";
 }
 
 void GlfwWindow::on_drop(GLFWwindow* window, int count, const char** paths) {

@@ -21,10 +21,10 @@ void write_png_rgba(const std::string& path, int width, int height,
         throw Error("cannot write PNG file '" + path + "'");
 }
 
-std::vector<std::uint8_t> read_framebuffer_rgba(int width, int height) {
+std::vector<std::uint8_t> read_framebuffer_rgba(int width, int height, unsigned int framebuffer) {
     std::vector<std::uint8_t> rows(std::size_t(width) * height * 4);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    glReadBuffer(GL_BACK);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+    glReadBuffer(framebuffer ? GL_COLOR_ATTACHMENT0 : GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
     // GL's row 0 is the bottom of the window.

@@ -12,6 +12,6 @@ void write_png_rgba(const std::string& path, int width, int height,
                     const std::vector<std::uint8_t>& rgba);
 
 // Reads the window's back buffer (call before the swap) as RGBA, row 0 at the top.
-std::vector<std::uint8_t> read_framebuffer_rgba(int width, int height);
+std::vector<std::uint8_t> read_framebuffer_rgba(int width, int height, unsigned int framebuffer = 0);
 
 }  // namespace fsot::studio

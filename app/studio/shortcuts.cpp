@@ -6,13 +6,13 @@
 
 namespace fsot::studio {
 
-void handle_shortcuts(StudioContext& c, const std::vector<GlfwWindow::KeyPress>& presses) {
+void handle_shortcuts(StudioContext& c, const std::vector<Window::KeyPress>& presses) {
     auto& q = c.commands;
     // A screenshot may show an open menu or dialog: F12 works everywhere.
-    for (const GlfwWindow::KeyPress& p : presses)
+    for (const Window::KeyPress& p : presses)
         if (p.key == GLFW_KEY_F12) q.push(ui::SaveScreenshot{"out/screenshot.png"});
     if (ImGui::GetIO().WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
-    for (const GlfwWindow::KeyPress& p : presses) {
+    for (const Window::KeyPress& p : presses) {
         const bool ctrl = p.mods & GLFW_MOD_CONTROL, shift = p.mods & GLFW_MOD_SHIFT;
         if (ctrl) {
             switch (p.key) {

@@ -8,6 +8,10 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#if FSOT_HAVE_EGL
+#include "app/studio/egl_offscreen_window.h"
+#endif
+#include "app/studio/glfw_window.h"
 #include "app/studio/png_file.h"
 #include "app/studio/run_commands.h"
 #include "app/studio/shortcuts.h"
@@ -53,6 +57,15 @@ SubsetSpec parse_subset(const std::string& text, const Scene& scene) {
     return s;
 }
 
+std::unique_ptr<Window> make_window(const StudioOptions& o) {
+    if (!o.offscreen) return std::make_unique<GlfwWindow>(o.width, o.height, "fsot-studio");
+#if FSOT_HAVE_EGL
+    return std::make_unique<EglOffscreenWindow>(o.width, o.height);
+#else
+    throw Error("--offscreen: this build has no EGL");
+#endif
+}
+
 }  // namespace
 
 Scene initial_scene(const StudioOptions& o, std::string* path, std::string* error) {
@@ -85,8 +98,8 @@ Scene initial_scene(const StudioOptions& o, std::string* path, std::string* erro
 }
 
 StudioApp::StudioApp(const StudioOptions& options)
-    : options_(options), window_(options.width, options.height, "fsot-studio") {
-    window_.ignore_mouse(options_.headless());
+    : options_(options), window_(make_window(options)) {
+    window_->ignore_mouse(options_.headless());
     std::string path, error;
     Scene scene = initial_scene(options_, &path, &error);
     context_ = std::make_unique<StudioContext>(options_, scene, path);
@@ -105,7 +118,7 @@ StudioApp::StudioApp(const StudioOptions& options)
             }
         }
     }
-    c.note(ui::Notice::Level::Info, "OpenGL renderer: " + window_.renderer_name());
+    c.note(ui::Notice::Level::Info, "OpenGL renderer: " + window_->renderer_name());
     send_scene(c);
     if (!options_.paused) c.optimizer.play();
 }
@@ -127,9 +140,9 @@ void StudioApp::frame() {
         mark = t;
     };
 
-    window_.begin_frame();
+    window_->begin_frame();
     lap(FrameStats::Events, false);
-    for (const std::string& path : window_.take_dropped_paths()) handle_dropped_file(c, path);
+    for (const std::string& path : window_->take_dropped_paths()) handle_dropped_file(c, path);
     for (const WorkerMessage& m : c.optimizer.take_messages())
         c.note(m.error ? ui::Notice::Level::Error : ui::Notice::Level::Info, m.text);
 
@@ -162,9 +175,9 @@ void StudioApp::frame() {
     if (std::string e = c.loss.take_error(); !e.empty()) c.note(ui::Notice::Level::Warning, e);
 
     draw_ui(c);
-    handle_shortcuts(c, window_.take_key_presses());
+    handle_shortcuts(c, window_->take_key_presses());
     run_commands(c);
-    if (window_.should_close()) c.quit = true;
+    if (window_->should_close()) c.quit = true;
 
     c.spectra.set_interval(c.ui.spectra.refresh_seconds);
     c.spectra.update(SpectrumViews::jobs(c.ui.spectra), c.snapshot, c.document.shared_scene(),
@@ -176,17 +189,17 @@ void StudioApp::frame() {
     lap(FrameStats::BuildUi, false);
 
     c.points_view.prepare(&c.ui.points, c.underlay.texture());
-    window_.render_ui();  // the points are drawn within, from the points panel's callback
+    window_->render_ui();  // the points are drawn within, from the points panel's callback
     lap(FrameStats::DrawUi, true);
     if (!c.screenshot_request.empty()) take_screenshot(std::exchange(c.screenshot_request, {}));
     if (!options_.test_layout.empty()) {
         try {
-            write_test_layout(options_.test_layout, c.probe, window_, frame_index_);
+            write_test_layout(options_.test_layout, c.probe, *window_, frame_index_);
         } catch (const Error& e) {
             c.error(e.what());
         }
     }
-    window_.swap();
+    window_->swap();
     lap(FrameStats::Swap, true);
     ++frame_index_;
 
@@ -201,8 +214,8 @@ void StudioApp::frame() {
 
 void StudioApp::take_screenshot(const std::string& path) {
     try {
-        const int w = window_.framebuffer_width(), h = window_.framebuffer_height();
-        write_png_rgba(path, w, h, read_framebuffer_rgba(w, h));
+        const int w = window_->framebuffer_width(), h = window_->framebuffer_height();
+        write_png_rgba(path, w, h, read_framebuffer_rgba(w, h, window_->framebuffer()));
         context_->note(ui::Notice::Level::Info, "saved a screenshot to " + path);
     } catch (const Error& e) {
         context_->error(e.what());
@@ -243,7 +256,7 @@ void StudioApp::run_benchmark() {
 
     FrameStats::Summary s = c.frames.summary();
     nlohmann::json j;
-    j["renderer"] = window_.renderer_name();
+    j["renderer"] = window_->renderer_name();
     j["backend"] = c.optimizer.status().description;
     j["scene"] = c.document.scene().name;
     j["points"] = c.document.scene().points.count;

@@ -1,7 +1,7 @@
 #pragma once
 #include <memory>
 
-#include "app/studio/glfw_window.h"
+#include "app/studio/window.h"
 #include "app/studio/studio_context.h"
 #include "app/studio/studio_options.h"
 
@@ -21,7 +21,7 @@ class StudioApp {
     void take_screenshot(const std::string& path);
 
     StudioOptions options_;
-    GlfwWindow window_;
+    std::unique_ptr<Window> window_;
     std::unique_ptr<StudioContext> context_;  // after the window: it needs the GL context
     long frame_index_ = 0;
     double last_frame_start_ = 0;

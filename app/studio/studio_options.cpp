@@ -35,7 +35,12 @@ StudioOptions parse_studio_options(int argc, char** argv) {
     app.add_option("--test-layout", o.test_layout,
                    "Write widget screen positions (JSON) every frame, for GUI tests");
     app.add_option("--save-path", o.save_path, "Where Save writes a scene that has no file yet");
+    app.add_flag("--offscreen", o.offscreen,
+                 "No window: draw into an offscreen EGL framebuffer, on the GPU where there is "
+                 "one (with --frames or --bench-frames; needs no display)");
     app.parse(argc, argv);
+    if (o.offscreen && o.frames <= 0 && o.bench_frames <= 0)
+        throw CLI::ValidationError("--offscreen", "needs --frames or --bench-frames (nothing to see)");
     if (!size.empty()) {
         auto x = size.find('x');
         if (x == std::string::npos)

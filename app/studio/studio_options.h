@@ -25,6 +25,7 @@ struct StudioOptions {
     int bench_frames = 0;     // --bench-frames N: time N frames, print and exit
     std::string bench_out;    // --bench-out FILE: the timings as JSON
     std::string test_layout;  // --test-layout FILE: widget screen positions, every frame
+    bool offscreen = false;   // --offscreen: no window, an EGL framebuffer (headless runs only)
     std::string save_path = "out/scene.json";  // --save-path: where Ctrl+S saves an unsaved scene
 
     bool headless() const { return frames > 0 || bench_frames > 0; }

@@ -7,7 +7,7 @@
 namespace fsot::studio {
 
 void write_test_layout(const std::string& path, const ui::LayoutProbe& probe,
-                       const GlfwWindow& window, long frame) {
+                       const Window& window, long frame) {
     nlohmann::json j;
     int x = 0, y = 0, w = 0, h = 0;
     window.client_rect(&x, &y, &w, &h);

@@ -1,7 +1,7 @@
 #pragma once
 #include <string>
 
-#include "app/studio/glfw_window.h"
+#include "app/studio/window.h"
 #include "ui/layout_probe.h"
 
 namespace fsot::studio {
@@ -11,6 +11,6 @@ namespace fsot::studio {
 //   {"frame": 12, "window": {"x": 0, "y": 0, "width": 1440, "height": 900},
 //    "rects": {"curve.0.handle.1": [x0, y0, x1, y1], ...}}
 void write_test_layout(const std::string& path, const ui::LayoutProbe& probe,
-                       const GlfwWindow& window, long frame);
+                       const Window& window, long frame);
 
 }  // namespace fsot::studio

@@ -1,8 +1,8 @@
 # fsot_gl_interop_tests: CUDA-OpenGL interop in a headless EGL context (no window or X server).
 # On the GPU machine it checks the device path bit for bit and times it (--bench); elsewhere it
 # checks that a GL context off the CUDA device is refused cleanly (the studio's fallback).
-add_executable(fsot_gl_interop_tests main.cpp test_gl_interop.cpp egl_context.cpp interop_bench.cpp)
-target_link_libraries(fsot_gl_interop_tests PRIVATE fsot_gpu_gl fsot_backend OpenGL::OpenGL OpenGL::EGL)
+add_executable(fsot_gl_interop_tests main.cpp test_gl_interop.cpp interop_bench.cpp)
+target_link_libraries(fsot_gl_interop_tests PRIVATE fsot_gpu_gl fsot_backend fsot_egl)
 if(Catch2_VERSION VERSION_GREATER_EQUAL 3)
   target_link_libraries(fsot_gl_interop_tests PRIVATE Catch2::Catch2)
   target_compile_definitions(fsot_gl_interop_tests PRIVATE FSOT_CATCH3=1)

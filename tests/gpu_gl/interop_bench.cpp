@@ -10,7 +10,7 @@
 #include "gpu/cuda_optimizer.h"
 #include "gpu/device_positions.h"
 #include "gpu/gl_interop.h"
-#include "tests/gpu_gl/egl_context.h"
+#include "app/egl_context.h"
 #include "ui/gl.h"
 
 namespace fsot::test {

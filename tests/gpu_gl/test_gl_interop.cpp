@@ -14,7 +14,7 @@
 #include "gpu/device_positions.h"
 #include "gpu/gl_interop.h"
 #include "tests/catch.h"
-#include "tests/gpu_gl/egl_context.h"
+#include "app/egl_context.h"
 #include "tests/gpu_test_support.h"
 #include "ui/gl.h"
 
@@ -63,7 +63,7 @@ std::vector<float> host_floats(const PointSet& p) {
 
 TEST_CASE("interop writes the CUDA optimizer's points into a GL buffer", "[gpu][interop]") {
     FSOT_REQUIRE_GPU_OR_SKIP();
-    test::EglContext gl;
+    EglContext gl;
     INFO("EGL: " << gl.why_not());
     REQUIRE(gl.ok());
     INFO("GL renderer: " << gl.renderer());
@@ -90,7 +90,7 @@ TEST_CASE("interop writes the CUDA optimizer's points into a GL buffer", "[gpu][
 
 TEST_CASE("interop registration follows the buffer's storage", "[gpu][interop]") {
     FSOT_REQUIRE_GPU_OR_SKIP();
-    test::EglContext gl;
+    EglContext gl;
     REQUIRE(gl.ok());
     auto small = cuda_optimizer(1000, 2, 5), large = cuda_optimizer(5000, 2, 5);
     DevicePositionsPool pool;
@@ -122,7 +122,7 @@ TEST_CASE("the device positions pool reuses only buffers nobody holds", "[gpu][i
     opt->step(2);
     auto third = pool.copy_from(cuda);  // `first`'s buffer is free again: reused, refreshed
     CHECK(third->data() == first_data);
-    test::EglContext gl;
+    EglContext gl;
     REQUIRE(gl.ok());
     const GLuint buffer = make_buffer(third->bytes());
     {
@@ -134,7 +134,7 @@ TEST_CASE("the device positions pool reuses only buffers nobody holds", "[gpu][i
 }
 
 TEST_CASE("interop refuses a GL context that is not on a CUDA device", "[interop]") {
-    test::EglContext gl;
+    EglContext gl;
     if (!gl.ok()) {
         WARN("skipped: no headless OpenGL context here (" << gl.why_not() << ")");
         return;

@@ -30,3 +30,11 @@ endfunction()
 fsot_gui_test(screenshot test_screenshot.sh)
 fsot_gui_test(curve_drag_and_save test_curve_drag.sh)
 fsot_gui_test(bad_files_keep_running test_bad_files.sh)
+
+# The offscreen (EGL) mode needs no display, so it runs without the display gate.
+if(TARGET fsot_egl)
+  add_test(NAME "gui: offscreen_screenshot"
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_offscreen.sh $<TARGET_FILE:fsot-studio>
+                   $<TARGET_FILE:fsot_gui_check> ${GUI_WORK}/offscreen)
+  set_tests_properties("gui: offscreen_screenshot" PROPERTIES TIMEOUT 120)
+endif()

@@ -1,4 +1,4 @@
-#include "tests/gpu_gl/egl_context.h"
+#include "app/egl_context.h"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -7,7 +7,7 @@
 
 #include "ui/gl.h"
 
-namespace fsot::test {
+namespace fsot {
 namespace {
 
 template <class F>
@@ -88,4 +88,4 @@ EglContext::~EglContext() {
     eglTerminate(display_);
 }
 
-}  // namespace fsot::test
+}  // namespace fsot

@@ -1,10 +1,11 @@
 #pragma once
-// A headless OpenGL 3.3 context through EGL, for the interop tests: on the EGL device that is
-// CUDA device 0 where there is one (NVIDIA's EGL_NV_device_cuda), else on the first EGL device
-// (Mesa's software device in CI), else on the default display. No window, no X server.
+// A headless OpenGL 3.3 core context through EGL, current on the creating thread: on the EGL
+// device that is CUDA device 0 where there is one (NVIDIA's EGL_NV_device_cuda), else on the
+// first EGL device (Mesa's software device), else on the default display. No window, no X
+// server: the studio's offscreen mode and the interop tests draw into framebuffer objects.
 #include <string>
 
-namespace fsot::test {
+namespace fsot {
 
 class EglContext {
 public:
@@ -23,4 +24,4 @@ private:
     std::string why_not_, renderer_;
 };
 
-}  // namespace fsot::test
+}  // namespace fsot
