@@ -155,7 +155,8 @@ public:
     PowerSpectrum spectrum(const std::vector<std::size_t>& indices,
                            const SpectrumOptions& options) const override {
         if (indices.empty())
-            return gpu::device_power_spectrum(x_.data(), dim_, nullptr, n_, options, stream_.get());
+            return gpu::device_power_spectrum(x_.data(), dim_, nullptr, n_, options,
+                                              spectrum_workspace_, stream_.get());
         std::vector<int> idx(indices.size());
         for (std::size_t k = 0; k < indices.size(); ++k) {
             if (indices[k] >= n_) throw Error("spectrum: point index out of range");
@@ -164,6 +165,7 @@ public:
         DeviceBuffer<int> d_idx;
         d_idx.upload(idx, stream_.get());
         return gpu::device_power_spectrum(x_.data(), dim_, d_idx.data(), idx.size(), options,
+                                          spectrum_workspace_,
                                           stream_.get());
     }
 
@@ -391,6 +393,7 @@ private:
     Scene scene_;
     std::string device_name_;
     gpu::Stream stream_;
+    mutable gpu::SpectrumWorkspace spectrum_workspace_;  // live spectra of the device points
     std::size_t n_ = 0;
     int dim_ = 0;
     std::uint64_t iteration_ = 0;

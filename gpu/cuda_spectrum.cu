@@ -107,11 +107,25 @@ int resolve_radius(std::size_t m, const SpectrumOptions& options) {
     return default_spectrum_radius(m);
 }
 
+template <class T>
+void grow(DeviceBuffer<T>& buffer, std::size_t count) {
+    if (buffer.size() < count) buffer.resize(count);
+}
+
 }  // namespace
+
+struct SpectrumWorkspace::Buffers {
+    CublasHandle handle;
+    DeviceBuffer<cuDoubleComplex> a, b, s;
+    DeviceBuffer<double> power, points;
+};
+
+SpectrumWorkspace::SpectrumWorkspace() : buffers_(std::make_unique<Buffers>()) {}
+SpectrumWorkspace::~SpectrumWorkspace() = default;
 
 PowerSpectrum device_power_spectrum(const double* d_points, int dim, const int* d_indices,
                                     std::size_t m, const SpectrumOptions& options,
-                                    cudaStream_t stream) {
+                                    SpectrumWorkspace& workspace, cudaStream_t stream) {
     if (dim < 2) throw Error("power spectrum: needs at least 2 coordinates");
     if (m == 0) throw Error("power spectrum: no points");
     const int radius = resolve_radius(m, options);
@@ -121,10 +135,14 @@ PowerSpectrum device_power_spectrum(const double* d_points, int dim, const int* 
     const std::size_t per_point = static_cast<std::size_t>(rows_a + width) * sizeof(cuDoubleComplex);
     const std::size_t chunk = std::max<std::size_t>(
         1, std::min<std::size_t>({m, (std::size_t(256) << 20) / per_point, 65535}));
-    DeviceBuffer<cuDoubleComplex> a(chunk * rows_a), b(chunk * width), s(std::size_t(rows_a) * width);
-    DeviceBuffer<double> power(std::size_t(width) * width);
-
-    CublasHandle handle;
+    SpectrumWorkspace::Buffers& w = workspace.buffers();
+    grow(w.a, chunk * rows_a);
+    grow(w.b, chunk * width);
+    grow(w.s, std::size_t(rows_a) * width);
+    grow(w.power, std::size_t(width) * width);
+    auto &a = w.a, &b = w.b, &s = w.s;
+    auto& power = w.power;
+    const CublasHandle& handle = w.handle;
     FSOT_CUBLAS_CHECK(cublasSetStream(handle.get(), stream));
     const cuDoubleComplex one = make_cuDoubleComplex(1, 0), zero = make_cuDoubleComplex(0, 0);
     for (std::size_t begin = 0; begin < m; begin += chunk) {
@@ -156,13 +174,21 @@ PowerSpectrum device_power_spectrum(const double* d_points, int dim, const int* 
 namespace fsot {
 
 PowerSpectrum cuda_power_spectrum(const PointSet& points, const SpectrumOptions& options) {
-    if (!cuda_device_present(nullptr)) throw Error("cuda power spectrum: no CUDA device is present");
+    static const bool present = cuda_device_present(nullptr);
+    if (!present) throw Error("cuda power spectrum: no CUDA device is present");
     if (points.dim < 2) throw Error("power spectrum: needs at least 2 coordinates");
-    gpu::Stream stream;
-    gpu::DeviceBuffer<double> d_points;
-    d_points.upload(points.coords, stream.get());
+    if (points.size() == 0) throw Error("power spectrum: no points");
+    // One stream and workspace per calling thread (the studio's spectrum worker, the CLI),
+    // reused by every later call on it.
+    thread_local gpu::Stream stream;
+    thread_local gpu::SpectrumWorkspace workspace;
+    gpu::DeviceBuffer<double>& d_points = workspace.buffers().points;
+    gpu::grow(d_points, points.coords.size());
+    FSOT_CUDA_CHECK(cudaMemcpyAsync(d_points.data(), points.coords.data(),
+                                    points.coords.size() * sizeof(double),
+                                    cudaMemcpyHostToDevice, stream.get()));
     return gpu::device_power_spectrum(d_points.data(), points.dim, nullptr, points.size(), options,
-                                      stream.get());
+                                      workspace, stream.get());
 }
 
 }  // namespace fsot

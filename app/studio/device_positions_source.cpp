@@ -21,7 +21,7 @@ DevicePositionsSource::~DevicePositionsSource() = default;
 std::shared_ptr<const DevicePositions> DevicePositionsSource::copy_from(const Optimizer& optimizer) {
 #if FSOT_HAVE_CUDA
     if (auto* cuda = dynamic_cast<const CudaOptimizer*>(&optimizer))
-        return pool_->buffers.copy_from(*cuda);
+        if (cuda->size() >= kMinPoints) return pool_->buffers.copy_from(*cuda);
 #else
     (void)optimizer;
 #endif
