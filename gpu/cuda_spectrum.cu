@@ -120,8 +120,13 @@ struct SpectrumWorkspace::Buffers {
     DeviceBuffer<double> power, points;
 };
 
-SpectrumWorkspace::SpectrumWorkspace() : buffers_(std::make_unique<Buffers>()) {}
+SpectrumWorkspace::SpectrumWorkspace() = default;
 SpectrumWorkspace::~SpectrumWorkspace() = default;
+
+SpectrumWorkspace::Buffers& SpectrumWorkspace::buffers() {
+    if (!buffers_) buffers_ = std::make_unique<Buffers>();
+    return *buffers_;
+}
 
 PowerSpectrum device_power_spectrum(const double* d_points, int dim, const int* d_indices,
                                     std::size_t m, const SpectrumOptions& options,

@@ -21,7 +21,7 @@ public:
     SpectrumWorkspace(const SpectrumWorkspace&) = delete;
     SpectrumWorkspace& operator=(const SpectrumWorkspace&) = delete;
     struct Buffers;
-    Buffers& buffers() { return *buffers_; }
+    Buffers& buffers();  // made on first use: an optimizer that takes no spectra pays nothing
 
 private:
     std::unique_ptr<Buffers> buffers_;
