@@ -41,8 +41,6 @@ class PointsView {
 
     std::size_t shown() const { return shown_; }
     std::size_t total() const { return buffer_.count(); }
-    // True once positions have come through CUDA-OpenGL interop and it has not failed since.
-    bool drawing_from_device() const { return device_writes_ > 0 && !interop_failed_; }
     // What the view has to say about the interop path (once each): a notice and an error.
     std::string take_notice() { return std::exchange(notice_, {}); }
     std::string take_error() { return std::exchange(error_, {}); }
