@@ -56,6 +56,7 @@ void stats_table(const RunStatus& s) {
         ImGui::TextUnformatted(s.backend.c_str());
     else
         ImGui::TextColored(theme_vec4(ThemeColor::Warning), "none (see the status bar)");
+    row("Drawn from", "%s", s.drawn_from_device ? "GPU buffer (CUDA-GL interop)" : "host copy");
     ImGui::EndTable();
 }
 

@@ -20,6 +20,7 @@ struct RunStatus {
     double optimize_seconds = 0;
     std::size_t points = 0;
     std::string backend;
+    bool drawn_from_device = false;  // the points on screen came through CUDA-OpenGL interop
     double budget_ms = 16;
     double frames_per_second = 0;
     double frame_ms = 0;

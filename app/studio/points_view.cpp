@@ -48,8 +48,9 @@ bool PointsView::write_device_positions(const DevicePositions&) { return false; 
 void PointsView::sync(const PointSnapshot* snapshot, const Scene& scene, std::uint64_t revision,
                       const ui::PointFilter& filter) {
     if (snapshot && snapshot->sequence != drawn_sequence_) {
-        if (!(snapshot->device_positions && write_device_positions(*snapshot->device_positions)))
-            buffer_.upload_positions(snapshot->points);
+        drawn_from_device_ =
+            snapshot->device_positions && write_device_positions(*snapshot->device_positions);
+        if (!drawn_from_device_) buffer_.upload_positions(snapshot->points);
         drawn_sequence_ = snapshot->sequence;
     }
     const std::size_t n = buffer_.count();

@@ -41,6 +41,8 @@ class PointsView {
 
     std::size_t shown() const { return shown_; }
     std::size_t total() const { return buffer_.count(); }
+    // Whether the positions on screen came through CUDA-OpenGL interop (else the host).
+    bool drawn_from_device() const { return drawn_from_device_; }
     // What the view has to say about the interop path (once each): a notice and an error.
     std::string take_notice() { return std::exchange(notice_, {}); }
     std::string take_error() { return std::exchange(error_, {}); }
@@ -64,6 +66,7 @@ class PointsView {
     std::uint64_t interop_storage_ = 0;
     std::uint64_t device_writes_ = 0;
     bool interop_failed_ = false;
+    bool drawn_from_device_ = false;
     std::string notice_, error_;
 };
 

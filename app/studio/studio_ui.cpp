@@ -15,6 +15,7 @@ ui::RunStatus run_status(const StudioContext& c) {
     s.running = w.running;
     s.has_optimizer = w.has_optimizer;
     s.backend = w.description;
+    s.drawn_from_device = c.points_view.drawn_from_device();
     s.iterations_per_second = w.iterations_per_second;
     s.budget_ms = c.optimizer.budget_ms();
     if (c.snapshot) {
