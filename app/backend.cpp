@@ -56,8 +56,7 @@ std::unique_ptr<Optimizer> make_optimizer(const Scene& scene, std::string* notic
 PowerSpectrum power_spectrum_on_best_device(const PointSet& points, const SpectrumOptions& options,
                                             std::string* used) {
 #ifdef FSOT_HAVE_CUDA
-    static const bool gpu = cuda_device_present(nullptr);  // asked once: live panels call often
-    if (gpu) {
+    if (cuda_device_present(nullptr)) {
         if (used) *used = "cuda";
         return cuda_power_spectrum(points, options);
     }

@@ -12,7 +12,8 @@
 namespace fsot {
 
 // True when a CUDA device of compute capability 7.0 or newer is usable; `name` receives its name
-// ("NVIDIA H100 80GB HBM3"). Never throws: a missing driver or device reads as false.
+// ("NVIDIA H100 80GB HBM3"). Never throws: a missing driver or device reads as false. The
+// device is queried once per process; later calls are free.
 bool cuda_device_present(std::string* name);
 
 // The FSOT optimizer on the GPU (device 0). Throws an Error when no device is usable.

@@ -179,8 +179,7 @@ PowerSpectrum device_power_spectrum(const double* d_points, int dim, const int* 
 namespace fsot {
 
 PowerSpectrum cuda_power_spectrum(const PointSet& points, const SpectrumOptions& options) {
-    static const bool present = cuda_device_present(nullptr);
-    if (!present) throw Error("cuda power spectrum: no CUDA device is present");
+    if (!cuda_device_present(nullptr)) throw Error("cuda power spectrum: no CUDA device is present");
     if (points.dim < 2) throw Error("power spectrum: needs at least 2 coordinates");
     if (points.size() == 0) throw Error("power spectrum: no points");
     // One stream and workspace per calling thread (the studio's spectrum worker, the CLI),

@@ -4,6 +4,7 @@
 #include <cuda_runtime.h>
 
 #include "gpu/cuda_check.cuh"
+#include "gpu/cuda_optimizer.h"
 
 namespace fsot {
 
@@ -12,11 +13,7 @@ bool gl_context_on_cuda_device(std::string* why_not) {
         if (why_not) *why_not = why;
         return false;
     };
-    int count = 0;
-    if (cudaGetDeviceCount(&count) != cudaSuccess || count < 1) {
-        cudaGetLastError();  // clear the sticky "no device" error
-        return fail("no CUDA device");
-    }
+    if (!cuda_device_present(nullptr)) return fail("no CUDA device");
     unsigned int gl_count = 0;
     int devices[16];
     const cudaError_t err = cudaGLGetDevices(&gl_count, devices, 16, cudaGLDeviceListAll);
