@@ -53,10 +53,14 @@ std::unique_ptr<Optimizer> make_optimizer(const Scene& scene, std::string* notic
     }
 }
 
+bool gpu_spectrum_pays(std::size_t points) {
+    return points >= kGpuSpectrumMinPoints && cuda_available();
+}
+
 PowerSpectrum power_spectrum_on_best_device(const PointSet& points, const SpectrumOptions& options,
                                             std::string* used) {
 #ifdef FSOT_HAVE_CUDA
-    if (cuda_device_present(nullptr)) {
+    if (gpu_spectrum_pays(points.size())) {
         if (used) *used = "cuda";
         return cuda_power_spectrum(points, options);
     }
@@ -69,7 +73,7 @@ SpectrumFunction spectrum_function(const std::string& device, std::size_t points
                                    std::string* used) {
     if (device != "auto" && device != "cpu" && device != "cuda")
         throw Error("--device: unknown device '" + device + "' (known: auto, cpu, cuda)");
-    const bool gpu = device == "cuda" || (device == "auto" && points >= 16384 && cuda_available());
+    const bool gpu = device == "cuda" || (device == "auto" && gpu_spectrum_pays(points));
     if (device == "cuda" && !cuda_available())
         throw Error("--device cuda: no CUDA device is present or this build has no CUDA backend");
     if (used) *used = gpu ? "cuda" : "cpu";

@@ -18,14 +18,21 @@ std::unique_ptr<Optimizer> make_optimizer(const Scene& scene, std::string* notic
 // in a build without it.
 bool cuda_available(std::string* device_name = nullptr);
 
-// power_spectrum() (core/analysis) on the GPU when one is present (cuBLAS, for large sets and live
-// panels), else on the CPU; same contract and results to rounding. `used` receives "cuda" or "cpu".
+// Where spectra pay off on the GPU: sets of this many points or more, when a device is present.
+// Below it the CPU's product is done sooner (H200 studio runs: 16384 points refreshed 0.6
+// times a second on the GPU against 1.2 to 3.5 on the CPU; docs/studio-bench.md).
+constexpr std::size_t kGpuSpectrumMinPoints = 65536;
+bool gpu_spectrum_pays(std::size_t points);
+
+// power_spectrum() (core/analysis) on the GPU where gpu_spectrum_pays(points.size()) (cuBLAS,
+// for large sets and live panels), else on the CPU; same contract and results to rounding.
+// `used` receives "cuda" or "cpu".
 PowerSpectrum power_spectrum_on_best_device(const PointSet& points, const SpectrumOptions& options = {},
                                             std::string* used = nullptr);
 
 // Where `fsot analyze` takes spectra: `device` is "cpu", "cuda" (throws an Error without a GPU)
-// or "auto": the GPU when one is present and the scene has at least 16384 points (below that
-// the CPU is done before CUDA would have started). `used` receives "cpu" or "cuda".
+// or "auto": the GPU where gpu_spectrum_pays(points), `points` being the scene's count.
+// `used` receives "cpu" or "cuda".
 using SpectrumFunction = std::function<PowerSpectrum(const PointSet&, const SpectrumOptions&)>;
 SpectrumFunction spectrum_function(const std::string& device, std::size_t points,
                                    std::string* used = nullptr);

@@ -69,12 +69,16 @@ TEST_CASE("gpu: live spectra of device points equal spectra of the host copy", "
 }
 
 TEST_CASE("power spectra on the best device equal the CPU's", "[gpu]") {
-    PointSet p = white_noise(500, 2, 3);
     SpectrumOptions o;
     o.radius = 30;
     std::string used;
+    // Below the threshold: the CPU, GPU or not.
+    power_spectrum_on_best_device(white_noise(500, 2, 3), o, &used);
+    CHECK(used == "cpu");
+    PointSet p = white_noise(kGpuSpectrumMinPoints, 2, 3);
     PowerSpectrum a = power_spectrum_on_best_device(p, o, &used), b = power_spectrum(p, o);
     INFO("device: " << used);
+    CHECK(used == (cuda_available() ? "cuda" : "cpu"));
     REQUIRE(a.power.size() == b.power.size());
     double worst = 0;
     for (std::size_t k = 0; k < a.power.size(); ++k) worst = std::max(worst, std::fabs(a.power[k] - b.power[k]));

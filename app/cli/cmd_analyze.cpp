@@ -161,7 +161,7 @@ void add_analyze_command(CLI::App& app) {
     cmd->add_option("--radius", opt->radius, "Spectrum radius R (0: 4 sqrt(m), 16 to 512)");
     cmd->add_flag("--keep-dc", opt->keep_dc, "Keep P(0) = m in the spectrum");
     cmd->add_option("--device", opt->device,
-                    "Spectra on: auto (the GPU from 16384 points when present), cpu or cuda");
+                    "Spectra on: auto (the GPU from 65536 points when present), cpu or cuda");
     cmd->add_option("--tone", opt->tone, "Spectrum image tone map: log or sqrt");
     cmd->add_option("--image", opt->image, "Spectrum image format: png, pgm or none (default png when available)");
     cmd->add_option("--directions", opt->directions, "Directions of the sliced Wasserstein distance");

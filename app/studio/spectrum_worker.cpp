@@ -25,14 +25,9 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
         SpectrumOptions options;
         options.radius =
             std::max(8, int(std::lround(job.resolution * std::sqrt(double(subset.size())))));
-        // On the GPU only when the optimizer is there already (a CPU run never starts CUDA)
-        // and the subset is large: below kGpuMinPoints the CPU's product is done sooner
-        // (H200 studio runs: 16384 points 0.6 refreshes/s on the GPU against 1.2 to 3.5 on
-        // the CPU; 65536 points 1.5/s on the GPU; docs/studio-bench.md).
-        constexpr std::size_t kGpuMinPoints = 65536;
-        PowerSpectrum spectrum = snapshot.on_gpu && subset.size() >= kGpuMinPoints
-                                     ? power_spectrum_on_best_device(subset, options)
-                                     : power_spectrum(subset, options);
+        // The GPU only when the optimizer is there already: a CPU run never starts CUDA.
+        PowerSpectrum spectrum = snapshot.on_gpu ? power_spectrum_on_best_device(subset, options)
+                                                 : power_spectrum(subset, options);
         r->width = spectrum.width();
         r->rgba = spectrum_rgba(spectrum);
         r->radial = radial_average(spectrum);
