@@ -61,11 +61,13 @@ if(NOT FSOT_WITH_CUDA STREQUAL "OFF")
   endif()
 endif()
 
+# --- OpenGL: the studio, CUDA-OpenGL interop (gpu/), headless EGL contexts (app/) ----------
+find_package(OpenGL QUIET OPTIONAL_COMPONENTS EGL)
+
 # --- GUI -----------------------------------------------------------------------------
 set(FSOT_HAVE_APP OFF)
 if(NOT FSOT_WITH_APP STREQUAL "OFF")
   find_package(PkgConfig QUIET)
-  find_package(OpenGL QUIET)
   find_package(glfw3 3.3 QUIET)
   if(PkgConfig_FOUND)
     pkg_check_modules(IMGUI QUIET IMPORTED_TARGET imgui stb)

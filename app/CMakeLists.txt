@@ -8,7 +8,6 @@ endif()
 
 # fsot_egl: a headless OpenGL context (EGL), for the studio's offscreen mode and the interop
 # tests; where EGL and OpenGL's headers are.
-find_package(OpenGL QUIET COMPONENTS OpenGL EGL)
 if(TARGET OpenGL::EGL AND TARGET OpenGL::OpenGL)
   add_library(fsot_egl STATIC egl_context.cpp)
   target_include_directories(fsot_egl PUBLIC ${PROJECT_SOURCE_DIR})

@@ -71,7 +71,7 @@ EglContext::EglContext() {
         why_not_ = "eglCreateContext failed";
         return;
     }
-    // Surfaceless (EGL_KHR_surfaceless_context): the tests only use buffer objects.
+    // Surfaceless (EGL_KHR_surfaceless_context): users draw into framebuffer objects.
     if (!eglMakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) {
         eglDestroyContext(dpy, ctx);
         why_not_ = "eglMakeCurrent without a surface failed";

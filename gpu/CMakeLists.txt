@@ -16,7 +16,6 @@ target_compile_options(fsot_gpu PRIVATE
 
 # fsot_gpu_gl: CUDA-OpenGL interop for the studio (and its GPU test), where OpenGL's headers are;
 # the GPU machine has none, the studio's machines do. It calls no GL function itself.
-find_package(OpenGL QUIET)
 if(OpenGL_FOUND)
   add_library(fsot_gpu_gl STATIC gl_interop.cu)
   target_include_directories(fsot_gpu_gl PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${OPENGL_INCLUDE_DIR})

@@ -145,32 +145,29 @@ PowerSpectrum device_power_spectrum(const double* d_points, int dim, const int* 
     grow(w.b, chunk * width);
     grow(w.s, std::size_t(rows_a) * width);
     grow(w.power, std::size_t(width) * width);
-    auto &a = w.a, &b = w.b, &s = w.s;
-    auto& power = w.power;
-    const CublasHandle& handle = w.handle;
-    FSOT_CUBLAS_CHECK(cublasSetStream(handle.get(), stream));
+    FSOT_CUBLAS_CHECK(cublasSetStream(w.handle.get(), stream));
     const cuDoubleComplex one = make_cuDoubleComplex(1, 0), zero = make_cuDoubleComplex(0, 0);
     for (std::size_t begin = 0; begin < m; begin += chunk) {
         const int count = static_cast<int>(std::min(chunk, m - begin));
         const int threads = 128;
         dim3 grid(std::min((rows_a + width + threads - 1) / threads, 64), count);
         phasor_kernel<<<grid, threads, 0, stream>>>(d_points, dim, d_indices, begin, count,
-                                                    radius, a.data(), b.data());
+                                                    radius, w.a.data(), w.b.data());
         FSOT_CUDA_CHECK_LAUNCH();
-        FSOT_CUBLAS_CHECK(cublasZgemm(handle.get(), CUBLAS_OP_N, CUBLAS_OP_T, rows_a, width,
-                                      count, &one, a.data(), rows_a, b.data(), width,
-                                      begin == 0 ? &zero : &one, s.data(), rows_a));
+        FSOT_CUBLAS_CHECK(cublasZgemm(w.handle.get(), CUBLAS_OP_N, CUBLAS_OP_T, rows_a, width,
+                                      count, &one, w.a.data(), rows_a, w.b.data(), width,
+                                      begin == 0 ? &zero : &one, w.s.data(), rows_a));
     }
     const int cells = width * width;
-    power_kernel<<<(cells + 255) / 256, 256, 0, stream>>>(s.data(), radius, 1.0 / double(m),
-                                                          options.remove_dc, power.data());
+    power_kernel<<<(cells + 255) / 256, 256, 0, stream>>>(w.s.data(), radius, 1.0 / double(m),
+                                                          options.remove_dc, w.power.data());
     FSOT_CUDA_CHECK_LAUNCH();
 
     PowerSpectrum out;
     out.radius = radius;
     out.points = m;
     out.power.resize(cells);
-    power.download(out.power.data(), cells, stream);
+    w.power.download(out.power.data(), cells, stream);
     return out;
 }
 

@@ -28,7 +28,7 @@ bool gl_context_on_cuda_device(std::string* why_not) {
 }
 
 GlBufferInterop::GlBufferInterop(unsigned int gl_buffer, std::size_t bytes)
-    : gl_buffer_(gl_buffer), bytes_(bytes) {
+    : bytes_(bytes) {
     const cudaError_t err = cudaGraphicsGLRegisterBuffer(&resource_, gl_buffer,
                                                          cudaGraphicsRegisterFlagsWriteDiscard);
     if (err != cudaSuccess) {

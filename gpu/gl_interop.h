@@ -32,11 +32,7 @@ public:
     // issued afterwards see the new contents.
     void write(const void* device_src, std::size_t bytes);
 
-    unsigned int gl_buffer() const { return gl_buffer_; }
-    std::size_t bytes() const { return bytes_; }
-
 private:
-    unsigned int gl_buffer_ = 0;
     std::size_t bytes_ = 0;
     cudaGraphicsResource* resource_ = nullptr;
     CUstream_st* stream_ = nullptr;

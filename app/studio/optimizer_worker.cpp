@@ -93,10 +93,7 @@ void OptimizerWorker::set_fixed_iterations(int per_batch) {
     fixed_iterations_ = std::max(0, per_batch);
 }
 
-void OptimizerWorker::set_device_positions(bool on) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    want_device_positions_ = on;
-}
+void OptimizerWorker::set_device_positions(bool on) { want_device_positions_ = on; }
 
 void OptimizerWorker::request_batch() {
     {
@@ -242,12 +239,7 @@ void OptimizerWorker::publish() {
     snapshot->optimize_seconds = optimize_seconds_;
     snapshot->sequence = ++sequence_;
     snapshot->on_gpu = runs_on_gpu(*optimizer_);
-    bool device_positions;
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        device_positions = want_device_positions_;
-    }
-    if (device_positions) snapshot->device_positions = device_positions_.copy_from(*optimizer_);
+    if (want_device_positions_) snapshot->device_positions = device_positions_.copy_from(*optimizer_);
     const double now = now_seconds();
     std::lock_guard<std::mutex> lock(mutex_);
     // Throughput over about the last second of wall time.

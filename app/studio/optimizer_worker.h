@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -95,6 +96,7 @@ class OptimizerWorker {
     double seconds_per_iteration_ = 0;  // moving average, sizes the step calls of a batch
     std::uint64_t sequence_ = 0;
     DevicePositionsSource device_positions_;
+    std::atomic<bool> want_device_positions_{false};  // set from the UI thread
 
     mutable std::mutex mutex_;
     std::condition_variable wake_, idle_;
@@ -105,7 +107,6 @@ class OptimizerWorker {
     int pending_steps_ = 0;
     double budget_ms_ = 8.0;
     int fixed_iterations_ = 0;
-    bool want_device_positions_ = false;
     std::shared_ptr<const PointSnapshot> latest_;
     OptimizerWorkerStatus status_;
     std::deque<std::pair<double, std::uint64_t>> throughput_;  // (time, iteration) samples

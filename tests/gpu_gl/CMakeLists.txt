@@ -2,12 +2,9 @@
 # On the GPU machine it checks the device path bit for bit and times it (--bench); elsewhere it
 # checks that a GL context off the CUDA device is refused cleanly (the studio's fallback).
 add_executable(fsot_gl_interop_tests main.cpp test_gl_interop.cpp interop_bench.cpp)
-target_link_libraries(fsot_gl_interop_tests PRIVATE fsot_gpu_gl fsot_backend fsot_egl)
+# Its own main (main.cpp, for --bench): Catch2::Catch2 without a main in either version.
+target_link_libraries(fsot_gl_interop_tests PRIVATE fsot_gpu_gl fsot_backend fsot_egl Catch2::Catch2)
 if(Catch2_VERSION VERSION_GREATER_EQUAL 3)
-  target_link_libraries(fsot_gl_interop_tests PRIVATE Catch2::Catch2)
   target_compile_definitions(fsot_gl_interop_tests PRIVATE FSOT_CATCH3=1)
-else()
-  target_link_libraries(fsot_gl_interop_tests PRIVATE Catch2::Catch2)
 endif()
-target_compile_definitions(fsot_gl_interop_tests PRIVATE FSOT_HAVE_CUDA=1)
 catch_discover_tests(fsot_gl_interop_tests)
