@@ -69,6 +69,8 @@ double smooth_value(const std::vector<ControlPoint>& p, double c) {
 
 double gaussian(double r2, double sigma) { return std::exp(-r2 / (2 * sigma * sigma)); }
 
+std::string sigma_limit() { return std::to_string(static_cast<int>(kMaxPixelSigma)); }
+
 }  // namespace
 
 const char* to_string(ClassFunctionKind kind) {
@@ -150,6 +152,8 @@ void ClassFunction::validate(const std::string& where) const {
     case ClassFunctionKind::Linear:
     case ClassFunctionKind::Smooth: {
         if (points.empty()) fail(".points", "needs at least one control point");
+        if (points.size() > kMaxControlPoints)
+            fail(".points", std::to_string(points.size()) + " control points, at most " + std::to_string(kMaxControlPoints));
         double wmax = 0;
         for (std::size_t k = 0; k < points.size(); ++k) {
             const auto& p = points[k];
@@ -168,13 +172,15 @@ void ClassFunction::validate(const std::string& where) const {
         return;
     }
     case ClassFunctionKind::PixelGaussianPerceptual:
-        if (!(perceptual_sigma > 0)) fail(".perceptual_sigma", "must be > 0");
+        if (!(perceptual_sigma > 0 && perceptual_sigma <= kMaxPixelSigma))
+            fail(".perceptual_sigma", "must be in (0, " + sigma_limit() + "] pixels");
         [[fallthrough]];
     case ClassFunctionKind::PixelGaussian:
-        if (!(sigma > 0)) fail(".sigma", "must be > 0");
+        if (!(sigma > 0 && sigma <= kMaxPixelSigma)) fail(".sigma", "must be in (0, " + sigma_limit() + "] pixels");
         [[fallthrough]];
     case ClassFunctionKind::PixelBox:
-        if (radius < -1 || radius > 64) fail(".radius", "must be -1 (automatic) or 0..64");
+        if (radius < -1 || radius > kMaxPixelRadius)
+            fail(".radius", "must be -1 (automatic) or 0 to " + std::to_string(kMaxPixelRadius));
         return;
     }
 }

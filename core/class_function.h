@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,11 @@ enum class ClassFunctionKind {
     PixelGaussianPerceptual // Gaussian reconstruction (sigma) convolved with a Gaussian
                             // perceptual filter (perceptual_sigma), normalised to max 1
 };
+
+// Limits of a class function's values (docs/scene-format.md).
+inline constexpr int kMaxPixelRadius = 64;             // radius of pixel kernels
+inline constexpr double kMaxPixelSigma = 64;           // sigma and perceptual_sigma, in pixels
+inline constexpr std::size_t kMaxControlPoints = 65536;
 
 const char* to_string(ClassFunctionKind kind);
 ClassFunctionKind class_function_kind_from_string(const std::string& name);  // throws

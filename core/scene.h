@@ -9,7 +9,24 @@
 namespace fsot {
 
 inline constexpr int kSceneVersion = 1;
+
+// Limits of a scene's values (docs/scene-format.md). The loader refuses values outside them
+// with a message that gives the range; none is clamped.
 inline constexpr int kMaxDimension = 8;
+inline constexpr long long kMaxPoints = 1ll << 31;       // points.count
+inline constexpr int kMaxTile = 4096;                    // points.tile
+inline constexpr int kMaxSpp = 1 << 16;                  // points.spp
+inline constexpr int kMaxClasses = 4096;                 // classes
+inline constexpr double kMaxClassWeight = 1e6;           // classes[i].weight, mixture weights
+inline constexpr int kMaxIterations = 1 << 30;           // optimizer.iterations
+inline constexpr int kMaxProjections = 1 << 20;          // optimizer.projections
+inline constexpr double kMaxStepSize = 100;              // optimizer.step_size
+inline constexpr double kMaxOffsetCorrection = 1e6;      // optimizer.max_offset_correction
+inline constexpr long long kMaxSeed = 1ll << 62;         // optimizer.seed
+inline constexpr int kMaxThreads = 256;                  // optimizer.threads, --threads
+inline constexpr double kMaxGamma = 1000;                // image targets' gamma
+inline constexpr std::size_t kMaxMixtureComponents = 256;
+inline constexpr int kMaxMixtureDepth = 8;               // mixtures inside mixtures
 
 enum class Boundary { Bounded, Toroidal };
 enum class StepRule { Sgd, Adam };

@@ -1,12 +1,14 @@
 #include "core/scene_json.h"
 
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/read_file.h"
+#include "core/strict_json.h"
 
 namespace fsot {
 namespace {
@@ -36,13 +38,27 @@ public:
         if (!has(key)) return fallback;
         const json& v = j_.at(key);
         if (!v.is_number()) fail(key, "must be a number");
-        return v.get<double>();
+        double x = v.get<double>();
+        if (!std::isfinite(x)) fail(key, "must be a finite number");
+        return x;
     }
-    long long integer(const std::string& key, long long fallback) {
+    // An integer in [lo, hi], checked before it is narrowed to the caller's type.
+    long long integer(const std::string& key, long long fallback, long long lo, long long hi) {
         if (!has(key)) return fallback;
         const json& v = j_.at(key);
-        if (!v.is_number_integer() && !v.is_number_unsigned()) fail(key, "must be an integer");
-        return v.get<long long>();
+        const std::string range = "(" + std::to_string(lo) + " to " + std::to_string(hi) + ")";
+        if (v.is_number_unsigned()) {
+            auto u = v.get<std::uint64_t>();
+            if (u > static_cast<std::uint64_t>(hi) || static_cast<long long>(u) < lo)
+                fail(key, std::to_string(u) + " is out of range " + range);
+            return static_cast<long long>(u);
+        }
+        if (v.is_number_integer()) {
+            auto x = v.get<long long>();
+            if (x < lo || x > hi) fail(key, std::to_string(x) + " is out of range " + range);
+            return x;
+        }
+        fail(key, "must be an integer " + range);
     }
     bool boolean(const std::string& key, bool fallback) {
         if (!has(key)) return fallback;
@@ -137,7 +153,7 @@ ClassFunction read_function(const json& j, const std::string& path) {
         f.sigma = r.number("sigma", 1.0);
         [[fallthrough]];
     case ClassFunctionKind::PixelBox:
-        f.radius = static_cast<int>(r.integer("radius", f.kind == ClassFunctionKind::PixelBox ? 0 : -1));
+        f.radius = static_cast<int>(r.integer("radius", f.kind == ClassFunctionKind::PixelBox ? 0 : -1, -1, kMaxPixelRadius));
         break;
     }
     return f;
@@ -208,25 +224,27 @@ Scene scene_from_json(const json& j, const std::string& base_dir) {
     s.base_dir = base_dir;
     {
         Reader r(j, "");
-        long long version = r.integer("fsot_scene", -1);
-        if (version == -1) r.fail("fsot_scene", "missing (the format version, currently 1)");
-        if (version != kSceneVersion)
-            r.fail("fsot_scene", "version " + std::to_string(version) + " is not supported (this build reads " +
+        if (!r.has("fsot_scene")) r.fail("fsot_scene", "missing (the format version, currently 1)");
+        const json& v = r.get("fsot_scene");
+        if (!v.is_number_integer() && !v.is_number_unsigned())
+            r.fail("fsot_scene", "must be the integer format version (this build reads " + std::to_string(kSceneVersion) + ")");
+        const std::string version = v.dump();
+        if (version != std::to_string(kSceneVersion))
+            r.fail("fsot_scene", "version " + version + " is not supported (this build reads " +
                                      std::to_string(kSceneVersion) + ")");
         s.name = r.string("name", "");
         if (r.has("domain")) {
             Reader d(r.get("domain"), "domain");
-            s.domain.dim = static_cast<int>(d.integer("dimension", 2));
+            s.domain.dim = static_cast<int>(d.integer("dimension", 2, 1, kMaxDimension));
             s.domain.boundary = d.choice("boundary", "bounded", parse_boundary);
         }
         if (r.has("points")) {
             Reader p(r.get("points"), "points");
-            long long count = p.integer("count", static_cast<long long>(s.points.count));
-            if (count < 1) p.fail("count", "must be >= 1");
+            long long count = p.integer("count", static_cast<long long>(s.points.count), 1, kMaxPoints);
             s.points.count = static_cast<std::size_t>(count);
             s.points.coordinate = p.choice("coordinate", "index", parse_coordinate);
-            s.points.tile = static_cast<int>(p.integer("tile", 0));
-            s.points.spp = static_cast<int>(p.integer("spp", 1));
+            s.points.tile = static_cast<int>(p.integer("tile", 0, 0, kMaxTile));
+            s.points.spp = static_cast<int>(p.integer("spp", 1, 1, kMaxSpp));
         }
         if (!r.has("classes")) r.fail("classes", "missing (a list of classes)");
         const json& classes = r.get("classes");
@@ -244,8 +262,8 @@ Scene scene_from_json(const json& j, const std::string& base_dir) {
         if (r.has("optimizer")) {
             Reader o(r.get("optimizer"), "optimizer");
             OptimizerSettings& x = s.optimizer;
-            x.iterations = static_cast<int>(o.integer("iterations", x.iterations));
-            x.projections = static_cast<int>(o.integer("projections", x.projections));
+            x.iterations = static_cast<int>(o.integer("iterations", x.iterations, 0, kMaxIterations));
+            x.projections = static_cast<int>(o.integer("projections", x.projections, 1, kMaxProjections));
             x.step_size = o.number("step_size", x.step_size);
             x.rule = o.choice("rule", to_string(x.rule), parse_rule);
             x.adam_beta1 = o.number("adam_beta1", x.adam_beta1);
@@ -257,10 +275,9 @@ Scene scene_from_json(const json& j, const std::string& base_dir) {
             x.max_offset_correction = o.number("max_offset_correction", x.max_offset_correction);
             x.offset_scale = o.choice("offset_scale", to_string(x.offset_scale), parse_offset_scale);
             x.axis_probability = o.number("axis_probability", x.axis_probability);
-            long long seed = o.integer("seed", static_cast<long long>(x.seed));
-            if (seed < 0) o.fail("seed", "must be >= 0");
+            long long seed = o.integer("seed", static_cast<long long>(x.seed), 0, kMaxSeed);
             x.seed = static_cast<std::uint64_t>(seed);
-            x.threads = static_cast<int>(o.integer("threads", x.threads));
+            x.threads = static_cast<int>(o.integer("threads", x.threads, 0, kMaxThreads));
             x.backend = o.choice("backend", to_string(x.backend), backend_from_string);
         }
     }
@@ -309,23 +326,21 @@ json scene_to_json(const Scene& s) {
     return j;
 }
 
-Scene load_scene(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw Error("cannot read scene file '" + path + "'");
-    json j;
+Scene scene_from_text(const std::string& text, const std::string& origin, const std::string& base_dir) {
+    const json j = parse_strict_json(text, origin);
     try {
-        in >> j;
-    } catch (const json::parse_error& e) {
-        throw Error("scene file '" + path + "' is not valid JSON (byte " + std::to_string(e.byte) + ")");
+        return scene_from_json(j, base_dir);
+    } catch (const Error& e) {
+        throw Error(origin + ": " + e.what());
     }
+}
+
+Scene load_scene(const std::string& path) {
+    const std::string text = read_text_file(path, "scene file", kMaxSceneFileBytes);
     std::string dir = ".";
     auto slash = path.find_last_of('/');
     if (slash != std::string::npos) dir = path.substr(0, slash == 0 ? 1 : slash);
-    try {
-        return scene_from_json(j, dir);
-    } catch (const Error& e) {
-        throw Error(path + ": " + e.what());
-    }
+    return scene_from_text(text, path, dir);
 }
 
 void save_scene(const Scene& scene, const std::string& path) {

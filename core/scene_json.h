@@ -11,6 +11,12 @@ namespace fsot {
 Scene scene_from_json(const nlohmann::json& j, const std::string& base_dir = ".");
 nlohmann::json scene_to_json(const Scene& scene);
 
+// Scene files are small; a larger file is refused before it is read.
+inline constexpr std::size_t kMaxSceneFileBytes = std::size_t(16) << 20;
+
+// Parses a scene file's text: one JSON object (no duplicate keys, nothing after it). Errors
+// start with `origin` (the file name).
+Scene scene_from_text(const std::string& text, const std::string& origin, const std::string& base_dir = ".");
 Scene load_scene(const std::string& path);
 void save_scene(const Scene& scene, const std::string& path);  // atomic: temp file + rename
 

@@ -120,5 +120,5 @@ TEST_CASE("class function validation names the offending field") {
     CHECK(message(ClassFunction::linear({{0.5, 1}, {0.2, 0}})) == "classes[0].function.points[1].c: control points must have strictly increasing c");
     CHECK(message(ClassFunction::linear({{0, 1.5}})) == "classes[0].function.points[0].w: must be in [0, 1]");
     CHECK(message(ClassFunction::box(0.6, 0.2)).find("classes[0].function.lo") == 0);
-    CHECK(message(ClassFunction::pixel_gaussian(-1)) == "classes[0].function.sigma: must be > 0");
+    CHECK(message(ClassFunction::pixel_gaussian(-1)) == "classes[0].function.sigma: must be in (0, 64] pixels");
 }

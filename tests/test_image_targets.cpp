@@ -125,7 +125,7 @@ TEST_CASE("stress: a single bright pixel and huge steps keep every coordinate fi
         return (std::fabs(x - 0.5) < 0.01 && std::fabs(y - 0.5) < 0.01) ? 1.0 : 0.0;
     });
     for (Boundary b : {Boundary::Bounded, Boundary::Toroidal})
-        for (double step : {1.0, 1000.0}) {
+        for (double step : {1.0, kMaxStepSize}) {
             Scene s = image_scene(path, 300);
             s.domain.boundary = b;
             s.optimizer.step_size = step;

@@ -36,9 +36,9 @@ TEST_CASE("bad scene files name the offending key") {
     CHECK(error_of(R"({"fsot_scene": 1, "classes": [{}], "colour": 1})") == "scene colour: unknown key");
     CHECK(error_of(R"({"fsot_scene": 1, "classes": [{"wieght": 1}]})") == "scene classes[0].wieght: unknown key");
     CHECK(error_of(R"({"fsot_scene": 1, "classes": [{"weight": "a"}]})") == "scene classes[0].weight: must be a number");
-    CHECK(error_of(R"({"fsot_scene": 1, "classes": [{"weight": -1}]})") == "scene classes[0].weight: must be >= 0");
+    CHECK(error_of(R"({"fsot_scene": 1, "classes": [{"weight": -1}]})") == "scene classes[0].weight: must be in [0, 1e+06]");
     CHECK(error_of(R"({"fsot_scene": 1, "domain": {"dimension": 9}, "classes": [{}]})") ==
-          "scene domain.dimension: must be 1 to 8");
+          "scene domain.dimension: 9 is out of range (1 to 8)");
     CHECK(error_of(R"({"fsot_scene": 1, "domain": {"boundary": "round"}, "classes": [{}]})") ==
           "scene domain.boundary: unknown boundary 'round' (known: bounded, toroidal)");
     CHECK(error_of(R"({"fsot_scene": 1, "classes": [{"function": {"type": "staircase", "points": [[0, 0.5]]}}]})")
@@ -51,7 +51,7 @@ TEST_CASE("bad scene files name the offending key") {
           "scene classes[0].target.components: the weights sum to zero");
     CHECK(error_of(R"({"fsot_scene": 1, "classes": [{"weight": 0}]})") == "scene classes: all class weights are zero");
     CHECK(error_of(R"({"fsot_scene": 1, "classes": [{}], "optimizer": {"projections": 0}})") ==
-          "scene optimizer.projections: must be 1 to 2^20");
+          "scene optimizer.projections: 0 is out of range (1 to 1048576)");
     CHECK(error_of(R"({"fsot_scene": 1, "classes": [{}], "optimizer": {"rule": "lbfgs"}})") ==
           "scene optimizer.rule: unknown optimizer 'lbfgs' (known: sgd, adam)");
     CHECK(error_of(R"({"fsot_scene": 1, "points": {"coordinate": "pixel", "tile": 4, "count": 10}, "classes": [{"function": {"type": "pixel_box"}}]})") ==
@@ -60,8 +60,8 @@ TEST_CASE("bad scene files name the offending key") {
 }
 
 TEST_CASE("scene files that cannot be read or parsed say so") {
-    CHECK_THROWS_WITH(load_scene("/nonexistent/scene.json"), "cannot read scene file '/nonexistent/scene.json'");
+    CHECK_THROWS_WITH(load_scene("/nonexistent/scene.json"), "cannot read scene file '/nonexistent/scene.json': No such file or directory");
     std::string path = "/tmp/fsot_bad_scene.json";
     std::ofstream(path) << "{ not json";
-    CHECK_THROWS_WITH(load_scene(path), Catch::Matchers::StartsWith("scene file '/tmp/fsot_bad_scene.json' is not valid JSON"));
+    CHECK_THROWS_WITH(load_scene(path), Catch::Matchers::StartsWith("/tmp/fsot_bad_scene.json: not valid JSON"));
 }

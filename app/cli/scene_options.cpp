@@ -1,5 +1,7 @@
 #include "app/cli/scene_options.h"
 
+#include <cstdio>
+
 #include "core/error.h"
 #include "core/presets.h"
 #include "core/scene_json.h"
@@ -30,14 +32,18 @@ Scene SceneOptions::resolve() const {
     if (points) {
         if (s.points.coordinate == ClassCoordinate::Pixel)
             throw Error("--points: a pixel-coordinate scene's count is tile * tile * spp; edit the scene instead");
-        s.points.count = static_cast<std::size_t>(flag("--points", *points, 1, 1ll << 31));
+        s.points.count = static_cast<std::size_t>(flag("--points", *points, 1, kMaxPoints));
     }
-    if (iterations) s.optimizer.iterations = static_cast<int>(flag("--iterations", *iterations, 0, 1 << 30));
-    if (projections) s.optimizer.projections = static_cast<int>(flag("--projections", *projections, 1, 1 << 20));
-    if (seed) s.optimizer.seed = static_cast<std::uint64_t>(flag("--seed", *seed, 0, (1ll << 62)));
-    if (threads) s.optimizer.threads = static_cast<int>(flag("--threads", *threads, 0, 1024));
+    if (iterations) s.optimizer.iterations = static_cast<int>(flag("--iterations", *iterations, 0, kMaxIterations));
+    if (projections) s.optimizer.projections = static_cast<int>(flag("--projections", *projections, 1, kMaxProjections));
+    if (seed) s.optimizer.seed = static_cast<std::uint64_t>(flag("--seed", *seed, 0, kMaxSeed));
+    if (threads) s.optimizer.threads = static_cast<int>(flag("--threads", *threads, 0, kMaxThreads));
     if (step_size) {
-        if (!(*step_size > 0)) throw Error("--step-size: must be > 0");
+        if (!(*step_size > 0 && *step_size <= kMaxStepSize)) {
+            char text[96];
+            std::snprintf(text, sizeof text, "--step-size: %g is out of range (0, %g]", *step_size, kMaxStepSize);
+            throw Error(text);
+        }
         s.optimizer.step_size = *step_size;
     }
     if (!backend.empty()) {

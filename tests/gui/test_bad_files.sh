@@ -14,6 +14,17 @@ grep -q "error: --spectrum 'class:7'" log_bad.txt || { cat log_bad.txt; exit 1; 
 # It fell back to the default scene and drew it.
 "$check" points-visible bad.png layout.json
 echo "errors reported, app kept running"
+# A number beyond a double (the library's raw out_of_range used to end the app) and a duplicate
+# key: refused in one line naming the key, and the app runs on.
+echo '{"fsot_scene": 1, "optimizer": {"step_size": 1e400}, "classes": [{}]}' > overflow.json
+"$studio" --scene overflow.json --frames 3 --screenshot overflow.png --test-layout layout.json 2> log_overflow.txt
+grep -q "error: overflow.json: optimizer.step_size: number 1e400 is out of range" log_overflow.txt || { cat log_overflow.txt; exit 1; }
+[ -s overflow.png ] || { echo "FAIL: no screenshot after the overflowing number"; exit 1; }
+echo '{"fsot_scene": 1, "classes": [{"weight": 1, "weight": 2}]}' > duplicate.json
+"$studio" --scene duplicate.json --frames 3 --screenshot duplicate.png --test-layout layout.json 2> log_duplicate.txt
+grep -q "error: duplicate.json: classes\[0\].weight: duplicate key" log_duplicate.txt || { cat log_duplicate.txt; exit 1; }
+[ -s duplicate.png ] || { echo "FAIL: no screenshot after the duplicate key"; exit 1; }
+echo "overflowing number and duplicate key reported, app kept running"
 # A backend this build does not have: the error shows, the window still runs and draws.
 "$studio" --preset two-class --backend cuda --frames 3 --screenshot cuda.png --test-layout layout.json 2> log_cuda.txt
 grep -q "error: backend cuda: this build has no CUDA backend\|error: backend cuda: no CUDA device" log_cuda.txt || { cat log_cuda.txt; exit 1; }
