@@ -8,6 +8,7 @@
 #include "core/class_members.h"
 #include "core/error.h"
 #include "core/optimizer.h"
+#include "core/point_step.h"
 #include "core/projection.h"
 #include "core/projection_sort.h"
 #include "core/sampled_bins.h"
@@ -214,37 +215,29 @@ private:
             for (auto& b : s.bins) b.gamma = 1.0;
     }
 
+    // Every point moves by its mean offset (core/point_step.h), in parallel over points; the
+    // squared displacements are summed per thread, then in thread order.
     void apply_step() {
-        const OptimizerSettings& o = scene_.optimizer;
-        const double inv_k = 1.0 / o.projections;
-        const bool torus = scene_.domain.boundary == Boundary::Toroidal;
-        const double* D = scratch_[0].offsets.data();
-        const std::size_t total = points_.coords.size();
-        const double t = static_cast<double>(iteration_ + 1);
-        const double bias1 = 1 - std::pow(o.adam_beta1, t), bias2 = 1 - std::pow(o.adam_beta2, t);
-        double moved2 = 0;
-        for (std::size_t i = 0; i < total; ++i) {
-            double dir = D[i] * inv_k;  // mean offset: the negative gradient direction
-            double delta;
-            if (o.rule == StepRule::Sgd) {
-                delta = o.step_size * dir;
-            } else {
-                double g = -dir;
-                adam_m_[i] = o.adam_beta1 * adam_m_[i] + (1 - o.adam_beta1) * g;
-                adam_v_[i] = o.adam_beta2 * adam_v_[i] + (1 - o.adam_beta2) * g * g;
-                delta = -o.step_size * (adam_m_[i] / bias1) / (std::sqrt(adam_v_[i] / bias2) + o.adam_epsilon);
+        PointStepRule rule = point_step_rule(scene_);
+        adam_bias(rule, iteration_);
+        const double inv_k = 1.0 / scene_.optimizer.projections;
+        const int d = scene_.domain.dim, T = pool_->size();
+        const std::size_t n = points_.size();
+        double* D = scratch_[0].offsets.data();
+        std::vector<double> moved2(T, 0.0);
+        pool_->run([&](int thread) {
+            double sum = 0;
+            for (std::size_t i = thread * n / T; i < (thread + 1) * n / T; ++i) {
+                double* mean = D + i * d;
+                for (int j = 0; j < d; ++j) mean[j] *= inv_k;
+                sum += step_point(rule, d, mean, points_.coords.data() + i * d, adam_m_.data() + i * d,
+                                  adam_v_.data() + i * d);
             }
-            double x = points_.coords[i] + delta;
-            if (torus) {
-                x -= std::floor(x);
-                if (x >= 1.0) x = 0.0;  // -tiny rounds up to exactly 1
-            } else {
-                x = std::min(std::max(x, 0.0), 1.0);
-            }
-            moved2 += (x - points_.coords[i]) * (x - points_.coords[i]);
-            points_.coords[i] = x;
-        }
-        last_displacement_ = std::sqrt(moved2 / double(points_.size()));
+            moved2[thread] = sum;
+        });
+        double total = 0;
+        for (double m : moved2) total += m;
+        last_displacement_ = std::sqrt(total / double(n));
     }
 
     Scene scene_;

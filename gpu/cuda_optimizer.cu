@@ -283,7 +283,7 @@ private:
         plan_.resize(K);
         params_ = gpu::Params{};
         gpu::Params& p = params_;
-        p.step_blocks = static_cast<int>(std::min<std::size_t>((coords + 255) / 256, 1024));
+        p.step_blocks = static_cast<int>(std::min<std::size_t>((n_ + 255) / 256, 1024));  // a thread per point
         partial_.resize(p.step_blocks);
 
         if (large) {
@@ -350,11 +350,7 @@ private:
         p.max_gamma = o.offset_correction ? o.max_offset_correction : 1.0;
         p.offset_correction = o.offset_correction ? 1 : 0;
         p.unit_scale = o.offset_scale == OffsetScale::Unit ? 1 : 0;
-        p.adam = o.rule == StepRule::Adam ? 1 : 0;
-        p.step_size = o.step_size;
-        p.beta1 = o.adam_beta1;
-        p.beta2 = o.adam_beta2;
-        p.epsilon = o.adam_epsilon;
+        p.rule = point_step_rule(scene_);
         if (large) {
             p.seg_begin = seg_begin_.data();
             p.seg_end = seg_end_.data();

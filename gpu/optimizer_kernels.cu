@@ -86,9 +86,10 @@ __global__ void plan_kernel(Params p) {
     const unsigned long long iteration = *p.iteration;
     if (k == 0) {
         p.state->iteration = iteration;
-        const double t = static_cast<double>(iteration + 1);
-        p.state->adam_bias1 = 1 - pow(p.beta1, t);
-        p.state->adam_bias2 = 1 - pow(p.beta2, t);
+        PointStepRule rule = p.rule;
+        adam_bias(rule, iteration);
+        p.state->adam_bias1 = rule.bias1;
+        p.state->adam_bias2 = rule.bias2;
     }
     if (k >= p.K) return;
     Philox rng(p.seed, stream_id(Stream::Projection, iteration), static_cast<std::uint64_t>(k));
@@ -366,41 +367,25 @@ __global__ void __launch_bounds__(kLargeThreads) large_offsets_kernel(Params p, 
 }
 
 // ---------------------------------------------------------------------------------------------
-// The step: mean offset over K, SGD or Adam, wrap or clamp; squared displacement per block.
+// The step: mean offset over K, then step_point() (core/point_step.h, the CPU's own rule) per
+// point; squared displacement per block.
 constexpr int kStepThreads = 256;
 
 __global__ void __launch_bounds__(kStepThreads) step_kernel(Params p) {
     using Reduce = cub::BlockReduce<double, kStepThreads>;
     __shared__ typename Reduce::TempStorage temp;
-    const std::size_t total = static_cast<std::size_t>(p.n) * p.dim;
     const double inv_k = 1.0 / p.K;
+    PointStepRule rule = p.rule;
+    rule.bias1 = p.state->adam_bias1;
+    rule.bias2 = p.state->adam_bias2;
     double moved2 = 0;
-    for (std::size_t i = blockIdx.x * kStepThreads + threadIdx.x; i < total;
+    for (std::size_t i = blockIdx.x * kStepThreads + threadIdx.x; i < static_cast<std::size_t>(p.n);
          i += static_cast<std::size_t>(gridDim.x) * kStepThreads) {
-        const long long a = static_cast<long long>(p.acc[i]);
-        const double dir = (static_cast<double>(a) / kAccumulatorScale) * inv_k;
-        double delta;
-        if (!p.adam) {
-            delta = p.step_size * dir;
-        } else {
-            const double g = -dir;
-            const double mi = p.beta1 * p.adam_m[i] + (1 - p.beta1) * g;
-            const double vi = p.beta2 * p.adam_v[i] + (1 - p.beta2) * g * g;
-            p.adam_m[i] = mi;
-            p.adam_v[i] = vi;
-            delta = -p.step_size * (mi / p.state->adam_bias1) /
-                    (sqrt(vi / p.state->adam_bias2) + p.epsilon);
-        }
-        const double old = p.x[i];
-        double x = old + delta;
-        if (p.toroidal) {
-            x -= floor(x);
-            if (x >= 1.0) x = 0.0;
-        } else {
-            x = fmin(fmax(x, 0.0), 1.0);
-        }
-        moved2 += (x - old) * (x - old);
-        p.x[i] = x;
+        const std::size_t at = i * p.dim;
+        double mean[kMaxDimension];
+        for (int j = 0; j < p.dim; ++j)
+            mean[j] = (static_cast<double>(static_cast<long long>(p.acc[at + j])) / kAccumulatorScale) * inv_k;
+        moved2 += step_point(rule, p.dim, mean, p.x + at, p.adam_m + at, p.adam_v + at);
     }
     const double block_sum = Reduce(temp).Sum(moved2);
     if (threadIdx.x == 0) p.partial[blockIdx.x] = block_sum;

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/point_step.h"
 #include "core/projection.h"
 #include "core/target_sampler.h"
 
@@ -82,8 +83,7 @@ struct Params {
     double max_gamma = 16;
     int offset_correction = 1;
     int unit_scale = 0;
-    int adam = 0;
-    double step_size = 1, beta1 = 0.9, beta2 = 0.99, epsilon = 1e-8;
+    PointStepRule rule;  // bias corrections per iteration in IterationState
     // Large projections (tier kTierLarge), processed in chunks of `chunk` projections.
     int chunk = 0;
     std::size_t stride = 0, target_stride = 0;  // per-projection slots in the chunk buffers
