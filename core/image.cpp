@@ -7,9 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 
-#ifdef FSOT_HAVE_OIIO
-#include <OpenImageIO/imageio.h>
-#endif
+#include "core/module_loader.h"
 
 namespace fsot {
 namespace {
@@ -64,6 +62,27 @@ Image read_netpbm(const std::string& path) {
     return img;
 }
 
+#ifdef FSOT_HAVE_OIIO
+// OpenImageIO lives in a module loaded on first use (core/oiio/image_oiio.cpp says why).
+struct OiioModule {
+    bool (*read)(const char*, Image*, std::string*) = nullptr;
+    bool (*write_8bit)(const char*, int, int, int, const unsigned char*, std::string*) = nullptr;
+    std::string error;
+};
+
+const OiioModule& oiio_module() {
+    static const OiioModule module = [] {
+        OiioModule m;
+        void* handle = load_module("libfsot_image_oiio.so", FSOT_OIIO_MODULE, &m.error);
+        m.read = reinterpret_cast<decltype(m.read)>(module_symbol(handle, "fsot_oiio_read"));
+        m.write_8bit = reinterpret_cast<decltype(m.write_8bit)>(module_symbol(handle, "fsot_oiio_write_8bit"));
+        if (handle && (!m.read || !m.write_8bit)) m.error = "libfsot_image_oiio.so lacks its entry points";
+        return m;
+    }();
+    return module;
+}
+#endif
+
 }  // namespace
 
 Image read_image(const std::string& path) {
@@ -73,17 +92,11 @@ Image read_image(const std::string& path) {
     }
     if (ends_with(path, ".pgm") || ends_with(path, ".ppm") || ends_with(path, ".pfm")) return read_netpbm(path);
 #ifdef FSOT_HAVE_OIIO
-    auto input = OIIO::ImageInput::open(path);
-    if (!input) throw Error("cannot read image '" + path + "': " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = input->spec();
+    const OiioModule& oiio = oiio_module();
+    if (!oiio.read) throw Error("cannot read image '" + path + "': " + oiio.error);
     Image img;
-    img.width = spec.width;
-    img.height = spec.height;
-    img.channels = spec.nchannels;
-    img.pixels.resize(std::size_t(img.width) * img.height * img.channels);
-    if (!input->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.pixels.data()))
-        throw Error("cannot read image '" + path + "': " + input->geterror());
-    input->close();
+    std::string error;
+    if (!oiio.read(path.c_str(), &img, &error)) throw Error("cannot read image '" + path + "': " + error);
     return img;
 #else
     throw Error("cannot read image '" + path + "': this build has no OpenImageIO (use .pgm, .ppm or .pfm)");
@@ -102,14 +115,14 @@ void write_image_8bit(const std::string& path, int width, int height, int channe
         return;
     }
 #ifdef FSOT_HAVE_OIIO
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) throw Error("cannot write image '" + path + "': " + OIIO::geterror());
-    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+    const OiioModule& oiio = oiio_module();
+    if (!oiio.write_8bit) throw Error("cannot write image '" + path + "': " + oiio.error);
     // write to a temporary name with the same extension, then rename into place
     std::string tmp_path = path.substr(0, path.find_last_of('.')) + ".partial" + path.substr(path.find_last_of('.'));
-    if (!out->open(tmp_path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels.data()) || !out->close()) {
+    std::string error;
+    if (!oiio.write_8bit(tmp_path.c_str(), width, height, channels, pixels.data(), &error)) {
         std::remove(tmp_path.c_str());
-        throw Error("cannot write image '" + path + "': " + out->geterror());
+        throw Error("cannot write image '" + path + "': " + error);
     }
     if (std::rename(tmp_path.c_str(), path.c_str()) != 0) {
         std::remove(tmp_path.c_str());

@@ -8,7 +8,13 @@ list(REMOVE_ITEM FSOT_GPU_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/gl_interop.cu)
 add_library(fsot_gpu STATIC ${FSOT_GPU_SOURCES})
 target_include_directories(fsot_gpu PUBLIC ${PROJECT_SOURCE_DIR})
 # CUB ships with the toolkit (CCCL, include/cccl), which nvcc searches by itself.
-target_link_libraries(fsot_gpu PUBLIC fsot_core PRIVATE CUDA::cudart CUDA::cublas)
+#
+# The static CUDA runtime loads the driver (libcuda) only at the first CUDA call, and cuBLAS is
+# loaded with dlopen by the spectra that use it (gpu/cublas_library.cuh): a run on the CPU
+# backend loads and initialises no CUDA library (docs/bench.md, "Start-up").
+target_link_libraries(fsot_gpu PUBLIC fsot_core CUDA::cudart_static)
+target_include_directories(fsot_gpu PRIVATE ${CUDAToolkit_INCLUDE_DIRS})
+target_compile_definitions(fsot_gpu PRIVATE FSOT_CUBLAS_DIR="${CUDAToolkit_LIBRARY_DIR}")
 set_target_properties(fsot_gpu PROPERTIES CUDA_SEPARABLE_COMPILATION OFF
                                           CUDA_RESOLVE_DEVICE_SYMBOLS ON)
 target_compile_options(fsot_gpu PRIVATE
@@ -19,6 +25,6 @@ target_compile_options(fsot_gpu PRIVATE
 if(OpenGL_FOUND)
   add_library(fsot_gpu_gl STATIC gl_interop.cu)
   target_include_directories(fsot_gpu_gl PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${OPENGL_INCLUDE_DIR})
-  target_link_libraries(fsot_gpu_gl PUBLIC fsot_gpu PRIVATE CUDA::cudart)
+  target_link_libraries(fsot_gpu_gl PUBLIC fsot_gpu)
   target_compile_options(fsot_gpu_gl PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-Wall>)
 endif()

@@ -4,7 +4,6 @@
 // Hopper it runs on the FP64 tensor cores, as fast as single-precision complex SIMT). P is real
 // and even (P(-k) = P(k)), so only kx >= 0 is computed. Points go through in chunks so the phasor
 // tables stay within a fixed memory budget.
-#include <cublas_v2.h>
 #include <cuComplex.h>
 
 #include <algorithm>
@@ -12,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/point_set.h"
+#include "gpu/cublas_library.cuh"
 #include "gpu/cuda_check.cuh"
 #include "gpu/cuda_optimizer.h"
 #include "gpu/cuda_spectrum.cuh"
@@ -44,8 +44,8 @@ const char* cublas_status_name(cublasStatus_t s) {
 
 class CublasHandle {
 public:
-    CublasHandle() { FSOT_CUBLAS_CHECK(cublasCreate(&h_)); }
-    ~CublasHandle() { if (h_) cublasDestroy(h_); }
+    CublasHandle() { FSOT_CUBLAS_CHECK(cublas_library().create(&h_)); }
+    ~CublasHandle() { if (h_) cublas_library().destroy(h_); }
     CublasHandle(const CublasHandle&) = delete;
     CublasHandle& operator=(const CublasHandle&) = delete;
     cublasHandle_t get() const { return h_; }
@@ -145,7 +145,7 @@ PowerSpectrum device_power_spectrum(const double* d_points, int dim, const int* 
     grow(w.b, chunk * width);
     grow(w.s, std::size_t(rows_a) * width);
     grow(w.power, std::size_t(width) * width);
-    FSOT_CUBLAS_CHECK(cublasSetStream(w.handle.get(), stream));
+    FSOT_CUBLAS_CHECK(cublas_library().set_stream(w.handle.get(), stream));
     const cuDoubleComplex one = make_cuDoubleComplex(1, 0), zero = make_cuDoubleComplex(0, 0);
     for (std::size_t begin = 0; begin < m; begin += chunk) {
         const int count = static_cast<int>(std::min(chunk, m - begin));
@@ -154,7 +154,7 @@ PowerSpectrum device_power_spectrum(const double* d_points, int dim, const int* 
         phasor_kernel<<<grid, threads, 0, stream>>>(d_points, dim, d_indices, begin, count,
                                                     radius, w.a.data(), w.b.data());
         FSOT_CUDA_CHECK_LAUNCH();
-        FSOT_CUBLAS_CHECK(cublasZgemm(w.handle.get(), CUBLAS_OP_N, CUBLAS_OP_T, rows_a, width,
+        FSOT_CUBLAS_CHECK(cublas_library().zgemm(w.handle.get(), CUBLAS_OP_N, CUBLAS_OP_T, rows_a, width,
                                       count, &one, w.a.data(), rows_a, w.b.data(), width,
                                       begin == 0 ? &zero : &one, w.s.data(), rows_a));
     }
