@@ -17,12 +17,14 @@ endif()
 file(GLOB FSOT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(fsot ${FSOT_CLI_SOURCES})
 target_link_libraries(fsot PRIVATE fsot_backend CLI11::CLI11)
+# `fsot bench` finds assets/scenes and tools/plot_bench.py here when not run from the source tree.
+target_compile_definitions(fsot PRIVATE FSOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 if(FSOT_HAVE_APP)
   add_subdirectory(studio)
 endif()
 
-# `fsot bench-gpu` and GPU analysis use the CUDA backend's own header.
+# `fsot bench` and GPU analysis use the CUDA backend's own header.
 if(FSOT_HAVE_CUDA)
   target_link_libraries(fsot PRIVATE fsot_gpu)
   target_compile_definitions(fsot PRIVATE FSOT_HAVE_CUDA=1)

@@ -71,18 +71,6 @@ TEST_CASE("fsot presets lists the built-in scenes") {
     CHECK(r.status == 0);
 }
 
-TEST_CASE("fsot bench --quick writes its report") {
-    std::string out = "/tmp/fsot_cli_bench_" + std::to_string(::getpid()) + ".md";
-    Result r = run_cli("bench --quick --threads 2 -o " + out);
-    REQUIRE(r.status == 0);
-    std::ifstream in(out);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    CHECK(ss.str().find("## two-class") != std::string::npos);
-    CHECK(ss.str().find("sampled uniform target") != std::string::npos);
-    std::remove(out.c_str());
-}
-
 TEST_CASE("fsot run --log writes a decreasing loss against time") {
     std::string out = "/tmp/fsot_cli_log_" + std::to_string(::getpid());
     Result r = run_cli("run --preset two-class --iterations 64 --projections 64 --log-every 16 --log " + out +

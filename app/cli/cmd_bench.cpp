@@ -1,189 +1,243 @@
-// `fsot bench`: the CPU backend's speed and quality benchmark (issue 2). Times are compared as
-// ratios within one run, and every figure is written with the CPU it was measured on.
+// `fsot bench`: run time against error on every backend, side by side (issue 14). The parent
+// process runs each case and sweep point in a child process of this program and writes CSV,
+// PNG plots (tools/plot_bench.py) and summary.md into the output folder.
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <thread>
-#include <unistd.h>
 
+#include "app/backend.h"
+#include "app/cli/bench_case_run.h"
+#include "app/cli/bench_cases.h"
+#include "app/cli/bench_child.h"
+#include "app/cli/bench_results.h"
+#include "app/cli/bench_sweep.h"
 #include "app/cli/commands.h"
-#include "core/analysis/point_measures.h"
-#include "core/analysis/power_spectrum.h"
-#include "core/analysis/scene_loss.h"
-#include "core/analysis/subset.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "core/image.h"
-#include "core/optimizer.h"
-#include "core/presets.h"
 
 namespace fsot::cli {
 namespace {
 
+namespace fs = std::filesystem;
+
 struct BenchOptions {
     std::string output;
-    int iterations = 4096;
-    int threads = 0;
+    std::string backend = "all";
+    std::vector<std::string> cases;   // empty: all
+    std::vector<std::string> sweeps;  // empty: n, classes, dim
     bool quick = false;
+    double budget = -1;  // seconds per case and backend; -1: 120 (quick: 2)
+    int threads = 0;
+    std::string assets;
+    bool plots = true;
+    // Child runs (hidden): one case or sweep point, results to child_out.
+    std::string child_case, child_sweep, child_backend, child_out;
 };
 
-std::string cpu_name() {
-    std::ifstream in("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(in, line))
-        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-    return "unknown CPU";
+std::string assets_dir(const BenchOptions& o) {
+    if (!o.assets.empty()) return o.assets;
+    if (fs::is_directory("assets/scenes")) return "assets";
+    return FSOT_SOURCE_DIR "/assets";
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-struct Quality {
-    double red, blue, all, nn_min, nn_mean;
-};
-
-double lfp(const PointSet& p) { return low_frequency_power(power_spectrum(p)); }
-
-Quality two_class_quality(const Scene& s, const PointSet& p) {
-    Quality q;
-    q.red = lfp(gather(p, select_subset(s, {SubsetSpec::Kind::IndexRange, 0, 0, 0, p.size() / 2})));
-    q.blue = lfp(gather(p, select_subset(s, {SubsetSpec::Kind::IndexRange, 0, 0, p.size() / 2, p.size()})));
-    q.all = lfp(p);
-    NearestNeighbour nn = nearest_neighbour_distance(p, s.domain.boundary == Boundary::Toroidal);
-    q.nn_min = nn.min;
-    q.nn_mean = nn.mean;
-    return q;
-}
-
-struct Run {
-    double seconds;
-    PointSet points;
-    std::vector<std::pair<double, double>> loss_curve;  // (seconds, loss) at checkpoints
-};
-
-// Runs the scene, timing only the optimizer; with `checkpoints` > 0 the loss is evaluated that
-// many times (outside the timed region).
-Run timed_run(const Scene& s, int checkpoints = 0) {
-    auto opt = make_cpu_optimizer(s);
-    Run r{0, {}, {}};
-    std::vector<ProjectedTarget> targets;
-    if (checkpoints > 0)
-        for (std::size_t t = 0; t < s.classes.size(); ++t) targets.push_back(class_target(s, static_cast<int>(t)));
-    const int total = s.optimizer.iterations;
-    const int chunk = checkpoints > 0 ? std::max(1, total / checkpoints) : total;
-    if (checkpoints > 0) r.loss_curve.push_back({0.0, scene_sliced_loss(s, opt->points(), targets)});
-    for (int done = 0; done < total;) {
-        int now = std::min(chunk, total - done);
-        auto t0 = std::chrono::steady_clock::now();
-        opt->step(now);
-        r.seconds += seconds_since(t0);
-        done += now;
-        if (checkpoints > 0) r.loss_curve.push_back({r.seconds, scene_sliced_loss(s, opt->points(), targets)});
+std::vector<std::string> backends(const std::string& choice) {
+    if (choice == "cpu") return {"cpu"};
+    const bool gpu = cuda_available();
+    if (choice == "cuda") {
+        if (!gpu) throw Error("--backend cuda: no CUDA device is present or this build has no CUDA backend");
+        return {"cuda"};
     }
-    r.points = opt->points();
+    if (choice == "all") return gpu ? std::vector<std::string>{"cpu", "cuda"} : std::vector<std::string>{"cpu"};
+    throw Error("--backend: unknown backend '" + choice + "' (known: cpu, cuda, all)");
+}
+
+std::vector<std::string> common_child_args(const BenchOptions& o) {
+    std::vector<std::string> a = {"bench", "--threads", std::to_string(o.threads), "--assets", assets_dir(o)};
+    if (o.quick) a.push_back("--quick");
+    return a;
+}
+
+void parse_case_output(const std::string& text, CaseResult& r) {
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        std::vector<std::string> f;
+        std::stringstream ls(line);
+        for (std::string part; std::getline(ls, part, ',');) f.push_back(part);
+        if (f.size() == 7 && f[0] == "curve") {
+            r.curve.push_back({std::stoull(f[1]), std::stod(f[2]), f[3], std::stoull(f[4]), f[5], std::stod(f[6])});
+        } else if (f.size() >= 3 && f[0] == "run") {
+            std::string value = f[2];
+            for (std::size_t k = 3; k < f.size(); ++k) value += ";" + f[k];
+            r.run[f[1]] = value;
+        }
+    }
+}
+
+std::string failure(const ChildResult& c) {
+    return "failed: " + (c.last_error.empty() ? "exit code " + std::to_string(c.exit_code) : c.last_error);
+}
+
+CaseResult run_case_child(const BenchOptions& o, const BenchCase& c, const std::string& backend, double budget) {
+    CaseResult r;
+    r.bench_case = &c;
+    r.backend = backend;
+    try {
+        resolve_case(c, assets_dir(o), o.quick, nullptr);
+    } catch (const Error& e) {
+        r.status = std::string("skipped: ") + e.what();
+        return r;
+    }
+    std::vector<std::string> args = common_child_args(o);
+    for (const std::string& a : {std::string("--child-case"), c.name, std::string("--child-backend"), backend,
+                                 std::string("--budget"), std::to_string(budget)})
+        args.push_back(a);
+    const ChildResult child = run_child(args);
+    r.child_max_rss = child.max_rss_bytes;
+    if (child.exit_code != 0) r.status = failure(child);
+    else parse_case_output(child.output, r);
     return r;
 }
 
-void bench(const BenchOptions& opt) {
-    std::ostringstream md;
-    auto say = [&](const std::string& line) {
-        std::printf("%s\n", line.c_str());
-        std::fflush(stdout);
-        md << line << "\n";
-    };
-    char buf[512];
-    const int hw = static_cast<int>(std::thread::hardware_concurrency());
-    const int threads = opt.threads > 0 ? opt.threads : hw;
-    say("# fsot bench (CPU backend)");
-    say("");
-    std::snprintf(buf, sizeof buf, "CPU: %s, %d hardware threads; runs use %d threads.", cpu_name().c_str(), hw, threads);
-    say(buf);
-    {
-        std::ifstream load("/proc/loadavg");
-        std::string one;
-        if (load >> one) say("Load average at the start: " + one + " (other jobs on the machine inflate the times).");
+SweepResult run_sweep_child(const BenchOptions& o, const SweepPoint& p, const std::string& backend) {
+    SweepResult r;
+    r.point = p;
+    r.backend = backend;
+    std::vector<std::string> args = common_child_args(o);
+    for (const std::string& a : {std::string("--child-sweep"), p.to_text(), std::string("--child-backend"), backend})
+        args.push_back(a);
+    const ChildResult child = run_child(args);
+    r.child_max_rss = child.max_rss_bytes;
+    if (child.exit_code != 0) {
+        r.status = failure(child);
+        return r;
     }
-    say("");
-
-    // 1. The issue's figure: two-class, 1024 points, K = 256, 4096 iterations.
-    Scene s = make_preset("two-class");
-    s.optimizer.iterations = opt.quick ? 256 : opt.iterations;
-    s.optimizer.threads = threads;
-    Run main_run = timed_run(s, opt.quick ? 4 : 16);
-    Quality q = two_class_quality(s, main_run.points);
-    say("## two-class (1024 points, 256 projections per iteration)");
-    say("");
-    say("| run | iterations | time (s) | LFP red | LFP blue | LFP union | NN min (union) | NN mean |");
-    say("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
-    say("| authors' CPU code (reference-implementation.md) | 4096 | 340 to 430 | 0.0095 | 0.0095 | 0.006 | >= 0.6 | |");
-    std::snprintf(buf, sizeof buf, "| fsot, exact uniform bins | %d | %.2f | %.4f | %.4f | %.4f | %.3f | %.3f |",
-                  s.optimizer.iterations, main_run.seconds, q.red, q.blue, q.all, q.nn_min, q.nn_mean);
-    say(buf);
-    const bool pass = q.red <= 0.0095 && q.blue <= 0.0095 && q.all <= 0.006 && q.nn_min >= 0.6;
-    std::snprintf(buf, sizeof buf, "\nQuality goal (LFP <= 0.0095 per half, <= 0.006 union, NN min >= 0.6): %s. "
-                  "Speed: %.0fx to %.0fx faster than the authors' code on its 2-core machine (goal: <= 10 s).",
-                  pass ? "met" : "NOT met", 340 / main_run.seconds, 430 / main_run.seconds);
-    say(buf);
-    say("");
-    say("LFP: mean radial power over 0 < |k| < 0.5 sqrt(m), ring means averaged (white noise 1.0);"
-        " NN: nearest-neighbour distance over the hexagonal spacing sqrt(2 / (sqrt(3) m)).");
-    say("");
-    say("Loss (the scene's sliced W2 objective, eq. 7) against optimizer time:");
-    say("");
-    say("| time (s) | loss |");
-    say("| ---: | ---: |");
-    for (auto [t, l] : main_run.loss_curve) {
-        std::snprintf(buf, sizeof buf, "| %.2f | %.3e |", t, l);
-        say(buf);
+    std::istringstream in(child.output);
+    for (std::string line; std::getline(in, line);) {
+        const std::size_t a = line.find(','), b = line.find(',', a + 1);
+        if (a != std::string::npos && b != std::string::npos && line.compare(0, a, "sweep") == 0)
+            r.values[line.substr(a + 1, b - a - 1)] = line.substr(b + 1);
     }
-    say("");
+    return r;
+}
 
-    // 2. Variants as ratios, same run: threads, and a point-sampled uniform target (what the
-    // authors' code does: 3 m samples per projection) against the closed-form bins.
-    const int short_iterations = opt.quick ? 64 : 1024;
-    Scene base = s;
-    base.optimizer.iterations = short_iterations;
-    Run exact = timed_run(base);
-    Scene one = base;
-    one.optimizer.threads = 1;
-    Run single = timed_run(one);
-    // a 1 x 1 white image is the uniform density, but sampled like any image
-    const std::string flat = "/tmp/fsot_bench_flat_" + std::to_string(::getpid()) + ".pgm";
-    write_image_8bit(flat, 1, 1, 1, {255});
-    Scene sampled = base;
-    for (auto& c : sampled.classes) c.target = TargetSpec::image(flat);
-    Run samp = timed_run(sampled);
-    std::remove(flat.c_str());
-    Quality qe = two_class_quality(base, exact.points), qs = two_class_quality(base, samp.points);
-    std::snprintf(buf, sizeof buf, "## Variants (two-class, %d iterations)", short_iterations);
-    say(buf);
-    say("");
-    say("| variant | time (s) | time ratio | LFP red | LFP blue | LFP union | NN min |");
-    say("| --- | ---: | ---: | ---: | ---: | ---: | ---: |");
-    auto row = [&](const std::string& name, const Run& r, const Quality& qq) {
-        std::snprintf(buf, sizeof buf, "| %s | %.2f | %.2f | %.4f | %.4f | %.4f | %.3f |", name.c_str(), r.seconds,
-                      r.seconds / exact.seconds, qq.red, qq.blue, qq.all, qq.nn_min);
-        say(buf);
-    };
-    row("exact uniform bins, " + std::to_string(threads) + " threads", exact, qe);
-    row("exact uniform bins, 1 thread", single, two_class_quality(base, single.points));
-    row("sampled uniform target (c = 3, stratified)", samp, qs);
-    std::string text = md.str();
-    if (!opt.output.empty())
-        write_file_atomically(opt.output, [&](std::ostream& out) { out << text; });
+// PNG plots by tools/plot_bench.py (python3-matplotlib), where the script and Python are.
+void draw_plots(const BenchOptions& o, BenchReport& report) {
+    std::string script;
+    for (const std::string& s : {std::string("tools/plot_bench.py"), std::string(FSOT_SOURCE_DIR "/tools/plot_bench.py")})
+        if (fs::exists(s)) {
+            script = s;
+            break;
+        }
+    const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+    if (script.empty()) {
+        report.plot_note = "No plots: tools/plot_bench.py was not found (run it on this folder where it is).";
+        return;
+    }
+    const std::string log = o.output + "/plots.log";
+    const std::string command = "'" + python + "' '" + script + "' '" + o.output + "' > '" + log + "' 2>&1";
+    if (std::system(command.c_str()) != 0) {
+        report.plot_note = "No plots: `" + python + " " + script + "` failed (see plots.log; it needs "
+                           "python3-matplotlib): run it on this folder where it works.";
+        return;
+    }
+    std::remove(log.c_str());
+    for (const auto& e : fs::directory_iterator(o.output))
+        if (e.path().extension() == ".png") report.plots.push_back(e.path().filename().string());
+    std::sort(report.plots.begin(), report.plots.end());
+}
+
+void say(const std::string& line) {
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+}
+
+void bench(const BenchOptions& o) {
+    if (!o.child_case.empty() || !o.child_sweep.empty()) {
+        std::ofstream out(o.child_out);
+        if (!out) throw Error("bench: cannot write '" + o.child_out + "'");
+        if (!o.child_case.empty())
+            run_case({o.child_case, o.child_backend, assets_dir(o), o.budget, o.threads, o.quick}, out);
+        else
+            run_sweep_point(SweepPoint::from_text(o.child_sweep), o.child_backend, o.threads, o.quick, out);
+        return;
+    }
+    if (o.output.empty()) throw Error("bench: -o DIR is required (the folder for the results)");
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<std::string> used = backends(o.backend);
+    std::vector<const BenchCase*> cases;
+    if (o.cases.empty())
+        for (const BenchCase& c : bench_cases()) cases.push_back(&c);
+    for (const std::string& name : o.cases)
+        if (name != "none") cases.push_back(&bench_case(name));
+    std::vector<SweepPoint> points;
+    for (const std::string& s : o.sweeps.empty() ? std::vector<std::string>{"n", "classes", "dim"} : o.sweeps)
+        if (s != "none")
+            for (const SweepPoint& p : sweep_points(s, o.quick)) points.push_back(p);
+    std::error_code ec;
+    fs::create_directories(o.output, ec);
+    if (!fs::is_directory(o.output)) throw Error("-o: cannot make the folder '" + o.output + "'");
+
+    BenchReport report;
+    report.machine = describe_machine();
+    report.quick = o.quick;
+    report.threads = o.threads;
+    const double budget = o.budget > 0 ? o.budget : o.quick ? 2.0 : 120.0;
+    say("fsot bench: " + report.machine.cpu + (report.machine.gpu.empty() ? "" : ", " + report.machine.gpu) +
+        "; load average " + report.machine.load_average);
+    char buf[256];
+    for (const BenchCase* c : cases)
+        for (const std::string& b : used) {
+            CaseResult r = run_case_child(o, *c, b, budget);
+            if (r.ok()) {
+                const auto curve = r.headline_curve();
+                std::snprintf(buf, sizeof buf, "  %-18s %-4s %6.0f it. in %8.3f s, %s %.4g", c->name.c_str(), b.c_str(),
+                              r.number("iterations_done"), r.number("seconds"), r.text("headline").c_str(),
+                              curve.empty() ? NAN : curve.back().headline);
+                say(buf);
+            } else {
+                say("  " + c->name + " " + b + ": " + r.status);
+            }
+            report.cases.push_back(std::move(r));
+        }
+    for (const SweepPoint& p : points)
+        for (const std::string& b : used) {
+            SweepResult r = run_sweep_child(o, p, b);
+            std::snprintf(buf, sizeof buf, "  sweep %-7s %-4s %-7s n %7zu classes %4d dim %d: ", p.sweep.c_str(),
+                          b.c_str(), p.target.c_str(), p.n, p.classes, p.dim);
+            say(buf + (r.status == "ok" ? std::to_string(r.number("seconds_per_iteration")) + " s/it." : r.status));
+            report.sweeps.push_back(std::move(r));
+        }
+    report.load_at_end = load_average();
+    report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_csv_files(report, o.output);
+    if (o.plots) draw_plots(o, report);
+    else report.plot_note = "No plots (--no-plots): run tools/plot_bench.py on this folder.";
+    const std::string md = summary_markdown(report);
+    write_file_atomically(o.output + "/summary.md", [&](std::ostream& out) { out << md; });
+    say("wrote " + o.output + "/summary.md");
 }
 
 }  // namespace
 
 void add_bench_command(CLI::App& app) {
     auto opt = std::make_shared<BenchOptions>();
-    auto* cmd = app.add_subcommand("bench", "CPU speed and quality benchmark (two-class, the paper's Fig. 8 problem)");
-    cmd->add_option("-o,--output", opt->output, "Also write the report (Markdown) to this file");
-    cmd->add_option("--iterations", opt->iterations, "Iterations of the main run (default 4096)")->check(CLI::PositiveNumber);
-    cmd->add_option("--threads", opt->threads, "CPU threads (default: all)");
-    cmd->add_flag("--quick", opt->quick, "Short runs (for tests)");
+    auto* cmd = app.add_subcommand("bench", "Run time against error of every backend, with curves and scaling sweeps");
+    cmd->add_option("-o,--output", opt->output, "Folder for the results (CSV, PNG, summary.md)");
+    cmd->add_option("--backend", opt->backend, "cpu, cuda or all (default: every available one)");
+    cmd->add_option("--case", opt->cases, "Cases to run, or none (default: all; see docs/bench.md)");
+    cmd->add_option("--sweep", opt->sweeps, "Sweeps: n, classes, dim or none (default: all three)");
+    cmd->add_flag("--quick", opt->quick, "Tiny runs that check the outputs (seconds; no comparisons)");
+    cmd->add_option("--budget", opt->budget, "Optimizer seconds per case and backend (default 120; quick 2)");
+    cmd->add_option("--threads", opt->threads, "CPU threads (default: all)")->check(CLI::NonNegativeNumber);
+    cmd->add_option("--assets", opt->assets, "The assets folder (default: ./assets, else the source tree's)");
+    cmd->add_flag("!--no-plots", opt->plots, "Do not run tools/plot_bench.py");
+    for (auto* hidden : {cmd->add_option("--child-case", opt->child_case), cmd->add_option("--child-sweep", opt->child_sweep),
+                         cmd->add_option("--child-backend", opt->child_backend),
+                         cmd->add_option("--child-out", opt->child_out)})
+        hidden->group("");
     cmd->callback([opt] { bench(*opt); });
 }
 

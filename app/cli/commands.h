@@ -8,6 +8,5 @@ void add_run_command(CLI::App& app);
 void add_presets_command(CLI::App& app);
 void add_analyze_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
-void add_bench_gpu_command(CLI::App& app);  // bench_gpu.cpp
 
 }  // namespace fsot::cli
