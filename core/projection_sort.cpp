@@ -20,17 +20,15 @@ void sort_projected(std::vector<ProjectedPoint>& points, std::vector<ProjectedPo
     if (!(hi > lo)) return;  // all equal
     const std::uint32_t buckets = static_cast<std::uint32_t>(n);
     const double scale = double(buckets) / (hi - lo) * (1 - 1e-12);
-    // counts[0..n) holds bucket sizes, then bucket starts; the bucket of each point is kept in
-    // counts[n + 1 + i] so it is computed once.
-    counts.assign(2 * n + 1, 0);
+    // counts[0..n) holds bucket sizes, then bucket starts. A point's bucket is computed again
+    // in the scatter pass rather than stored: a multiply costs less than 4 more bytes a point.
+    auto bucket = [&](double p) {
+        const std::uint32_t b = static_cast<std::uint32_t>((p - lo) * scale);
+        return b < buckets ? b : buckets - 1;
+    };
+    counts.assign(n, 0);
     std::uint32_t* size = counts.data();
-    std::uint32_t* id = counts.data() + n + 1;
-    for (std::size_t i = 0; i < n; ++i) {
-        std::uint32_t b = static_cast<std::uint32_t>((points[i].p - lo) * scale);
-        b = b < buckets ? b : buckets - 1;
-        id[i] = b;
-        ++size[b];
-    }
+    for (std::size_t i = 0; i < n; ++i) ++size[bucket(points[i].p)];
     std::uint32_t sum = 0;
     for (std::uint32_t b = 0; b < buckets; ++b) {
         std::uint32_t c = size[b];
@@ -38,7 +36,7 @@ void sort_projected(std::vector<ProjectedPoint>& points, std::vector<ProjectedPo
         sum += c;
     }
     buffer.resize(n);
-    for (std::size_t i = 0; i < n; ++i) buffer[size[id[i]]++] = points[i];
+    for (std::size_t i = 0; i < n; ++i) buffer[size[bucket(points[i].p)]++] = points[i];
     // Buckets are now in order; finish with one insertion pass, which costs little because
     // disorder is confined to buckets of about one element. A crowded bucket (clustered data)
     // is sorted on its own so that the pass stays linear.

@@ -4,16 +4,21 @@
 
 namespace fsot {
 
-struct ProjectedPoint {
+// Packed to 12 bytes (no padding after the index): the CPU optimizer holds two arrays of them
+// per thread, as long as a projection's kept set, and a million points make that memory count
+// (docs/bench.md, "Memory"). x86-64 and ARMv8 load unaligned doubles at full speed.
+struct __attribute__((packed)) ProjectedPoint {
     double p;             // projection theta . x
     std::uint32_t index;  // point (or target sample) index
 };
+static_assert(sizeof(ProjectedPoint) == 12, "ProjectedPoint is packed");
 
 // Sorts by p. Projections of a point set spread over a known interval, so a distribution sort
 // (about one bucket per element, then insertion within buckets) runs in linear time: several
 // times faster than a comparison sort for the thousands of keys of a projection. Crowded
 // buckets (strongly clustered data) fall back to std::sort, so the worst case stays n log n.
-// Ties keep no particular order; the order is deterministic for given input.
+// Ties keep no particular order; the order is deterministic for given input. `counts` holds
+// one bucket count per point (4 bytes each).
 void sort_projected(std::vector<ProjectedPoint>& points, std::vector<ProjectedPoint>& buffer,
                     std::vector<std::uint32_t>& counts);
 
