@@ -32,7 +32,9 @@ struct Scratch {
     std::vector<ProjectedPoint> target_samples;
     std::vector<double> sorted;                  // sampled targets
     std::vector<TargetBin> bins;
-    std::vector<double> offsets;                 // n * d accumulator
+    // n records of `stride` doubles: the offsets' sum (d), then for the bounded rule the sums of
+    // their weights w and of w * spacing (one record per point: one cache line per kept point)
+    std::vector<double> offsets;
 };
 
 class CpuOptimizer final : public Optimizer {
@@ -88,6 +90,8 @@ public:
         points_ = p;
         adam_m_.assign(points_.coords.size(), 0.0);
         adam_v_.assign(points_.coords.size(), 0.0);
+        velocity_.assign(points_.coords.size(), 0.0);
+        back_offs_.assign(points_.size(), 0.0);
     }
 
     void reset(std::uint64_t seed) override {
@@ -141,11 +145,11 @@ private:
         const int K = scene_.optimizer.projections, T = pool_->size();
         pool_->run([&](int thread) {
             Scratch& s = scratch_[thread];
-            s.offsets.assign(points_.coords.size(), 0.0);
+            s.offsets.assign(points_.size() * stride(), 0.0);
             for (int k = thread * K / T; k < (thread + 1) * K / T; ++k) run_projection(k, s);
         });
         // Sum the per-thread buffers in thread order, in parallel over points.
-        const std::size_t total = points_.coords.size();
+        const std::size_t total = scratch_[0].offsets.size();
         pool_->run([&](int thread) {
             std::size_t lo = thread * total / T, hi = (thread + 1) * total / T;
             double* acc = scratch_[0].offsets.data();
@@ -155,6 +159,9 @@ private:
             }
         });
     }
+
+    bool bounded() const { return scene_.optimizer.rule == StepRule::Bounded; }
+    std::size_t stride() const { return scene_.domain.dim + (bounded() ? 2 : 0); }
 
     void run_projection(int k, Scratch& s) {
         const OptimizerSettings& o = scene_.optimizer;
@@ -176,11 +183,19 @@ private:
 
         target_bins(c, m, s);
         const double scale = o.offset_scale == OffsetScale::KeptFraction ? double(m) / double(points_.size()) : 1.0;
+        const std::size_t stride = this->stride();
+        const bool weights = bounded();  // the bounded rule's weights (core/point_step.h)
+        const double spacing = kept_spacing(double(m), d);
         for (std::size_t r = 0; r < m; ++r) {
             const std::uint32_t i = s.projected[r].index;
             const double delta = rank_offset(s.bins[r], s.projected[r].p, scale);
-            double* acc = s.offsets.data() + std::size_t(i) * d;
+            double* acc = s.offsets.data() + std::size_t(i) * stride;
             for (int j = 0; j < d; ++j) acc[j] += delta * c.theta[j];
+            if (weights) {
+                const double w = rank_weight(s.bins[r], scale);
+                acc[d] += w;
+                acc[d + 1] += w * spacing;
+            }
         }
     }
 
@@ -224,14 +239,25 @@ private:
         const int d = scene_.domain.dim, T = pool_->size();
         const std::size_t n = points_.size();
         double* D = scratch_[0].offsets.data();
+        const std::size_t stride = this->stride();
+        const bool weights = bounded();
+        rule.anneal = anneal_factor(iteration_, scene_.optimizer.iterations, scene_.optimizer.anneal);
         std::vector<double> moved2(T, 0.0);
         pool_->run([&](int thread) {
             double sum = 0;
             for (std::size_t i = thread * n / T; i < (thread + 1) * n / T; ++i) {
-                double* mean = D + i * d;
+                double* mean = D + i * stride;
                 for (int j = 0; j < d; ++j) mean[j] *= inv_k;
-                sum += step_point(rule, d, mean, points_.coords.data() + i * d, adam_m_.data() + i * d,
-                                  adam_v_.data() + i * d);
+                PointState state;
+                state.adam_m = adam_m_.data() + i * d;
+                state.adam_v = adam_v_.data() + i * d;
+                state.velocity = velocity_.data() + i * d;
+                state.back_offs = back_offs_.data() + i;
+                if (weights) {
+                    state.weight = mean[d] * inv_k;
+                    state.spacing = mean[d + 1] * inv_k;
+                }
+                sum += step_point(rule, d, mean, points_.coords.data() + i * d, state);
             }
             moved2[thread] = sum;
         });
@@ -251,6 +277,7 @@ private:
     std::unique_ptr<ThreadPool> pool_;
     std::vector<Scratch> scratch_;
     std::vector<double> adam_m_, adam_v_;
+    std::vector<double> velocity_, back_offs_;  // bounded rule
     std::uint64_t iteration_ = 0;
     double last_displacement_ = 0;
 };

@@ -164,4 +164,8 @@ FSOT_HOST_DEVICE inline double rank_offset(const TargetBin& bin, double p, doubl
     return bin.gamma * (bin.mean - p) * scale;
 }
 
+// The weight of that offset, gamma_j times the scale: the bounded step rule (point_step.h)
+// divides a point's summed offsets by its summed weights.
+FSOT_HOST_DEVICE inline double rank_weight(const TargetBin& bin, double scale) { return bin.gamma * scale; }
+
 }  // namespace fsot

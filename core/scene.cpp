@@ -83,6 +83,8 @@ void Scene::validate() const {
     if (o.projections < 1 || o.projections > kMaxProjections) throw Error("optimizer.projections: must be 1 to 2^20");
     if (!(o.step_size > 0 && o.step_size <= kMaxStepSize))
         throw Error("optimizer.step_size: must be in (0, " + number(kMaxStepSize) + "]");
+    if (!(o.momentum >= 0 && o.momentum <= 0.99)) throw Error("optimizer.momentum: must be in [0, 0.99]");
+    if (!(o.anneal >= 0 && o.anneal <= 1)) throw Error("optimizer.anneal: must be in [0, 1]");
     if (!(o.adam_beta1 >= 0 && o.adam_beta1 < 1)) throw Error("optimizer.adam_beta1: must be in [0, 1)");
     if (!(o.adam_beta2 >= 0 && o.adam_beta2 < 1)) throw Error("optimizer.adam_beta2: must be in [0, 1)");
     if (!(o.adam_epsilon > 0 && o.adam_epsilon <= 1)) throw Error("optimizer.adam_epsilon: must be in (0, 1]");
@@ -98,7 +100,9 @@ void Scene::validate() const {
 }
 
 const char* to_string(Boundary b) { return b == Boundary::Bounded ? "bounded" : "toroidal"; }
-const char* to_string(StepRule r) { return r == StepRule::Sgd ? "sgd" : "adam"; }
+const char* to_string(StepRule r) {
+    return r == StepRule::Bounded ? "bounded" : r == StepRule::Sgd ? "sgd" : "adam";
+}
 const char* to_string(OffsetScale s) { return s == OffsetScale::KeptFraction ? "kept_fraction" : "unit"; }
 const char* to_string(BackendChoice b) {
     return b == BackendChoice::Auto ? "auto" : b == BackendChoice::Cpu ? "cpu" : "cuda";

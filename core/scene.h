@@ -29,7 +29,9 @@ inline constexpr std::size_t kMaxMixtureComponents = 256;
 inline constexpr int kMaxMixtureDepth = 8;               // mixtures inside mixtures
 
 enum class Boundary { Bounded, Toroidal };
-enum class StepRule { Sgd, Adam };
+// bounded: normalised, momentum, annealed and bounded by the point spacing (core/point_step.h);
+// sgd: step_size times the mean offset (before the bounded rule: selectable for comparison).
+enum class StepRule { Bounded, Sgd, Adam };
 enum class BackendChoice { Auto, Cpu, Cuda };
 // Scale of a projection's offsets (see docs/algorithm.md): `kept_fraction` multiplies by m/n as
 // the authors' code does (small subclasses pull less per point); `unit` applies eq. 15's 2/n
@@ -59,7 +61,9 @@ struct OptimizerSettings {
     int iterations = 1024;
     int projections = 64;            // K per iteration
     double step_size = 1.0;          // eta
-    StepRule rule = StepRule::Sgd;
+    StepRule rule = StepRule::Bounded;
+    double momentum = 0.9;           // bounded: heavy-ball momentum beta
+    double anneal = 0.4;             // bounded: last fraction of the iterations, step shrinking to 1/20
     double adam_beta1 = 0.9, adam_beta2 = 0.99, adam_epsilon = 1e-8;
     double target_oversampling = 3;  // c: sampled targets draw c * m samples
     bool stratified_targets = true;  // stratify target samples by mass (else independent draws)

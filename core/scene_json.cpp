@@ -1,9 +1,12 @@
 #include "core/scene_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <set>
+#include <sstream>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -100,9 +103,10 @@ ClassCoordinate parse_coordinate(const std::string& s) {
     throw Error("unknown class coordinate '" + s + "' (known: index, pixel)");
 }
 StepRule parse_rule(const std::string& s) {
+    if (s == "bounded") return StepRule::Bounded;
     if (s == "sgd") return StepRule::Sgd;
     if (s == "adam") return StepRule::Adam;
-    throw Error("unknown optimizer '" + s + "' (known: sgd, adam)");
+    throw Error("unknown optimizer '" + s + "' (known: bounded, sgd, adam)");
 }
 OffsetScale parse_offset_scale(const std::string& s) {
     if (s == "kept_fraction") return OffsetScale::KeptFraction;
@@ -266,6 +270,8 @@ Scene scene_from_json(const json& j, const std::string& base_dir) {
             x.projections = static_cast<int>(o.integer("projections", x.projections, 1, kMaxProjections));
             x.step_size = o.number("step_size", x.step_size);
             x.rule = o.choice("rule", to_string(x.rule), parse_rule);
+            x.momentum = o.number("momentum", x.momentum);
+            x.anneal = o.number("anneal", x.anneal);
             x.adam_beta1 = o.number("adam_beta1", x.adam_beta1);
             x.adam_beta2 = o.number("adam_beta2", x.adam_beta2);
             x.adam_epsilon = o.number("adam_epsilon", x.adam_epsilon);
@@ -311,6 +317,8 @@ json scene_to_json(const Scene& s) {
                       {"projections", o.projections},
                       {"step_size", o.step_size},
                       {"rule", to_string(o.rule)},
+                      {"momentum", o.momentum},
+                      {"anneal", o.anneal},
                       {"adam_beta1", o.adam_beta1},
                       {"adam_beta2", o.adam_beta2},
                       {"adam_epsilon", o.adam_epsilon},
@@ -341,6 +349,61 @@ Scene load_scene(const std::string& path) {
     auto slash = path.find_last_of('/');
     if (slash != std::string::npos) dir = path.substr(0, slash == 0 ? 1 : slash);
     return scene_from_text(text, path, dir);
+}
+
+namespace {
+
+bool is_flat(const json& j) {  // scalars, or an array of scalars or of arrays of scalars
+    if (!j.is_array()) return !j.is_object();
+    for (const json& e : j)
+        if (e.is_object() || (e.is_array() && !std::all_of(e.begin(), e.end(), [](const json& x) { return x.is_primitive(); })))
+            return false;
+    return true;
+}
+
+void write_readable(std::ostream& out, const json& j, int indent) {
+    const std::string pad(indent + 2, ' ');
+    if (is_flat(j)) {
+        out << j.dump();
+    } else if (j.is_array()) {
+        out << "[\n";
+        for (std::size_t i = 0; i < j.size(); ++i) {
+            out << pad;
+            write_readable(out, j[i], indent + 2);
+            out << (i + 1 < j.size() ? ",\n" : "\n");
+        }
+        out << std::string(indent, ' ') << "]";
+    } else {
+        out << "{\n";
+        std::size_t i = 0;
+        for (auto it = j.begin(); it != j.end(); ++it, ++i) {
+            out << pad << json(it.key()).dump() << ": ";
+            write_readable(out, it.value(), indent + 2);
+            out << (i + 1 < j.size() ? ",\n" : "\n");
+        }
+        out << std::string(indent, ' ') << "}";
+    }
+}
+
+}  // namespace
+
+std::string scene_text(const Scene& scene) {
+    const json j = scene_to_json(scene);
+    std::ostringstream out;
+    out << "{\n";
+    const char* order[] = {"fsot_scene", "name", "domain", "points", "classes", "optimizer"};
+    bool first = true;
+    std::vector<std::string> keys(std::begin(order), std::end(order));
+    for (auto it = j.begin(); it != j.end(); ++it)  // any key the list does not name, after it
+        if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) keys.push_back(it.key());
+    for (const std::string& key : keys) {
+        if (!j.contains(key)) continue;
+        out << (first ? "" : ",\n") << "  " << json(key).dump() << ": ";
+        write_readable(out, j[key], 2);
+        first = false;
+    }
+    out << "\n}\n";
+    return out.str();
 }
 
 void save_scene(const Scene& scene, const std::string& path) {

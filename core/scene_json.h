@@ -19,5 +19,9 @@ inline constexpr std::size_t kMaxSceneFileBytes = std::size_t(16) << 20;
 Scene scene_from_text(const std::string& text, const std::string& origin, const std::string& base_dir = ".");
 Scene load_scene(const std::string& path);
 void save_scene(const Scene& scene, const std::string& path);  // atomic: temp file + rename
+// The scene as people read it: top-level keys in file order (fsot_scene, name, domain, points,
+// classes, optimizer), nested objects indented, arrays of numbers on one line. What
+// `fsot presets --show` prints and assets/scenes holds for each preset.
+std::string scene_text(const Scene& scene);
 
 }  // namespace fsot

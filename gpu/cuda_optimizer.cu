@@ -103,6 +103,8 @@ public:
         x_.upload(p.coords, stream_.get());
         adam_m_.zero(stream_.get());
         adam_v_.zero(stream_.get());
+        velocity_.zero(stream_.get());
+        back_offs_.zero(stream_.get());
         stream_.sync();
     }
 
@@ -280,6 +282,11 @@ private:
         adam_m_.resize(coords);
         adam_v_.resize(coords);
         acc_.resize(coords);
+        const bool bounded = o.rule == StepRule::Bounded;
+        // The bounded rule's state is kept through live edits, as Adam's moments are.
+        velocity_.resize(coords);
+        back_offs_.resize(n_);
+        weights_.resize(bounded ? 2 * n_ : 0);
         plan_.resize(K);
         params_ = gpu::Params{};
         gpu::Params& p = params_;
@@ -329,6 +336,13 @@ private:
         p.acc = acc_.data();
         p.adam_m = adam_m_.data();
         p.adam_v = adam_v_.data();
+        if (bounded) {
+            p.weights = weights_.data();
+            p.velocity = velocity_.data();
+            p.back_offs = back_offs_.data();
+        }
+        p.iterations = o.iterations;
+        p.anneal_fraction = o.anneal;
         p.partial = partial_.data();
         p.n = static_cast<int>(n_);
         p.dim = dim_;
@@ -401,8 +415,8 @@ private:
     DeviceBuffer<double> class_cdf_;
     DeviceBuffer<std::uint32_t> instances_;
 
-    DeviceBuffer<double> x_, adam_m_, adam_v_, partial_;
-    DeviceBuffer<unsigned long long> acc_, iteration_counter_;
+    DeviceBuffer<double> x_, adam_m_, adam_v_, velocity_, back_offs_, partial_;
+    DeviceBuffer<unsigned long long> acc_, weights_, iteration_counter_;
     DeviceBuffer<gpu::Plan> plan_;
     DeviceBuffer<gpu::IterationState> state_;
 

@@ -59,12 +59,21 @@ __device__ __forceinline__ double target_projection(const Params& p, const Devic
     return project(c.pool + at * p.dim, plan.choice.theta, plan.choice.shift, p.dim, p.toroidal);
 }
 
+__device__ __forceinline__ void add_fixed(unsigned long long* a, double value) {
+    atomicAdd(a, static_cast<unsigned long long>(__double2ll_rn(value * kAccumulatorScale)));
+}
+
+// Adds the offset of point i's bin (and, for the bounded rule, its weight; core/point_step.h).
 __device__ __forceinline__ void accumulate(const Params& p, const Plan& plan, std::uint32_t i,
-                                           double delta) {
+                                           const TargetBin& bin, double scale) {
+    const double delta = rank_offset(bin, point_projection(p, plan, i), scale);
     unsigned long long* a = p.acc + static_cast<std::size_t>(i) * p.dim;
-    for (int j = 0; j < p.dim; ++j) {
-        long long v = __double2ll_rn(delta * plan.choice.theta[j] * kAccumulatorScale);
-        atomicAdd(a + j, static_cast<unsigned long long>(v));
+    for (int j = 0; j < p.dim; ++j) add_fixed(a + j, delta * plan.choice.theta[j]);
+    if (p.weights) {
+        const double w = rank_weight(bin, scale);
+        unsigned long long* b = p.weights + 2 * static_cast<std::size_t>(i);
+        add_fixed(b, w);
+        add_fixed(b + 1, w * plan.spacing);
     }
 }
 
@@ -90,6 +99,7 @@ __global__ void plan_kernel(Params p) {
         adam_bias(rule, iteration);
         p.state->adam_bias1 = rule.bias1;
         p.state->adam_bias2 = rule.bias2;
+        p.state->anneal = anneal_factor(iteration, p.iterations, p.anneal_fraction);
     }
     if (k >= p.K) return;
     Philox rng(p.seed, stream_id(Stream::Projection, iteration), static_cast<std::uint64_t>(k));
@@ -106,6 +116,7 @@ __global__ void plan_kernel(Params p) {
     }
     plan.entries = lo;
     plan.m = c.pixel ? lo * static_cast<std::uint32_t>(p.spp) : lo;
+    plan.spacing = plan.m ? kept_spacing(double(plan.m), p.dim) : 0.0;
     if (c.sampled && plan.m) {
         const double want = ceil(p.oversampling * double(plan.m));
         plan.samples = want < double(c.pool_size) ? static_cast<std::uint32_t>(want) : c.pool_size;
@@ -227,7 +238,7 @@ __global__ void __launch_bounds__(THREADS, 1) block_tier_kernel(Params p, int ti
                 TargetBin bin = uniform_bin_at(cube, static_cast<int>(m), static_cast<int>(r), p.max_gamma);
                 if (!p.offset_correction) bin.gamma = 1.0;
                 const std::uint32_t idx = kept_point(c, plan, vals[i], p.tile, p.spp);
-                accumulate(p, plan, idx, rank_offset(bin, point_projection(p, plan, idx), scale));
+                accumulate(p, plan, idx, bin, scale);
             }
         }
     } else {
@@ -238,7 +249,7 @@ __global__ void __launch_bounds__(THREADS, 1) block_tier_kernel(Params p, int ti
                 TargetBin bin = sampled_bin(y, N, m, r, p.max_gamma);
                 if (!p.offset_correction) bin.gamma = 1.0;
                 const std::uint32_t idx = kept_point(c, plan, vals[i], p.tile, p.spp);
-                accumulate(p, plan, idx, rank_offset(bin, point_projection(p, plan, idx), scale));
+                accumulate(p, plan, idx, bin, scale);
             }
         }
     }
@@ -351,7 +362,7 @@ __global__ void __launch_bounds__(kLargeThreads) large_offsets_kernel(Params p, 
                 TargetBin bin = uniform_bin_at(cube, static_cast<int>(m), static_cast<int>(r), p.max_gamma);
                 if (!p.offset_correction) bin.gamma = 1.0;
                 const std::uint32_t idx = kept_point(c, plan, p.vals[1][base + r], p.tile, p.spp);
-                accumulate(p, plan, idx, rank_offset(bin, point_projection(p, plan, idx), scale));
+                accumulate(p, plan, idx, bin, scale);
             }
         } else {
             const double* y = p.tsorted + static_cast<std::size_t>(k - k0) * p.target_stride;
@@ -360,7 +371,7 @@ __global__ void __launch_bounds__(kLargeThreads) large_offsets_kernel(Params p, 
                 TargetBin bin = sampled_bin(y, N, m, r, p.max_gamma);
                 if (!p.offset_correction) bin.gamma = 1.0;
                 const std::uint32_t idx = kept_point(c, plan, p.vals[1][base + r], p.tile, p.spp);
-                accumulate(p, plan, idx, rank_offset(bin, point_projection(p, plan, idx), scale));
+                accumulate(p, plan, idx, bin, scale);
             }
         }
     }
@@ -371,6 +382,10 @@ __global__ void __launch_bounds__(kLargeThreads) large_offsets_kernel(Params p, 
 // point; squared displacement per block.
 constexpr int kStepThreads = 256;
 
+__device__ __forceinline__ double fixed_value(unsigned long long a) {
+    return static_cast<double>(static_cast<long long>(a)) / kAccumulatorScale;
+}
+
 __global__ void __launch_bounds__(kStepThreads) step_kernel(Params p) {
     using Reduce = cub::BlockReduce<double, kStepThreads>;
     __shared__ typename Reduce::TempStorage temp;
@@ -378,14 +393,23 @@ __global__ void __launch_bounds__(kStepThreads) step_kernel(Params p) {
     PointStepRule rule = p.rule;
     rule.bias1 = p.state->adam_bias1;
     rule.bias2 = p.state->adam_bias2;
+    rule.anneal = p.state->anneal;
     double moved2 = 0;
     for (std::size_t i = blockIdx.x * kStepThreads + threadIdx.x; i < static_cast<std::size_t>(p.n);
          i += static_cast<std::size_t>(gridDim.x) * kStepThreads) {
         const std::size_t at = i * p.dim;
         double mean[kMaxDimension];
-        for (int j = 0; j < p.dim; ++j)
-            mean[j] = (static_cast<double>(static_cast<long long>(p.acc[at + j])) / kAccumulatorScale) * inv_k;
-        moved2 += step_point(rule, p.dim, mean, p.x + at, p.adam_m + at, p.adam_v + at);
+        for (int j = 0; j < p.dim; ++j) mean[j] = fixed_value(p.acc[at + j]) * inv_k;
+        PointState state;
+        state.adam_m = p.adam_m + at;
+        state.adam_v = p.adam_v + at;
+        if (p.weights) {
+            state.velocity = p.velocity + at;
+            state.back_offs = p.back_offs + i;
+            state.weight = fixed_value(p.weights[2 * i]) * inv_k;
+            state.spacing = fixed_value(p.weights[2 * i + 1]) * inv_k;
+        }
+        moved2 += step_point(rule, p.dim, mean, p.x + at, state);
     }
     const double block_sum = Reduce(temp).Sum(moved2);
     if (threadIdx.x == 0) p.partial[blockIdx.x] = block_sum;
@@ -464,6 +488,8 @@ void enqueue_iteration(const Params& p, const LaunchShape& shape, void* sort_tem
     plan_kernel<<<(p.K + 127) / 128, 128, 0, stream>>>(p);
     FSOT_CUDA_CHECK_LAUNCH();
     FSOT_CUDA_CHECK(cudaMemsetAsync(p.acc, 0, sizeof(unsigned long long) * p.n * p.dim, stream));
+    if (p.weights)
+        FSOT_CUDA_CHECK(cudaMemsetAsync(p.weights, 0, sizeof(unsigned long long) * p.n * 2, stream));
     for (const auto& pool : shape.pools) {
         pool_kernel<<<(pool.second + 255) / 256, 256, 0, stream>>>(p, pool.first);
         FSOT_CUDA_CHECK_LAUNCH();

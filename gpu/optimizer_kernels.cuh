@@ -47,12 +47,14 @@ struct Plan {
     // would resolve only 6e-8 near 1, so ties and swaps stay far below the spacing of even 1M
     // projected points (about 1.4e-6).
     double key_lo = 0, key_scale = 0;
+    double spacing = 0;  // kept_spacing(m) (core/point_step.h), for the bounded rule's bound
 };
 
 // State the kernels keep between iterations.
 struct IterationState {
     unsigned long long iteration;  // the one being computed
     double adam_bias1, adam_bias2;
+    double anneal;                 // the bounded rule's anneal_factor() for this iteration
     double displacement;           // RMS displacement of the last step
 };
 
@@ -63,6 +65,13 @@ inline constexpr double kAccumulatorScale = 68719476736.0;  // 2^36
 struct Params {
     double* x = nullptr;             // n x dim points
     unsigned long long* acc = nullptr;  // n x dim offset sums (fixed point, two's complement)
+    // The bounded rule (else null): n x 2 sums of the offsets' weights w and of w * spacing
+    // (fixed point, as acc), and each point's velocity (n x dim) and back-off count (n).
+    unsigned long long* weights = nullptr;
+    double* velocity = nullptr;
+    double* back_offs = nullptr;
+    int iterations = 0;             // the scene's, for the annealing
+    double anneal_fraction = 0;
     double* adam_m = nullptr;
     double* adam_v = nullptr;
     double* partial = nullptr;       // per-block squared displacements

@@ -14,6 +14,7 @@
 #include "core/presets.h"
 #include "tests/catch.h"
 #include "tests/gpu_test_support.h"
+#include "tests/point_checks.h"
 
 using namespace fsot;
 using namespace fsot::test;
@@ -63,6 +64,19 @@ std::vector<Case> comparison_scenes() {
         Scene s = make_preset("three-class");
         s.optimizer.projections = 32;
         cases.push_back({"three-class preset", s});
+    }
+    {
+        Scene s = make_preset("two-class");
+        s.optimizer.projections = 32;
+        s.optimizer.rule = StepRule::Sgd;
+        s.optimizer.step_size = 3;
+        cases.push_back({"two-class, the old sgd rule", s});
+    }
+    {
+        Scene s = make_preset("two-class");
+        s.optimizer.projections = 32;
+        s.optimizer.step_size = kMaxStepSize;  // the bound and the back-off at work
+        cases.push_back({"two-class, bounded rule at step 100", s});
     }
     {
         Scene s = one_class(3000, 3, Boundary::Toroidal);
@@ -220,10 +234,22 @@ TEST_CASE("gpu: points stay inside the domain and finite, in every dimension and
         }
 }
 
-TEST_CASE("gpu: in 1D, n points converge to the quantiles (i + 0.5) / n (SGD and Adam)", "[gpu]") {
+TEST_CASE("gpu: in 1D, n points converge to the quantiles (i + 0.5) / n (bounded, SGD and Adam)", "[gpu]") {
     FSOT_REQUIRE_GPU_OR_SKIP();
     {
+        // the bounded rule without momentum is a Newton step (test_step_rule.cpp)
         Scene s = with_backend(one_class(64, 1, Boundary::Bounded, 4), BackendChoice::Cuda);
+        s.optimizer.momentum = 0;
+        s.optimizer.anneal = 0;
+        auto opt = make_optimizer(s);
+        opt->step(20);
+        std::vector<double> x = opt->points().coords;
+        std::sort(x.begin(), x.end());
+        for (std::size_t i = 0; i < x.size(); ++i) CHECK(x[i] == Approx((i + 0.5) / 64).margin(1e-9));
+    }
+    {
+        Scene s = with_backend(one_class(64, 1, Boundary::Bounded, 4), BackendChoice::Cuda);
+        s.optimizer.rule = StepRule::Sgd;
         auto opt = make_optimizer(s);
         opt->step(200);
         std::vector<double> x = opt->points().coords;
@@ -304,4 +330,46 @@ TEST_CASE("gpu: CPU and GPU runs reach the same per-class quality (low-frequency
             CHECK(sw[1][q] == Approx(sw[0][q]).epsilon(0.25));
         }
     }
+}
+
+// The bounded rule on the device (test_step_rule.cpp has the CPU's version): two one-pixel dots
+// end with the points on the dots at the default and the largest step, and two-class at the
+// largest step stays healthy.
+TEST_CASE("gpu: the bounded rule puts peaked targets' points on the target and never collapses", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    const int W = 128;
+    const std::string path = "/tmp/fsot_gpu_test_dots_" + std::to_string(::getpid()) + ".pgm";
+    std::vector<unsigned char> px(W * W, 0);
+    px[32 * W + 32] = px[96 * W + 96] = 255;
+    write_image_8bit(path, W, W, 1, px);
+    for (double eta : {1.0, kMaxStepSize}) {
+        Scene s = with_backend(one_class(512, 2, Boundary::Bounded, 32), BackendChoice::Cuda);
+        s.classes[0].target = TargetSpec::image(path);
+        s.optimizer.iterations = 128;
+        s.optimizer.step_size = eta;
+        auto opt = make_optimizer(s);
+        opt->step(128);
+        const PointSet p = opt->points();
+        std::size_t near = 0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            const int c = std::min(W - 1, int(p.at(i, 0) * W)), r = std::min(W - 1, int((1 - p.at(i, 1)) * W));
+            near += std::min(std::max(std::abs(c - 32), std::abs(r - 32)), std::max(std::abs(c - 96), std::abs(r - 96))) <= 2;
+        }
+        const PointHealth h = point_health(p);
+        INFO("step " << eta << ": " << near << " of 512 within 2 pixels of a dot; " << h);
+        CHECK(h.on_corner == 0);
+        CHECK(h.on_face == 0);
+        CHECK(near >= 507);
+    }
+    std::remove(path.c_str());
+    Scene s = with_backend(make_preset("two-class"), BackendChoice::Cuda);
+    s.optimizer.projections = 64;
+    s.optimizer.iterations = 100;
+    s.optimizer.step_size = kMaxStepSize;
+    auto opt = make_optimizer(s);
+    opt->step(100);
+    const PointSet p = opt->points();
+    INFO(point_health(p));
+    CHECK(points_are_healthy(point_health(p)));
+    CHECK(low_frequency_power(power_spectrum(p)) < 0.2);
 }

@@ -36,6 +36,7 @@ double low_frequency_power(const PointSet& p, std::size_t begin, std::size_t end
 TEST_CASE("in 1D, n points converge to the quantiles (i + 0.5) / n") {
     Scene s = one_class(64, 1);
     s.optimizer.projections = 4;
+    s.optimizer.rule = StepRule::Sgd;
     auto opt = make_cpu_optimizer(s);
     opt->step(200);
     PointSet p = opt->points();

@@ -53,7 +53,7 @@ TEST_CASE("bad scene files name the offending key") {
     CHECK(error_of(R"({"fsot_scene": 1, "classes": [{}], "optimizer": {"projections": 0}})") ==
           "scene optimizer.projections: 0 is out of range (1 to 1048576)");
     CHECK(error_of(R"({"fsot_scene": 1, "classes": [{}], "optimizer": {"rule": "lbfgs"}})") ==
-          "scene optimizer.rule: unknown optimizer 'lbfgs' (known: sgd, adam)");
+          "scene optimizer.rule: unknown optimizer 'lbfgs' (known: bounded, sgd, adam)");
     CHECK(error_of(R"({"fsot_scene": 1, "points": {"coordinate": "pixel", "tile": 4, "count": 10}, "classes": [{"function": {"type": "pixel_box"}}]})") ==
           "scene points.count: pixel coordinates need count = tile * tile * spp = 16");
     CHECK(error_of(R"([1, 2])") == "scene (top level): the file must hold a JSON object");

@@ -86,9 +86,9 @@ void settings(RunPanelState& state, const Scene& scene, CommandQueue& commands) 
     }
     track("step_size");
     row_label("Update rule", label_w);
-    int rule = o.rule == StepRule::Sgd ? 0 : 1;
-    if (ImGui::Combo("##rule", &rule, "SGD\0Adam\0")) {
-        o.rule = rule == 0 ? StepRule::Sgd : StepRule::Adam;
+    int rule = static_cast<int>(o.rule);  // StepRule order: bounded, sgd, adam
+    if (ImGui::Combo("##rule", &rule, "Bounded\0SGD\0Adam\0")) {
+        o.rule = static_cast<StepRule>(rule);
         changed = true;
         gesture.clear();
     }
