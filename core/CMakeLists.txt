@@ -10,10 +10,11 @@ target_link_libraries(fsot_core PUBLIC ${CMAKE_DL_LIBS})
 if(FSOT_HAVE_OIIO)
   # OpenImageIO in a module of its own, loaded when an image needs it: linked into the programs it
   # costs every start-up ~130 MB resident and ~0.3 s of CPU (core/oiio/image_oiio.cpp).
-  add_library(fsot_image_oiio MODULE oiio/image_oiio.cpp)
+  find_package(ZLIB REQUIRED)  # OpenImageIO needs it too; here it checks PNG data before libpng sees it
+  add_library(fsot_image_oiio MODULE oiio/image_oiio.cpp oiio/png_data_check.cpp png_check.cpp)
   set_target_properties(fsot_image_oiio PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
   target_include_directories(fsot_image_oiio PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(fsot_image_oiio PRIVATE PkgConfig::OIIO)
+  target_link_libraries(fsot_image_oiio PRIVATE PkgConfig::OIIO ZLIB::ZLIB)
   add_dependencies(fsot_core fsot_image_oiio)
   target_compile_definitions(fsot_core PRIVATE FSOT_HAVE_OIIO=1
                              FSOT_OIIO_MODULE="$<TARGET_FILE:fsot_image_oiio>")

@@ -1,11 +1,17 @@
 #include "core/image.h"
 
+#include <algorithm>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
-#include <fstream>
+#include <memory>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/png_check.h"
+#include "core/read_file.h"
 
 #include "core/module_loader.h"
 
@@ -19,53 +25,128 @@ bool ends_with(const std::string& s, const std::string& e) {
     return true;
 }
 
-// Binary Netpbm (P5 grey, P6 RGB, 8 or 16 bit) and PFM (Pf grey, PF RGB, bottom row first).
-Image read_netpbm(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error("cannot read image '" + path + "'");
-    std::string magic;
-    in >> magic;
-    auto next_number = [&](const char* what) {
-        in >> std::ws;
-        while (in.peek() == '#') { std::string skip; std::getline(in, skip); in >> std::ws; }
-        double v;
-        if (!(in >> v)) throw Error("image '" + path + "': bad header (" + what + ")");
+void check_pixel_count(std::uint64_t width, std::uint64_t height, std::uint64_t channels, const std::string& name) {
+    const std::string problem = image_size_problem(width, height);
+    if (!problem.empty()) throw Error("image '" + name + "' " + problem);
+    if (channels < 1) throw Error("image '" + name + "' has no channels");
+}
+
+// A Netpbm header's fields: numbers separated by white space and # comments.
+class NetpbmHeader {
+public:
+    NetpbmHeader(const std::string& bytes, const std::string& name) : b_(bytes), name_(name), at_(2) {}
+
+    std::uint64_t integer(const char* what) {
+        skip();
+        std::uint64_t v = 0;
+        std::size_t digits = 0;
+        while (at_ < b_.size() && std::isdigit(static_cast<unsigned char>(b_[at_]))) {
+            if (++digits > 9) fail(std::string(what) + " is out of range");
+            v = v * 10 + static_cast<std::uint64_t>(b_[at_++] - '0');
+        }
+        if (digits == 0) fail(std::string("expected the ") + what);
         return v;
-    };
+    }
+    double real(const char* what) {
+        skip();
+        std::size_t end = at_;
+        while (end < b_.size() && end - at_ < 32 && !std::isspace(static_cast<unsigned char>(b_[end]))) ++end;
+        const std::string token = b_.substr(at_, end - at_);
+        char* stop = nullptr;
+        double v = std::strtod(token.c_str(), &stop);
+        if (token.empty() || stop != token.c_str() + token.size() || !std::isfinite(v))
+            fail(std::string("expected the ") + what);
+        at_ = end;
+        return v;
+    }
+    // The single white-space byte that ends the header; returns where the pixels start.
+    std::size_t end_of_header() {
+        if (at_ >= b_.size() || !std::isspace(static_cast<unsigned char>(b_[at_]))) fail("no white space before the pixels");
+        return at_ + 1;
+    }
+    [[noreturn]] void fail(const std::string& what) const { throw Error("image '" + name_ + "': bad header: " + what); }
+
+private:
+    void skip() {
+        for (;;) {
+            while (at_ < b_.size() && std::isspace(static_cast<unsigned char>(b_[at_]))) ++at_;
+            if (at_ >= b_.size() || b_[at_] != '#') return;
+            while (at_ < b_.size() && b_[at_] != '\n') ++at_;
+        }
+    }
+    const std::string& b_;
+    const std::string& name_;
+    std::size_t at_;
+};
+
+bool is_netpbm(const std::string& b) {
+    return b.size() >= 2 && b[0] == 'P' && (b[1] == '5' || b[1] == '6' || b[1] == 'f' || b[1] == 'F');
+}
+
+// Binary Netpbm (P5 grey, P6 RGB, 8 or 16 bit, values up to maxval) and PFM (Pf grey, PF RGB,
+// bottom row first; the scale's sign gives the byte order). Sizes are checked before allocating.
+Image read_netpbm(const std::string& bytes, const std::string& name) {
+    if (!is_netpbm(bytes)) throw Error("image '" + name + "': not a binary PGM/PPM/PFM file");
+    const bool pfm = bytes[1] == 'f' || bytes[1] == 'F';
+    NetpbmHeader h(bytes, name);
     Image img;
-    bool pfm = magic == "Pf" || magic == "PF";
-    if (magic != "P5" && magic != "P6" && !pfm) throw Error("image '" + path + "': not a binary PGM/PPM/PFM file");
-    img.channels = (magic == "P5" || magic == "Pf") ? 1 : 3;
-    img.width = static_cast<int>(next_number("width"));
-    img.height = static_cast<int>(next_number("height"));
-    double maxval = next_number("maximum value");
-    in.get();
-    if (img.width <= 0 || img.height <= 0) throw Error("image '" + path + "': bad size");
-    std::size_t count = std::size_t(img.width) * img.height * img.channels;
-    img.pixels.resize(count);
+    img.channels = (bytes[1] == '5' || bytes[1] == 'f') ? 1 : 3;
+    const std::uint64_t width = h.integer("width"), height = h.integer("height");
+    if (width == 0 || height == 0) h.fail("the size is 0");
+    check_pixel_count(width, height, img.channels, name);
+    img.width = static_cast<int>(width);
+    img.height = static_cast<int>(height);
+    double scale = 0;
+    std::uint64_t maxval = 0;
     if (pfm) {
-        std::vector<float> raw(count);
-        if (!in.read(reinterpret_cast<char*>(raw.data()), std::streamsize(count * 4)))
-            throw Error("image '" + path + "': truncated");
-        if (maxval > 0) throw Error("image '" + path + "': big-endian PFM is not supported");
-        std::size_t row = std::size_t(img.width) * img.channels;
-        for (int y = 0; y < img.height; ++y)
-            std::memcpy(&img.pixels[y * row], &raw[(img.height - 1 - y) * row], row * 4);
+        scale = h.real("scale");
+        if (scale == 0) h.fail("the PFM scale is 0");
+    } else {
+        maxval = h.integer("maximum value");
+        if (maxval < 1 || maxval > 65535) h.fail("maximum value " + std::to_string(maxval) + " is not 1 to 65535");
+    }
+    const std::size_t start = h.end_of_header();
+    const std::size_t count = std::size_t(width) * height * img.channels;
+    const std::size_t sample = pfm ? 4 : maxval > 255 ? 2 : 1;
+    if (bytes.size() - start < count * sample)
+        throw Error("image '" + name + "': truncated (" + std::to_string(count * sample) + " bytes of pixels expected, " +
+                    std::to_string(bytes.size() - start) + " present)");
+    const unsigned char* raw = reinterpret_cast<const unsigned char*>(bytes.data()) + start;
+    img.pixels.resize(count);
+    auto where = [&](std::size_t i) {
+        std::size_t pixel = i / img.channels;
+        return "pixel (" + std::to_string(pixel % width) + ", " + std::to_string(pixel / width) + ")";
+    };
+    if (pfm) {
+        const bool little = scale < 0;
+        const std::size_t row = std::size_t(width) * img.channels;
+        for (std::size_t i = 0; i < count; ++i) {
+            const unsigned char* q = raw + 4 * i;
+            std::uint32_t u = little ? (std::uint32_t(q[0]) | std::uint32_t(q[1]) << 8 | std::uint32_t(q[2]) << 16 | std::uint32_t(q[3]) << 24)
+                                     : (std::uint32_t(q[3]) | std::uint32_t(q[2]) << 8 | std::uint32_t(q[1]) << 16 | std::uint32_t(q[0]) << 24);
+            float v;
+            std::memcpy(&v, &u, 4);
+            const std::size_t y = i / row, rest = i % row;  // file row y is image row height-1-y
+            const std::size_t out = (height - 1 - y) * row + rest;
+            if (!std::isfinite(v)) throw Error("image '" + name + "': " + where(out) + " is not a finite number");
+            img.pixels[out] = v;
+        }
         return img;
     }
-    bool wide = maxval > 255;
-    std::vector<unsigned char> raw(count * (wide ? 2 : 1));
-    if (!in.read(reinterpret_cast<char*>(raw.data()), std::streamsize(raw.size())))
-        throw Error("image '" + path + "': truncated");
-    for (std::size_t i = 0; i < count; ++i)
-        img.pixels[i] = static_cast<float>((wide ? (raw[2 * i] << 8 | raw[2 * i + 1]) : raw[i]) / maxval);
+    for (std::size_t i = 0; i < count; ++i) {
+        const unsigned v = sample == 2 ? (unsigned(raw[2 * i]) << 8 | raw[2 * i + 1]) : raw[i];
+        if (v > maxval)
+            throw Error("image '" + name + "': " + where(i) + " has value " + std::to_string(v) +
+                        ", above the maximum value " + std::to_string(maxval));
+        img.pixels[i] = static_cast<float>(double(v) / double(maxval));
+    }
     return img;
 }
 
 #ifdef FSOT_HAVE_OIIO
 // OpenImageIO lives in a module loaded on first use (core/oiio/image_oiio.cpp says why).
 struct OiioModule {
-    bool (*read)(const char*, Image*, std::string*) = nullptr;
+    bool (*read)(const char*, const unsigned char*, std::size_t, Image*, std::string*) = nullptr;
     bool (*write_8bit)(const char*, int, int, int, const unsigned char*, std::string*) = nullptr;
     std::string error;
 };
@@ -81,26 +162,47 @@ const OiioModule& oiio_module() {
     }();
     return module;
 }
+
+Image read_with_oiio(const std::string& path, const std::string& bytes, const std::string& name) {
+    // PNG files are checked here and decoded from memory; other formats are opened by path.
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+    const bool png = looks_like_png(data, bytes.size());
+    if (png) {
+        PngLayout layout = check_png(data, bytes.size(), "image '" + name + "'");
+        check_pixel_count(layout.width, layout.height, layout.channels, name);
+    }
+    const OiioModule& oiio = oiio_module();
+    if (!oiio.read) throw Error("cannot read image '" + name + "': " + oiio.error);
+    Image img;
+    std::string error;
+    if (!oiio.read(path.c_str(), png ? data : nullptr, png ? bytes.size() : 0, &img, &error))
+        throw Error("cannot read image '" + name + "': " + error);
+    for (std::size_t i = 0; i < img.pixels.size(); ++i)
+        if (!std::isfinite(img.pixels[i])) {
+            std::size_t pixel = i / img.channels;
+            throw Error("image '" + name + "': pixel (" + std::to_string(pixel % img.width) + ", " +
+                        std::to_string(pixel / img.width) + ") is not a finite number");
+        }
+    return img;
+}
 #endif
 
 }  // namespace
 
-Image read_image(const std::string& path) {
-    {
-        std::ifstream probe(path);
-        if (!probe) throw Error("cannot read image '" + path + "' (missing or unreadable)");
-    }
-    if (ends_with(path, ".pgm") || ends_with(path, ".ppm") || ends_with(path, ".pfm")) return read_netpbm(path);
+Image decode_image(const std::string& bytes, const std::string& name, const std::string& path) {
+    if (is_netpbm(bytes)) return read_netpbm(bytes, name);
+    if (ends_with(name, ".pgm") || ends_with(name, ".ppm") || ends_with(name, ".pfm"))
+        throw Error("image '" + name + "': not a binary PGM/PPM/PFM file");
 #ifdef FSOT_HAVE_OIIO
-    const OiioModule& oiio = oiio_module();
-    if (!oiio.read) throw Error("cannot read image '" + path + "': " + oiio.error);
-    Image img;
-    std::string error;
-    if (!oiio.read(path.c_str(), &img, &error)) throw Error("cannot read image '" + path + "': " + error);
-    return img;
+    return read_with_oiio(path.empty() ? name : path, bytes, name);
 #else
-    throw Error("cannot read image '" + path + "': this build has no OpenImageIO (use .pgm, .ppm or .pfm)");
+    (void)path;
+    throw Error("cannot read image '" + name + "': this build has no OpenImageIO (use .pgm, .ppm or .pfm)");
 #endif
+}
+
+Image read_image(const std::string& path) {
+    return decode_image(read_text_file(path, "image", kMaxImageFileBytes), path, path);
 }
 
 void write_image_8bit(const std::string& path, int width, int height, int channels,

@@ -1,5 +1,6 @@
 #include "core/point_io.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -10,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/read_file.h"
 
 namespace fsot {
 namespace {
@@ -91,17 +93,49 @@ std::vector<std::string> split(const std::string& line, char sep) {
     return out;
 }
 
-double parse_number(const std::string& token, const std::string& path, std::size_t line) {
+std::string at_line(const std::string& name, std::size_t line) { return name + ":" + std::to_string(line); }
+
+// Shown form of a token for messages: control bytes (a NUL inside a number) escaped.
+std::string printable(const std::string& token) {
+    std::string s;
+    for (char ch : token) {
+        unsigned char u = static_cast<unsigned char>(ch);
+        if (u < 0x20 || u >= 0x7f) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02x", u);
+            s += buf;
+        } else {
+            s += ch;
+        }
+        if (s.size() > 40) return s + "...";
+    }
+    return s;
+}
+
+// The whole token must be a number: strtod stops at a NUL byte, which must not end it early.
+double parse_number(const std::string& token, const std::string& name, std::size_t line) {
     const char* s = token.c_str();
+    const char* last = s + token.size();
+    while (last > s && (last[-1] == ' ' || last[-1] == '\r' || last[-1] == '\t')) --last;
     char* end = nullptr;
     double v = std::strtod(s, &end);
-    while (end && (*end == ' ' || *end == '\r' || *end == '\t')) ++end;
-    if (end == s || (end && *end != '\0'))
-        throw Error(path + ":" + std::to_string(line) + ": '" + token + "' is not a number");
+    if (end == s || end != last)
+        throw Error(at_line(name, line) + ": '" + printable(token) + "' is not a number");
     return v;
 }
 
-PointSet read_text(std::istream& in, const std::string& path) {
+void check_dimension(std::uint64_t dim, const std::string& where) {
+    if (dim > static_cast<std::uint64_t>(kMaxDimension))
+        throw Error(where + ": " + std::to_string(dim) + " coordinates per point, at most " +
+                    std::to_string(kMaxDimension));
+}
+
+void check_count(std::size_t n, const std::string& name) {
+    if (n > static_cast<std::size_t>(kMaxPoints))
+        throw Error(name + ": more than 2^31 points");
+}
+
+PointSet read_text(std::istream& in, const std::string& name) {
     PointSet p;
     p.dim = 0;
     std::string line;
@@ -113,23 +147,25 @@ PointSet read_text(std::istream& in, const std::string& path) {
         std::string tok;
         int count = 0;
         while (s >> tok) {
-            double v = parse_number(tok, path, lineno);
-            check_value(v, path, "line " + std::to_string(lineno));
+            double v = parse_number(tok, name, lineno);
+            check_value(v, name, "line " + std::to_string(lineno));
             p.coords.push_back(v);
             ++count;
+            check_dimension(static_cast<std::uint64_t>(count), at_line(name, lineno));
         }
         if (p.dim == 0) p.dim = count;
         else if (count != p.dim)
-            throw Error(path + ":" + std::to_string(lineno) + ": " + std::to_string(count) +
-                        " coordinates, expected " + std::to_string(p.dim));
+            throw Error(at_line(name, lineno) + ": " + std::to_string(count) + " coordinates, expected " +
+                        std::to_string(p.dim));
+        check_count(p.size(), name);
     }
-    if (p.dim == 0) throw Error(path + ": no points");
+    if (p.dim == 0) throw Error(name + ": no points");
     return p;
 }
 
-PointSet read_csv(std::istream& in, const std::string& path) {
+PointSet read_csv(std::istream& in, const std::string& name) {
     std::string line;
-    if (!std::getline(in, line)) throw Error(path + ": empty file");
+    if (!std::getline(in, line)) throw Error(name + ": empty file");
     auto header = split(line, ',');
     std::vector<int> columns;
     for (std::size_t c = 0; c < header.size(); ++c) {
@@ -137,7 +173,8 @@ PointSet read_csv(std::istream& in, const std::string& path) {
         while (!h.empty() && (h.back() == '\r' || h.back() == ' ')) h.pop_back();
         if (h == coordinate_name(static_cast<int>(columns.size()))) columns.push_back(static_cast<int>(c));
     }
-    if (columns.empty()) throw Error(path + ":1: no coordinate columns (expected x, y, ...)");
+    if (columns.empty()) throw Error(name + ":1: no coordinate columns (expected x, y, ...)");
+    check_dimension(columns.size(), name + ":1");
     PointSet p;
     p.dim = static_cast<int>(columns.size());
     std::size_t lineno = 1;
@@ -146,67 +183,183 @@ PointSet read_csv(std::istream& in, const std::string& path) {
         if (line.empty() || line == "\r") continue;
         auto cells = split(line, ',');
         if (cells.size() != header.size())
-            throw Error(path + ":" + std::to_string(lineno) + ": " + std::to_string(cells.size()) +
-                        " cells, the header has " + std::to_string(header.size()));
+            throw Error(at_line(name, lineno) + ": " + std::to_string(cells.size()) + " cells, the header has " +
+                        std::to_string(header.size()));
         for (int c : columns) {
-            double v = parse_number(cells[c], path, lineno);
-            check_value(v, path, "line " + std::to_string(lineno));
+            double v = parse_number(cells[c], name, lineno);
+            check_value(v, name, "line " + std::to_string(lineno));
             p.coords.push_back(v);
         }
+        check_count(p.size(), name);
     }
-    if (p.size() == 0) throw Error(path + ": no points");
+    if (p.size() == 0) throw Error(name + ": no points");
     return p;
 }
 
-PointSet read_npy(std::istream& in, const std::string& path) {
-    char magic[10];
-    if (!in.read(magic, 10) || std::memcmp(magic, "\x93NUMPY", 6) != 0)
-        throw Error(path + ": not a .npy file");
-    std::size_t hlen;
-    if (magic[6] == 1) {
-        hlen = static_cast<unsigned char>(magic[8]) | (static_cast<unsigned char>(magic[9]) << 8);
-    } else {
-        char more[2];
-        if (!in.read(more, 2)) throw Error(path + ": truncated header");
-        hlen = static_cast<unsigned char>(magic[8]) | (static_cast<unsigned char>(magic[9]) << 8) |
-               (static_cast<unsigned char>(more[0]) << 16) | (static_cast<std::size_t>(static_cast<unsigned char>(more[1])) << 24);
+// The header of a .npy file: a Python dict literal such as
+// {'descr': '<f8', 'fortran_order': False, 'shape': (1024, 2), }
+struct NpyHeader {
+    std::string descr;
+    bool fortran_order = false;
+    std::vector<std::uint64_t> shape;
+};
+
+class NpyHeaderParser {
+public:
+    NpyHeaderParser(const std::string& text, const std::string& name) : t_(text), name_(name) {}
+
+    NpyHeader parse() {
+        NpyHeader h;
+        bool descr = false, order = false, shape = false;
+        expect('{');
+        while (skip_space(), peek() != '}') {
+            std::string key = quoted();
+            expect(':');
+            skip_space();
+            if (key == "descr") {
+                if (peek() == '[') fail("structured dtypes (field lists) are not supported; save a plain (n, d) array");
+                h.descr = quoted();
+                descr = true;
+            } else if (key == "fortran_order") {
+                h.fortran_order = boolean();
+                order = true;
+            } else if (key == "shape") {
+                h.shape = tuple();
+                shape = true;
+            } else {
+                fail("unknown header key '" + key + "'");
+            }
+            skip_space();
+            if (peek() == ',') ++i_;
+            else if (peek() != '}') fail("expected ',' or '}' in the header");
+        }
+        if (!descr || !order || !shape) fail("the header needs descr, fortran_order and shape");
+        return h;
     }
-    std::string header(hlen, ' ');
-    if (!in.read(&header[0], static_cast<std::streamsize>(hlen))) throw Error(path + ": truncated header");
-    bool f8 = header.find("'<f8'") != std::string::npos, f4 = header.find("'<f4'") != std::string::npos;
-    if (!f8 && !f4) throw Error(path + ": only little-endian float64/float32 arrays are supported");
-    if (header.find("'fortran_order': False") == std::string::npos)
-        throw Error(path + ": Fortran-ordered arrays are not supported");
-    auto open = header.find('('), close = header.find(')');
-    if (open == std::string::npos || close == std::string::npos) throw Error(path + ": no shape in header");
-    std::vector<std::size_t> shape;
-    for (auto& tok : split(header.substr(open + 1, close - open - 1), ','))
-        if (tok.find_first_of("0123456789") != std::string::npos) shape.push_back(std::stoull(tok));
-    if (shape.size() != 2) throw Error(path + ": expected a 2D array of shape (n, d)");
-    PointSet p(shape[0], static_cast<int>(shape[1]));
+
+private:
+    [[noreturn]] void fail(const std::string& what) const { throw Error(name_ + ": bad .npy header: " + what); }
+    char peek() const { return i_ < t_.size() ? t_[i_] : '\0'; }
+    void skip_space() {
+        while (i_ < t_.size() && (t_[i_] == ' ' || t_[i_] == '\t' || t_[i_] == '\n' || t_[i_] == '\r')) ++i_;
+    }
+    void expect(char c) {
+        skip_space();
+        if (peek() != c) fail(std::string("expected '") + c + "'");
+        ++i_;
+    }
+    std::string quoted() {
+        skip_space();
+        const char q = peek();
+        if (q != '\'' && q != '"') fail("expected a quoted string");
+        const std::size_t end = t_.find(q, i_ + 1);
+        if (end == std::string::npos) fail("unterminated string");
+        std::string s = t_.substr(i_ + 1, end - i_ - 1);
+        i_ = end + 1;
+        return s;
+    }
+    bool boolean() {
+        if (t_.compare(i_, 4, "True") == 0) { i_ += 4; return true; }
+        if (t_.compare(i_, 5, "False") == 0) { i_ += 5; return false; }
+        fail("fortran_order must be True or False");
+    }
+    std::vector<std::uint64_t> tuple() {
+        std::vector<std::uint64_t> v;
+        expect('(');
+        while (skip_space(), peek() != ')') {
+            if (!std::isdigit(static_cast<unsigned char>(peek()))) fail("the shape must be a tuple of non-negative integers");
+            std::uint64_t x = 0;
+            while (std::isdigit(static_cast<unsigned char>(peek()))) {
+                if (x > (std::uint64_t(1) << 40)) fail("a shape dimension is out of range");
+                x = x * 10 + static_cast<std::uint64_t>(t_[i_++] - '0');
+            }
+            if (peek() == 'L') ++i_;  // Python 2 long
+            v.push_back(x);
+            if (v.size() > 32) fail("the shape has too many dimensions");
+            skip_space();
+            if (peek() == ',') ++i_;
+            else if (peek() != ')') fail("expected ',' or ')' in the shape");
+        }
+        ++i_;
+        return v;
+    }
+
+    const std::string& t_;
+    const std::string& name_;
+    std::size_t i_ = 0;
+};
+
+std::string shape_text(const std::vector<std::uint64_t>& shape) {
+    std::string s = "(";
+    for (std::size_t k = 0; k < shape.size(); ++k) s += (k ? ", " : "") + std::to_string(shape[k]);
+    return s + (shape.size() == 1 ? ",)" : ")");
+}
+
+void read_exactly(std::istream& in, void* data, std::uint64_t bytes, const std::string& name) {
+    if (!in.read(static_cast<char*>(data), static_cast<std::streamsize>(bytes)))
+        throw Error(name + ": truncated (the file ended early)");
+}
+
+PointSet read_npy(std::istream& in, std::uint64_t size, const std::string& name) {
+    char magic[10];
+    if (size < 10 || !in.read(magic, 10) || std::memcmp(magic, "\x93NUMPY", 6) != 0)
+        throw Error(name + ": not a .npy file");
+    const int major = static_cast<unsigned char>(magic[6]);
+    if (major < 1 || major > 3) throw Error(name + ": .npy format version " + std::to_string(major) + " is not supported (1 to 3)");
+    std::uint64_t hlen = static_cast<unsigned char>(magic[8]) | (static_cast<unsigned char>(magic[9]) << 8);
+    std::uint64_t start = 10;
+    if (major >= 2) {
+        char more[2];
+        if (size < 12 || !in.read(more, 2)) throw Error(name + ": truncated .npy header");
+        hlen |= (std::uint64_t(static_cast<unsigned char>(more[0])) << 16) |
+                (std::uint64_t(static_cast<unsigned char>(more[1])) << 24);
+        start = 12;
+    }
+    if (hlen > kMaxNpyHeaderBytes)
+        throw Error(name + ": .npy header of " + std::to_string(hlen) + " bytes; the limit is " +
+                    std::to_string(kMaxNpyHeaderBytes));
+    if (hlen > size - start)
+        throw Error(name + ": truncated .npy header (" + std::to_string(hlen) + " bytes announced, " +
+                    std::to_string(size - start) + " in the file)");
+    std::string text(hlen, ' ');
+    read_exactly(in, &text[0], hlen, name);
+    const NpyHeader h = NpyHeaderParser(text, name).parse();
+    const bool f8 = h.descr == "<f8", f4 = h.descr == "<f4";
+    if (!f8 && !f4)
+        throw Error(name + ": dtype '" + printable(h.descr) + "' is not supported (little-endian float64 '<f8' or float32 '<f4')");
+    if (h.fortran_order) throw Error(name + ": Fortran-ordered arrays are not supported");
+    if (h.shape.size() != 2 || h.shape[0] == 0 || h.shape[1] == 0)
+        throw Error(name + ": shape " + shape_text(h.shape) + ", expected a 2D array (n, d) with n, d >= 1");
+    const std::uint64_t n = h.shape[0], d = h.shape[1];
+    check_dimension(d, name);
+    check_count(n, name);
+    // the shape is checked against the file's size before anything is allocated for it
+    const std::uint64_t item = f8 ? 8 : 4, data = size - start - hlen, need = n * d * item;
+    if (data != need)
+        throw Error(name + ": shape " + shape_text(h.shape) + " needs " + std::to_string(need) + " bytes of " +
+                    (f8 ? "float64" : "float32") + " data, the file has " + std::to_string(data));
+    PointSet p(n, static_cast<int>(d));
     if (f8) {
-        if (!in.read(reinterpret_cast<char*>(p.coords.data()), static_cast<std::streamsize>(p.coords.size() * 8)))
-            throw Error(path + ": truncated data");
+        read_exactly(in, p.coords.data(), need, name);
     } else {
         std::vector<float> tmp(p.coords.size());
-        if (!in.read(reinterpret_cast<char*>(tmp.data()), static_cast<std::streamsize>(tmp.size() * 4)))
-            throw Error(path + ": truncated data");
+        read_exactly(in, tmp.data(), need, name);
         for (std::size_t i = 0; i < tmp.size(); ++i) p.coords[i] = tmp[i];
     }
-    for (std::size_t i = 0; i < p.coords.size(); ++i) check_value(p.coords[i], path, "point " + std::to_string(i / p.dim));
+    for (std::size_t i = 0; i < p.coords.size(); ++i) check_value(p.coords[i], name, "point " + std::to_string(i / p.dim));
     return p;
 }
 
-PointSet read_bin(std::istream& in, const std::string& path, int dim) {
-    if (dim <= 0) throw Error(path + ": .bin files carry no dimension; give the scene");
-    std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    std::size_t row = sizeof(double) * dim;
-    if (bytes.empty() || bytes.size() % row != 0)
-        throw Error(path + ": size " + std::to_string(bytes.size()) + " is not a multiple of " +
-                    std::to_string(row) + " bytes (" + std::to_string(dim) + " float64 per point)");
-    PointSet p(bytes.size() / row, dim);
-    std::memcpy(p.coords.data(), bytes.data(), bytes.size());
-    for (std::size_t i = 0; i < p.coords.size(); ++i) check_value(p.coords[i], path, "point " + std::to_string(i / dim));
+PointSet read_bin(std::istream& in, std::uint64_t size, const std::string& name, int dim) {
+    if (dim <= 0) throw Error(name + ": .bin files carry no dimension; give the scene");
+    const std::uint64_t row = sizeof(double) * static_cast<std::uint64_t>(dim);
+    if (size == 0 || size % row != 0)
+        throw Error(name + ": size " + std::to_string(size) + " is not a multiple of " + std::to_string(row) +
+                    " bytes (" + std::to_string(dim) + " float64 per point)");
+    check_count(size / row, name);
+    PointSet p(size / row, dim);
+    read_exactly(in, p.coords.data(), size, name);
+    for (std::size_t i = 0; i < p.coords.size(); ++i) check_value(p.coords[i], name, "point " + std::to_string(i / dim));
     return p;
 }
 
@@ -237,20 +390,25 @@ void write_points(const std::string& path, const PointSet& points, const Scene& 
     }, binary);
 }
 
-PointSet read_points(const std::string& path, int dim) {
-    PointFormat f = point_format_from_path(path);
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error("cannot read point file '" + path + "'");
+PointSet read_points_from(std::istream& in, std::uint64_t size, PointFormat format, const std::string& name, int dim) {
     PointSet p;
-    switch (f) {
-    case PointFormat::Text: p = read_text(in, path); break;
-    case PointFormat::Csv: p = read_csv(in, path); break;
-    case PointFormat::Npy: p = read_npy(in, path); break;
-    case PointFormat::Bin: p = read_bin(in, path, dim); break;
+    switch (format) {
+    case PointFormat::Text: p = read_text(in, name); break;
+    case PointFormat::Csv: p = read_csv(in, name); break;
+    case PointFormat::Npy: p = read_npy(in, size, name); break;
+    case PointFormat::Bin: p = read_bin(in, size, name, dim); break;
     }
     if (dim > 0 && p.dim != dim)
-        throw Error(path + ": points have dimension " + std::to_string(p.dim) + ", the scene has " + std::to_string(dim));
+        throw Error(name + ": points have dimension " + std::to_string(p.dim) + ", the scene has " + std::to_string(dim));
     return p;
+}
+
+PointSet read_points(const std::string& path, int dim) {
+    const PointFormat format = point_format_from_path(path);
+    const std::uint64_t size = readable_file_size(path, "point file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error("cannot read point file '" + path + "'");
+    return read_points_from(in, size, format, path, dim);
 }
 
 }  // namespace fsot

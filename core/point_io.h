@@ -1,4 +1,6 @@
 #pragma once
+#include <cstdint>
+#include <istream>
 #include <string>
 
 #include "point_set.h"
@@ -21,6 +23,15 @@ void write_points(const std::string& path, const PointSet& points, const Scene& 
 
 // Reads any format; `dim` is required for .bin and checked against the others when > 0.
 // NaN, infinities and coordinates outside [0, 1] are errors naming the file and the line/point.
+// Files must be regular and readable; at most kMaxDimension coordinates and 2^31 points; a .npy
+// header (at most kMaxNpyHeaderBytes) must give a little-endian float64/float32 (n, d) array
+// whose size matches the file's before anything is allocated for it.
 PointSet read_points(const std::string& path, int dim = 0);
+
+// The same from a stream of `size` bytes; `name` stands for the file in messages.
+PointSet read_points_from(std::istream& in, std::uint64_t size, PointFormat format, const std::string& name,
+                          int dim = 0);
+
+inline constexpr std::uint64_t kMaxNpyHeaderBytes = 65536;
 
 }  // namespace fsot

@@ -66,7 +66,7 @@ TEST_CASE("bad point files give one-line errors naming the file and place") {
     CHECK(message(outside) == outside + ": line 2: coordinate outside [0, 1]");
     CHECK(message(ragged) == ragged + ":2: 1 coordinates, expected 2");
     CHECK(message(nan, 3) == nan + ": line 2: NaN coordinate");
-    CHECK(message("/nonexistent/p.txt") == "cannot read point file '/nonexistent/p.txt'");
+    CHECK(message("/nonexistent/p.txt") == "cannot read point file '/nonexistent/p.txt': No such file or directory");
     CHECK(message("points.xyz").find("unknown point file extension 'xyz'") != std::string::npos);
     std::string bin = temp_path("short.bin");
     write_text(bin, "12345");

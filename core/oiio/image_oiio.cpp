@@ -4,31 +4,77 @@
 // a third of a second in the dynamic linker (its plugins pull in OpenCV, OpenVDB, FFmpeg, ...),
 // which runs of scenes without images do not need (docs/bench.md, "Start-up").
 // Same compiler and standard library as the program: the entry points take C++ types.
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "core/image.h"
+#include "core/oiio/png_data_check.h"
+#include "core/png_check.h"
 
 extern "C" {
 
-// Reads `path` into `image` as floats; false with `error` set when it cannot.
-__attribute__((visibility("default"))) bool fsot_oiio_read(const char* path, fsot::Image* image,
+namespace {
+
+// OpenImageIO's error text, first line only: it stacks the decoder's lines one after another.
+std::string first_line(std::string text) {
+    auto nl = text.find('\n');
+    if (nl != std::string::npos) text.resize(nl);
+    return text.empty() ? "unknown error" : text;
+}
+
+}  // namespace
+
+// Reads `path` (or, with `data`, the PNG file in memory that `path` names, after checking that
+// its data inflates to the scanlines the header promises) into `image` as floats,
+// the first four channels at most; false with `error` set (one line) when it cannot. The size in
+// the header is checked against core/image.h's limits before any pixel is allocated.
+__attribute__((visibility("default"))) bool fsot_oiio_read(const char* path, const unsigned char* data,
+                                                           std::size_t size, fsot::Image* image,
                                                            std::string* error) {
-    auto input = OIIO::ImageInput::open(path);
+    std::unique_ptr<OIIO::Filesystem::IOMemReader> memory;
+    if (data) {
+        try {
+            const std::string problem = fsot::png_data_problem(data, fsot::check_png(data, size, "PNG"));
+            if (!problem.empty()) {
+                *error = "corrupt PNG: " + problem;
+                return false;
+            }
+        } catch (const fsot::Error& e) {
+            *error = e.what();
+            return false;
+        }
+        memory = std::make_unique<OIIO::Filesystem::IOMemReader>(data, size);
+    }
+    auto input = memory ? OIIO::ImageInput::open("memory.png", nullptr, memory.get()) : OIIO::ImageInput::open(path);
     if (!input) {
-        *error = OIIO::geterror();
+        *error = first_line(OIIO::geterror());
         return false;
     }
     const OIIO::ImageSpec& spec = input->spec();
+    if (spec.depth > 1) {
+        *error = "a volume (depth " + std::to_string(spec.depth) + "); fsot reads 2D images";
+        return false;
+    }
+    const std::string problem = fsot::image_size_problem(std::uint64_t(std::max(spec.width, 0)),
+                                                         std::uint64_t(std::max(spec.height, 0)));
+    if (!problem.empty() || spec.nchannels < 1) {
+        *error = problem.empty() ? "no channels" : "the image " + problem;
+        return false;
+    }
     image->width = spec.width;
     image->height = spec.height;
-    image->channels = spec.nchannels;
+    image->channels = std::min(spec.nchannels, 4);  // densities come from the first four
     image->pixels.assign(std::size_t(image->width) * image->height * image->channels, 0.0f);
     if (!input->read_image(0, 0, 0, image->channels, OIIO::TypeDesc::FLOAT, image->pixels.data())) {
-        *error = input->geterror();
+        *error = first_line(input->geterror());
+        OIIO::geterror();  // clear what the decoder left, so nothing is printed at exit
         return false;
     }
     input->close();
