@@ -374,20 +374,22 @@ PointFormat point_format_from_path(const std::string& path) {
     throw Error(path + ": unknown point file extension '" + e + "' (known: .txt, .csv, .npy, .bin)");
 }
 
+void write_points_to(std::ostream& out, PointFormat format, const PointSet& points, const Scene& scene) {
+    switch (format) {
+    case PointFormat::Text: write_text(out, points); break;
+    case PointFormat::Csv: write_csv(out, points, scene); break;
+    case PointFormat::Npy: write_npy(out, points); break;
+    case PointFormat::Bin:
+        out.write(reinterpret_cast<const char*>(points.coords.data()),
+                  static_cast<std::streamsize>(points.coords.size() * sizeof(double)));
+        break;
+    }
+}
+
 void write_points(const std::string& path, const PointSet& points, const Scene& scene) {
-    PointFormat f = point_format_from_path(path);
-    bool binary = f == PointFormat::Npy || f == PointFormat::Bin;
-    write_file_atomically(path, [&](std::ostream& out) {
-        switch (f) {
-        case PointFormat::Text: write_text(out, points); break;
-        case PointFormat::Csv: write_csv(out, points, scene); break;
-        case PointFormat::Npy: write_npy(out, points); break;
-        case PointFormat::Bin:
-            out.write(reinterpret_cast<const char*>(points.coords.data()),
-                      static_cast<std::streamsize>(points.coords.size() * sizeof(double)));
-            break;
-        }
-    }, binary);
+    const PointFormat f = point_format_from_path(path);
+    write_file_atomically(path, [&](std::ostream& out) { write_points_to(out, f, points, scene); },
+                          f == PointFormat::Npy || f == PointFormat::Bin);
 }
 
 PointSet read_points_from(std::istream& in, std::uint64_t size, PointFormat format, const std::string& name, int dim) {

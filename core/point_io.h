@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <istream>
+#include <ostream>
 #include <string>
 
 #include "point_set.h"
@@ -20,6 +21,8 @@ PointFormat point_format_from_path(const std::string& path);  // throws on an un
 
 // Writes atomically (temporary file + rename). `scene` supplies the class coordinates for CSV.
 void write_points(const std::string& path, const PointSet& points, const Scene& scene);
+// The file's content alone, for callers that stage several outputs (core/atomic_file.h).
+void write_points_to(std::ostream& out, PointFormat format, const PointSet& points, const Scene& scene);
 
 // Reads any format; `dim` is required for .bin and checked against the others when > 0.
 // NaN, infinities and coordinates outside [0, 1] are errors naming the file and the line/point.

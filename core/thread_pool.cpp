@@ -1,18 +1,36 @@
 #include "core/thread_pool.h"
 
+#include <system_error>
+
+#include "core/error.h"
+
 namespace fsot {
 
 ThreadPool::ThreadPool(int threads) {
-    for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
+    try {
+        workers_.reserve(threads > 1 ? static_cast<std::size_t>(threads - 1) : 0);
+        for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
+    } catch (const std::exception& e) {
+        // The system refused a thread (process or memory limits): stop the ones already started,
+        // which would otherwise end the program from the vector's destructor, and say so.
+        const std::string reason = dynamic_cast<const std::system_error*>(&e) ? e.what() : "out of memory";
+        const std::size_t started = workers_.size() + 1;
+        stop_workers();
+        throw Error("cannot start " + std::to_string(threads) + " threads (the system allowed " +
+                    std::to_string(started) + ": " + reason + "); ask for fewer with --threads or optimizer.threads");
+    }
 }
 
-ThreadPool::~ThreadPool() {
+ThreadPool::~ThreadPool() { stop_workers(); }
+
+void ThreadPool::stop_workers() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         stop_ = true;
     }
     start_.notify_all();
     for (auto& w : workers_) w.join();
+    workers_.clear();
 }
 
 void ThreadPool::run(const std::function<void(int)>& job) {

@@ -11,6 +11,7 @@ namespace fsot {
 // the optimizer's iterations are short, so workers stay alive between them.
 class ThreadPool {
 public:
+    // Throws an Error naming the count when the system cannot start that many threads.
     explicit ThreadPool(int threads);
     ~ThreadPool();
     ThreadPool(const ThreadPool&) = delete;
@@ -23,6 +24,7 @@ public:
 
 private:
     void work(int thread);
+    void stop_workers();
 
     std::vector<std::thread> workers_;
     std::mutex mutex_;

@@ -1,5 +1,6 @@
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 
 #include "app/backend.h"
@@ -42,8 +43,10 @@ public:
                       scene_sliced_loss(scene_, points, targets_));
         text_ << row;
     }
-    void write() const {
-        if (enabled()) write_file_atomically(path_, [&](std::ostream& out) { out << text_.str(); });
+    // Written to a temporary file, renamed into place only when the points are written too.
+    std::unique_ptr<StagedFile> stage() const {
+        if (!enabled()) return nullptr;
+        return std::make_unique<StagedFile>(path_, [&](std::ostream& out) { out << text_.str(); });
     }
 
 private:
@@ -55,7 +58,14 @@ private:
 
 void run(const RunOptions& opt) {
     Scene scene = opt.scene.resolve();
-    point_format_from_path(opt.output);  // fail on a bad extension before the work, not after
+    // Every output is checked before the work, not after it.
+    const PointFormat format = point_format_from_path(opt.output);
+    check_output_path(opt.output, "-o");
+    if (!opt.log.empty()) {
+        check_output_path(opt.log, "--log");
+        if (same_output_file(opt.output, opt.log))
+            throw Error("-o " + opt.output + " and --log " + opt.log + " name the same file");
+    }
     std::string notice;
     auto optimizer = make_optimizer(scene, &notice);
     if (!opt.quiet) std::fprintf(stderr, "%s\n", notice.c_str());
@@ -78,8 +88,13 @@ void run(const RunOptions& opt) {
         if (log.enabled()) log.add(static_cast<std::uint64_t>(done), seconds, optimizer->points());
     }
     bar.finish();
-    write_points(opt.output, optimizer->points(), scene);
-    log.write();
+    // Both outputs are staged, then renamed into place: a failure leaves neither behind.
+    const PointSet points = optimizer->points();
+    StagedFile points_file(opt.output, [&](std::ostream& out) { write_points_to(out, format, points, scene); },
+                           format == PointFormat::Npy || format == PointFormat::Bin);
+    std::unique_ptr<StagedFile> log_file = log.stage();
+    points_file.commit();
+    if (log_file) log_file->commit();
     if (!opt.quiet)
         std::fprintf(stderr, "%s: %zu points, %d iterations x %d projections in %.3f s (%s) -> %s\n",
                      scene.name.empty() ? "scene" : scene.name.c_str(), scene.points.count, total,
