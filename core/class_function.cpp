@@ -69,6 +69,19 @@ double smooth_value(const std::vector<ControlPoint>& p, double c) {
 
 double gaussian(double r2, double sigma) { return std::exp(-r2 / (2 * sigma * sigma)); }
 
+// The perceptual kernel is the discrete convolution, on the pixel grid, of the reconstruction
+// Gaussian (sigma) with the perceptual Gaussian (perceptual_sigma), divided by its value at the
+// centre so that the maximum is 1. Both Gaussians are products of a function of dx and one of dy,
+// so the 2D sum over the (2 rp + 1)^2 grid is the product of two 1D sums: profile(dx) profile(dy)
+// with profile(x) = sum_u g_p(u) g_s(x - u), u in [-rp, rp]. A weight costs O(rp), not O(rp^2),
+// and a table of the kernel O(r rp) (set-up was 51 s at perceptual_sigma 100 before, issue 9).
+double perceptual_profile(const ClassFunction& f, int x) {
+    const int rp = static_cast<int>(std::ceil(3 * f.perceptual_sigma));
+    double s = 0;
+    for (int u = -rp; u <= rp; ++u) s += gaussian(double(u) * u, f.perceptual_sigma) * gaussian(double(x - u) * (x - u), f.sigma);
+    return s;
+}
+
 std::string sigma_limit() { return std::to_string(static_cast<int>(kMaxPixelSigma)); }
 
 }  // namespace
@@ -123,21 +136,29 @@ double ClassFunction::pixel_weight(int dx, int dy) const {
     case ClassFunctionKind::PixelBox: return 1.0;
     case ClassFunctionKind::PixelGaussian: return gaussian(double(dx) * dx + double(dy) * dy, sigma);
     case ClassFunctionKind::PixelGaussianPerceptual: {
-        // Discrete convolution of the reconstruction kernel with the perceptual filter on the
-        // pixel grid, divided by its value at the centre so that the maximum is 1.
-        const int rp = static_cast<int>(std::ceil(3 * perceptual_sigma));
-        auto conv = [&](int x, int y) {
-            double s = 0;
-            for (int v = -rp; v <= rp; ++v)
-                for (int u = -rp; u <= rp; ++u)
-                    s += gaussian(double(u) * u + double(v) * v, perceptual_sigma) *
-                         gaussian(double(x - u) * (x - u) + double(y - v) * (y - v), sigma);
-            return s;
-        };
-        return conv(dx, dy) / conv(0, 0);
+        const double centre = perceptual_profile(*this, 0);
+        return (perceptual_profile(*this, dx) / centre) * (perceptual_profile(*this, dy) / centre);
     }
     default: return 0.0;
     }
+}
+
+std::vector<double> ClassFunction::pixel_weights(int r) const {
+    const std::size_t side = 2 * static_cast<std::size_t>(r) + 1;
+    std::vector<double> w(side * side);
+    if (kind == ClassFunctionKind::PixelGaussianPerceptual) {
+        // the 1D profile once, then products: the same values pixel_weight() gives
+        const int used = pixel_radius();
+        const double centre = perceptual_profile(*this, 0);
+        std::vector<double> p(side);
+        for (int x = -r; x <= r; ++x) p[x + r] = std::abs(x) > used ? 0.0 : perceptual_profile(*this, x) / centre;
+        for (int y = -r; y <= r; ++y)
+            for (int x = -r; x <= r; ++x) w[(y + r) * side + (x + r)] = p[x + r] * p[y + r];
+        return w;
+    }
+    for (int y = -r; y <= r; ++y)
+        for (int x = -r; x <= r; ++x) w[(y + r) * side + (x + r)] = pixel_weight(x, y);
+    return w;
 }
 
 void ClassFunction::validate(const std::string& where) const {

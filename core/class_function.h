@@ -53,6 +53,9 @@ struct ClassFunction {
     double pixel_weight(int dx, int dy) const;
     // Neighbourhood radius actually used by a pixel kernel.
     int pixel_radius() const;
+    // pixel_weight(dx, dy) for |dx|, |dy| <= r, row after row ((2r + 1)^2 values, dy = -r first),
+    // in O(r^2 + r perceptual radius) for every kernel.
+    std::vector<double> pixel_weights(int r) const;
 
     // Throws an Error naming `where` if the function is malformed (unsorted or out-of-range
     // points, max != 1, non-positive sigma, ...).

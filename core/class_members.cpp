@@ -21,9 +21,11 @@ ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec) {
         const int r = std::min(f.pixel_radius(), (T - 1) / 2);  // a kernel wider than the tile wraps onto itself
         m.instances = static_cast<std::uint32_t>(T) * T;
         std::vector<double> w;
+        const std::vector<double> table = f.pixel_weights(r);
+        const std::size_t side = 2 * static_cast<std::size_t>(r) + 1;
         for (int y = -r; y <= r; ++y)
             for (int x = -r; x <= r; ++x) {
-                double v = f.pixel_weight(x, y);
+                double v = table[(y + r) * side + (x + r)];
                 if (v <= 0) continue;
                 m.dx.push_back(x);
                 m.dy.push_back(y);

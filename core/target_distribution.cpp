@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sys/stat.h>
 
 #include "core/error.h"
@@ -69,6 +70,14 @@ std::shared_ptr<const DensityImage> DensityImageCache::get(const std::string& fi
     return image;
 }
 
+int exact_uniform_max_dim() {
+    static const int max_dim = [] {
+        const char* v = std::getenv("FSOT_EXACT_UNIFORM_MAX_DIM");
+        return v && *v ? std::atoi(v) : kExactUniformMaxDim;
+    }();
+    return max_dim;
+}
+
 TargetDistribution TargetDistribution::build(const TargetSpec& spec, int dim, const std::string& base_dir,
                                              const std::string& where, DensityImageCache* cache) {
     TargetDistribution t;
@@ -78,8 +87,9 @@ TargetDistribution TargetDistribution::build(const TargetSpec& spec, int dim, co
     for (const auto& c : t.components_) {
         total += c.weight;
         t.component_cdf_.push_back(total);
-        if (c.image) t.analytic_ = false;
+        if (c.image) t.uniform_ = false;
     }
+    t.analytic_ = t.uniform_ && dim <= exact_uniform_max_dim();
     for (auto& c : t.components_) {
         c.weight /= total;
         t.sampler_images_.push_back(c.image ? sampler_image(*c.image, c.image->cdf.data(), c.image->guide.data())

@@ -33,8 +33,17 @@ SamplerImage sampler_image(const DensityImage& image, const double* cdf, const s
 
 // A scene target made ready for the optimizer: nested mixtures flattened into weighted
 // components, each uniform or an image density (uniform over coordinates beyond the first two).
-// When every component is uniform the target is analytic: its projections are known in closed
-// form (uniform_projection.h) and it is never sampled.
+// When every component is uniform and the dimension at most kExactUniformMaxDim the target is
+// analytic: its projections are known in closed form (uniform_projection.h) and it is never
+// sampled.
+// The closed-form projection of the uniform cube costs 2^d per bin, a sampled one about the same
+// in every dimension: uniform targets are projected exactly up to this dimension and sampled
+// above it (measured per dimension: docs/algorithm.md, "Uniform targets in high dimension").
+inline constexpr int kExactUniformMaxDim = 2;
+// kExactUniformMaxDim, or the environment's FSOT_EXACT_UNIFORM_MAX_DIM (for benchmarks that
+// compare the two paths: tools/bench-uniform-dims).
+int exact_uniform_max_dim();
+
 class TargetDistribution {
 public:
     // Loads images relative to base_dir (through `cache` when given); errors name `where` and
@@ -42,7 +51,10 @@ public:
     static TargetDistribution build(const TargetSpec& spec, int dim, const std::string& base_dir,
                                     const std::string& where, DensityImageCache* cache = nullptr);
 
+    // Analytic: every component uniform and the dimension at most exact_uniform_max_dim(), so the
+    // optimizer uses the closed-form projection; a uniform target above it is sampled.
     bool analytic() const { return analytic_; }
+    bool uniform() const { return uniform_; }  // every component uniform, whatever the dimension
     int dim() const { return dim_; }
 
     // The sampler over this target's arrays (core/target_sampler.h, shared with the CUDA
@@ -61,6 +73,7 @@ public:
 private:
     int dim_ = 2;
     bool analytic_ = true;
+    bool uniform_ = true;
     std::vector<Component> components_;
     std::vector<double> component_cdf_;
     std::vector<SamplerImage> sampler_images_;  // views of the components' images

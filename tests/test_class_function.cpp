@@ -1,5 +1,7 @@
 #include "tests/catch.h"
 
+#include <cmath>
+
 #include "core/class_members.h"
 #include "core/error.h"
 #include "core/presets.h"
@@ -105,6 +107,34 @@ TEST_CASE("perceptual kernel is wider than its reconstruction kernel and peaks a
     CHECK(p.pixel_weight(0, 0) == Approx(1.0));
     CHECK(p.pixel_weight(2, 0) > r.pixel_weight(2, 0));
     CHECK(p.pixel_radius() > r.pixel_radius());
+}
+
+TEST_CASE("the perceptual kernel's separable form is the 2D discrete convolution it stands for") {
+    ClassFunction p = ClassFunction::pixel_gaussian_perceptual(1.3, 2.2);
+    auto g = [](double r2, double s) { return std::exp(-r2 / (2 * s * s)); };
+    const int rp = static_cast<int>(std::ceil(3 * 2.2));
+    auto conv = [&](int x, int y) {  // the definition: a sum over the (2 rp + 1)^2 grid
+        double s = 0;
+        for (int v = -rp; v <= rp; ++v)
+            for (int u = -rp; u <= rp; ++u)
+                s += g(double(u) * u + double(v) * v, 2.2) * g(double(x - u) * (x - u) + double(y - v) * (y - v), 1.3);
+        return s;
+    };
+    const int r = p.pixel_radius();
+    const std::vector<double> table = p.pixel_weights(r + 2);
+    const int side = 2 * (r + 2) + 1;
+    for (int y = -r - 2; y <= r + 2; ++y)
+        for (int x = -r - 2; x <= r + 2; ++x) {
+            INFO(x << ", " << y);
+            const double expect = std::abs(x) > r || std::abs(y) > r ? 0.0 : conv(x, y) / conv(0, 0);
+            CHECK(p.pixel_weight(x, y) == Approx(expect).margin(1e-14).epsilon(1e-12));
+            CHECK(table[(y + r + 2) * side + (x + r + 2)] == p.pixel_weight(x, y));  // one value, two paths
+        }
+    // the other kernels' tables are their weights too
+    ClassFunction q = ClassFunction::pixel_gaussian(1.5, 3);
+    const std::vector<double> tq = q.pixel_weights(4);
+    CHECK(tq[(1 + 4) * 9 + (-2 + 4)] == q.pixel_weight(-2, 1));
+    CHECK(tq[0] == 0.0);  // (-4, -4) is outside radius 3
 }
 
 TEST_CASE("class function validation names the offending field") {

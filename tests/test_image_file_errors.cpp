@@ -9,7 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "core/density_image.h"
+#include "core/target_distribution.h"
 #include "core/error.h"
 #include "core/image.h"
 
@@ -137,8 +137,8 @@ TEST_CASE("PFM: non-finite pixels are refused and both byte orders are read") {
 TEST_CASE("an all-black target is refused: there is nothing to sample") {
     const std::string path = temp_path("black.pgm");
     write_bytes(path, std::string("P5 2 2 255\n", 11) + std::string(4, '\0'));
-    CHECK_THROWS_WITH(make_density_image(read_image(path), ImageChannel::Luminance, false, 1.0, path),
-                      "image '" + path + "': channel luminance has zero total density: nothing to sample");
+    CHECK_THROWS_WITH(TargetDistribution::build(TargetSpec::image(path), 2, "", "classes[0].target"),
+                      "classes[0].target.path: image '" + path + "': channel luminance has zero total density: nothing to sample");
     std::remove(path.c_str());
 }
 

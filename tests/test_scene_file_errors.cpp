@@ -115,10 +115,11 @@ TEST_CASE("deep nesting is refused before it costs stack or time") {
 }
 
 TEST_CASE("limits that exist are the limits the messages give") {
-    CHECK(error_of_text(scene_with(R"("optimizer": {"step_size": 1e6})")) ==
-          "s.json: scene optimizer.step_size: must be in (0, 100]");
+    CHECK(error_of_text(scene_with(R"("optimizer": {"step_size": 2e6})")) ==
+          "s.json: scene optimizer.step_size: must be in (0, 1e+06]");
     CHECK(error_of_text(scene_with(R"("optimizer": {"step_size": 0})")) ==
-          "s.json: scene optimizer.step_size: must be in (0, 100]");
+          "s.json: scene optimizer.step_size: must be in (0, 1e+06]");
+    CHECK(error_of_text(scene_with(R"("optimizer": {"step_size": 1e6})")) == "no error");  // pixel scenes need such steps
     CHECK(error_of_text(R"({"fsot_scene": 1, "classes": [{"weight": 1e308}, {"weight": 1e308}]})") ==
           "s.json: scene classes[0].weight: must be in [0, 1e+06]");
     CHECK(error_of_text(R"({"fsot_scene": 1, "points": {"coordinate": "pixel", "tile": 8, "count": 64}, "classes": [{"function": {"type": "pixel_gaussian_perceptual", "perceptual_sigma": 1000}}]})") ==

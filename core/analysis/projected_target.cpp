@@ -79,7 +79,7 @@ ProjectedTarget ProjectedTarget::from_samples(PointSet samples) {
 
 ProjectedTarget ProjectedTarget::from_distribution(const TargetDistribution& target,
                                                    std::size_t samples, std::uint64_t seed) {
-    if (target.analytic()) return uniform(target.dim());
+    if (target.uniform()) return uniform(target.dim());  // exact in every dimension: measured once
     PointSet drawn(samples, target.dim());
     Philox rng(seed, stream_id(Stream::Analysis, 1), 0);
     const TargetSampler sampler = target.sampler();
