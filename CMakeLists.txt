@@ -6,6 +6,9 @@ set(FSOT_WITH_CUDA AUTO CACHE STRING "Build the CUDA backend (AUTO, ON, OFF)")
 set(FSOT_WITH_APP  AUTO CACHE STRING "Build the fsot-studio GUI (AUTO, ON, OFF)")
 set(FSOT_WITH_OIIO AUTO CACHE STRING "Read images with OpenImageIO (AUTO, ON, OFF)")
 option(FSOT_BUILD_TESTS "Build the Catch2 tests" ON)
+# libFuzzer targets (tests/fuzz, tools/fuzz): Clang only; everything is then built with
+# AddressSanitizer and UBSan, so configure a build folder of its own for them.
+option(FSOT_BUILD_FUZZERS "Build the libFuzzer targets with ASan and UBSan (Clang)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
@@ -14,6 +17,15 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(FSOT_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FSOT_BUILD_FUZZERS=ON needs Clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -99,4 +111,7 @@ add_subdirectory(app)
 if(FSOT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(FSOT_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
