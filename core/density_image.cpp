@@ -67,13 +67,4 @@ DensityImage make_density_image(const Image& image, ImageChannel channel, bool i
     return d;
 }
 
-void DensityImage::sample(double u, double jx, double jy, double* xy) const {
-    std::size_t g = std::min<std::size_t>(static_cast<std::size_t>(u * guide.size()), guide.size() - 1);
-    std::size_t i = guide[g];
-    while (i + 1 < cdf.size() && cdf[i] <= u) ++i;
-    int col = static_cast<int>(i % width), row = static_cast<int>(i / width);
-    xy[0] = (col + jx) / width;
-    xy[1] = 1.0 - (row + jy) / height;
-}
-
 }  // namespace fsot

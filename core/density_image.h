@@ -8,8 +8,10 @@
 
 namespace fsot {
 
-// A piecewise-constant density over [0,1]^2 from one image channel: pixel (col, row) covers
-// x in [col/W, (col+1)/W), y in [1 - (row+1)/H, 1 - row/H) (row 0 at the top, y upwards).
+// A piecewise-constant density from one image channel. The image keeps its aspect ratio inside
+// [0,1]^2: with E = max(W, H), pixel (col, row) covers x in [col/E, (col+1)/E),
+// y in [(H-row-1)/E, (H-row)/E) (row 0 at the top, y upwards), so a landscape image covers
+// [0,1] x [0,H/W] and a portrait one [0,W/H] x [0,1]; the density is 0 elsewhere.
 struct DensityImage {
     int width = 0, height = 0;
     std::vector<double> cdf;  // inclusive prefix sums of pixel masses, normalised to 1
@@ -17,8 +19,9 @@ struct DensityImage {
     // and walks a step or two, instead of a binary search through megabytes of CDF per sample.
     std::vector<std::uint32_t> guide;
 
-    // A sample from the density: pixel by inverting the CDF with u, position jittered (jx, jy).
-    void sample(double u, double jx, double jy, double* xy) const;
+    // The image's extent in the domain: W / max(W, H) by H / max(W, H).
+    double extent_x() const { return double(width) / double(width > height ? width : height); }
+    double extent_y() const { return double(height) / double(width > height ? width : height); }
     double mass(int col, int row) const {
         std::size_t i = std::size_t(row) * width + col;
         return cdf[i] - (i ? cdf[i - 1] : 0.0);

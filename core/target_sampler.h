@@ -57,7 +57,10 @@ struct TargetSampler {
         return k;
     }
 
-    // The pixel of u in image component c, and the position (jx, jy) inside it.
+    // The pixel of u in image component c, and the position (jx, jy) inside it. The image keeps
+    // its aspect ratio: pixels are squares of side 1 / max(W, H), the image's bottom-left corner
+    // at the origin, so a landscape image covers [0,1] x [0,H/W] and a portrait one
+    // [0,W/H] x [0,1] (x = col / max(W, H), as in the paper's code); outside it the density is 0.
     FSOT_HOST_DEVICE void image_point(const SamplerImage& img, double u, double jx, double jy, double* x) const {
         const std::size_t cells = static_cast<std::size_t>(img.width) * img.height;
         std::size_t g = static_cast<std::size_t>(u * img.guide_size);
@@ -65,8 +68,9 @@ struct TargetSampler {
         std::size_t i = img.guide[g];
         while (i + 1 < cells && img.cdf[i] <= u) ++i;
         const int col = static_cast<int>(i % img.width), row = static_cast<int>(i / img.width);
-        x[0] = (col + jx) / img.width;
-        x[1] = 1.0 - (row + jy) / img.height;
+        const double extent = img.width > img.height ? img.width : img.height;
+        x[0] = (col + jx) / extent;
+        x[1] = (img.height - row - jy) / extent;
     }
 
     FSOT_HOST_DEVICE void sample(Philox& rng, double* x) const {

@@ -1,6 +1,9 @@
 #include "tests/catch.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 #include <fstream>
 #include <unistd.h>
 #include <utime.h>
@@ -166,4 +169,44 @@ TEST_CASE("live edits reuse loaded images until the file or its settings change"
     CHECK(reread != first);
     CHECK(reread->mass(7, 0) < first->mass(7, 0));  // top-right pixel: dense in x, sparse in y
     std::remove(path.c_str());
+}
+
+TEST_CASE("image targets keep their aspect ratio: stipples fill the image's rectangle, isotropically") {
+    // a uniform 64 x 32 image covers [0,1] x [0,1/2]; a 16 x 48 one [0,1/3] x [0,1]
+    struct Case {
+        int w, h;
+        double ex, ey;
+    } cases[] = {{64, 32, 1.0, 0.5}, {16, 48, 1.0 / 3.0, 1.0}};
+    for (const Case& c : cases) {
+        std::string path = write_pgm("aspect", c.w, c.h, [](double, double) { return 1.0; });
+        Scene s = image_scene(path, 600);
+        s.optimizer.step_size = 1.0;
+        auto opt = make_cpu_optimizer(s);
+        opt->step(200);
+        PointSet p = opt->points();
+        std::size_t outside = 0;
+        // second moments of the offsets to each point's 6 nearest neighbours: equal in x and y
+        // for isotropic blue noise (and for lattices), in the ratio of the squared aspect for
+        // points spread over the square and then drawn at the image's proportions
+        double xx = 0, yy = 0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            outside += p.at(i, 0) > c.ex + 0.01 || p.at(i, 1) > c.ey + 0.01;
+            std::vector<std::pair<double, std::size_t>> near;
+            for (std::size_t j = 0; j < p.size(); ++j) {
+                const double dx = p.at(j, 0) - p.at(i, 0), dy = p.at(j, 1) - p.at(i, 1);
+                if (j != i) near.push_back({dx * dx + dy * dy, j});
+            }
+            std::partial_sort(near.begin(), near.begin() + 6, near.end());
+            for (int k = 0; k < 6; ++k) {
+                const std::size_t j = near[k].second;
+                xx += (p.at(j, 0) - p.at(i, 0)) * (p.at(j, 0) - p.at(i, 0));
+                yy += (p.at(j, 1) - p.at(i, 1)) * (p.at(j, 1) - p.at(i, 1));
+            }
+        }
+        INFO(c.w << " x " << c.h << ": x/y second moment ratio " << xx / yy);
+        CHECK(outside <= 3);
+        CHECK(xx / yy > 0.75);
+        CHECK(xx / yy < 1.33);
+        std::remove(path.c_str());
+    }
 }

@@ -9,8 +9,10 @@
 namespace fsot::studio {
 namespace {
 
-// The image's resolution is that of the first image component: a mixture of channels of
-// one picture (the usual case: CMYK stippling) keeps every pixel.
+// The underlay covers the unit square at the resolution of the first image component (a
+// mixture of channels of one picture, the usual case, keeps every pixel). Images keep their
+// aspect ratio in the domain (core/density_image.h): outside an image its density is 0, so a
+// landscape image leaves the top of the square empty.
 UnderlayImage density_of(const TargetDistribution& target) {
     UnderlayImage out;
     const DensityImage* first = nullptr;
@@ -20,8 +22,7 @@ UnderlayImage density_of(const TargetDistribution& target) {
             break;
         }
     if (!first) return out;
-    out.width = first->width;
-    out.height = first->height;
+    out.width = out.height = std::max(first->width, first->height);
     std::vector<double> density(std::size_t(out.width) * out.height, 0.0);
     for (const auto& c : target.components()) {
         if (!c.image) {
@@ -29,12 +30,14 @@ UnderlayImage density_of(const TargetDistribution& target) {
             continue;
         }
         const DensityImage& im = *c.image;
-        const double pixels = double(im.width) * im.height;
+        const double extent = std::max(im.width, im.height);
+        const double per_area = extent * extent;  // pixel mass over its area in the domain
         for (int row = 0; row < out.height; ++row)
             for (int col = 0; col < out.width; ++col) {
-                int sc = std::min(im.width - 1, col * im.width / out.width);
-                int sr = std::min(im.height - 1, row * im.height / out.height);
-                density[std::size_t(row) * out.width + col] += c.weight * im.mass(sc, sr) * pixels;
+                const double x = (col + 0.5) / out.width, y = 1.0 - (row + 0.5) / out.height;
+                const int sc = int(x * extent), sr = im.height - 1 - int(y * extent);
+                if (sc >= im.width || sr < 0) continue;
+                density[std::size_t(row) * out.width + col] += c.weight * im.mass(sc, sr) * per_area;
             }
     }
     double peak = *std::max_element(density.begin(), density.end());
