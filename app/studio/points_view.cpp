@@ -9,6 +9,10 @@
 #if FSOT_HAVE_CUDA_GL
 #include "gpu/device_positions.h"
 #include "gpu/gl_interop.h"
+#else
+namespace fsot {
+class GlBufferInterop {};  // never made without CUDA; complete so that interop_ can be destroyed
+}  // namespace fsot
 #endif
 
 namespace fsot::studio {
