@@ -5,6 +5,7 @@
 
 #include "image.h"
 #include "target.h"
+#include "tone.h"
 
 namespace fsot {
 
@@ -18,6 +19,8 @@ struct DensityImage {
     // guide[g] = first pixel whose cdf exceeds g / guide.size(): inverting the CDF starts there
     // and walks a step or two, instead of a binary search through megabytes of CDF per sample.
     std::vector<std::uint32_t> guide;
+    double total = 0;  // sum of the pixel densities before normalisation (the channel's "ink")
+    ToneReport tone;   // the levels and gamma that made it
 
     // The image's extent in the domain: W / max(W, H) by H / max(W, H).
     double extent_x() const { return double(width) / double(width > height ? width : height); }
@@ -28,8 +31,10 @@ struct DensityImage {
     }
 };
 
-// Channel extraction (CMYK by K = 1 - max(R,G,B), C = (1 - R - K) / (1 - K), ...), then
-// invert, then gamma. Throws an Error naming `name` for NaN values or zero total density.
+// The density of image target `spec` (its path unused): levels, channel, invert, gamma
+// (core/tone.h), integrated into a CDF. Throws an Error naming `name` for NaN values or zero
+// total density.
+DensityImage make_density_image(const Image& image, const TargetSpec& spec, const std::string& name);
 DensityImage make_density_image(const Image& image, ImageChannel channel, bool invert, double gamma,
                                 const std::string& name);
 

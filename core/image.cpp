@@ -120,4 +120,41 @@ void write_image_8bit(const std::string& path, int width, int height, int channe
 #endif
 }
 
+void write_image_float(const std::string& path, int width, int height, int channels,
+                       const std::vector<float>& pixels) {
+    if (ends_with(path, ".pfm")) {
+        if (channels != 1 && channels != 3) throw Error("'" + path + "': .pfm holds 1 or 3 channels");
+        write_file_atomically(path, [&](std::ostream& out) {
+            out << (channels == 1 ? "Pf\n" : "PF\n") << width << " " << height << "\n-1\n";  // -1: little-endian
+            const std::size_t row = std::size_t(width) * channels;
+            for (int y = height - 1; y >= 0; --y)  // PFM stores the bottom row first
+                out.write(reinterpret_cast<const char*>(&pixels[std::size_t(y) * row]), std::streamsize(row * 4));
+        }, true);
+        return;
+    }
+    const bool exr = ends_with(path, ".exr"), png = ends_with(path, ".png");
+    if (!exr && !png) throw Error("'" + path + "': unknown image extension (known: .pfm, .exr, .png)");
+#ifdef FSOT_HAVE_OIIO
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) throw Error("cannot write image '" + path + "': " + OIIO::geterror());
+    const OIIO::TypeDesc type = exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT16;
+    OIIO::ImageSpec spec(width, height, channels, type);
+    if (png) spec.attribute("oiio:ColorSpace", "Linear");
+    std::vector<float> clamped = pixels;
+    if (png)
+        for (float& v : clamped) v = v < 0 ? 0.0f : v > 1 ? 1.0f : v;
+    const std::string tmp_path = path.substr(0, path.find_last_of('.')) + ".partial" + path.substr(path.find_last_of('.'));
+    if (!out->open(tmp_path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, clamped.data()) || !out->close()) {
+        std::remove(tmp_path.c_str());
+        throw Error("cannot write image '" + path + "': " + out->geterror());
+    }
+    if (std::rename(tmp_path.c_str(), path.c_str()) != 0) {
+        std::remove(tmp_path.c_str());
+        throw Error("cannot write image '" + path + "' (rename failed)");
+    }
+#else
+    throw Error("cannot write '" + path + "': this build has no OpenImageIO (use .pfm)");
+#endif
+}
+
 }  // namespace fsot

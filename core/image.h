@@ -21,4 +21,9 @@ Image read_image(const std::string& path);
 void write_image_8bit(const std::string& path, int width, int height, int channels,
                       const std::vector<unsigned char>& pixels);
 
+// Writes linear float values (row 0 at the top, channels interleaved), atomically: .pfm always,
+// .exr (32-bit float) and .png (16-bit, values clamped to [0, 1]) through OpenImageIO.
+void write_image_float(const std::string& path, int width, int height, int channels,
+                       const std::vector<float>& pixels);
+
 }  // namespace fsot

@@ -11,7 +11,10 @@ void validate_target(const TargetSpec& t, const std::string& where, int dim) {
     case TargetKind::Image:
         if (t.path.empty()) throw Error(where + ".path: an image target needs a file path");
         if (dim < 2) throw Error(where + ": image targets need a domain of dimension >= 2");
-        if (!(t.gamma > 0)) throw Error(where + ".gamma: must be > 0");
+        if (!t.auto_gamma && !(t.gamma > 0)) throw Error(where + ".gamma: must be > 0 (or \"auto\")");
+        if (t.levels.mode == Levels::Mode::Fixed &&
+            !(t.levels.black >= 0 && t.levels.black < t.levels.white && t.levels.white <= 1))
+            throw Error(where + ".levels: black and white points need 0 <= black < white <= 1");
         return;
     case TargetKind::Mixture: {
         if (t.components.empty()) throw Error(where + ".components: a mixture needs components");

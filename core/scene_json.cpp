@@ -143,6 +143,20 @@ ClassFunction read_function(const json& j, const std::string& path) {
     return f;
 }
 
+// "none", "auto" or [black, white].
+Levels read_levels(const json& j, const std::string& path) {
+    if (j == "none") return Levels::none();
+    if (j == "auto") return Levels::automatic();
+    if (j.is_array() && j.size() == 2 && j[0].is_number() && j[1].is_number())
+        return Levels::fixed(j[0].get<double>(), j[1].get<double>());
+    throw Error("scene " + path + ": must be \"none\", \"auto\" or [black, white]");
+}
+json write_levels(const Levels& l) {
+    if (l.mode == Levels::Mode::None) return "none";
+    if (l.mode == Levels::Mode::Auto) return "auto";
+    return json::array({l.black, l.white});
+}
+
 TargetSpec read_target(const json& j, const std::string& path) {
     Reader r(j, path);
     TargetSpec t;
@@ -151,7 +165,9 @@ TargetSpec read_target(const json& j, const std::string& path) {
         t.path = r.string("path", "");
         t.channel = r.choice("channel", "luminance", image_channel_from_string);
         t.invert = r.boolean("invert", false);
-        t.gamma = r.number("gamma", 1.0);
+        if (r.has("gamma") && r.get("gamma") == "auto") t.auto_gamma = true;
+        else t.gamma = r.number("gamma", 1.0);
+        if (r.has("levels")) t.levels = read_levels(r.get("levels"), r.at("levels"));
     } else if (t.kind == TargetKind::Mixture) {
         if (!r.has("components")) r.fail("components", "missing");
         const json& comps = r.get("components");
@@ -175,7 +191,8 @@ json write_target(const TargetSpec& t) {
         j["path"] = t.path;
         j["channel"] = to_string(t.channel);
         j["invert"] = t.invert;
-        j["gamma"] = t.gamma;
+        j["gamma"] = t.auto_gamma ? json("auto") : json(t.gamma);
+        j["levels"] = write_levels(t.levels);
     } else if (t.kind == TargetKind::Mixture) {
         j["components"] = json::array();
         for (const auto& c : t.components)

@@ -13,6 +13,22 @@ ImageChannel image_channel_from_string(const std::string& name);  // throws
 
 enum class TargetKind { Uniform, Image, Mixture };
 
+// Black and white points of an image target (a "levels" adjustment), applied to the colour
+// values before the channel is taken: v' = clamp((v - black) / (white - black), 0, 1).
+// `auto` takes them from the image's luminance percentiles (core/tone.h).
+struct Levels {
+    enum class Mode { None, Auto, Fixed };
+    Mode mode = Mode::None;
+    double black = 0, white = 1;  // Fixed: 0 <= black < white <= 1
+
+    static Levels none() { return {}; }
+    static Levels automatic() { return {Mode::Auto, 0, 1}; }
+    static Levels fixed(double black, double white) { return {Mode::Fixed, black, white}; }
+    bool operator==(const Levels& o) const {
+        return mode == o.mode && (mode != Mode::Fixed || (black == o.black && white == o.white));
+    }
+};
+
 // A target distribution mu as written in a scene file. Image targets give a density over the
 // first two coordinates (x to the right, y upwards: image row 0 is the top, at y = 1) and are
 // uniform over the others.
@@ -23,6 +39,8 @@ struct TargetSpec {
     ImageChannel channel = ImageChannel::Luminance;
     bool invert = false;  // density = 1 - value (dark regions dense: stippling)
     double gamma = 1.0;   // density = value^gamma, applied after invert
+    bool auto_gamma = false;  // choose gamma from the histogram instead (core/tone.h)
+    Levels levels;            // applied first
     // Mixture
     struct Component;
     std::vector<Component> components;

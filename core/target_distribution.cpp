@@ -17,7 +17,7 @@ std::string resolve(const std::string& base_dir, const std::string& path) {
 
 std::shared_ptr<const DensityImage> load_density(const std::string& file, const TargetSpec& spec) {
     return std::make_shared<DensityImage>(
-        make_density_image(read_image(file), spec.channel, spec.invert, spec.gamma, file));
+        make_density_image(read_image(file), spec, file));
 }
 
 void flatten(const TargetSpec& spec, double weight, int dim, const std::string& base_dir, const std::string& where,
@@ -52,9 +52,10 @@ void flatten(const TargetSpec& spec, double weight, int dim, const std::string& 
 std::shared_ptr<const DensityImage> DensityImageCache::get(const std::string& file, const TargetSpec& spec) {
     struct stat info {};
     const long long mtime = ::stat(file.c_str(), &info) == 0 ? static_cast<long long>(info.st_mtime) : -1;
-    char settings[96];
-    std::snprintf(settings, sizeof settings, "|%lld|%s|%d|%.17g", mtime, to_string(spec.channel), spec.invert ? 1 : 0,
-                  spec.gamma);
+    char settings[160];
+    std::snprintf(settings, sizeof settings, "|%lld|%s|%d|%.17g|%d|%d|%.17g|%.17g", mtime, to_string(spec.channel),
+                  spec.invert ? 1 : 0, spec.gamma, spec.auto_gamma ? 1 : 0, static_cast<int>(spec.levels.mode),
+                  spec.levels.black, spec.levels.white);
     const std::string key = file + settings;
     for (auto it = entries_.begin(); it != entries_.end(); ++it)
         if (it->key == key) {

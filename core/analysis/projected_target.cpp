@@ -80,10 +80,19 @@ ProjectedTarget ProjectedTarget::from_samples(PointSet samples) {
 ProjectedTarget ProjectedTarget::from_distribution(const TargetDistribution& target,
                                                    std::size_t samples, std::uint64_t seed) {
     if (target.analytic()) return uniform(target.dim());
+    // Stratified by mass (each pixel gets its share up to one sample, positions in pixels from
+    // the R_d sequence), as the optimizer's target pools are: the empirical measure of N
+    // independent draws is itself about 0.4 / sqrt(N) away in SW2, which at N = 2^18 is as
+    // much as a good 4096-point stippling's distance (docs/stippling.md).
     PointSet drawn(samples, target.dim());
-    Philox rng(seed, stream_id(Stream::Analysis, 1), 0);
     const TargetSampler sampler = target.sampler();
-    for (std::size_t i = 0; i < samples; ++i) sampler.sample(rng, drawn.point(i));
+    double shift[8];
+    Philox shifts(seed, stream_id(Stream::Analysis, 1), ~0ull);
+    for (int j = 0; j < target.dim(); ++j) shift[j] = shifts.uniform();
+    for (std::size_t i = 0; i < samples; ++i) {
+        Philox rng(seed, stream_id(Stream::Analysis, 1), i);
+        sampler.sample_stratified(rng, i, samples, shift, drawn.point(i));
+    }
     return from_samples(std::move(drawn));
 }
 

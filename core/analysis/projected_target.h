@@ -22,7 +22,7 @@ class ProjectedTarget {
 public:
     static ProjectedTarget uniform(int dim);
     static ProjectedTarget from_samples(PointSet samples);
-    // Exact when the distribution is analytic (uniform), else `samples` draws from `seed`.
+    // Exact when the distribution is analytic (uniform), else `samples` stratified draws from `seed`.
     static ProjectedTarget from_distribution(const TargetDistribution& target, std::size_t samples,
                                              std::uint64_t seed);
 

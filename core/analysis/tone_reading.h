@@ -1,0 +1,19 @@
+#pragma once
+// Does a stippled picture read? The point density in the darkest tenth of an image's pixels
+// over that in its lightest tenth (by the original luminance, before any levels or gamma),
+// the measure issue 12 sets a goal on (at least 8 for a low-contrast photograph).
+#include "core/image.h"
+#include "core/point_set.h"
+
+namespace fsot {
+
+struct ToneReading {
+    double dark_density = 0, light_density = 0;  // points per pixel in each tenth
+    double ratio() const;                        // dark / light (inf when the light tenth is empty)
+};
+
+// Points are in the image target's coordinates (the image at its aspect ratio in the unit
+// square, docs/scene-format.md); points outside the image count in neither tenth.
+ToneReading tone_reading(const Image& image, const PointSet& points);
+
+}  // namespace fsot

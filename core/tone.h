@@ -1,0 +1,55 @@
+#pragma once
+// Tone of an image target: what turns pixel values into the density that is stippled.
+// Order: levels on the colour values (black and white points), the channel, invert, gamma.
+#include <string>
+#include <vector>
+
+#include "image.h"
+#include "target.h"
+
+namespace fsot {
+
+// Auto levels: the 1st and 99th percentiles of the image's luminance become black and white,
+// so that a few specular or shadow pixels do not hold the range open, but 98% of the pixels
+// spread over the full range. Flatter images (percentiles closer than kMinLevelsRange) keep
+// their values: stretching them would only stretch noise.
+inline constexpr double kAutoLevelsLow = 0.01, kAutoLevelsHigh = 0.99;
+inline constexpr double kMinLevelsRange = 2.0 / 255.0;
+
+// Auto gamma: the smallest gamma in [1, kMaxAutoGamma] for which the mean density of the
+// densest tenth of the pixels is at least kAutoGammaContrast times that of the sparsest
+// tenth (for mono stippling, the darkest and lightest tenths). Point density follows the
+// target's within the optimiser's accuracy, so the target asks a quarter more than the
+// 8x at which a stippled photograph was found to read (issue 12).
+inline constexpr double kAutoGammaContrast = 10.0;
+inline constexpr double kMaxAutoGamma = 4.0;
+
+// What was chosen for one image target, for the user and for --density-out.
+struct ToneReport {
+    double black = 0, white = 1, gamma = 1;
+    bool auto_levels = false, auto_gamma = false, levels_skipped = false;  // skipped: image too flat
+    double contrast = 0;  // mean density of the densest tenth over the sparsest (inf when 0)
+    std::string describe() const;  // "levels 0.31 to 0.68 (auto), gamma 1.70 (auto): densest tenth 10.0x the sparsest"
+};
+
+// The density of every pixel (row 0 at the top), before normalisation, with what was chosen.
+struct ToneDensity {
+    int width = 0, height = 0;
+    std::vector<double> values;
+    ToneReport report;
+};
+
+// Levels resolved for `image` (auto: luminance percentiles).
+ToneReport resolve_levels(const Image& image, const Levels& levels);
+// Mean density of the densest tenth over the sparsest tenth of the values (inf when that is 0).
+double tenth_contrast(const std::vector<double>& values, double gamma = 1.0);
+// The auto gamma of densities `values` (before gamma).
+double choose_gamma(const std::vector<double>& values);
+// The channel value of pixel (x, y) after levels (CMYK by the naive conversion).
+double channel_value(const Image& image, int x, int y, ImageChannel channel, const ToneReport& levels,
+                     const std::string& name);
+// The density `spec` (an image target) gives `image`; throws an Error naming `name` for NaN
+// or negative values.
+ToneDensity tone_density(const Image& image, const TargetSpec& spec, const std::string& name);
+
+}  // namespace fsot

@@ -1,0 +1,120 @@
+// Tone of image targets (core/tone.h): levels, auto levels, auto gamma, and the reading
+// measure (core/analysis/tone_reading.h).
+#include <cmath>
+
+#include "core/analysis/tone_reading.h"
+#include "core/density_image.h"
+#include "core/error.h"
+#include "core/scene_json.h"
+#include "core/tone.h"
+#include "tests/catch.h"
+
+using namespace fsot;
+
+namespace {
+
+// A grey W x H image whose value is lo + (hi - lo) * (column + 0.5) / W.
+Image ramp(int w, int h, double lo, double hi) {
+    Image img;
+    img.width = w;
+    img.height = h;
+    img.channels = 1;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) img.pixels.push_back(float(lo + (hi - lo) * (x + 0.5) / w));
+    return img;
+}
+
+TargetSpec stipple_spec(Levels levels, bool auto_gamma, double gamma = 1.0) {
+    TargetSpec t = TargetSpec::image("x", ImageChannel::Luminance, true, gamma);
+    t.levels = levels;
+    t.auto_gamma = auto_gamma;
+    return t;
+}
+
+}  // namespace
+
+TEST_CASE("fixed levels map the black point to 0 and the white point to 1, clamped") {
+    Image img = ramp(100, 1, 0.0, 1.0);
+    ToneDensity d = tone_density(img, stipple_spec(Levels::fixed(0.25, 0.75), false), "ramp");
+    // density = 1 - clamp((v - 0.25) / 0.5)
+    CHECK(d.values[10] == Approx(1.0));                      // v = 0.105: below black
+    CHECK(d.values[50] == Approx(1 - (0.505 - 0.25) / 0.5));  // mid
+    CHECK(d.values[90] == Approx(0.0));                      // v = 0.905: above white
+}
+
+TEST_CASE("auto levels take the 1st and 99th luminance percentiles; flat images are left alone") {
+    ToneReport t = resolve_levels(ramp(1000, 3, 0.3, 0.7), Levels::automatic());
+    CHECK(t.auto_levels);
+    CHECK_FALSE(t.levels_skipped);
+    CHECK(t.black == Approx(0.304).margin(0.001));
+    CHECK(t.white == Approx(0.696).margin(0.001));
+    ToneReport flat = resolve_levels(ramp(100, 3, 0.5, 0.5 + 1.0 / 255), Levels::automatic());
+    CHECK(flat.levels_skipped);
+    CHECK(flat.black == 0);
+    CHECK(flat.white == 1);
+    // colour images: luminance percentiles, applied to every colour channel alike
+    Image rgb;
+    rgb.width = 200;
+    rgb.height = 1;
+    rgb.channels = 3;
+    for (int x = 0; x < 200; ++x)
+        for (float v : {0.2f + 0.002f * x, 0.4f, 0.5f}) rgb.pixels.push_back(v);
+    ToneReport c = resolve_levels(rgb, Levels::automatic());
+    CHECK(c.black == Approx(0.2126 * 0.2 + 0.7152 * 0.4 + 0.0722 * 0.5 + 0.2126 * 0.002 * 2).margin(1e-4));
+}
+
+TEST_CASE("auto gamma reaches the tenth contrast on flat images and leaves contrasty ones alone") {
+    // darkness 0.3 to 0.7 everywhere: the densest tenth is only about 2x the sparsest
+    Image flat = ramp(500, 2, 0.3, 0.7);
+    ToneDensity plain = tone_density(flat, stipple_spec(Levels::none(), false), "flat");
+    CHECK(plain.report.contrast < 3);
+    ToneDensity tuned = tone_density(flat, stipple_spec(Levels::none(), true), "flat");
+    CHECK(tuned.report.auto_gamma);
+    CHECK(tuned.report.gamma > 1.5);
+    CHECK(tuned.report.contrast == Approx(kAutoGammaContrast).epsilon(1e-6));
+    // levels first: the stretched ramp reads without a gamma above 1
+    ToneDensity leveled = tone_density(flat, stipple_spec(Levels::automatic(), true), "flat");
+    CHECK(leveled.report.gamma == 1.0);
+    CHECK(leveled.report.contrast >= kAutoGammaContrast);
+    // a nearly uniform field cannot reach it: gamma stops at its bound
+    ToneDensity grey = tone_density(ramp(100, 2, 0.49, 0.51), stipple_spec(Levels::none(), true), "grey");
+    CHECK(grey.report.gamma == kMaxAutoGamma);
+    // an explicit gamma is kept
+    CHECK(tone_density(flat, stipple_spec(Levels::none(), false, 2.5), "flat").report.gamma == 2.5);
+}
+
+TEST_CASE("levels and auto gamma round-trip through scene files and are validated") {
+    const char* text = R"({"fsot_scene": 1, "classes": [{"target": {"type": "image", "path": "a.png",
+        "invert": true, "levels": [0.1, 0.8], "gamma": "auto"}}, {"target": {"type": "image",
+        "path": "a.png", "levels": "auto"}}]})";
+    Scene s = scene_from_json(nlohmann::json::parse(text), "");
+    CHECK(s.classes[0].target.levels == Levels::fixed(0.1, 0.8));
+    CHECK(s.classes[0].target.auto_gamma);
+    CHECK(s.classes[1].target.levels == Levels::automatic());
+    CHECK_FALSE(s.classes[1].target.auto_gamma);
+    Scene back = scene_from_json(scene_to_json(s), "");
+    CHECK(back.classes[0].target.levels == Levels::fixed(0.1, 0.8));
+    CHECK(back.classes[0].target.auto_gamma);
+    CHECK(back.classes[1].target.levels == Levels::automatic());
+    s.classes[0].target.levels = Levels::fixed(0.8, 0.1);
+    CHECK_THROWS_WITH(s.validate(), "classes[0].target.levels: black and white points need 0 <= black < white <= 1");
+    auto bad = nlohmann::json::parse(text);
+    bad["classes"][0]["target"]["levels"] = "some";
+    CHECK_THROWS_WITH(scene_from_json(bad, ""),
+                      "scene classes[0].target.levels: must be \"none\", \"auto\" or [black, white]");
+}
+
+TEST_CASE("tone reading: point density of the darkest tenth over the lightest, in the image's rectangle") {
+    Image img = ramp(20, 10, 0.0, 1.0);  // landscape: the image covers [0,1] x [0,0.5]
+    PointSet p(0, 2);
+    auto add = [&](double x, double y) { p.coords.insert(p.coords.end(), {x, y}); };
+    // the darkest tenth is columns 0 and 1 (x < 0.1), the lightest columns 18 and 19
+    for (int i = 0; i < 30; ++i) add(0.05, 0.01 + 0.016 * i);
+    for (int i = 0; i < 3; ++i) add(0.95, 0.1 + 0.1 * i);
+    add(0.5, 0.8);   // above the image: counted nowhere
+    add(0.95, 0.7);  // likewise
+    ToneReading r = tone_reading(img, p);
+    CHECK(r.dark_density == Approx(30.0 / 20));
+    CHECK(r.light_density == Approx(3.0 / 20));
+    CHECK(r.ratio() == Approx(10.0));
+}
