@@ -4,6 +4,8 @@ file(GLOB FSOT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
                                               ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
 add_library(fsot_core STATIC ${FSOT_CORE_SOURCES})
 target_include_directories(fsot_core PUBLIC ${PROJECT_SOURCE_DIR})
+# the built-in stippling presets read the project's images (FSOT_ASSETS_DIR overrides at run time)
+target_compile_definitions(fsot_core PRIVATE FSOT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(fsot_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 if(FSOT_HAVE_OIIO)
   target_link_libraries(fsot_core PRIVATE PkgConfig::OIIO)

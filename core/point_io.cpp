@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/finest_class.h"
 
 namespace fsot {
 namespace {
@@ -21,6 +22,12 @@ std::string extension(const std::string& path) {
     std::string e = path.substr(dot + 1);
     for (char& ch : e) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     return e;
+}
+
+// A class's name, or "class t" when it has none (the scene format's default).
+std::string class_label(const Scene& scene, int t) {
+    const std::string& name = scene.classes[t].name;
+    return name.empty() ? "class " + std::to_string(t) : name;
 }
 
 std::string coordinate_name(int k) {
@@ -44,10 +51,22 @@ void write_text(std::ostream& out, const PointSet& p) {
     }
 }
 
+// A CSV cell (RFC 4180): quoted when it holds a comma, a quote or a line break.
+std::string csv_cell(const std::string& s) {
+    if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+
 void write_csv(std::ostream& out, const PointSet& p, const Scene& scene) {
     const bool pixel = scene.points.coordinate == ClassCoordinate::Pixel;
+    // index scenes name each point's finest class (for a colour stippling: its ink)
+    const bool classes = !pixel && p.size() == scene.points.count && !scene.classes.empty();
+    const std::vector<int> finest = classes ? finest_classes(scene) : std::vector<int>{};
     out << (pixel ? "index,pixel_x,pixel_y,sample" : "index,c");
     for (int k = 0; k < p.dim; ++k) out << ',' << coordinate_name(k);
+    if (classes) out << ",class";
     out << '\n';
     char buf[32];
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -62,6 +81,10 @@ void write_csv(std::ostream& out, const PointSet& p, const Scene& scene) {
         for (int k = 0; k < p.dim; ++k) {
             std::snprintf(buf, sizeof buf, "%.17g", p.at(i, k));
             out << ',' << buf;
+        }
+        if (classes) {
+            const int t = finest[i];
+            out << ',' << (t < 0 ? std::string("\"\"") : csv_cell(class_label(scene, t)));  // "": in no class
         }
         out << '\n';
     }
@@ -83,11 +106,27 @@ void write_npy(std::ostream& out, const PointSet& p) {
               static_cast<std::streamsize>(p.coords.size() * sizeof(double)));
 }
 
+// Cells of one line; double-quoted cells (RFC 4180) may hold the separator.
 std::vector<std::string> split(const std::string& line, char sep) {
     std::vector<std::string> out;
     std::string cur;
-    std::istringstream s(line);
-    while (std::getline(s, cur, sep)) out.push_back(cur);
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+        const char c = line[i];
+        if (quoted) {
+            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cur += '"', ++i;
+            else if (c == '"') quoted = false;
+            else cur += c;
+        } else if (c == '"') {
+            quoted = true;
+        } else if (c == sep) {
+            out.push_back(cur);
+            cur.clear();
+        } else {
+            cur += c;
+        }
+    }
+    if (!line.empty() && line.back() != sep) out.push_back(cur);
     return out;
 }
 

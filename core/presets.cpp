@@ -1,6 +1,9 @@
 #include "core/presets.h"
 
+#include <cstdlib>
+
 #include "core/error.h"
+#include "core/stipple_scene.h"
 
 namespace fsot {
 namespace {
@@ -57,6 +60,32 @@ Scene three_class() {
     return s;
 }
 
+// The project's images: $FSOT_ASSETS_DIR/images when set (an installed or copied build), else
+// the source tree's assets/images.
+std::string asset_images() {
+    if (const char* dir = std::getenv("FSOT_ASSETS_DIR"); dir && *dir) return std::string(dir) + "/images";
+#ifdef FSOT_ASSETS_DIR
+    return std::string(FSOT_ASSETS_DIR) + "/images";
+#else
+    return "assets/images";
+#endif
+}
+
+// Stippling with the defaults of `fsot stipple` (core/stipple_scene.h, docs/stippling.md).
+Scene stipple_preset(const std::string& image, const std::string& colours, const std::string& name) {
+    StippleSettings settings;
+    settings.image = image;
+    settings.base_dir = asset_images();
+    settings.colours = parse_stipple_colours(colours);
+    settings.auto_gamma = settings.colours.channels.size() == 1;
+    Scene s = make_stipple_scene(settings).scene;
+    s.name = name;
+    return s;
+}
+
+Scene stipple() { return stipple_preset("camera.png", "mono", "stipple"); }
+Scene cmyk_stipple() { return stipple_preset("astronaut.png", "cmyk", "cmyk-stipple"); }
+
 struct Entry {
     Preset info;
     Scene (*make)();
@@ -67,6 +96,8 @@ const std::vector<Entry>& registry() {
         {{"blue-noise", "one uniform class, 4096 points"}, blue_noise},
         {{"two-class", "paper Fig. 2/8: two halves and their union, 1024 points"}, two_class},
         {{"three-class", "paper Fig. 9: three colours, 7 subclasses, 2049 points"}, three_class},
+        {{"stipple", "assets/images/camera.png stippled in black, 4096 points, auto levels and gamma"}, stipple},
+        {{"cmyk-stipple", "paper Fig. 10: assets/images/astronaut.png in CMYK, 15 classes, 4096 points"}, cmyk_stipple},
     };
     return entries;
 }

@@ -7,6 +7,9 @@ using namespace fsot;
 
 TEST_CASE("presets round-trip through JSON") {
     for (const auto& p : list_presets()) {
+#ifndef FSOT_HAVE_OIIO
+        if (p.name.find("stipple") != std::string::npos) continue;  // their images are PNG
+#endif
         Scene s = make_preset(p.name);
         Scene back = scene_from_json(scene_to_json(s));
         CHECK(scene_to_json(back) == scene_to_json(s));

@@ -1,0 +1,231 @@
+#include "core/stipple_scene.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/image.h"
+#include "core/philox.h"
+#include "core/target_distribution.h"
+#include "core/tone.h"
+
+namespace fsot {
+namespace {
+
+StippleChannel channel_named(const std::string& name) {
+    const ImageChannel ch = image_channel_from_string(name);
+    switch (ch) {
+    case ImageChannel::Luminance: return {"luminance", ch, true, {0.1, 0.1, 0.1}};
+    case ImageChannel::Alpha: return {"alpha", ch, false, {0.1, 0.1, 0.1}};
+    case ImageChannel::R: return {"R", ch, false, {1.0, 0.0, 0.0}};
+    case ImageChannel::G: return {"G", ch, false, {0.0, 1.0, 0.0}};
+    case ImageChannel::B: return {"B", ch, false, {0.0, 0.0, 1.0}};
+    case ImageChannel::C: return {"C", ch, false, {0.0, 0.68, 0.94}};  // process cyan
+    case ImageChannel::M: return {"M", ch, false, {0.93, 0.0, 0.55}};  // process magenta
+    case ImageChannel::Y: return {"Y", ch, false, {1.0, 0.95, 0.0}};   // process yellow
+    case ImageChannel::K: return {"K", ch, false, {0.1, 0.1, 0.1}};
+    }
+    return {};
+}
+
+bool is_light(ImageChannel c) { return c == ImageChannel::R || c == ImageChannel::G || c == ImageChannel::B; }
+
+std::string union_name(const std::vector<StippleChannel>& channels, unsigned mask) {
+    bool letters = true;
+    for (const auto& c : channels) letters = letters && c.name.size() == 1;
+    std::string name;
+    for (std::size_t k = 0; k < channels.size(); ++k)
+        if (mask >> k & 1u) name += (name.empty() || letters ? "" : "+") + channels[k].name;
+    return name;
+}
+
+// Index ranges proportional to the inks, by largest remainder (they add up to n exactly).
+std::vector<std::size_t> range_sizes(const std::vector<double>& ink, std::size_t n) {
+    const double total = std::accumulate(ink.begin(), ink.end(), 0.0);
+    std::vector<std::size_t> size(ink.size());
+    std::vector<std::pair<double, std::size_t>> remainder;
+    std::size_t given = 0;
+    for (std::size_t k = 0; k < ink.size(); ++k) {
+        const double exact = double(n) * ink[k] / total;
+        size[k] = static_cast<std::size_t>(std::floor(exact));
+        given += size[k];
+        remainder.push_back({exact - std::floor(exact), k});
+    }
+    std::sort(remainder.begin(), remainder.end(), [](auto a, auto b) { return a.first > b.first; });
+    for (std::size_t r = 0; given < n; ++r, ++given) ++size[remainder[r].second];
+    return size;
+}
+
+// 1 on the index ranges of the channels in `mask`, else 0 (equal neighbours merged).
+ClassFunction union_function(const std::vector<std::size_t>& begin, std::size_t n, unsigned mask) {
+    std::vector<ControlPoint> points;
+    for (std::size_t k = 0; k < begin.size(); ++k) {
+        const double w = (mask >> k & 1u) ? 1.0 : 0.0;
+        if (!points.empty() && points.back().w == w) continue;
+        points.push_back({double(begin[k]) / double(n), w});
+    }
+    if (points.size() == 1 && points[0].c == 0) return ClassFunction::box(0, 1);
+    return ClassFunction::staircase(points);
+}
+
+}  // namespace
+
+StippleColours parse_stipple_colours(const std::string& spec) {
+    StippleColours out;
+    if (spec == "mono") {
+        out.channels = {channel_named("luminance")};
+        return out;
+    }
+    const std::string list = spec == "cmyk" ? "c,m,y,k" : spec == "rgb" ? "r,g,b" : spec;
+    std::stringstream in(list);
+    std::string name;
+    int lights = 0;
+    while (std::getline(in, name, ',')) {
+        StippleChannel c;
+        try {
+            c = channel_named(name);
+        } catch (const Error& e) {
+            throw Error(std::string(e.what()) + "; or mono, cmyk, rgb");
+        }
+        for (const auto& other : out.channels)
+            if (other.channel == c.channel) throw Error("channel '" + name + "' is listed twice");
+        lights += is_light(c.channel);
+        out.channels.push_back(c);
+    }
+    if (out.channels.empty()) throw Error("no channels in '" + spec + "' (mono, cmyk, rgb or a list such as c,m,y,k)");
+    if (int(out.channels.size()) > kMaxStippleChannels)
+        throw Error("at most " + std::to_string(kMaxStippleChannels) + " channels");
+    out.paper = lights == int(out.channels.size()) ? Paper::Black : Paper::White;
+    return out;
+}
+
+std::vector<double> default_order_weights(int channels) {
+    (void)channels;
+    return {1.0};  // every class alike: docs/stippling.md measures the alternatives
+}
+
+OptimizerSettings default_stipple_optimizer(std::size_t points, int classes) {
+    (void)points;
+    OptimizerSettings o;
+    o.iterations = classes > 1 ? 1024 : 512;
+    o.projections = 32;
+    o.step_size = 1.0;
+    return o;
+}
+
+StippleScene make_stipple_scene(const StippleSettings& settings, DensityImageCache*) {
+    const auto& all = settings.colours.channels;
+    if (all.empty()) throw Error("stippling needs at least one channel");
+    if (settings.points < all.size()) throw Error("points: need at least one point per channel");
+    const std::string file = settings.image.empty() || settings.image[0] == '/' || settings.base_dir.empty() ||
+                                     settings.base_dir == "."
+                                 ? settings.image
+                                 : settings.base_dir + "/" + settings.image;
+    const Image image = read_image(file);
+    StippleScene out;
+    std::vector<StippleChannel> channels;
+    std::vector<TargetSpec> specs;
+    for (const auto& c : all) {
+        TargetSpec spec = TargetSpec::image(settings.image, c.channel, c.invert, settings.gamma);
+        spec.levels = settings.levels;
+        spec.auto_gamma = settings.auto_gamma;
+        const ToneDensity tone = tone_density(image, spec, file);
+        const double ink = std::accumulate(tone.values.begin(), tone.values.end(), 0.0);
+        const double share = ink / double(tone.values.size());
+        if (!(ink > 0)) {
+            out.notices.push_back("channel " + c.name + " has no ink in this image: left out");
+            continue;
+        }
+        char mean[48];
+        std::snprintf(mean, sizeof mean, "; mean density %.3f", share);
+        out.notices.push_back(c.name + ": " + tone.report.describe() + mean);
+        out.tones.push_back(tone);
+        channels.push_back(c);
+        specs.push_back(spec);
+        out.ink.push_back(ink);
+    }
+    if (channels.empty()) throw Error("image '" + file + "': no channel has any ink");
+    const std::size_t n = settings.points;
+    std::vector<std::size_t> size = range_sizes(out.ink, n);
+    // a channel whose ink is worth less than one point is left out (and the rest resized)
+    for (std::size_t k = size.size(); k-- > 0;)
+        if (size[k] == 0) {
+            char share[160];
+            std::snprintf(share, sizeof share, "channel %s has %.2g of the ink, less than one of %zu points: left out",
+                          channels[k].name.c_str(), out.ink[k] / std::accumulate(out.ink.begin(), out.ink.end(), 0.0), n);
+            out.notices.push_back(share);
+            channels.erase(channels.begin() + long(k));
+            specs.erase(specs.begin() + long(k));
+            out.ink.erase(out.ink.begin() + long(k));
+            out.tones.erase(out.tones.begin() + long(k));
+        }
+    size = range_sizes(out.ink, n);
+    out.density.assign(out.tones[0].values.size(), 0.0);
+    for (const auto& tone : out.tones)
+        for (std::size_t i = 0; i < tone.values.size(); ++i) out.density[i] += tone.values[i];
+    std::vector<std::size_t> begin(size.size());
+    for (std::size_t k = 1; k < size.size(); ++k) begin[k] = begin[k - 1] + size[k - 1];
+
+    out.colours = {channels, settings.colours.paper};
+    out.range_begin = begin;
+    out.width = image.width;
+    out.height = image.height;
+    Scene& s = out.scene;
+    const std::string stem = settings.image.substr(settings.image.find_last_of('/') + 1);
+    s.name = "stipple-" + stem.substr(0, stem.find_last_of('.'));
+    s.base_dir = settings.base_dir;
+    s.points.count = n;
+    const std::vector<double> weights =
+        settings.order_weights.empty() ? default_order_weights(int(channels.size())) : settings.order_weights;
+    const int k = static_cast<int>(channels.size());
+    for (int order = 1; order <= k; ++order)
+        for (unsigned mask = 1; mask < (1u << k); ++mask) {
+            if (__builtin_popcount(mask) != order) continue;
+            ClassSpec c;
+            c.name = union_name(channels, mask);
+            c.weight = weights[std::min<std::size_t>(order - 1, weights.size() - 1)];
+            c.function = union_function(begin, n, mask);
+            if (order == 1) {
+                const int channel = __builtin_ctz(mask);
+                c.target = specs[channel];
+                out.channel_of_class.push_back(channel);
+            } else {
+                c.target.kind = TargetKind::Mixture;
+                for (int ch = 0; ch < k; ++ch)
+                    if (mask >> ch & 1u) c.target.components.push_back({out.ink[ch], specs[ch]});
+                out.channel_of_class.push_back(-1);
+            }
+            s.classes.push_back(std::move(c));
+        }
+    s.optimizer = default_stipple_optimizer(n, int(s.classes.size()));
+    s.validate();
+    return out;
+}
+
+PointSet initial_stipple_points(const StippleScene& st) {
+    const Scene& s = st.scene;
+    PointSet p(s.points.count, s.domain.dim);
+    for (std::size_t t = 0; t < s.classes.size(); ++t) {
+        const int channel = st.channel_of_class[t];
+        if (channel < 0) continue;
+        const std::size_t begin = st.range_begin[channel];
+        const std::size_t end = channel + 1 < int(st.range_begin.size()) ? st.range_begin[channel + 1] : s.points.count;
+        const TargetDistribution target = TargetDistribution::build(
+            s.classes[t].target, s.domain.dim, s.base_dir, "classes[" + std::to_string(t) + "].target");
+        const TargetSampler sampler = target.sampler();
+        double shift[8];
+        Philox shifts(s.optimizer.seed, stream_id(Stream::Init, 1), (std::uint64_t(t) << 40) | (1ull << 39));
+        for (int j = 0; j < s.domain.dim; ++j) shift[j] = shifts.uniform();
+        const std::size_t m = end - begin;
+        for (std::size_t q = 0; q < m; ++q) {
+            Philox rng(s.optimizer.seed, stream_id(Stream::Init, 1), (std::uint64_t(t) << 40) | q);
+            sampler.sample_stratified(rng, q, m, shift, p.point(begin + q));
+        }
+    }
+    return p;
+}
+
+}  // namespace fsot
