@@ -14,9 +14,18 @@ if(TARGET OpenGL::EGL AND TARGET OpenGL::OpenGL)
   target_link_libraries(fsot_egl PUBLIC OpenGL::OpenGL OpenGL::EGL)
 endif()
 
+# fsot_render draws stipples (cairo when found; otherwise drawing is refused with a message).
+if(FSOT_HAVE_CAIRO)
+  add_library(fsot_render STATIC render/stipple_drawing.cpp render/stipple_render.cpp)
+  target_link_libraries(fsot_render PRIVATE PkgConfig::CAIRO)
+else()
+  add_library(fsot_render STATIC render/stipple_drawing.cpp render/stipple_render_none.cpp)
+endif()
+target_link_libraries(fsot_render PUBLIC fsot_core)
+
 file(GLOB FSOT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(fsot ${FSOT_CLI_SOURCES})
-target_link_libraries(fsot PRIVATE fsot_backend CLI11::CLI11)
+target_link_libraries(fsot PRIVATE fsot_backend fsot_render CLI11::CLI11)
 
 if(FSOT_HAVE_APP)
   add_subdirectory(studio)

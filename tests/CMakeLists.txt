@@ -6,7 +6,7 @@ include(Catch)
 
 file(GLOB FSOT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(fsot_tests ${FSOT_TEST_SOURCES})
-target_link_libraries(fsot_tests PRIVATE fsot_backend)
+target_link_libraries(fsot_tests PRIVATE fsot_backend fsot_render)
 if(Catch2_VERSION VERSION_GREATER_EQUAL 3)
   target_link_libraries(fsot_tests PRIVATE Catch2::Catch2WithMain)
   target_compile_definitions(fsot_tests PRIVATE FSOT_CATCH3=1)

@@ -9,5 +9,6 @@ void add_presets_command(CLI::App& app);
 void add_analyze_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_bench_gpu_command(CLI::App& app);  // bench_gpu.cpp
+void add_stipple_command(CLI::App& app);     // cmd_stipple.cpp
 
 }  // namespace fsot::cli

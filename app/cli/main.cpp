@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
     fsot::cli::add_analyze_command(app);
     fsot::cli::add_bench_command(app);
     fsot::cli::add_bench_gpu_command(app);
+    fsot::cli::add_stipple_command(app);
     try {
         app.parse(argc, argv);
         // `fsot` alone runs the embedded default scene.

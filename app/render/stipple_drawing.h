@@ -1,0 +1,43 @@
+#pragma once
+// What a stippling looks like on paper: one round dot per point in its ink's colour, at the
+// image's aspect ratio. Drawn by app/render/stipple_render.cpp (cairo: PNG, SVG, PDF); the
+// dot size is computed here so that every output (and the studio's paper view) agrees.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/point_set.h"
+#include "core/stipple_scene.h"
+
+namespace fsot {
+
+struct StippleDrawing {
+    double extent_x = 1, extent_y = 1;  // the image's rectangle in the domain, [0,ex] x [0,ey]
+    Paper paper = Paper::White;
+    std::vector<std::array<double, 3>> inks;  // colour per ink
+    std::vector<int> ink_of_point;            // per point: index into inks (-1: not drawn)
+    double dot_diameter = 0.01;               // in domain units (the unit square's side)
+};
+
+// The adaptive dot diameter: 0.8 of the hexagonal spacing sqrt(2 / (sqrt(3) rho)) of the points
+// where they are densest (rho at the 99th percentile of the stippled density, over the union of
+// all inks), so that dots in the darkest tenth nearly touch and lighter tones keep their ratio.
+// `density` holds the pixels' summed ink densities (unnormalised), `points` the point count.
+double adaptive_dot_diameter(const std::vector<double>& density, int width, int height, std::size_t points);
+
+// A drawing of `points` for a generated stippling scene: each point in the ink of its channel's
+// index range. `dot_scale` multiplies the adaptive diameter; `dot_mm` > 0 sets it instead, in
+// millimetres on a page whose long side is `page_mm`.
+StippleDrawing make_stipple_drawing(const StippleScene& stipple, const PointSet& points, double dot_scale,
+                                    double dot_mm = 0, double page_mm = 180);
+
+// True when the build can render (cairo was found).
+bool can_render_stipples();
+// Whether `path` names a rendered format (.png, .svg, .pdf).
+bool is_render_path(const std::string& path);
+// Draws to .png (long side `png_pixels`), .svg or .pdf (long side `page_mm`), atomically;
+// throws an Error (naming the missing cairo, or the file) when it cannot.
+void render_stipples(const std::string& path, const StippleDrawing& drawing, const PointSet& points,
+                     int png_pixels = 2400, double page_mm = 180);
+
+}  // namespace fsot

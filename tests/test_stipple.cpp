@@ -1,0 +1,249 @@
+// Generated stippling scenes (core/stipple_scene.h), the CSV class column, and drawings
+// (app/render/stipple_drawing.h).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+#include "app/render/stipple_drawing.h"
+#include "core/error.h"
+#include "core/finest_class.h"
+#include "core/image.h"
+#include "core/point_io.h"
+#include "core/stipple_scene.h"
+#include "tests/catch.h"
+
+using namespace fsot;
+
+namespace {
+
+std::string temp(const std::string& name) { return "/tmp/fsot_stipple_" + std::to_string(::getpid()) + "_" + name; }
+
+// A 40 x 20 RGB image: left half pure cyan (C = 1), right half 50% grey (K = 0.5).
+std::string cyan_and_grey() {
+    const int w = 40, h = 20;
+    std::vector<unsigned char> px;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const bool left = x < w / 2;
+            for (int c = 0; c < 3; ++c) px.push_back(left ? (c == 0 ? 0 : 255) : 128);
+        }
+    const std::string path = temp("cg.ppm");
+    write_image_8bit(path, w, h, 3, px);
+    return path;
+}
+
+StippleSettings settings(const std::string& image, const std::string& colours, std::size_t n) {
+    StippleSettings s;
+    s.image = image;
+    s.colours = parse_stipple_colours(colours);
+    s.points = n;
+    s.levels = Levels::none();
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("channel lists: mono, cmyk, rgb and lists of distinct channels") {
+    CHECK(parse_stipple_colours("mono").channels.size() == 1);
+    CHECK(parse_stipple_colours("mono").channels[0].invert);
+    const StippleColours cmyk = parse_stipple_colours("cmyk");
+    REQUIRE(cmyk.channels.size() == 4);
+    CHECK(cmyk.channels[3].name == "K");
+    CHECK(cmyk.paper == Paper::White);
+    CHECK(parse_stipple_colours("rgb").paper == Paper::Black);
+    CHECK(parse_stipple_colours("k,c").channels[1].channel == ImageChannel::C);
+    CHECK_THROWS_WITH(parse_stipple_colours("c,c"), "channel 'c' is listed twice");
+    CHECK_THROWS_WITH(parse_stipple_colours("cmy"),
+                      "unknown image channel 'cmy' (known: luminance, r, g, b, alpha, c, m, y, k); or mono, cmyk, rgb");
+}
+
+TEST_CASE("a CMYK stippling: ranges sized by ink, 15 classes, unions follow the ink-weighted mixture") {
+    const std::string image = cyan_and_grey();
+    // C = 1 on the left half; K = 0.5 on the right half; M = Y = 0 everywhere: dropped
+    StippleScene st = make_stipple_scene(settings(image, "cmyk", 3000));
+    REQUIRE(st.colours.channels.size() == 2);
+    CHECK(st.colours.channels[0].name == "C");
+    CHECK(st.colours.channels[1].name == "K");
+    CHECK(st.ink[0] == Approx(2 * st.ink[1]).epsilon(0.01));
+    const std::size_t b = st.range_begin[1];  // C gets 2/3 of the points (K is 1 - 128/255)
+    CHECK(b == Approx(2000).margin(5));
+    REQUIRE(st.scene.classes.size() == 3);
+    CHECK(st.scene.classes[2].name == "CK");
+    CHECK(st.scene.classes[2].target.kind == TargetKind::Mixture);
+    CHECK(st.scene.classes[2].target.components[0].weight == Approx(st.ink[0]));
+    CHECK(st.scene.classes[2].target.components[1].weight == Approx(st.ink[1]));
+    const ClassFunction& k = st.scene.classes[1].function;
+    CHECK(k(st.scene.index_coordinate(b - 1)) == 0);
+    CHECK(k(st.scene.index_coordinate(b)) == 1);
+    int dropped = 0;
+    for (const auto& n : st.notices) dropped += n.find("has no ink") != std::string::npos;
+    CHECK(dropped == 2);
+    // the full 15 classes where every ink is present
+    Image img;
+    img.width = 4;
+    img.height = 1;
+    img.channels = 3;
+    img.pixels = {0.2f, 0.6f, 0.9f, 0.9f, 0.1f, 0.5f, 0.5f, 0.7f, 0.2f, 0.3f, 0.3f, 0.3f};
+    std::vector<unsigned char> px;
+    for (float v : img.pixels) px.push_back(static_cast<unsigned char>(std::lround(v * 255)));
+    const std::string four = temp("four.ppm");
+    write_image_8bit(four, 4, 1, 3, px);
+    StippleScene full = make_stipple_scene(settings(four, "cmyk", 1000));
+    CHECK(full.scene.classes.size() == 15);
+    CHECK(full.scene.classes.back().name == "CMYK");
+    CHECK(full.scene.classes.back().function.kind == ClassFunctionKind::Box);
+    std::remove(image.c_str());
+    std::remove(four.c_str());
+}
+
+TEST_CASE("eight channels make 255 classes; weights per union order") {
+#ifndef FSOT_HAVE_OIIO
+    WARN("skipped: an alpha channel needs a PNG, and this build has no OpenImageIO");
+    return;
+#endif
+    // four RGBA pixels in which every channel has some ink
+    const std::vector<unsigned char> px = {51, 153, 230, 255, 230, 25, 128, 128, 128, 178, 51, 200, 77, 77, 77, 30};
+    const std::string image = temp("rgba.png");
+    write_image_8bit(image, 4, 1, 4, px);
+    StippleSettings s = settings(image, "luminance,alpha,c,m,y,k,r,g", 2000);
+    s.order_weights = {4, 2, 1};
+    StippleScene st = make_stipple_scene(s);
+    REQUIRE(st.colours.channels.size() == 8);
+    CHECK(st.scene.classes.size() == 255);
+    CHECK(st.scene.classes[0].weight == 4);    // a single channel
+    CHECK(st.scene.classes[8].weight == 2);    // a pair
+    CHECK(st.scene.classes[254].weight == 1);  // the union of all: the last weight holds on
+    CHECK(st.scene.classes[254].name == "luminance+alpha+C+M+Y+K+R+G");
+    CHECK_THROWS_WITH(parse_stipple_colours("luminance,alpha,c,m,y,k,r,g,b"), "at most 8 channels");
+    std::remove(image.c_str());
+}
+
+TEST_CASE("CSV files name each point's finest class; readers skip the column") {
+    const std::string image = cyan_and_grey();
+    StippleScene st = make_stipple_scene(settings(image, "cmyk", 30));
+    PointSet p = white_noise(30, 2, 7);
+    const std::vector<int> finest = finest_classes(st.scene);
+    CHECK(finest[0] == 0);   // C
+    CHECK(finest[29] == 1);  // K, not the union CK
+    const std::string csv = temp("classes.csv");
+    st.scene.classes[1].name = "K, \"key\"";  // quoted as CSV needs
+    write_points(csv, p, st.scene);
+    std::ifstream in(csv);
+    std::string header, first, last, line;
+    std::getline(in, header);
+    std::getline(in, first);
+    while (std::getline(in, line)) last = line;
+    CHECK(header == "index,c,x,y,class");
+    CHECK(first.substr(first.size() - 2) == ",C");
+    const std::string quoted = ",\"K, \"\"key\"\"\"";
+    CHECK(last.substr(last.size() - quoted.size()) == quoted);
+    PointSet back = read_points(csv);
+    CHECK(back.coords == p.coords);
+    std::remove(csv.c_str());
+    std::remove(image.c_str());
+}
+
+TEST_CASE("the adaptive dot: 0.8 of the hexagonal spacing where the points are densest") {
+    // uniform density: n points over the unit square have spacing sqrt(2 / (sqrt(3) n))
+    const std::vector<double> flat(100 * 100, 0.5);
+    CHECK(adaptive_dot_diameter(flat, 100, 100, 1000) == Approx(0.8 * std::sqrt(2 / (std::sqrt(3.0) * 1000))));
+    // a landscape image holds its points in half the area: the spacing shrinks by sqrt(2)
+    const std::vector<double> wide(100 * 50, 0.5);
+    CHECK(adaptive_dot_diameter(wide, 100, 50, 1000) ==
+          Approx(0.8 * std::sqrt(2 / (std::sqrt(3.0) * 2000))));
+}
+
+TEST_CASE("drawings: dots in ink colours at the image's aspect ratio, multiplied on white") {
+    if (!can_render_stipples()) {
+        WARN("skipped: this build has no cairo");
+        return;
+    }
+    const std::string image = cyan_and_grey();
+    StippleScene st = make_stipple_scene(settings(image, "c,y", 4));  // C on the left; Y has no ink
+    REQUIRE(st.colours.channels.size() == 1);
+    // put a yellow ink in by hand to see the blend: points 0, 1 cyan, 2, 3 yellow
+    st.colours.channels.push_back(parse_stipple_colours("y").channels[0]);
+    st.range_begin = {0, 2};
+    PointSet p(4, 2);
+    p.coords = {0.25, 0.25, 0.5, 0.25, 0.5, 0.25, 0.75, 0.25};  // cyan and yellow overlap at (0.5, 0.25)
+    StippleDrawing d = make_stipple_drawing(st, p, 1.0);
+    d.dot_diameter = 0.1;
+    const std::string png = temp("dots.png"), svg = temp("dots.svg"), pdf = temp("dots.pdf");
+    render_stipples(png, d, p, 200);
+    render_stipples(svg, d, p);
+    render_stipples(pdf, d, p);
+#ifdef FSOT_HAVE_OIIO
+    Image out = read_image(png);
+    CHECK(out.width == 200);
+    CHECK(out.height == 100);  // the image is 2:1
+    auto rgb = [&](double x, double y) {
+        const int col = int(x * 200), row = int(100 - y * 200);
+        return std::vector<float>{out.at(col, row, 0), out.at(col, row, 1), out.at(col, row, 2)};
+    };
+    CHECK(rgb(0.1, 0.4)[0] == 1.0f);            // paper
+    CHECK(rgb(0.25, 0.25)[0] < 0.1f);          // cyan: no red
+    CHECK(rgb(0.25, 0.25)[2] > 0.8f);          // ... but blue
+    const auto green = rgb(0.5, 0.25);         // cyan x yellow = green
+    CHECK(green[0] < 0.1f);
+    CHECK(green[1] > 0.6f);
+    CHECK(green[2] < 0.1f);
+    CHECK(rgb(0.75, 0.25)[2] < 0.1f);          // yellow: no blue
+#endif
+    std::ifstream s(svg), f(pdf);
+    std::string a, b;
+    std::getline(s, a);
+    std::getline(f, b);
+    CHECK(a.rfind("<?xml", 0) == 0);
+    CHECK(b.rfind("%PDF", 0) == 0);
+    for (const auto& x : {png, svg, pdf, image}) std::remove(x.c_str());
+}
+
+namespace {
+
+int run_cli(const std::string& args, std::string* err = nullptr) {
+    const std::string err_path = temp("cli_err");
+    const int raw = std::system((std::string(FSOT_CLI) + " " + args + " 2>" + err_path + " >/dev/null").c_str());
+    std::ifstream in(err_path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    if (err) *err = ss.str();
+    std::remove(err_path.c_str());
+    return raw;
+}
+
+}  // namespace
+
+TEST_CASE("fsot stipple writes points with classes, the density stippled, and refuses bad outputs first") {
+    const std::string image = cyan_and_grey();
+    const std::string csv = temp("out.csv"), pfm = temp("density.pfm"), scene = temp("scene.json");
+    std::string err;
+    REQUIRE(run_cli("stipple " + image + " --colors cmyk --points 300 --iterations 8 --levels none -o " + csv +
+                        " --density-out " + pfm + " --scene-out " + scene,
+                    &err) == 0);
+    INFO(err);
+    CHECK(err.find("channel M has no ink in this image: left out") != std::string::npos);
+    PointSet p = read_points(csv);
+    CHECK(p.size() == 300);
+    for (double y : {p.at(0, 1), p.at(299, 1)}) CHECK(y <= 0.5);  // the 2:1 image's rectangle
+    // one density file per channel kept: C and K, linear values as stippled
+    const std::string c_file = temp("density-C.pfm"), k_file = temp("density-K.pfm");
+    Image c = read_image(c_file), k = read_image(k_file);
+    CHECK(c.width == 40);
+    CHECK(c.at(0, 0, 0) == Approx(1.0));
+    CHECK(k.at(39, 19, 0) == Approx(1 - 128.0 / 255).margin(1e-6));
+    // the scene file reruns with `fsot run`
+    CHECK(run_cli("run " + scene + " --iterations 2 -o " + csv) == 0);
+    // bad outputs fail before any work and leave nothing behind
+    const std::string bad = temp("bad.xyz");
+    CHECK(run_cli("stipple " + image + " -o " + bad, &err) != 0);
+    CHECK(err.rfind("fsot: error: -o: " + bad + ": unknown point file extension 'xyz'", 0) == 0);
+    CHECK(run_cli("stipple " + image + " --levels 0.8:0.2 -o " + csv, &err) != 0);
+    CHECK(err == "fsot: error: --levels: LO:HI needs 0 <= LO < HI <= 1\n");
+    CHECK_FALSE(std::ifstream(bad).good());
+    for (const auto& f : {image, csv, c_file, k_file, scene}) std::remove(f.c_str());
+}
