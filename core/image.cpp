@@ -67,6 +67,7 @@ Image read_netpbm(const std::string& path) {
 struct OiioModule {
     bool (*read)(const char*, Image*, std::string*) = nullptr;
     bool (*write_8bit)(const char*, int, int, int, const unsigned char*, std::string*) = nullptr;
+    bool (*write_float)(const char*, int, int, int, const float*, bool, std::string*) = nullptr;
     std::string error;
 };
 
@@ -76,7 +77,8 @@ const OiioModule& oiio_module() {
         void* handle = load_module("libfsot_image_oiio.so", FSOT_OIIO_MODULE, &m.error);
         m.read = reinterpret_cast<decltype(m.read)>(module_symbol(handle, "fsot_oiio_read"));
         m.write_8bit = reinterpret_cast<decltype(m.write_8bit)>(module_symbol(handle, "fsot_oiio_write_8bit"));
-        if (handle && (!m.read || !m.write_8bit)) m.error = "libfsot_image_oiio.so lacks its entry points";
+        m.write_float = reinterpret_cast<decltype(m.write_float)>(module_symbol(handle, "fsot_oiio_write_float"));
+        if (handle && (!m.read || !m.write_8bit || !m.write_float)) m.error = "libfsot_image_oiio.so lacks its entry points";
         return m;
     }();
     return module;
@@ -148,18 +150,16 @@ void write_image_float(const std::string& path, int width, int height, int chann
     const bool exr = ends_with(path, ".exr"), png = ends_with(path, ".png");
     if (!exr && !png) throw Error("'" + path + "': unknown image extension (known: .pfm, .exr, .png)");
 #ifdef FSOT_HAVE_OIIO
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) throw Error("cannot write image '" + path + "': " + OIIO::geterror());
-    const OIIO::TypeDesc type = exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT16;
-    OIIO::ImageSpec spec(width, height, channels, type);
-    if (png) spec.attribute("oiio:ColorSpace", "Linear");
+    const OiioModule& oiio = oiio_module();
+    if (!oiio.write_float) throw Error("cannot write image '" + path + "': " + oiio.error);
     std::vector<float> clamped = pixels;
     if (png)
         for (float& v : clamped) v = v < 0 ? 0.0f : v > 1 ? 1.0f : v;
     const std::string tmp_path = path.substr(0, path.find_last_of('.')) + ".partial" + path.substr(path.find_last_of('.'));
-    if (!out->open(tmp_path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, clamped.data()) || !out->close()) {
+    std::string error;
+    if (!oiio.write_float(tmp_path.c_str(), width, height, channels, clamped.data(), png, &error)) {
         std::remove(tmp_path.c_str());
-        throw Error("cannot write image '" + path + "': " + out->geterror());
+        throw Error("cannot write image '" + path + "': " + error);
     }
     if (std::rename(tmp_path.c_str(), path.c_str()) != 0) {
         std::remove(tmp_path.c_str());

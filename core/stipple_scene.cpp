@@ -131,8 +131,15 @@ StippleScene make_stipple_scene(const StippleSettings& settings, DensityImageCac
     for (const auto& c : all) {
         TargetSpec spec = TargetSpec::image(settings.image, c.channel, c.invert, settings.gamma);
         spec.levels = settings.levels;
-        spec.auto_gamma = settings.auto_gamma;
-        const ToneDensity tone = tone_density(image, spec, file);
+        if (settings.auto_gamma) {
+            // chosen for the dots this channel will get (core/tone.h), then written as a number
+            spec.gamma = 1.0;
+            const ToneDensity plain = tone_density(image, spec, file);
+            spec.gamma = choose_gamma_for_points(plain.values, plain.width, plain.height,
+                                                 settings.points / all.size());
+        }
+        ToneDensity tone = tone_density(image, spec, file);
+        tone.report.auto_gamma = settings.auto_gamma;
         const double ink = std::accumulate(tone.values.begin(), tone.values.end(), 0.0);
         const double share = ink / double(tone.values.size());
         if (!(ink > 0)) {

@@ -47,7 +47,9 @@ struct StippleSettings {
     std::size_t points = 4096;
     Levels levels = Levels::automatic();
     double gamma = 1.0;
-    bool auto_gamma = false;  // `fsot stipple` turns it on for one channel only: per-ink gammas would shift hues
+    // `fsot stipple` turns it on for one channel only (per-ink gammas would shift hues): gamma is
+    // then chosen for the channel's dots (choose_gamma_for_points) and written as a number
+    bool auto_gamma = false;
     // kappa of a class that is the union of j channels is order_weights[j - 1] (missing orders
     // take the last); the default is the measured trade-off of docs/stippling.md.
     std::vector<double> order_weights;

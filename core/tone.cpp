@@ -103,6 +103,57 @@ double choose_gamma(const std::vector<double>& values) {
     return hi;
 }
 
+namespace {
+
+// Mean of v over a (2r+1)^2 box around every pixel (clipped at the borders), by a summed-area table.
+std::vector<double> box_mean(const std::vector<double>& v, int w, int h, int r) {
+    std::vector<double> sat(std::size_t(w + 1) * (h + 1), 0.0);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            sat[std::size_t(y + 1) * (w + 1) + x + 1] = v[std::size_t(y) * w + x] + sat[std::size_t(y) * (w + 1) + x + 1] +
+                                                        sat[std::size_t(y + 1) * (w + 1) + x] - sat[std::size_t(y) * (w + 1) + x];
+    std::vector<double> out(v.size());
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const int x0 = std::max(0, x - r), x1 = std::min(w, x + r + 1), y0 = std::max(0, y - r), y1 = std::min(h, y + r + 1);
+            const double sum = sat[std::size_t(y1) * (w + 1) + x1] - sat[std::size_t(y0) * (w + 1) + x1] -
+                               sat[std::size_t(y1) * (w + 1) + x0] + sat[std::size_t(y0) * (w + 1) + x0];
+            out[std::size_t(y) * w + x] = sum / double((x1 - x0) * (y1 - y0));
+        }
+    return out;
+}
+
+}  // namespace
+
+double choose_gamma_for_points(const std::vector<double>& values, int width, int height, std::size_t points) {
+    // the pixels of the densest and the sparsest tenth, by the density itself
+    std::vector<std::size_t> order(values.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+    const std::size_t k = std::max<std::size_t>(1, values.size() / 10);
+    const double spacing = std::sqrt(double(width) * height / double(std::max<std::size_t>(points, 1)));
+    const int r = static_cast<int>(std::floor(spacing / 2));
+    auto contrast = [&](double gamma) {
+        std::vector<double> g(values.size());
+        for (std::size_t i = 0; i < g.size(); ++i) g[i] = std::pow(values[i], gamma);
+        const std::vector<double> seen = r > 0 ? box_mean(g, width, height, r) : g;
+        double low = 0, high = 0;
+        for (std::size_t i = 0; i < k; ++i) {
+            low += seen[order[i]];
+            high += seen[order[values.size() - 1 - i]];
+        }
+        return low > 0 ? high / low : std::numeric_limits<double>::infinity();
+    };
+    if (contrast(1.0) >= kAutoGammaContrast) return 1.0;
+    if (contrast(kMaxAutoGamma) <= kAutoGammaContrast) return kMaxAutoGamma;
+    double lo = 1.0, hi = kMaxAutoGamma;
+    for (int it = 0; it < 24; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        (contrast(mid) >= kAutoGammaContrast ? hi : lo) = mid;
+    }
+    return hi;
+}
+
 double channel_value(const Image& img, int x, int y, ImageChannel channel, const ToneReport& levels,
                      const std::string& name) {
     const int nc = img.channels;

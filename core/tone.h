@@ -43,8 +43,13 @@ struct ToneDensity {
 ToneReport resolve_levels(const Image& image, const Levels& levels);
 // Mean density of the densest tenth over the sparsest tenth of the values (inf when that is 0).
 double tenth_contrast(const std::vector<double>& values, double gamma = 1.0);
-// The auto gamma of densities `values` (before gamma).
+// The auto gamma of densities `values` (before gamma): the contrast of the pixels themselves.
 double choose_gamma(const std::vector<double>& values);
+// The auto gamma for a stippling of `points` dots: the contrast the dots can show. Dots cannot
+// follow the density below their own spacing (they spill from dark surroundings into small
+// light areas), so the contrast is measured on the density averaged over a box of the mean dot
+// spacing, sqrt(W H / points) pixels, between the pixels of the densest and the sparsest tenth.
+double choose_gamma_for_points(const std::vector<double>& values, int width, int height, std::size_t points);
 // The channel value of pixel (x, y) after levels (CMYK by the naive conversion).
 double channel_value(const Image& image, int x, int y, ImageChannel channel, const ToneReport& levels,
                      const std::string& name);

@@ -199,6 +199,14 @@ TEST_CASE("drawings: dots in ink colours at the image's aspect ratio, multiplied
     std::getline(s, a);
     std::getline(f, b);
     CHECK(a.rfind("<?xml", 0) == 0);
+    std::stringstream all;
+    all << s.rdbuf();
+    const std::string text = all.str();
+    CHECK(text.find("mix-blend-mode:multiply") != std::string::npos);  // vector dots, blended as inks
+    CHECK(text.find("<image") == std::string::npos);
+    std::size_t circles = 0;
+    for (auto at = text.find("<circle"); at != std::string::npos; at = text.find("<circle", at + 1)) ++circles;
+    CHECK(circles == 4);
     CHECK(b.rfind("%PDF", 0) == 0);
     for (const auto& x : {png, svg, pdf, image}) std::remove(x.c_str());
 }

@@ -118,3 +118,19 @@ TEST_CASE("tone reading: point density of the darkest tenth over the lightest, i
     CHECK(r.light_density == Approx(3.0 / 20));
     CHECK(r.ratio() == Approx(10.0));
 }
+
+TEST_CASE("auto gamma for a point count: small light details need more gamma than the pixels say") {
+    // a smooth ramp looks the same at any point spacing
+    Image flat = ramp(200, 100, 0.3, 0.7);
+    ToneDensity d = tone_density(flat, stipple_spec(Levels::none(), false), "flat");
+    const double pixels = choose_gamma(d.values);
+    CHECK(choose_gamma_for_points(d.values, 200, 100, 4096) == Approx(pixels).epsilon(0.05));
+    // light 3 x 3 specks every 6 pixels in a dark field: 400 dots (6 px apart) cannot leave them empty
+    std::vector<double> specks(120 * 120, 0.9);
+    for (int y = 0; y < 120; ++y)
+        for (int x = 0; x < 120; ++x)
+            if (y % 6 < 3 && x % 6 < 3) specks[std::size_t(y) * 120 + x] = 0.05;
+    CHECK(choose_gamma(specks) == 1.0);  // the pixels alone: 18x already
+    CHECK(choose_gamma_for_points(specks, 120, 120, 400) == kMaxAutoGamma);  // nothing reaches 10x
+    CHECK(choose_gamma_for_points(specks, 120, 120, 1 << 20) == 1.0);         // a dot per pixel does
+}

@@ -122,9 +122,9 @@ void check_outputs(const StippleOptions& o) {
     if (o.outputs.empty()) throw Error("-o: give at least one output (.png, .svg, .pdf, .txt, .csv, .npy)");
     for (const auto& out : o.outputs) {
         if (is_render_path(out)) {
-            if (!can_render_stipples())
-                throw Error("-o " + out + ": this build has no cairo to draw with (install libcairo2-dev and "
-                            "reconfigure), or write a point file (.txt, .csv, .npy)");
+            if (!can_render_stipples() && out.substr(out.size() - 4) != ".svg")
+                throw Error("-o " + out + ": this build has no cairo to draw PNG or PDF with (install libcairo2-dev "
+                            "and reconfigure), or write .svg or a point file (.txt, .csv, .npy)");
         } else {
             try {
                 point_format_from_path(out);

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace fsot {
@@ -40,6 +42,38 @@ StippleDrawing make_stipple_drawing(const StippleScene& stipple, const PointSet&
     d.dot_diameter = dot_mm > 0 ? dot_mm / page_mm
                                 : dot_scale * adaptive_dot_diameter(stipple.density, stipple.width, stipple.height, n);
     return d;
+}
+
+void write_stipple_svg(const std::string& path, const StippleDrawing& d, const PointSet& points, double page_mm) {
+    if (points.dim < 2) throw Error("'" + path + "': stipples need two coordinates");
+    const double scale = page_mm;  // user units are millimetres: the unit square's side is page_mm
+    const double w = d.extent_x * scale, h = d.extent_y * scale;
+    const bool white = d.paper == Paper::White;
+    write_file_atomically(path, [&](std::ostream& out) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf,
+                      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.3fmm\" height=\"%.3fmm\" viewBox=\"0 0 %.3f %.3f\">\n",
+                      w, h, w, h);
+        out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" << buf;
+        out << "<rect width=\"100%\" height=\"100%\" fill=\"" << (white ? "#ffffff" : "#000000") << "\"/>\n";
+        // one group per ink; groups blend as inks (multiply) or lights (screen), as the PNG and PDF
+        const char* blend = d.inks.size() == 1 ? "normal" : white ? "multiply" : "screen";
+        const double r = 0.5 * d.dot_diameter * scale;
+        for (std::size_t ink = 0; ink < d.inks.size(); ++ink) {
+            const auto& c = d.inks[ink];
+            std::snprintf(buf, sizeof buf, "<g fill=\"#%02x%02x%02x\" style=\"mix-blend-mode:%s\">\n",
+                          int(std::lround(c[0] * 255)), int(std::lround(c[1] * 255)), int(std::lround(c[2] * 255)), blend);
+            out << buf;
+            for (std::size_t i = 0; i < points.size(); ++i) {
+                if (d.ink_of_point[i] != int(ink)) continue;
+                std::snprintf(buf, sizeof buf, "<circle cx=\"%.3f\" cy=\"%.3f\" r=\"%.3f\"/>\n", points.at(i, 0) * scale,
+                              h - points.at(i, 1) * scale, r);
+                out << buf;
+            }
+            out << "</g>\n";
+        }
+        out << "</svg>\n";
+    });
 }
 
 bool is_render_path(const std::string& path) {

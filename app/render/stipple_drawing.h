@@ -31,11 +31,15 @@ double adaptive_dot_diameter(const std::vector<double>& density, int width, int 
 StippleDrawing make_stipple_drawing(const StippleScene& stipple, const PointSet& points, double dot_scale,
                                     double dot_mm = 0, double page_mm = 180);
 
-// True when the build can render (cairo was found).
+// True when the build can draw PNG and PDF (cairo was found); SVG is always written.
 bool can_render_stipples();
+// SVG without cairo (cairo's SVG turns blended groups into embedded bitmaps): circles in one
+// group per ink, blended with CSS mix-blend-mode (multiply for inks, screen for lights).
+void write_stipple_svg(const std::string& path, const StippleDrawing& drawing, const PointSet& points,
+                       double page_mm = 180);
 // Whether `path` names a rendered format (.png, .svg, .pdf).
 bool is_render_path(const std::string& path);
-// Draws to .png (long side `png_pixels`), .svg or .pdf (long side `page_mm`), atomically;
+// Draws to .png (`png_pixels` per unit side), .pdf (unit side `page_mm`) or .svg, atomically;
 // throws an Error (naming the missing cairo, or the file) when it cannot.
 void render_stipples(const std::string& path, const StippleDrawing& drawing, const PointSet& points,
                      int png_pixels = 2400, double page_mm = 180);

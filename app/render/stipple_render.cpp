@@ -1,9 +1,8 @@
-// Rendering stipples with cairo: one drawing code for PNG, SVG and PDF. Each ink is drawn as
+// Rendering stipples with cairo: one drawing code for PNG and PDF (SVG: stipple_drawing.cpp). Each ink is drawn as
 // one group of opaque dots, and the groups are combined with the paper's blend mode: inks
 // multiply on white (overlapping cyan and yellow make green, as on paper), lights screen on
 // black (red and green make yellow, as added light would).
 #include <cairo-pdf.h>
-#include <cairo-svg.h>
 #include <cairo.h>
 
 #include <cmath>
@@ -60,6 +59,7 @@ void render_stipples(const std::string& path, const StippleDrawing& d, const Poi
                      double page_mm) {
     if (points.dim < 2) throw Error("'" + path + "': stipples need two coordinates");
     const std::string ext = extension_of(path);
+    if (ext == "svg") return write_stipple_svg(path, d, points, page_mm);
     // written next to the target and renamed into place: a failure leaves nothing behind
     const std::string tmp = path + ".partial";
     try {
@@ -73,11 +73,10 @@ void render_stipples(const std::string& path, const StippleDrawing& d, const Poi
             draw(cr, d, points, scale, h);
             cairo_destroy(cr);
             check(cairo_surface_write_to_png(surface.get(), tmp.c_str()), path);
-        } else if (ext == "svg" || ext == "pdf") {
+        } else if (ext == "pdf") {
             const double scale = page_mm / 25.4 * 72;  // points (1/72 inch)
             const double w = d.extent_x * scale, h = d.extent_y * scale;
-            cairo_surface_t* surface = ext == "svg" ? cairo_svg_surface_create(tmp.c_str(), w, h)
-                                                    : cairo_pdf_surface_create(tmp.c_str(), w, h);
+            cairo_surface_t* surface = cairo_pdf_surface_create(tmp.c_str(), w, h);
             check(cairo_surface_status(surface), path);
             cairo_t* cr = cairo_create(surface);
             draw(cr, d, points, scale, h);

@@ -52,4 +52,23 @@ __attribute__((visibility("default"))) bool fsot_oiio_write_8bit(const char* pat
     return true;
 }
 
+// Writes float pixels to `path`: as 32-bit floats (EXR) or, with `sixteen_bit`, as 16-bit
+// integers (PNG; values clamped to [0, 1] by the caller); false with `error` set.
+__attribute__((visibility("default"))) bool fsot_oiio_write_float(const char* path, int width, int height,
+                                                                  int channels, const float* pixels,
+                                                                  bool sixteen_bit, std::string* error) {
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) {
+        *error = OIIO::geterror();
+        return false;
+    }
+    OIIO::ImageSpec spec(width, height, channels, sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::FLOAT);
+    spec.attribute("oiio:ColorSpace", "Linear");
+    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels) || !out->close()) {
+        *error = out->geterror();
+        return false;
+    }
+    return true;
+}
+
 }  // extern "C"
