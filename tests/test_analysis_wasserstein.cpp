@@ -121,8 +121,8 @@ TEST_CASE("the scene loss weighs each subclass by its z interval and kept fracti
 }
 
 TEST_CASE("SW2 to an image target measures the distance to the image's density") {
-    // A 2 x 1 image whose left pixel holds all the density: the target is uniform on
-    // [0, 1/2) x [0, 1).
+    // A 2 x 1 image whose left pixel holds all the density: the image covers [0,1] x [0,1/2]
+    // (it keeps its aspect ratio), so the target is uniform on [0, 1/2) x [0, 1/2).
     const std::string dir = "/tmp/fsot_sw2_image_" + std::to_string(::getpid());
     std::filesystem::create_directories(dir);
     write_image_8bit(dir + "/half.pgm", 2, 1, 1, {255, 0});
@@ -138,7 +138,9 @@ TEST_CASE("SW2 to an image target measures the distance to the image's density")
     PointSet left = test::jittered_grid(16, 5), right = left;
     for (std::size_t i = 0; i < left.size(); ++i) {
         left.at(i, 0) *= 0.5;
+        left.at(i, 1) *= 0.5;
         right.at(i, 0) = 0.5 + 0.5 * right.at(i, 0);
+        right.at(i, 1) *= 0.5;
     }
     const double near = sliced_wasserstein_squared(left, target, {32, false});
     const double far = sliced_wasserstein_squared(right, target, {32, false});
