@@ -97,15 +97,17 @@ void run_case(const CaseRunOptions& opt, std::ostream& out) {
 
     write_curve(out, 0, 0.0, quality.measure(optimizer->points()));
     const bool sparse = scene.points.count > 65536;  // measures of large sets take seconds
-    double seconds = 0;
+    double seconds = 0, cpu_seconds = 0;
     int done = 0;
     const char* stopped = "iterations";
     for (int mark : checkpoint_iterations(total, sparse)) {
         memory.start_phase();
         const auto t0 = Clock::now();
+        const double c0 = process_cpu_seconds();
         optimizer->step(mark - done);
         finish_work(*optimizer);
         seconds += seconds_since(t0);
+        cpu_seconds += process_cpu_seconds() - c0;
         memory.end_phase();
         done = mark;
         write_curve(out, static_cast<std::uint64_t>(done), seconds, quality.measure(optimizer->points()));
@@ -124,6 +126,7 @@ void run_case(const CaseRunOptions& opt, std::ostream& out) {
     write_run(out, "iterations_planned", total);
     write_run(out, "iterations_done", done);
     write_run(out, "seconds", seconds);
+    write_run(out, "cpu_seconds", cpu_seconds);
     write_run(out, "setup_seconds", setup_seconds);
     write_run(out, "stopped_by", stopped);
     write_run(out, "headline", quality.headline());

@@ -1,6 +1,7 @@
 #include "app/cli/bench_machine.h"
 
 #include <malloc.h>
+#include <sys/resource.h>
 
 #include <ctime>
 #include <fstream>
@@ -49,6 +50,12 @@ Machine describe_machine() {
     std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
     m.date = buf;
     return m;
+}
+
+double process_cpu_seconds() {
+    struct rusage u {};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 std::size_t resident_bytes() { return status_kb("VmRSS"); }

@@ -15,6 +15,10 @@ struct Machine {
 Machine describe_machine();
 std::string load_average();
 
+// CPU seconds (user and system, all threads) this process has used: on a shared machine a
+// measure of the work that other jobs' load inflates less than wall time.
+double process_cpu_seconds();
+
 // Resident memory of this process now (VmRSS) and its peak since the last reset (VmHWM), bytes.
 std::size_t resident_bytes();
 std::size_t peak_resident_bytes();

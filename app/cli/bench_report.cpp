@@ -65,12 +65,12 @@ std::vector<const CaseResult*> ok_runs_of(const BenchReport& report, const std::
 }
 
 void cases_table(const BenchReport& report, std::ostream& md) {
-    md << "| case | backend | points | K | iterations run | optimizer s | it/s | set-up s | headline | final | goal | s to goal | peak RSS MB | working MB | GPU MB | x sort floor |\n"
-       << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    md << "| case | backend | points | K | iterations run | optimizer s | CPU s | it/s | set-up s | headline | final | goal | s to goal | peak RSS MB | working MB | GPU MB | x sort floor |\n"
+       << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const CaseResult& r : report.cases) {
         const BenchCase& c = *r.bench_case;
         if (!r.ok()) {
-            md << "| " << c.name << " | " << r.backend << " | " << r.status << " |||||||||||||\n";
+            md << "| " << c.name << " | " << r.backend << " | " << r.status << " ||||||||||||||\n";
             continue;
         }
         const auto curve = r.headline_curve();
@@ -80,7 +80,7 @@ void cases_table(const BenchReport& report, std::ostream& md) {
         std::string run_text = fmt("%.0f", done);
         if (done < planned) run_text += " of " + fmt("%.0f", planned) + " (time budget)";
         md << "| " << c.name << " | " << r.backend << " | " << fmt("%.0f", r.number("points")) << " | "
-           << fmt("%.0f", r.number("projections")) << " | " << run_text << " | " << sig(r.number("seconds")) << " | "
+           << fmt("%.0f", r.number("projections")) << " | " << run_text << " | " << sig(r.number("seconds")) << " | " << sig(r.number("cpu_seconds")) << " | "
            << sig(done / r.number("seconds")) << " | " << sig(r.number("setup_seconds")) << " | "
            << r.text("headline") << " | " << sig(final_q) << " | " << (goal_applies ? sig(c.goal) : "-") << " | "
            << (goal_applies ? (std::isfinite(r.seconds_to(c.goal)) ? sig(r.seconds_to(c.goal)) : "not reached") : "-")
@@ -176,18 +176,18 @@ void quoted_comparisons(const BenchReport& report, std::ostream& md) {
 }
 
 void sweeps_table(const BenchReport& report, std::ostream& md) {
-    md << "| sweep | backend | target | n | classes | dim | s / iteration | mean kept set | ns per kept point and projection | working MB | bytes per point per dim | GPU MB |\n"
-       << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    md << "| sweep | backend | target | n | classes | dim | s / iteration | CPU s / iteration | mean kept set | ns per kept point and projection | working MB | bytes per point per dim | GPU MB |\n"
+       << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
     for (const SweepResult& s : report.sweeps) {
         const SweepPoint& p = s.point;
         md << "| " << p.sweep << " | " << s.backend << " | " << p.target << " | " << p.n << " | " << p.classes << " | "
            << p.dim << " | ";
         if (s.status != "ok") {
-            md << s.status << " ||||||\n";
+            md << s.status << " |||||||\n";
             continue;
         }
         const double spi = s.number("seconds_per_iteration"), kept = s.number("mean_kept");
-        md << sig(spi) << " | " << fmt("%.0f", kept) << " | " << sig(1e9 * spi / (kept * p.projections)) << " | "
+        md << sig(spi) << " | " << sig(s.number("cpu_seconds_per_iteration")) << " | " << fmt("%.0f", kept) << " | " << sig(1e9 * spi / (kept * p.projections)) << " | "
            << mb(s.working_bytes()) << " | " << fmt("%.1f", s.working_bytes() / (double(p.n) * p.dim)) << " | "
            << mb(s.number("device_bytes")) << " |\n";
     }
@@ -205,7 +205,7 @@ void write_csv_files(const BenchReport& report, const std::string& dir) {
     });
     write_file_atomically(dir + "/runs.csv", [&](std::ostream& out) {
         out << "case,backend,status,source,points,dim,projections,iterations_planned,iterations_done,seconds,"
-               "iterations_per_second,setup_seconds,headline,final_headline,goal,seconds_to_goal,peak_rss_bytes,"
+               "cpu_seconds,iterations_per_second,setup_seconds,headline,final_headline,goal,seconds_to_goal,peak_rss_bytes,"
                "working_bytes,device_bytes,seconds_unsegmented,floor_seconds_per_iteration,times_floor,description\n";
         for (const CaseResult& r : report.cases) {
             const BenchCase& c = *r.bench_case;
@@ -215,6 +215,7 @@ void write_csv_files(const BenchReport& report, const std::string& dir) {
                 << csv_number(r.number("points")) << "," << csv_number(r.number("dim")) << ","
                 << csv_number(r.number("projections")) << "," << csv_number(r.number("iterations_planned")) << ","
                 << csv_number(r.number("iterations_done")) << "," << csv_number(r.number("seconds")) << ","
+                << csv_number(r.number("cpu_seconds")) << ","
                 << csv_number(r.number("iterations_done") / r.number("seconds")) << ","
                 << csv_number(r.number("setup_seconds")) << "," << r.text("headline") << ","
                 << csv_number(curve.empty() ? NAN : curve.back().headline) << ","
@@ -237,13 +238,14 @@ void write_csv_files(const BenchReport& report, const std::string& dir) {
                     << "\n";
     });
     write_file_atomically(dir + "/sweeps.csv", [&](std::ostream& out) {
-        out << "sweep,backend,target,n,classes,dim,projections,status,seconds_per_iteration,iterations_timed,"
+        out << "sweep,backend,target,n,classes,dim,projections,status,seconds_per_iteration,"
+               "cpu_seconds_per_iteration,iterations_timed,"
                "mean_kept,working_bytes,bytes_per_point_per_dim,peak_rss_bytes,device_bytes\n";
         for (const SweepResult& s : report.sweeps) {
             const SweepPoint& p = s.point;
             out << p.sweep << "," << s.backend << "," << p.target << "," << p.n << "," << p.classes << "," << p.dim
                 << "," << p.projections << "," << csv_text(s.status) << "," << csv_number(s.number("seconds_per_iteration"))
-                << "," << csv_number(s.number("iterations_timed")) << "," << csv_number(s.number("mean_kept")) << ","
+                << "," << csv_number(s.number("cpu_seconds_per_iteration")) << "," << csv_number(s.number("iterations_timed")) << "," << csv_number(s.number("mean_kept")) << ","
                 << csv_number(s.working_bytes()) << "," << csv_number(s.working_bytes() / (double(p.n) * p.dim)) << ","
                 << csv_number(s.number("peak_rss_bytes")) << "," << csv_number(s.number("device_bytes")) << "\n";
         }
@@ -268,7 +270,7 @@ std::string summary_markdown(const BenchReport& report) {
           "reset to the seed's points), then the optimizer is timed in segments ending at log-spaced iterations, "
           "each ending when the work is finished (the GPU synchronised), with every subset's quality measured between "
           "segments, outside the timing. A case stops at its iterations or after the segment that passes the time "
-          "budget. The headline is the worst subset's value of the case's measure (lfp: low-frequency power; "
+          "budget. CPU s: the process's user and system time over the same segments, all threads (other jobs' load inflates it less than wall time). The headline is the worst subset's value of the case's measure (lfp: low-frequency power; "
           "sw2_sqrt_m: sliced W2 to the target times sqrt(m); error_power: error tiles), lower is better. "
           "Peak RSS is the process's during the optimizer's phases (not the measures'); working = peak less what "
           "the process held before the optimizer was made. x sort floor (GPU): seconds per iteration without "

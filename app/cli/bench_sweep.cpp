@@ -135,6 +135,7 @@ void run_sweep_point(const SweepPoint& p, const std::string& backend, int thread
     const int min_iterations = quick ? 1 : 2;
     int timed = 0;
     const auto t0 = Clock::now();
+    const double c0 = process_cpu_seconds();
     double seconds = 0;
     while (timed < min_iterations || (seconds < min_seconds && timed < 64)) {
         optimizer->step(1);
@@ -142,10 +143,12 @@ void run_sweep_point(const SweepPoint& p, const std::string& backend, int thread
         ++timed;
         seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     }
+    const double cpu_seconds = process_cpu_seconds() - c0;
     const std::size_t peak = peak_resident_bytes();
     if (gpu_memory) device_memory_in_use(&device_peak);
 
     out << "sweep,seconds_per_iteration," << seconds / timed << "\n"
+        << "sweep,cpu_seconds_per_iteration," << cpu_seconds / timed << "\n"
         << "sweep,iterations_timed," << timed << "\n"
         << "sweep,mean_kept," << mean_kept << "\n"
         << "sweep,rss_before_bytes," << rss_before << "\n"
