@@ -24,6 +24,7 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 // each phase (after the quality measures have given their memory back) and read after it.
 class MemoryWatch {
 public:
+    explicit MemoryWatch(bool device) : device_(device) {}
     void start_phase() {
         release_free_memory();
         reset_peak_resident();
@@ -31,12 +32,13 @@ public:
     void end_phase() {
         peak_ = std::max(peak_, peak_resident_bytes());
         std::size_t used = 0;
-        if (device_memory_in_use(&used)) device_peak_ = std::max(device_peak_, used);
+        if (device_ && device_memory_in_use(&used)) device_peak_ = std::max(device_peak_, used);
     }
     std::size_t peak() const { return peak_; }
     std::size_t device_peak() const { return device_peak_; }
 
 private:
+    bool device_;  // watch device memory too (CUDA runs only: CPU runs must not start CUDA)
     std::size_t peak_ = 0, device_peak_ = 0;
 };
 
@@ -75,14 +77,15 @@ void run_case(const CaseRunOptions& opt, std::ostream& out) {
     Scene scene = resolve_case(c, opt.assets_dir, opt.quick, &source);
     scene.optimizer.backend = backend_from_string(opt.backend);
     scene.optimizer.threads = opt.threads;
-    const CaseQuality quality(scene, c.subsets, opt.quick);
+    const CaseQuality quality(scene, c.subsets, opt.quick, opt.backend == "cuda");
     const int total = scene.optimizer.iterations;
 
-    MemoryWatch memory;
+    const bool cuda = opt.backend == "cuda";
+    MemoryWatch memory(cuda);
+    std::size_t device_before = 0;
+    const bool gpu_memory = cuda && device_memory_in_use(&device_before);  // creates the context first
     release_free_memory();
     const std::size_t rss_before = resident_bytes();
-    std::size_t device_before = 0;
-    const bool gpu_memory = device_memory_in_use(&device_before);  // creates the context first
 
     // Set-up: construction and a short warm-up (first-use costs: module loading, page faults),
     // then back to the seed's initial points; the run that follows is the same as a fresh one.

@@ -37,8 +37,8 @@ SpectrumOptions lfp_options(std::size_t m) {
 
 }  // namespace
 
-CaseQuality::CaseQuality(const Scene& scene, const std::string& subsets, bool quick)
-    : scene_(scene), quick_(quick) {
+CaseQuality::CaseQuality(const Scene& scene, const std::string& subsets, bool quick, bool gpu_spectra)
+    : scene_(scene), quick_(quick), gpu_spectra_(gpu_spectra) {
     bool images = false;
     for (const SubsetSpec& spec : subset_specs(scene, subsets)) {
         Subset s;
@@ -90,7 +90,8 @@ std::vector<SubsetMeasure> CaseQuality::measure(const PointSet& points) const {
             add("sw2", sw2);
             add("sw2_sqrt_m", sw2 * std::sqrt(double(m)));
         } else if (kept.dim >= 2 && m >= 2) {
-            add("lfp", low_frequency_power(power_spectrum_on_best_device(kept, lfp_options(m))));
+            const SpectrumOptions so = lfp_options(m);
+            add("lfp", low_frequency_power(gpu_spectra_ ? power_spectrum_on_best_device(kept, so) : power_spectrum(kept, so)));
         }
         if (m >= 2 && kept.dim >= 1) {
             const NearestNeighbour nn = nearest_neighbour_distance(kept, torus);

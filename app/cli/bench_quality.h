@@ -22,8 +22,9 @@ struct SubsetMeasure {
 class CaseQuality {
 public:
     // `subsets`: "default" or "prefixes" (see BenchCase). `quick` takes fewer target samples and
-    // directions for sliced W2.
-    CaseQuality(const Scene& scene, const std::string& subsets, bool quick);
+    // directions for sliced W2. `gpu_spectra`: large sets' spectra on the GPU where one is (CUDA
+    // runs only: a CPU run must not start CUDA, whose memory would count as the run's).
+    CaseQuality(const Scene& scene, const std::string& subsets, bool quick, bool gpu_spectra);
     ~CaseQuality();
 
     std::vector<SubsetMeasure> measure(const PointSet& points) const;
@@ -42,6 +43,7 @@ private:
     };
     const Scene& scene_;
     bool quick_;
+    bool gpu_spectra_;
     bool tile_ = false;  // an error tile: error-image measures too
     std::vector<Subset> subsets_;
     std::string headline_;

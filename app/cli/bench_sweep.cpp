@@ -121,10 +121,11 @@ void run_sweep_point(const SweepPoint& p, const std::string& backend, int thread
     scene.optimizer.threads = threads;
     const double mean_kept = mean_kept_points(scene);
 
+    // Device memory is watched on CUDA runs only: a CPU run must not start CUDA.
+    std::size_t device_before = 0, device_peak = 0;
+    const bool gpu_memory = backend == "cuda" && device_memory_in_use(&device_before);
     release_free_memory();
     const std::size_t rss_before = resident_bytes();
-    std::size_t device_before = 0, device_peak = 0;
-    const bool gpu_memory = device_memory_in_use(&device_before);
     reset_peak_resident();
 
     std::unique_ptr<Optimizer> optimizer = make_optimizer(scene);
