@@ -6,6 +6,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/scene_options.h"
 #include "core/analysis/analysis_files.h"
+#include "core/analysis/error_tile_files.h"
 #include "core/analysis/scene_loss.h"
 #include "core/analysis/subset_analysis.h"
 #include "core/error.h"
@@ -104,6 +105,23 @@ std::vector<std::string> scene_notes(const Scene& scene, const std::vector<Point
     return {line};
 }
 
+// Pixel scenes: the error images of random integrands rendered with the tile (docs/analysis.md).
+void analyze_error_tile(const AnalyzeOptions& opt, const Scene& scene, const std::vector<PointSet>& realisations,
+                        const ToneMapOptions& tone, const std::string& extension) {
+    ErrorTileOptions options;
+    options.integrands = opt.integrands;
+    std::vector<ErrorTileQuality> tiles;
+    for (const PointSet& points : realisations) tiles.push_back(error_tile_quality(scene, points, options));
+    const ErrorTileQuality q = average_error_tiles(tiles);
+    write_error_tile_files(opt.output_dir, q, realisations.size(), options.low_frequency_cutoff, tone, extension);
+    if (!opt.quiet)
+        std::fprintf(stderr,
+                     "error tile: low-frequency error power %.4g of white noise (gaussian %.4g, heaviside %.4g), "
+                     "DC %.3g, perceived RMS %.4g\n",
+                     q.low_frequency_power, q.gaussian.low_frequency_power, q.heaviside.low_frequency_power,
+                     q.dc_power, q.perceived_rms);
+}
+
 void analyze(const AnalyzeOptions& opt) {
     const bool standalone = opt.scene.scene_path.empty() && opt.scene.preset.empty();
     const Scene scene = standalone ? standalone_scene(read_points(opt.point_files.front()))
@@ -138,6 +156,8 @@ void analyze(const AnalyzeOptions& opt) {
                               std::to_string(realisations.size()) + " realisation(s) of " +
                               std::to_string(scene.points.count) + " points";
     write_summary(opt.output_dir, rows, title, scene_notes(scene, realisations, settings));
+    if (scene.points.coordinate == ClassCoordinate::Pixel)
+        analyze_error_tile(opt, scene, realisations, tone, extension);
     if (!opt.no_progressive && subset_target_is_uniform(scene, SubsetSpec::all()))
         write_progressive_csv(opt.output_dir, progressive_error(realisations, settings.integration));
     if (!opt.quiet)

@@ -1,5 +1,6 @@
 #include "core/analysis/integrands.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/philox.h"
@@ -38,13 +39,22 @@ double GaussianIntegrand::operator()(const double* x) const {
     return std::exp(-r2 / (2 * sigma * sigma));
 }
 
-double GaussianIntegrand::integral() const {
-    // Separable: each coordinate contributes the integral of a 1D Gaussian over [0, 1].
-    const double scale = sigma * std::sqrt(2.0);
+namespace {
+// Separable: each coordinate contributes the integral of a 1D Gaussian of deviation s over [0, 1].
+double gaussian_box_integral(const std::vector<double>& centre, double s) {
+    const double scale = s * std::sqrt(2.0);
     double product = 1;
-    for (double c : centre)
-        product *= sigma * std::sqrt(kPi / 2) * (std::erf((1 - c) / scale) + std::erf(c / scale));
+    for (double c : centre) product *= s * std::sqrt(kPi / 2) * (std::erf((1 - c) / scale) + std::erf(c / scale));
     return product;
+}
+}  // namespace
+
+double GaussianIntegrand::integral() const { return gaussian_box_integral(centre, sigma); }
+
+double GaussianIntegrand::variance() const {
+    // f^2 is the Gaussian of deviation sigma / sqrt(2) about the same centre.
+    const double mean = integral();
+    return std::max(0.0, gaussian_box_integral(centre, sigma / std::sqrt(2.0)) - mean * mean);
 }
 
 GaussianIntegrand GaussianIntegrand::draw(int dim, std::uint64_t seed, std::uint64_t index) {
@@ -66,6 +76,11 @@ double HeavisideIntegrand::integral() const {
     double threshold = 0;
     for (std::size_t k = 0; k < point.size(); ++k) threshold += point[k] * normal[k];
     return 1 - ProjectedUniformCube(normal.data(), static_cast<int>(normal.size())).cdf(threshold);
+}
+
+double HeavisideIntegrand::variance() const {
+    const double mean = integral();
+    return mean * (1 - mean);
 }
 
 HeavisideIntegrand HeavisideIntegrand::draw(int dim, std::uint64_t seed, std::uint64_t index) {

@@ -12,6 +12,7 @@ struct GaussianIntegrand {
 
     double operator()(const double* x) const;
     double integral() const;
+    double variance() const;  // of f(X), X uniform in the cube: the integral of f^2 minus the square
     static GaussianIntegrand draw(int dim, std::uint64_t seed, std::uint64_t index);
 };
 
@@ -20,6 +21,7 @@ struct HeavisideIntegrand {
 
     double operator()(const double* x) const;
     double integral() const;
+    double variance() const;  // I (1 - I): f is 0 or 1
     static HeavisideIntegrand draw(int dim, std::uint64_t seed, std::uint64_t index);
 };
 
