@@ -67,6 +67,8 @@ Image read_netpbm(const std::string& path) {
 struct OiioModule {
     bool (*read)(const char*, Image*, std::string*) = nullptr;
     bool (*write_8bit)(const char*, int, int, int, const unsigned char*, std::string*) = nullptr;
+    bool (*write_float)(const char*, int, int, int, const float*, const std::vector<std::string>*,
+                        std::string*) = nullptr;
     std::string error;
 };
 
@@ -76,7 +78,9 @@ const OiioModule& oiio_module() {
         void* handle = load_module("libfsot_image_oiio.so", FSOT_OIIO_MODULE, &m.error);
         m.read = reinterpret_cast<decltype(m.read)>(module_symbol(handle, "fsot_oiio_read"));
         m.write_8bit = reinterpret_cast<decltype(m.write_8bit)>(module_symbol(handle, "fsot_oiio_write_8bit"));
-        if (handle && (!m.read || !m.write_8bit)) m.error = "libfsot_image_oiio.so lacks its entry points";
+        m.write_float = reinterpret_cast<decltype(m.write_float)>(module_symbol(handle, "fsot_oiio_write_float"));
+        if (handle && (!m.read || !m.write_8bit || !m.write_float))
+            m.error = "libfsot_image_oiio.so lacks its entry points";
         return m;
     }();
     return module;
@@ -130,6 +134,36 @@ void write_image_8bit(const std::string& path, int width, int height, int channe
     }
 #else
     throw Error("cannot write '" + path + "': this build has no OpenImageIO (use .pgm or .ppm)");
+#endif
+}
+
+void write_image_float(const std::string& path, int width, int height, int channels,
+                       const std::vector<float>& pixels, const std::vector<std::string>& channel_names) {
+    if (pixels.size() != std::size_t(width) * height * channels || channel_names.size() != std::size_t(channels))
+        throw Error("cannot write image '" + path + "': pixel or channel-name count does not match the size");
+#ifdef FSOT_HAVE_OIIO
+    const OiioModule& oiio = oiio_module();
+    if (!oiio.write_float) throw Error("cannot write image '" + path + "': " + oiio.error);
+    std::string tmp_path = path.substr(0, path.find_last_of('.')) + ".partial" + path.substr(path.find_last_of('.'));
+    std::string error;
+    if (!oiio.write_float(tmp_path.c_str(), width, height, channels, pixels.data(), &channel_names, &error)) {
+        std::remove(tmp_path.c_str());
+        throw Error("cannot write image '" + path + "': " + error);
+    }
+    if (std::rename(tmp_path.c_str(), path.c_str()) != 0) {
+        std::remove(tmp_path.c_str());
+        throw Error("cannot write image '" + path + "' (rename failed)");
+    }
+#else
+    throw Error("cannot write '" + path + "': this build has no OpenImageIO");
+#endif
+}
+
+bool float_images_supported() {
+#ifdef FSOT_HAVE_OIIO
+    return true;
+#else
+    return false;
 #endif
 }
 

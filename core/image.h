@@ -21,4 +21,11 @@ Image read_image(const std::string& path);
 void write_image_8bit(const std::string& path, int width, int height, int channels,
                       const std::vector<unsigned char>& pixels);
 
+// Writes a float32 image with named channels (EXR through OpenImageIO), atomically. Throws an
+// Error naming the file when the build has no OpenImageIO or the write fails.
+void write_image_float(const std::string& path, int width, int height, int channels,
+                       const std::vector<float>& pixels, const std::vector<std::string>& channel_names);
+// True when this build writes float images (it has OpenImageIO).
+bool float_images_supported();
+
 }  // namespace fsot

@@ -10,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/tile_export.h"
 
 namespace fsot {
 namespace {
@@ -238,6 +239,13 @@ void write_points(const std::string& path, const PointSet& points, const Scene& 
 }
 
 PointSet read_points(const std::string& path, int dim) {
+    if (extension(path) == "tile") {  // an error tile's raw binary (core/tile_export.h)
+        PointSet p = read_tile_binary(path).points;
+        if (dim > 0 && p.dim != dim)
+            throw Error(path + ": the tile has dimension " + std::to_string(p.dim) + ", the scene has " +
+                        std::to_string(dim));
+        return p;
+    }
     PointFormat f = point_format_from_path(path);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error("cannot read point file '" + path + "'");

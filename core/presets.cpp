@@ -1,6 +1,7 @@
 #include "core/presets.h"
 
 #include "core/error.h"
+#include "core/error_tile_presets.h"
 
 namespace fsot {
 namespace {
@@ -76,10 +77,16 @@ const std::vector<Entry>& registry() {
 std::vector<Preset> list_presets() {
     std::vector<Preset> out;
     for (const auto& e : registry()) out.push_back(e.info);
+    for (const auto& p : error_tile_presets()) out.push_back(p);
     return out;
 }
 
 Scene make_preset(const std::string& name) {
+    if (is_error_tile_preset(name)) {
+        Scene s = make_error_tile_preset(name);
+        s.validate();
+        return s;
+    }
     for (const auto& e : registry())
         if (e.info.name == name) {
             Scene s = e.make();
@@ -87,7 +94,7 @@ Scene make_preset(const std::string& name) {
             return s;
         }
     std::string known;
-    for (const auto& e : registry()) known += (known.empty() ? "" : ", ") + e.info.name;
+    for (const auto& p : list_presets()) known += (known.empty() ? "" : ", ") + p.name;
     throw Error("unknown preset '" + name + "' (known: " + known + ")");
 }
 

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/point_io.h"
+#include "core/tile_export.h"
 
 namespace fsot::cli {
 namespace {
@@ -55,7 +56,10 @@ private:
 
 void run(const RunOptions& opt) {
     Scene scene = opt.scene.resolve();
-    point_format_from_path(opt.output);  // fail on a bad extension before the work, not after
+    // fail on a bad extension (or a tile format the scene cannot have) before the work, not after
+    const bool tile_output = tile_format_from_path(opt.output).has_value();
+    if (tile_output) check_tile_output(opt.output, scene);
+    else point_format_from_path(opt.output);
     std::string notice;
     auto optimizer = make_optimizer(scene, &notice);
     if (!opt.quiet) std::fprintf(stderr, "%s\n", notice.c_str());
@@ -78,7 +82,8 @@ void run(const RunOptions& opt) {
         if (log.enabled()) log.add(static_cast<std::uint64_t>(done), seconds, optimizer->points());
     }
     bar.finish();
-    write_points(opt.output, optimizer->points(), scene);
+    if (tile_output) write_tile(opt.output, optimizer->points(), scene);
+    else write_points(opt.output, optimizer->points(), scene);
     log.write();
     if (!opt.quiet)
         std::fprintf(stderr, "%s: %zu points, %d iterations x %d projections in %.3f s (%s) -> %s\n",
@@ -92,7 +97,7 @@ void add_run_command(CLI::App& app) {
     auto opt = std::make_shared<RunOptions>();
     auto* cmd = app.add_subcommand("run", "Optimise a point set for a scene (default: the built-in default scene)");
     opt->scene.add_to(*cmd);
-    cmd->add_option("-o,--output", opt->output, "Point file to write (.txt, .csv, .npy, .bin)");
+    cmd->add_option("-o,--output", opt->output, "Point file to write (.txt, .csv, .npy, .bin; error tiles also .h, .tile, .exr)");
     cmd->add_option("--init", opt->init, "Start from this point file instead of white noise");
     cmd->add_option("--log", opt->log, "Write the loss against iterations and time to this CSV");
     cmd->add_option("--log-every", opt->log_every, "Iterations between loss rows (default: 32 rows)")->check(CLI::PositiveNumber);

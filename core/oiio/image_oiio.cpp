@@ -52,4 +52,24 @@ __attribute__((visibility("default"))) bool fsot_oiio_write_8bit(const char* pat
     return true;
 }
 
+// Writes float32 pixels with the given channel names; false with `error` set.
+__attribute__((visibility("default"))) bool fsot_oiio_write_float(const char* path, int width, int height,
+                                                                  int channels, const float* pixels,
+                                                                  const std::vector<std::string>* names,
+                                                                  std::string* error) {
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) {
+        *error = OIIO::geterror();
+        return false;
+    }
+    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::FLOAT);
+    spec.channelnames = *names;
+    spec.alpha_channel = -1;  // a fourth dimension is data, not coverage
+    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels) || !out->close()) {
+        *error = out->geterror();
+        return false;
+    }
+    return true;
+}
+
 }  // extern "C"
