@@ -11,6 +11,21 @@ std::size_t ClassMembers::kept_entries(double z) const {
     return static_cast<std::size_t>(it - weight.begin());
 }
 
+double pixel_offset_factor(const std::vector<double>& weight, int tile, OffsetScale scale) {
+    // Over z ~ U[0,1) a pixel's kept set holds k(z) = #{w_j > z} pixels. A point is kept with
+    // probability W / T^2 per projection (W = sum w_j); for kept_fraction its scale m / n =
+    // k / T^2 then has mean E[k | kept] / T^2 = int k^2 / (T^2 int k) = sum_j (2 j - 1) w_j / (W T^2)
+    // (j from 1, weights decreasing).
+    double W = 0, square = 0;
+    for (std::size_t j = 0; j < weight.size(); ++j) {
+        W += weight[j];
+        square += double(2 * j + 1) * weight[j];
+    }
+    const double T2 = double(tile) * tile;
+    const double rho = scale == OffsetScale::Unit ? W / T2 : (W / T2) * (square / W) / T2;
+    return 1 / rho;
+}
+
 ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec) {
     ClassMembers m;
     const ClassFunction& f = spec.function;
@@ -40,6 +55,7 @@ ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec) {
         }
         m.dx = std::move(dx);
         m.dy = std::move(dy);
+        m.offset_factor = pixel_offset_factor(m.weight, T, scene.optimizer.offset_scale);
         return m;
     }
     const std::size_t n = scene.points.count;

@@ -22,7 +22,15 @@ struct ClassMembers {
     std::size_t kept_entries(double z) const;
     // Instances a class draws from: T * T pixels, or 1.
     std::uint32_t instances = 1;
+    // Multiplies the class's offsets (docs/algorithm.md "Pixel-coordinate scenes"): 1 for index
+    // classes; for pixel classes 1 / rho, with rho the expected offset scale a point receives
+    // per iteration (W / T^2 for unit, W E[k | kept] / T^4 for kept_fraction), so that a step
+    // of d carries a point about all the way to its bins whatever the tile and kernel.
+    double offset_factor = 1;
 };
+
+// 1 / rho above for a pixel class of `weight` (decreasing) on a T x T tile.
+double pixel_offset_factor(const std::vector<double>& weight, int tile, OffsetScale scale);
 
 ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec);
 

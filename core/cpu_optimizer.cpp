@@ -175,7 +175,8 @@ private:
         sort_projected(s.projected, s.buffer, s.counts);
 
         target_bins(c, m, s);
-        const double scale = o.offset_scale == OffsetScale::KeptFraction ? double(m) / double(points_.size()) : 1.0;
+        const double scale = projection_offset_scale(o.offset_scale == OffsetScale::Unit, m, points_.size(),
+                                                     members_[c.class_index].offset_factor);
         for (std::size_t r = 0; r < m; ++r) {
             const std::uint32_t i = s.projected[r].index;
             const double delta = rank_offset(s.bins[r], s.projected[r].p, scale);

@@ -1,8 +1,5 @@
 #include "core/error_tile_presets.h"
 
-#include <cmath>
-
-#include "core/class_members.h"
 #include "core/error.h"
 
 namespace fsot {
@@ -14,9 +11,9 @@ namespace {
 constexpr double kReconstructionSigma = 0.5;
 constexpr double kPerceptualSigma = 1.5;
 
-// A run takes this fraction of the full step (pixel_scene_full_step): small enough that the
-// noise of single-pixel subclasses averages out over the ~K W / T^2 projections a point is in
-// per iteration (measured in docs/algorithm.md).
+// Pixel classes' offsets are normalised so that a step of d would carry a point about all the way
+// to its bins each iteration (ClassMembers::offset_factor); the presets take this fraction of it,
+// small enough that the noise of the small subclasses averages out (docs/algorithm.md).
 constexpr double kStepFraction = 1.0 / 16;
 
 struct Variant {
@@ -54,12 +51,6 @@ ClassFunction kernel_function(const std::string& kernel) {
     return ClassFunction::pixel_gaussian_perceptual(kReconstructionSigma, kPerceptualSigma);
 }
 
-// A learning rate needs no more digits, and the scene files stay readable.
-double two_digits(double v) {
-    const double unit = std::pow(10.0, std::floor(std::log10(v)) - 1);
-    return std::round(v / unit) * unit;
-}
-
 Scene make_variant(const Variant& v) {
     Scene s;
     s.name = variant_name(v);
@@ -81,33 +72,11 @@ Scene make_variant(const Variant& v) {
     o.offset_scale = OffsetScale::KeptFraction;
     o.projections = v.tile * v.tile / 2;  // each pixel's class is drawn every other iteration
     o.iterations = 6000;
-    o.step_size = two_digits(kStepFraction * pixel_scene_full_step(s));
+    o.step_size = kStepFraction * v.dim;
     return s;
 }
 
 }  // namespace
-
-double pixel_scene_full_step(const Scene& scene) {
-    const ClassSpec* spec = nullptr;
-    for (const ClassSpec& c : scene.classes)
-        if (is_pixel_kernel(c.function.kind)) spec = &c;
-    if (scene.points.coordinate != ClassCoordinate::Pixel || !spec)
-        throw Error("full step: the scene has no pixel-kernel class");
-    // Over z ~ U[0,1) the kept set of a pixel has k(z) = #{w_j > z} pixels; a point is kept with
-    // probability W / T^2 per projection, and then its set has E[k] = int k^2 / int k =
-    // sum_j (2 j - 1) w_j / W (weights sorted in decreasing order). Its mean offset per
-    // iteration is about (W / T^2) (E[k] / T^2) (b - x) / d.
-    const ClassMembers kernel = build_class_members(scene, *spec);
-    double W = 0, square = 0;
-    for (std::size_t j = 0; j < kernel.weight.size(); ++j) {
-        W += kernel.weight[j];
-        square += double(2 * j + 1) * kernel.weight[j];
-    }
-    const double T2 = double(scene.points.tile) * scene.points.tile;
-    const double kept = square / W;
-    if (scene.optimizer.offset_scale == OffsetScale::Unit) return scene.domain.dim * T2 / W;
-    return scene.domain.dim * T2 * T2 / (W * kept);
-}
 
 std::vector<Preset> error_tile_presets() {
     return {{"error-tile-64", "paper Fig. 16: blue-noise error tile, 64 x 64 pixels, 1 spp, 2D (variants: docs)"},

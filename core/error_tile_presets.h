@@ -19,9 +19,4 @@ std::vector<std::string> error_tile_variants();  // every name make_error_tile_p
 bool is_error_tile_preset(const std::string& name);
 Scene make_error_tile_preset(const std::string& name);  // throws an Error for unknown names
 
-// The step at which the mean offset of a kept_fraction pixel scene would carry a point all the
-// way to its bin means: d T^4 / (W E[k | the point is kept]), with W the kernel's weight sum and
-// k the number of pixels in a kept set (docs/algorithm.md "Pixel-coordinate scenes").
-double pixel_scene_full_step(const Scene& scene);
-
 }  // namespace fsot

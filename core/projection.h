@@ -158,8 +158,14 @@ FSOT_HOST_DEVICE inline void uniform_bins(const ProjectedUniformCube& cube, int 
     for (int j = t.first + 1; j < t.last - 1; ++j) bins[j] = {t.base + (j + 0.5) * t.width, t.gamma};
 }
 
+// The scale of a projection's offsets: m/n for kept_fraction, 1 for unit, times the class's
+// offset factor (1 for index classes; ClassMembers::offset_factor).
+FSOT_HOST_DEVICE inline double projection_offset_scale(bool unit, std::size_t m, std::size_t n, double factor) {
+    return (unit ? 1.0 : double(m) / double(n)) * factor;
+}
+
 // The offset of the point of rank j along theta: gamma_j (b_j - p_(j)) times the scale
-// (m/n for kept_fraction, 1 for unit).
+// (projection_offset_scale).
 FSOT_HOST_DEVICE inline double rank_offset(const TargetBin& bin, double p, double scale) {
     return bin.gamma * (bin.mean - p) * scale;
 }

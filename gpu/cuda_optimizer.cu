@@ -189,6 +189,7 @@ private:
             c.weight = b.weight.data();
             c.entries = static_cast<std::uint32_t>(m.weight.size());
             c.pixel = m.pixel ? 1 : 0;
+            c.offset_factor = m.offset_factor;
             if (m.pixel) {
                 b.dx.upload(m.dx, s);
                 b.dy.upload(m.dy, s);

@@ -68,8 +68,8 @@ __device__ __forceinline__ void accumulate(const Params& p, const Plan& plan, st
     }
 }
 
-__device__ __forceinline__ double offset_scale(const Params& p, std::uint32_t m) {
-    return p.unit_scale ? 1.0 : double(m) / double(p.n);
+__device__ __forceinline__ double offset_scale(const Params& p, const DeviceClass& c, std::uint32_t m) {
+    return projection_offset_scale(p.unit_scale != 0, m, static_cast<std::size_t>(p.n), c.offset_factor);
 }
 
 __device__ __forceinline__ int tier_of(std::uint32_t size) {
@@ -217,7 +217,7 @@ __global__ void __launch_bounds__(THREADS, 1) block_tier_kernel(Params p, int ti
     Sort(temp).Sort(keys, vals);
 
     if (r0 >= m) return;
-    const double scale = offset_scale(p, m);
+    const double scale = offset_scale(p, c, m);
     if (N == 0) {
         const ProjectedUniformCube cube(plan.choice.theta, p.dim);
 #pragma unroll
@@ -341,7 +341,7 @@ __global__ void __launch_bounds__(kLargeThreads) large_offsets_kernel(Params p, 
     const DeviceClass& c = p.cls[plan.choice.class_index];
     const std::uint32_t m = plan.m, N = plan.samples;
     const std::size_t base = static_cast<std::size_t>(k - k0) * p.stride;
-    const double scale = offset_scale(p, m);
+    const double scale = offset_scale(p, c, m);
     for (std::uint32_t r0 = (blockIdx.x * kLargeThreads + threadIdx.x) * kLargeItems; r0 < m;
          r0 += gridDim.x * kLargeSpan) {
         if (N == 0) {

@@ -27,6 +27,7 @@ struct DeviceClass {
     TargetSampler target;                   // sampled targets
     double* pool = nullptr;                 // this iteration's target samples, pool_size x dim
     std::uint32_t pool_size = 0;            // c times the largest kept set (as the CPU's pool)
+    double offset_factor = 1;               // ClassMembers::offset_factor
 };
 
 // Which kernel sorts a projection: the block tiers by capacity, then the segmented device sort.

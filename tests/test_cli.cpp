@@ -87,3 +87,20 @@ TEST_CASE("fsot run --log writes a decreasing loss against time") {
     std::remove((out + ".csv").c_str());
     std::remove((out + ".txt").c_str());
 }
+
+TEST_CASE("fsot run writes error tiles for renderers; analyze measures them; other scenes are refused") {
+    const std::string base = "/tmp/fsot_cli_tile_" + std::to_string(::getpid());
+    Result r = run_cli("run --preset error-tile-64 --iterations 4 --projections 64 -o " + base + ".tile");
+    REQUIRE(r.status == 0);
+    r = run_cli("analyze " + base + ".tile --preset error-tile-64 --integrands 16 --no-progressive --image none -o " +
+                base + "_an");
+    REQUIRE(r.status == 0);
+    CHECK(r.err.find("error tile: low-frequency error power") != std::string::npos);
+    CHECK(exists(base + "_an/error_tile.csv"));
+    CHECK(exists(base + "_an/error_radial.csv"));
+    r = run_cli("run --preset two-class --iterations 1 -o " + base + ".h");
+    CHECK(r.status == 1);
+    CHECK(r.err == "fsot: error: " + base + ".h: only pixel-coordinate scenes (error tiles) can be written as .h; use .txt, .csv, .npy or .bin\n");
+    CHECK(!exists(base + ".h"));
+    std::system(("rm -rf " + base + ".tile " + base + "_an").c_str());
+}

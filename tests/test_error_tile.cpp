@@ -11,6 +11,7 @@
 
 #include "core/analysis/error_tile.h"
 #include "core/analysis/image_spectrum.h"
+#include "core/class_members.h"
 #include "core/error.h"
 #include "core/error_tile_presets.h"
 #include "core/image.h"
@@ -33,7 +34,6 @@ Scene small_tile(int tile, Boundary boundary, int spp = 1, int dim = 2) {
     s.points.spp = spp;
     s.points.count = std::size_t(tile) * tile * spp;
     s.optimizer.projections = tile * tile / 2;
-    s.optimizer.step_size = pixel_scene_full_step(s) / 16;
     s.optimizer.threads = 1;
     s.validate();
     return s;
@@ -132,13 +132,15 @@ TEST_CASE("error-tile presets: every variant is a valid scene; the assets are th
     }
 }
 
-TEST_CASE("error-tile presets: the full step is the closed form of the kernel") {
-    // A 3 x 3 box kernel has W = 9 pixels and every kept set is those 9: E[k] = 9.
-    Scene s = make_preset("error-tile-64-4spp-box");
-    s.classes[0].function = ClassFunction::pixel_box(1);
-    CHECK(pixel_scene_full_step(s) == Approx(2.0 * std::pow(64.0, 4) / (9 * 9)));
-    s.optimizer.offset_scale = OffsetScale::Unit;
-    CHECK(pixel_scene_full_step(s) == Approx(2.0 * 64 * 64 / 9));
+TEST_CASE("pixel classes: the offset factor is the closed form of the kernel") {
+    // A 3 x 3 box kernel: W = 9 pixels, every kept set holds those 9, a point is kept with
+    // probability 9 / T^2 and then has m / n = 9 / T^2.
+    const std::vector<double> box(9, 1.0);
+    CHECK(pixel_offset_factor(box, 64, OffsetScale::Unit) == Approx(64.0 * 64 / 9));
+    CHECK(pixel_offset_factor(box, 64, OffsetScale::KeptFraction) == Approx(std::pow(64.0, 4) / 81));
+    // Weights 1 and 0.5: k = 1 on (0.5, 1), 2 on (0, 0.5); E[k | kept] = (1 * 0.5 + 4 * 0.5) / 1.5.
+    const std::vector<double> two = {1.0, 0.5};
+    CHECK(pixel_offset_factor(two, 8, OffsetScale::KeptFraction) == Approx(std::pow(8.0, 4) / (1.5 * (2.5 / 1.5))));
 }
 
 TEST_CASE("tile exports: .tile and .h hold the points bit for bit, .exr as float32") {
@@ -155,7 +157,7 @@ TEST_CASE("tile exports: .tile and .h hold the points bit for bit, .exr as float
     CHECK(read_points(bin, 3).coords == p.coords);
     std::remove(bin.c_str());
 
-    const std::string header = temp_path("8x8-tile.h");
+    const std::string header = "/tmp/8x8-tile-" + std::to_string(::getpid()) + ".h";
     write_tile(header, p, s);
     std::ifstream in(header);
     std::stringstream text;

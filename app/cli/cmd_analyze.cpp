@@ -22,6 +22,7 @@ struct AnalyzeOptions {
     std::string output_dir, tone = "log", image, device = "auto";
     int radius = 0, directions = 256, integrands = 256;
     bool keep_dc = false, no_progressive = false, quiet = false;
+    bool integrands_given = false;  // else error tiles take ErrorTileOptions' default
 };
 
 // Without --scene or --preset, a point file stands alone: one uniform class over all its points.
@@ -109,7 +110,7 @@ std::vector<std::string> scene_notes(const Scene& scene, const std::vector<Point
 void analyze_error_tile(const AnalyzeOptions& opt, const Scene& scene, const std::vector<PointSet>& realisations,
                         const ToneMapOptions& tone, const std::string& extension) {
     ErrorTileOptions options;
-    options.integrands = opt.integrands;
+    if (opt.integrands_given) options.integrands = opt.integrands;
     std::vector<ErrorTileQuality> tiles;
     for (const PointSet& points : realisations) tiles.push_back(error_tile_quality(scene, points, options));
     const ErrorTileQuality q = average_error_tiles(tiles);
@@ -185,10 +186,14 @@ void add_analyze_command(CLI::App& app) {
     cmd->add_option("--tone", opt->tone, "Spectrum image tone map: log or sqrt");
     cmd->add_option("--image", opt->image, "Spectrum image format: png, pgm or none (default png when available)");
     cmd->add_option("--directions", opt->directions, "Directions of the sliced Wasserstein distance");
-    cmd->add_option("--integrands", opt->integrands, "Random integrands per family for integration error");
+    auto* integrands = cmd->add_option("--integrands", opt->integrands,
+                                       "Random integrands per family (integration error: 256; error tiles: 1024)");
     cmd->add_flag("--no-progressive", opt->no_progressive, "Skip progressive_error.csv");
     cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing but errors");
-    cmd->callback([opt] { analyze(*opt); });
+    cmd->callback([opt, integrands] {
+        opt->integrands_given = integrands->count() > 0;
+        analyze(*opt);
+    });
 }
 
 }  // namespace fsot::cli

@@ -9,6 +9,11 @@
 #if FSOT_HAVE_CUDA_GL
 #include "gpu/device_positions.h"
 #include "gpu/gl_interop.h"
+#else
+namespace fsot {
+// Builds without CUDA-OpenGL interop never make one; the unique_ptr needs a complete type.
+class GlBufferInterop {};
+}  // namespace fsot
 #endif
 
 namespace fsot::studio {

@@ -35,9 +35,24 @@ struct FamilySums {
     int count = 0;
 };
 
+// |W(k)|^2 of the scene's pixel kernel normalised to sum 1, T x T in FFT order: by Parseval the
+// perceived error's mean square is sum_k |W(k)|^2 P(k) / T^2 for the error periodogram P.
+std::vector<double> kernel_response(const ClassMembers& kernel, int T) {
+    double total = 0;
+    for (double w : kernel.weight) total += w;
+    std::vector<double> image(std::size_t(T) * T, 0.0);
+    for (std::size_t k = 0; k < kernel.weight.size(); ++k) {
+        const int x = (kernel.dx[k] % T + T) % T, y = (kernel.dy[k] % T + T) % T;
+        image[std::size_t(y) * T + x] += kernel.weight[k] / total;
+    }
+    std::vector<double> response = image_periodogram(image, T);  // |W|^2 / T^2
+    for (double& v : response) v *= double(T) * T;
+    return response;
+}
+
 template <class Integrand>
-void add_integrand(const Scene& scene, const PointSet& points, const Integrand& f, double kernel_square_sum,
-                   FamilySums& sums) {
+void add_integrand(const Scene& scene, const PointSet& points, const Integrand& f,
+                   const std::vector<double>& response, double kernel_square_sum, FamilySums& sums) {
     const double variance = f.variance() / scene.points.spp;  // of a white-noise pixel estimate
     if (!(variance > 1e-12)) return;                           // (nearly) constant on the cube
     const int T = scene.points.tile;
@@ -45,10 +60,12 @@ void add_integrand(const Scene& scene, const PointSet& points, const Integrand& 
         pixel_error_image(scene, points, [&](const double* x) { return f(x); }, f.integral());
     const std::vector<double> power = image_periodogram(e, T);
     if (sums.spectrum.empty()) sums.spectrum.assign(power.size(), 0.0);
-    for (std::size_t k = 0; k < power.size(); ++k) sums.spectrum[k] += power[k] / variance;
-    double square = 0;
-    for (double v : perceived_error_image(scene, e)) square += v * v;
-    sums.perceived_ratio += square / double(e.size()) / (variance * kernel_square_sum);
+    double perceived = 0;
+    for (std::size_t k = 0; k < power.size(); ++k) {
+        sums.spectrum[k] += power[k] / variance;
+        perceived += response[k] * power[k];
+    }
+    sums.perceived_ratio += perceived / (double(T) * T) / (variance * kernel_square_sum);
     ++sums.count;
 }
 
@@ -81,16 +98,17 @@ std::vector<double> perceived_error_image(const Scene& scene, const std::vector<
     const int T = scene.points.tile;
     double total = 0;
     for (double w : kernel.weight) total += w;
+    std::vector<int> wrap(3 * std::size_t(T));  // wrap[v + T] = v mod T for v in [-T, 2T)
+    for (int v = -T; v < 2 * T; ++v) wrap[v + T] = (v % T + T) % T;
     std::vector<double> out(error.size(), 0.0);
-    for (int y = 0; y < T; ++y)
-        for (int x = 0; x < T; ++x) {
-            double sum = 0;
-            for (std::size_t k = 0; k < kernel.weight.size(); ++k) {
-                const int qx = ((x + kernel.dx[k]) % T + T) % T, qy = ((y + kernel.dy[k]) % T + T) % T;
-                sum += kernel.weight[k] * error[std::size_t(qy) * T + qx];
-            }
-            out[std::size_t(y) * T + x] = sum / total;
+    for (std::size_t k = 0; k < kernel.weight.size(); ++k) {
+        const double w = kernel.weight[k] / total;
+        for (int y = 0; y < T; ++y) {
+            const double* row = error.data() + std::size_t(wrap[y + kernel.dy[k] + T]) * T;
+            double* o = out.data() + std::size_t(y) * T;
+            for (int x = 0; x < T; ++x) o[x] += w * row[wrap[x + kernel.dx[k] + T]];
         }
+    }
     return out;
 }
 
@@ -127,12 +145,14 @@ ErrorTileQuality error_tile_quality(const Scene& scene, const PointSet& points, 
     double total = 0, square = 0;
     for (double w : kernel.weight) total += w;
     for (double w : kernel.weight) square += (w / total) * (w / total);
+    const int T = scene.points.tile;
+    const std::vector<double> response = kernel_response(kernel, T);
     FamilySums gaussian, heaviside;
     for (int j = 0; j < options.integrands; ++j) {
-        add_integrand(scene, points, GaussianIntegrand::draw(points.dim, options.seed, j), square, gaussian);
-        add_integrand(scene, points, HeavisideIntegrand::draw(points.dim, options.seed, j), square, heaviside);
+        add_integrand(scene, points, GaussianIntegrand::draw(points.dim, options.seed, j), response, square, gaussian);
+        add_integrand(scene, points, HeavisideIntegrand::draw(points.dim, options.seed, j), response, square,
+                      heaviside);
     }
-    const int T = scene.points.tile;
     const double cutoff = options.low_frequency_cutoff * T;
     ErrorTileQuality q;
     q.tile = T;

@@ -23,7 +23,7 @@ namespace fsot {
 //     to sum 1, applied toroidally: the combined reconstruction and perceptual filter of
 //     eq. 9-11) over its white-noise expectation sqrt(Var f / spp * sum w^2).
 struct ErrorTileOptions {
-    int integrands = 256;                 // per family
+    int integrands = 1024;                // per family (256 leave a few per cent of noise)
     std::uint64_t seed = 20220;           // the integrands of integration_error()
     double low_frequency_cutoff = 0.125;  // band 0 < |k| < cutoff * T
 };
