@@ -1,10 +1,14 @@
 #include "core/tile_export.h"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <vector>
 
@@ -107,11 +111,19 @@ std::vector<std::string> exr_channel_names(int dim) {
     return names;
 }
 
-void write_exr(const std::string& path, const PointSet& p, const Scene& s) {
+void write_exr(std::ostream& out, const PointSet& p, const Scene& s) {
     const int T = s.points.tile, spp = s.points.spp;
     // Pixel (i * spp + s, j) of the texture is sample s of tile pixel (i, j): the point order.
     std::vector<float> pixels(p.coords.begin(), p.coords.end());
-    write_image_float(path, T * spp, T, p.dim, pixels, exr_channel_names(p.dim));
+    static std::atomic<int> counter{0};
+    const std::string temp = (std::filesystem::temp_directory_path() /
+                              ("fsot_tile_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".exr"))
+                                 .string();
+    write_image_float(temp, T * spp, T, p.dim, pixels, exr_channel_names(p.dim));
+    std::ifstream in(temp, std::ios::binary);
+    out << in.rdbuf();
+    in.close();
+    std::remove(temp.c_str());
 }
 
 }  // namespace
@@ -134,18 +146,21 @@ void check_tile_output(const std::string& path, const Scene& scene) {
         throw Error(path + ": this build has no OpenImageIO to write EXR (use .tile or .h)");
 }
 
+void write_tile_to(std::ostream& out, TileFormat format, const PointSet& points, const Scene& scene,
+                   const std::string& path) {
+    if (points.size() != scene.points.count) throw Error(path + ": the points do not match the scene's tile");
+    switch (format) {
+    case TileFormat::Header: write_header_file(out, points, scene, path); break;
+    case TileFormat::Binary: write_binary(out, points, scene); break;
+    case TileFormat::Exr: write_exr(out, points, scene); break;
+    }
+}
+
 void write_tile(const std::string& path, const PointSet& points, const Scene& scene) {
     check_tile_output(path, scene);
-    if (points.size() != scene.points.count) throw Error(path + ": the points do not match the scene's tile");
-    switch (*tile_format_from_path(path)) {
-    case TileFormat::Header:
-        write_file_atomically(path, [&](std::ostream& out) { write_header_file(out, points, scene, path); });
-        break;
-    case TileFormat::Binary:
-        write_file_atomically(path, [&](std::ostream& out) { write_binary(out, points, scene); }, true);
-        break;
-    case TileFormat::Exr: write_exr(path, points, scene); break;
-    }
+    const TileFormat format = *tile_format_from_path(path);
+    write_file_atomically(path, [&](std::ostream& out) { write_tile_to(out, format, points, scene, path); },
+                          format != TileFormat::Header);
 }
 
 TileFile read_tile_binary(const std::string& path) {

@@ -27,6 +27,11 @@ void check_tile_output(const std::string& path, const Scene& scene);
 
 // Writes atomically; the header's namespace is the file's stem made an identifier.
 void write_tile(const std::string& path, const PointSet& points, const Scene& scene);
+// The file's content alone, for callers that stage several outputs (core/atomic_file.h); `path`
+// names the header's namespace. EXR is encoded through a temporary file (OpenImageIO writes
+// files), whose bytes are then copied to `out`.
+void write_tile_to(std::ostream& out, TileFormat format, const PointSet& points, const Scene& scene,
+                   const std::string& path);
 
 struct TileFile {
     int tile = 0, spp = 0, dim = 0;

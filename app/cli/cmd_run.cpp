@@ -1,5 +1,6 @@
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 
 #include "app/backend.h"
@@ -43,8 +44,10 @@ public:
                       scene_sliced_loss(scene_, points, targets_));
         text_ << row;
     }
-    void write() const {
-        if (enabled()) write_file_atomically(path_, [&](std::ostream& out) { out << text_.str(); });
+    // Written to a temporary file, renamed into place only when the points are written too.
+    std::unique_ptr<StagedFile> stage() const {
+        if (!enabled()) return nullptr;
+        return std::make_unique<StagedFile>(path_, [&](std::ostream& out) { out << text_.str(); });
     }
 
 private:
@@ -56,10 +59,16 @@ private:
 
 void run(const RunOptions& opt) {
     Scene scene = opt.scene.resolve();
-    // fail on a bad extension (or a tile format the scene cannot have) before the work, not after
-    const bool tile_output = tile_format_from_path(opt.output).has_value();
-    if (tile_output) check_tile_output(opt.output, scene);
-    else point_format_from_path(opt.output);
+    // Every output is checked before the work, not after it (error tiles: also that the scene is one).
+    const std::optional<TileFormat> tile_format = tile_format_from_path(opt.output);
+    if (tile_format) check_tile_output(opt.output, scene);
+    const PointFormat format = tile_format ? PointFormat::Bin : point_format_from_path(opt.output);
+    check_output_path(opt.output, "-o");
+    if (!opt.log.empty()) {
+        check_output_path(opt.log, "--log");
+        if (same_output_file(opt.output, opt.log))
+            throw Error("-o " + opt.output + " and --log " + opt.log + " name the same file");
+    }
     std::string notice;
     auto optimizer = make_optimizer(scene, &notice);
     if (!opt.quiet) std::fprintf(stderr, "%s\n", notice.c_str());
@@ -82,9 +91,15 @@ void run(const RunOptions& opt) {
         if (log.enabled()) log.add(static_cast<std::uint64_t>(done), seconds, optimizer->points());
     }
     bar.finish();
-    if (tile_output) write_tile(opt.output, optimizer->points(), scene);
-    else write_points(opt.output, optimizer->points(), scene);
-    log.write();
+    // Both outputs are staged, then renamed into place: a failure leaves neither behind.
+    const PointSet points = optimizer->points();
+    StagedFile points_file(opt.output, [&](std::ostream& out) {
+        if (tile_format) write_tile_to(out, *tile_format, points, scene, opt.output);
+        else write_points_to(out, format, points, scene);
+    }, tile_format ? *tile_format != TileFormat::Header : format == PointFormat::Npy || format == PointFormat::Bin);
+    std::unique_ptr<StagedFile> log_file = log.stage();
+    points_file.commit();
+    if (log_file) log_file->commit();
     if (!opt.quiet)
         std::fprintf(stderr, "%s: %zu points, %d iterations x %d projections in %.3f s (%s) -> %s\n",
                      scene.name.empty() ? "scene" : scene.name.c_str(), scene.points.count, total,
