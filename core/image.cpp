@@ -148,7 +148,8 @@ Image read_netpbm(const std::string& bytes, const std::string& name) {
 struct OiioModule {
     bool (*read)(const char*, const unsigned char*, std::size_t, Image*, std::string*) = nullptr;
     bool (*write_8bit)(const char*, int, int, int, const unsigned char*, std::string*) = nullptr;
-    bool (*write_float)(const char*, int, int, int, const float*, bool, std::string*) = nullptr;
+    bool (*write_float)(const char*, int, int, int, const float*, bool, const std::vector<std::string>*,
+                        std::string*) = nullptr;
     std::string error;
 };
 
@@ -159,7 +160,8 @@ const OiioModule& oiio_module() {
         m.read = reinterpret_cast<decltype(m.read)>(module_symbol(handle, "fsot_oiio_read"));
         m.write_8bit = reinterpret_cast<decltype(m.write_8bit)>(module_symbol(handle, "fsot_oiio_write_8bit"));
         m.write_float = reinterpret_cast<decltype(m.write_float)>(module_symbol(handle, "fsot_oiio_write_float"));
-        if (handle && (!m.read || !m.write_8bit || !m.write_float)) m.error = "libfsot_image_oiio.so lacks its entry points";
+        if (handle && (!m.read || !m.write_8bit || !m.write_float))
+            m.error = "libfsot_image_oiio.so lacks its entry points";
         return m;
     }();
     return module;
@@ -238,7 +240,10 @@ void write_image_8bit(const std::string& path, int width, int height, int channe
 }
 
 void write_image_float(const std::string& path, int width, int height, int channels,
-                       const std::vector<float>& pixels) {
+                       const std::vector<float>& pixels, const std::vector<std::string>& channel_names) {
+    if (pixels.size() != std::size_t(width) * height * channels ||
+        (!channel_names.empty() && channel_names.size() != std::size_t(channels)))
+        throw Error("cannot write image '" + path + "': pixel or channel-name count does not match the size");
     if (ends_with(path, ".pfm")) {
         if (channels != 1 && channels != 3) throw Error("'" + path + "': .pfm holds 1 or 3 channels");
         write_file_atomically(path, [&](std::ostream& out) {
@@ -259,7 +264,7 @@ void write_image_float(const std::string& path, int width, int height, int chann
         for (float& v : clamped) v = v < 0 ? 0.0f : v > 1 ? 1.0f : v;
     const std::string tmp_path = path.substr(0, path.find_last_of('.')) + ".partial" + path.substr(path.find_last_of('.'));
     std::string error;
-    if (!oiio.write_float(tmp_path.c_str(), width, height, channels, clamped.data(), png, &error)) {
+    if (!oiio.write_float(tmp_path.c_str(), width, height, channels, clamped.data(), png, channel_names.empty() ? nullptr : &channel_names, &error)) {
         std::remove(tmp_path.c_str());
         throw Error("cannot write image '" + path + "': " + error);
     }
@@ -269,6 +274,14 @@ void write_image_float(const std::string& path, int width, int height, int chann
     }
 #else
     throw Error("cannot write '" + path + "': this build has no OpenImageIO (use .pfm)");
+#endif
+}
+
+bool float_images_supported() {
+#ifdef FSOT_HAVE_OIIO
+    return true;
+#else
+    return false;
 #endif
 }
 

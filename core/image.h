@@ -45,8 +45,11 @@ void write_image_8bit(const std::string& path, int width, int height, int channe
                       const std::vector<unsigned char>& pixels);
 
 // Writes linear float values (row 0 at the top, channels interleaved), atomically: .pfm always,
-// .exr (32-bit float) and .png (16-bit, values clamped to [0, 1]) through OpenImageIO.
+// .exr (32-bit float, channels named by `channel_names` where given) and .png (16-bit, values
+// clamped to [0, 1]) through OpenImageIO.
 void write_image_float(const std::string& path, int width, int height, int channels,
-                       const std::vector<float>& pixels);
+                       const std::vector<float>& pixels, const std::vector<std::string>& channel_names = {});
+// True when this build writes .exr and .png float images (it has OpenImageIO).
+bool float_images_supported();
 
 }  // namespace fsot

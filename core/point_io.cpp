@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/finest_class.h"
 #include "core/read_file.h"
+#include "core/tile_export.h"
 
 namespace fsot {
 namespace {
@@ -445,6 +446,13 @@ PointSet read_points_from(std::istream& in, std::uint64_t size, PointFormat form
 }
 
 PointSet read_points(const std::string& path, int dim) {
+    if (extension(path) == "tile") {  // an error tile's raw binary (core/tile_export.h)
+        PointSet p = read_tile_binary(path).points;
+        if (dim > 0 && p.dim != dim)
+            throw Error(path + ": the tile has dimension " + std::to_string(p.dim) + ", the scene has " +
+                        std::to_string(dim));
+        return p;
+    }
     const PointFormat format = point_format_from_path(path);
     const std::uint64_t size = readable_file_size(path, "point file");
     std::ifstream in(path, std::ios::binary);
