@@ -6,6 +6,9 @@ namespace fsot::ui {
 
 // The table of classes: colour, name, weight, remove; and an "Add class" button. Clicking a
 // row selects the class for the editors below it.
-void class_list(ClassPanelState& state, const Scene& scene, CommandQueue& commands);
+// `state.selected` may name a class the scene does not have yet (one just added): readers
+// clamp it to the scene's classes.
+void class_list(ClassPanelState& state, const Scene& scene, CommandQueue& commands,
+                LayoutProbe* probe);
 
 }  // namespace fsot::ui

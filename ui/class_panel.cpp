@@ -11,7 +11,8 @@ namespace fsot::ui {
 namespace {
 
 // Point count and dimension: a new count re-initialises the points, so it applies on Enter.
-void points_settings(ClassPanelState& state, const Scene& scene, CommandQueue& commands) {
+void points_settings(ClassPanelState& state, const Scene& scene, CommandQueue& commands,
+                     LayoutProbe* probe) {
     const float label_w = ImGui::GetFontSize() * 5.5f;
     if (scene.points.coordinate == ClassCoordinate::Pixel) {
         row_label("Points", label_w);
@@ -30,6 +31,7 @@ void points_settings(ClassPanelState& state, const Scene& scene, CommandQueue& c
         edited.points.count = std::size_t(std::max(1, state.count_edit));
         commands.push(EditScene{edited, "point count", ""});
     }
+    probe_widget(probe, "classes.point_count");
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Enter applies; a new count restarts from white noise");
     ImGui::SameLine();
@@ -41,21 +43,28 @@ void points_settings(ClassPanelState& state, const Scene& scene, CommandQueue& c
         commands.push(EditScene{edited, "dimension", "dim." + std::to_string(state.gesture)});
     }
     if (ImGui::IsItemActivated()) ++state.gesture;
+    probe_widget(probe, "classes.dimension");
 }
 
 }  // namespace
 
+int shown_class(const ClassPanelState& state, const Scene& scene) {
+    return std::clamp(state.selected, 0, int(scene.classes.size()) - 1);
+}
+
 void class_panel(ClassPanelState& state, const Scene& scene, CommandQueue& commands,
-                 PathPrompt& prompt, LayoutProbe* probe) {
-    state.selected = std::clamp(state.selected, 0, int(scene.classes.size()) - 1);
-    points_settings(state, scene, commands);
+                 FileRequests& files, LayoutProbe* probe) {
+    points_settings(state, scene, commands, probe);
     section_title("Classes");
-    class_list(state, scene, commands);
-    const int t = state.selected;
+    class_list(state, scene, commands, probe);
+    // The selection may name a class this frame's scene does not have (yet: Add class selects
+    // the new class before the app applies the edit after the UI pass; or no more: an undo
+    // took it away): the editors show one that exists.
+    const int t = shown_class(state, scene);
     section_title(("Class function: " + scene.classes[t].name).c_str());
     function_editor(state, scene, t, commands, probe);
     section_title("Target distribution");
-    target_editor(state, scene, t, commands, prompt);
+    target_editor(state, scene, t, commands, files, probe);
 }
 
 }  // namespace fsot::ui

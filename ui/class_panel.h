@@ -6,7 +6,7 @@
 #include "ui/commands.h"
 #include "ui/curve_editor.h"
 #include "ui/layout_probe.h"
-#include "ui/path_prompt.h"
+#include "ui/file_request.h"
 #include "ui/subclass_sizes.h"
 
 namespace fsot::ui {
@@ -34,10 +34,13 @@ struct ClassPanelState {
     std::vector<SubclassSize> sizes;
 };
 
+// The class the editors show: the selection, kept within the scene's classes.
+int shown_class(const ClassPanelState& state, const Scene& scene);
+
 // The class editor: the scene's point count and classes (add, remove, rename, weight), the
 // selected class's function (type, presets, the curve widget, its subclass sizes) and its
 // target (uniform, an image channel, a mixture).
 void class_panel(ClassPanelState& state, const Scene& scene, CommandQueue& commands,
-                 PathPrompt& prompt, LayoutProbe* probe);
+                 FileRequests& files, LayoutProbe* probe);
 
 }  // namespace fsot::ui

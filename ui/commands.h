@@ -30,15 +30,29 @@ struct EditScene {
 struct Undo {};
 struct Redo {};
 
+// These four replace the document (or end the app): with unsaved changes, the app asks
+// first (save, discard or cancel) and carries them out only then.
+struct NewScene {};
 struct LoadPreset {
     std::string name;
 };
 struct OpenScene {
-    std::string path;
+    std::string path;  // a scene (.json), or an image: a stippling scene of it
+    // An example scene: opened as an unsaved copy, so that Save never writes over the
+    // studio's own files.
+    bool as_copy = false;
 };
+struct Quit {};
+
 struct SaveScene {
-    std::string path;
-};  // empty: the current file (or the default path)
+    std::string path;           // empty: the current file, else --save-path, else ask
+    bool then_pending = false;  // then carry out what the unsaved-changes prompt held back
+};
+enum class UnsavedChoice { Save, Discard, Cancel };
+struct ResolveUnsaved {
+    UnsavedChoice choice;
+};
+struct ClearRecent {};
 struct ExportPoints {
     std::string path;
 };  // format from the extension
@@ -53,11 +67,14 @@ struct SetTargetImage {
     int class_index;
     std::string path;
 };  // checked by loading it
-struct Quit {};
+struct LoadPoints {
+    std::string path;  // a point file (.txt, .csv, .npy, .bin): the optimizer goes on from it
+};
 
 using Command =
-    std::variant<Transport, SetStepBudget, EditScene, Undo, Redo, LoadPreset, OpenScene, SaveScene,
-                 ExportPoints, ExportSpectrum, SaveScreenshot, SetTargetImage, Quit>;
+    std::variant<Transport, SetStepBudget, EditScene, Undo, Redo, NewScene, LoadPreset, OpenScene,
+                 Quit, SaveScene, ResolveUnsaved, ClearRecent, ExportPoints, ExportSpectrum,
+                 SaveScreenshot, SetTargetImage, LoadPoints>;
 
 class CommandQueue {
   public:

@@ -1,6 +1,8 @@
 #pragma once
 #include <vector>
 
+#include "ui/layout_probe.h"
+
 namespace fsot::ui {
 
 // The running optimization's error: the sliced loss the optimizer minimises (measured a
@@ -18,6 +20,6 @@ struct ConvergencePanelState {
 // Error against iterations and against optimizer time, side by side. Without a loss (pixel
 // classes) only the RMS step is offered.
 void convergence_panel(ConvergencePanelState& state, const ConvergenceSeries& series,
-                       bool loss_available);
+                       bool loss_available, LayoutProbe* probe);
 
 }  // namespace fsot::ui

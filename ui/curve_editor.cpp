@@ -179,8 +179,9 @@ bool curve_editor(const char* id, CurveEditorState& state, ClassFunction& f,
             draw->AddRect(a, b, IM_COL32(20, 20, 24, 255), 2.0f, 0, 1.5f);
         }
         if (probe)
-            probe->record(probe_name + ".handle." + std::to_string(k), ImVec2(p.x - 3, p.y - 3),
-                          ImVec2(p.x + 3, p.y + 3));
+            probe->record_widget(probe_name + ".handle." + std::to_string(k),
+                                 ImVec2(p.x - 3, p.y - 3), ImVec2(p.x + 3, p.y + 3),
+                                 WidgetKind::Handle);
     }
     if (probe) probe->record(probe_name + ".area", fr.p0, fr.p1);
 

@@ -78,7 +78,7 @@ void subclass_summary(ClassPanelState& state, const Scene& scene, const ClassFun
 }
 
 void pixel_kernel_editor(ClassPanelState& state, const Scene& scene, int t,
-                         const ClassFunction& current, CommandQueue& commands) {
+                         const ClassFunction& current, CommandQueue& commands, LayoutProbe* probe) {
     const float label_w = ImGui::GetFontSize() * 7.5f;
     ClassFunction f = current;
     bool changed = false;
@@ -93,6 +93,7 @@ void pixel_kernel_editor(ClassPanelState& state, const Scene& scene, int t,
             changed = true;
         }
         if (ImGui::IsItemActivated()) ++state.gesture;
+        probe_widget(probe, "function.sigma");
     }
     if (f.kind == ClassFunctionKind::PixelGaussianPerceptual) {
         row_label("Perceptual sigma", label_w);
@@ -103,6 +104,7 @@ void pixel_kernel_editor(ClassPanelState& state, const Scene& scene, int t,
             changed = true;
         }
         if (ImGui::IsItemActivated()) ++state.gesture;
+        probe_widget(probe, "function.perceptual_sigma");
     }
     row_label("Radius (px)", label_w);
     int radius = f.radius;
@@ -111,16 +113,20 @@ void pixel_kernel_editor(ClassPanelState& state, const Scene& scene, int t,
         changed = true;
     }
     if (ImGui::IsItemActivated()) ++state.gesture;
+    probe_widget(probe, "function.radius");
     if (changed)
         submit(state, scene, t, f, "pixel kernel", "kernel." + std::to_string(state.gesture),
                commands);
 }
 
-void presets_popup(ClassPanelState& state, const Scene& scene, int t, CommandQueue& commands) {
+void presets_popup(ClassPanelState& state, const Scene& scene, int t, CommandQueue& commands,
+                   LayoutProbe* probe) {
     if (ImGui::Button("Presets...")) ImGui::OpenPopup("##presets");
+    probe_widget(probe, "function.presets");
     if (!ImGui::BeginPopup("##presets")) return;
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
     ImGui::SliderInt("steps k", &state.preset_steps, 1, 16);
+    probe_widget(probe, "function.presets.steps");
     ImGui::Separator();
     for (CurvePreset p : {CurvePreset::Constant, CurvePreset::RampUp, CurvePreset::RampDown,
                           CurvePreset::StaircaseEqual, CurvePreset::StaircasePowerOf2}) {
@@ -129,6 +135,7 @@ void presets_popup(ClassPanelState& state, const Scene& scene, int t, CommandQue
             submit(state, scene, t, make_curve_preset(p, state.preset_steps), "function preset", "",
                    commands);
         }
+        probe_widget(probe, "function.presets." + probe_slug(to_string(p)));
     }
     ImGui::EndPopup();
 }
@@ -140,23 +147,25 @@ void function_editor(ClassPanelState& state, const Scene& scene, int t, CommandQ
     const ClassSpec& spec = scene.classes[t];
     if (state.has_draft && state.draft_class != t) state.has_draft = false;
     if (is_pixel_kernel(spec.function.kind)) {
-        pixel_kernel_editor(state, scene, t, spec.function, commands);
+        pixel_kernel_editor(state, scene, t, spec.function, commands, probe);
     } else {
         ClassFunction f = state.has_draft ? state.draft : spec.function;
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 11);
-        if (ImGui::BeginCombo("##kind", kind_label(f.kind))) {
-            for (ClassFunctionKind k : kIndexKinds)
-                if (ImGui::Selectable(kind_label(k), k == f.kind) && k != f.kind) {
-                    ClassFunction g = f;
-                    convert_function(g, k);
-                    ++state.gesture;
-                    submit(state, scene, t, g, "function type", "", commands);
-                    f = g;
-                }
-            ImGui::EndCombo();
+        std::vector<std::string> kinds;
+        int kind = 0;
+        for (ClassFunctionKind k : kIndexKinds) {
+            if (k == f.kind) kind = int(kinds.size());
+            kinds.push_back(kind_label(k));
+        }
+        if (combo("##kind", &kind, kinds, probe, "function.kind")) {
+            ClassFunction g = f;
+            convert_function(g, kIndexKinds[kind]);
+            ++state.gesture;
+            submit(state, scene, t, g, "function type", "", commands);
+            f = g;
         }
         ImGui::SameLine();
-        presets_popup(state, scene, t, commands);
+        presets_popup(state, scene, t, commands, probe);
 
         const float height = ImGui::GetFontSize() * 9.5f;
         ClassFunction edited = f;
@@ -180,8 +189,10 @@ void function_editor(ClassPanelState& state, const Scene& scene, int t, CommandQ
                 normalise_function(g);
                 submit(state, scene, t, g, "normalise curve", "", commands);
             }
+            probe_widget(probe, "function.normalise");
             ImGui::SameLine();
             if (ImGui::SmallButton("Revert")) state.has_draft = false;
+            probe_widget(probe, "function.revert");
         }
         subclass_summary(state, scene, state.has_draft ? state.draft : spec.function);
     }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "ui/plot_ticks.h"
 #include "ui/theme.h"
 
 namespace fsot::ui {
@@ -24,29 +25,6 @@ struct Range {
 
 double to_axis(double v, bool log) { return log ? std::log10(std::max(v, 1e-30)) : v; }
 
-// Ticks at 1, 2, 5 x 10^k covering [lo, hi] with about `target` intervals.
-std::vector<double> linear_ticks(double lo, double hi, int target) {
-    std::vector<double> ticks;
-    double span = hi - lo;
-    if (!(span > 0)) return ticks;
-    double raw = span / target, mag = std::pow(10.0, std::floor(std::log10(raw)));
-    double step = mag * (raw / mag < 1.5 ? 1 : raw / mag < 3.5 ? 2 : raw / mag < 7.5 ? 5 : 10);
-    for (double t = std::ceil(lo / step) * step; t <= hi + step * 1e-9; t += step)
-        ticks.push_back(std::abs(t) < step * 1e-9 ? 0.0 : t);
-    return ticks;
-}
-
-void format_value(char* buf, std::size_t size, double v, bool log) {
-    if (log) v = std::pow(10.0, v);
-    double a = std::abs(v);
-    if (a != 0 && (a < 1e-2 || a >= 1e5))
-        std::snprintf(buf, size, "%.0e", v);
-    else if (a >= 100 || v == std::round(v))
-        std::snprintf(buf, size, "%.0f", v);
-    else
-        std::snprintf(buf, size, "%.2g", v);
-}
-
 }  // namespace
 
 void line_plot(const char* id, const std::vector<PlotSeries>& series, const PlotAxes& axes,
@@ -58,20 +36,45 @@ void line_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
     ImGui::InvisibleButton("##plot", size);
     const bool hovered = ImGui::IsItemHovered();
     const float font = ImGui::GetFontSize();
-    const float left = font * 3.0f, bottom = font * 1.5f, top = font * 0.5f, right = font * 0.6f;
+    // Margins hold every label: the y axis's name and the legend above the frame, tick
+    // labels left and below, the x axis's name at the right end of the tick row.
+    const float left = font * 3.0f, bottom = font * 1.4f, top = font * 1.3f, right = font * 0.6f;
     const ImVec2 p0(origin.x + left, origin.y + top),
         p1(origin.x + size.x - right, origin.y + size.y - bottom);
     draw->AddRectFilled(origin, ImVec2(origin.x + size.x, origin.y + size.y),
                         theme_u32(ThemeColor::Canvas), 4.0f);
 
     Range xr, yr;
+    bool x_non_negative = true, y_non_negative = true;
     for (const auto& s : series)
         for (std::size_t i = 0; i < s.x->size() && i < s.y->size(); ++i) {
             double x = (*s.x)[i], y = (*s.y)[i];
             if ((axes.log_x && x <= 0) || (axes.log_y && y <= 0)) continue;
             xr.add(to_axis(x, axes.log_x));
             yr.add(to_axis(y, axes.log_y));
+            x_non_negative &= !(x < 0);
+            y_non_negative &= !(y < 0);
         }
+    const ImU32 label = theme_u32(ThemeColor::TextDim);
+    // The y axis's name over its tick labels, the legend at the right.
+    if (axes.y_label[0]) draw->AddText(ImVec2(origin.x + 4, origin.y + 2), label, axes.y_label);
+    if (axes.has_reference && axes.reference_label[0]) {
+        // Legend: a short dashed line and the reference's name, clear of the axis's name
+        // (the short name, then no dash, on a narrow plot).
+        const ImU32 ref = theme_u32(ThemeColor::Reference, 0.9f);
+        const float free_from = origin.x + 4 + ImGui::CalcTextSize(axes.y_label).x + font * 0.6f;
+        const float dash = font * 1.6f, y = origin.y + 2;
+        for (const char* text : {axes.reference_label, axes.reference_short}) {
+            const ImVec2 ts = ImGui::CalcTextSize(text);
+            const float x = p1.x - ts.x;
+            if (!text[0] || x < free_from) continue;
+            draw->AddText(ImVec2(x, y), ref, text);
+            if (x - dash >= free_from)
+                for (float d = x - dash; d < x - font * 0.3f; d += 6)
+                    draw->AddLine(ImVec2(d, y + ts.y / 2), ImVec2(d + 3, y + ts.y / 2), ref, 1.5f);
+            break;
+        }
+    }
     if (axes.has_reference) yr.add(to_axis(axes.reference_y, axes.log_y));
     if (!xr.valid() || !yr.valid()) {
         const char* empty = "no data yet";
@@ -81,66 +84,39 @@ void line_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
         ImGui::PopID();
         return;
     }
-    if (xr.hi - xr.lo < 1e-12) {
-        xr.lo -= 0.5;
-        xr.hi += 0.5;
-    }
-    if (yr.hi - yr.lo < 1e-12) {
-        yr.lo -= 0.5;
-        yr.hi += 0.5;
-    }
-    const double pad = (yr.hi - yr.lo) * 0.06;
-    yr.lo -= pad;
-    yr.hi += pad;
-    auto sx = [&](double v) { return float(p0.x + (v - xr.lo) / (xr.hi - xr.lo) * (p1.x - p0.x)); };
-    auto sy = [&](double v) { return float(p1.y - (v - yr.lo) / (yr.hi - yr.lo) * (p1.y - p0.y)); };
+    const AxisRange xa = axis_range(xr.lo, xr.hi, axes.log_x, axes.integer_x, x_non_negative);
+    AxisRange ya = axis_range(yr.lo, yr.hi, axes.log_y, false, y_non_negative);
+    const double pad = (ya.hi - ya.lo) * 0.06;
+    ya = {ya.lo - (y_non_negative && !axes.log_y ? std::min(pad, std::max(0.0, ya.lo)) : pad),
+          ya.hi + pad};
+    auto sx = [&](double v) { return float(p0.x + (v - xa.lo) / (xa.hi - xa.lo) * (p1.x - p0.x)); };
+    auto sy = [&](double v) { return float(p1.y - (v - ya.lo) / (ya.hi - ya.lo) * (p1.y - p0.y)); };
 
-    // Grid and tick labels; log axes tick at whole decades.
-    const ImU32 grid = theme_u32(ThemeColor::Grid, 0.45f), label = theme_u32(ThemeColor::TextDim);
-    char buf[32];
-    auto ticks_for = [](const Range& r, bool log, int target) {
-        if (!log) return linear_ticks(r.lo, r.hi, target);
-        std::vector<double> t;
-        if (r.hi - r.lo >= 2.0) {
-            for (double d = std::ceil(r.lo); d <= r.hi;
-                 d += std::max(1.0, std::floor((r.hi - r.lo) / target)))
-                t.push_back(d);
-            return t;
-        }
-        // Up to two decades: 1-2-5 steps, or 1-3, or decades, whichever fits (log10 values).
-        const std::vector<std::vector<double>> steps = {{1, 2, 5}, {1, 3}, {1}};
-        for (const auto& mantissas : steps) {
-            t.clear();
-            for (double decade = std::floor(r.lo); decade <= r.hi; decade += 1)
-                for (double m : mantissas) {
-                    double v = decade + std::log10(m);
-                    if (v >= r.lo && v <= r.hi) t.push_back(v);
-                }
-            if (int(t.size()) <= target + 1) break;
-        }
-        return t;
-    };
+    // Grid and tick labels.
+    const ImU32 grid = theme_u32(ThemeColor::Grid, 0.45f);
     const int x_ticks = std::max(2, int((p1.x - p0.x) / (font * 3.2f)));
     const int y_ticks = std::max(2, int((p1.y - p0.y) / (font * 2.2f)));
-    for (double t : ticks_for(yr, axes.log_y, y_ticks)) {
-        float y = sy(t);
+    for (const Tick& t : axis_ticks(ya, axes.log_y, false, y_ticks)) {
+        const float y = sy(t.at);
         draw->AddLine(ImVec2(p0.x, y), ImVec2(p1.x, y), grid);
-        format_value(buf, sizeof buf, t, axes.log_y);
-        ImVec2 ts = ImGui::CalcTextSize(buf);
-        draw->AddText(ImVec2(p0.x - ts.x - 4, y - ts.y / 2), label, buf);
+        const ImVec2 ts = ImGui::CalcTextSize(t.label.c_str());
+        draw->AddText(ImVec2(p0.x - ts.x - 4, y - ts.y / 2), label, t.label.c_str());
     }
-    for (double t : ticks_for(xr, axes.log_x, x_ticks)) {
-        float x = sx(t);
+    // The x axis's name takes the right end of the tick row; ticks that would touch it (or
+    // each other) are drawn without their label.
+    const ImVec2 xl = ImGui::CalcTextSize(axes.x_label);
+    const float name_x = p1.x - xl.x;
+    if (axes.x_label[0]) draw->AddText(ImVec2(name_x, p1.y + 2), label, axes.x_label);
+    float last_right = -FLT_MAX;
+    for (const Tick& t : axis_ticks(xa, axes.log_x, axes.integer_x, x_ticks)) {
+        const float x = sx(t.at);
         draw->AddLine(ImVec2(x, p0.y), ImVec2(x, p1.y), grid);
-        format_value(buf, sizeof buf, t, axes.log_x);
-        ImVec2 ts = ImGui::CalcTextSize(buf);
-        draw->AddText(ImVec2(x - ts.x / 2, p1.y + 2), label, buf);
+        const ImVec2 ts = ImGui::CalcTextSize(t.label.c_str());
+        const float tx = std::max(x - ts.x / 2, origin.x);
+        if (tx < last_right + 4 || (axes.x_label[0] && tx + ts.x > name_x - 6)) continue;
+        draw->AddText(ImVec2(tx, p1.y + 2), label, t.label.c_str());
+        last_right = tx + ts.x;
     }
-    if (axes.x_label[0]) {
-        ImVec2 ts = ImGui::CalcTextSize(axes.x_label);
-        draw->AddText(ImVec2(p1.x - ts.x, p1.y - ts.y - 2), label, axes.x_label);
-    }
-    if (axes.y_label[0]) draw->AddText(ImVec2(p0.x + 4, p0.y + 2), label, axes.y_label);
 
     draw->PushClipRect(p0, p1, true);
     if (axes.has_reference) {
@@ -148,11 +124,6 @@ void line_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
         const ImU32 ref = theme_u32(ThemeColor::Reference, 0.8f);
         for (float x = p0.x; x < p1.x; x += 8)
             draw->AddLine(ImVec2(x, y), ImVec2(std::min(x + 4, p1.x), y), ref);
-        if (axes.reference_label[0]) {
-            ImVec2 ts = ImGui::CalcTextSize(axes.reference_label);
-            // Left of the plot: spectra rise there, so the label stays clear of the curve.
-            draw->AddText(ImVec2(p0.x + 4, y - ts.y - 1), ref, axes.reference_label);
-        }
     }
     std::vector<ImVec2> line;
     for (const auto& s : series) {
@@ -173,7 +144,7 @@ void line_plot(const char* id, const std::vector<PlotSeries>& series, const Plot
     if (hovered && !series.empty()) {
         float mx = ImGui::GetIO().MousePos.x;
         if (mx >= p0.x && mx <= p1.x) {
-            double ax = xr.lo + (mx - p0.x) / (p1.x - p0.x) * (xr.hi - xr.lo);
+            double ax = xa.lo + (mx - p0.x) / (p1.x - p0.x) * (xa.hi - xa.lo);
             double x = axes.log_x ? std::pow(10.0, ax) : ax;
             draw->AddLine(ImVec2(mx, p0.y), ImVec2(mx, p1.y), theme_u32(ThemeColor::TextDim, 0.6f));
             ImGui::BeginTooltip();

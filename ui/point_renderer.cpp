@@ -44,12 +44,11 @@ PointRenderer::PointRenderer()
       underlay_vao_(GlVertexArray::create()) {
     glBindBuffer(GL_ARRAY_BUFFER, corners_.id());
     glBufferData(GL_ARRAY_BUFFER, sizeof(kCorners), kCorners, GL_STATIC_DRAW);
-    for (GLuint vao : {point_vao_.id(), underlay_vao_.id()}) {
-        glBindVertexArray(vao);
-        glBindBuffer(GL_ARRAY_BUFFER, corners_.id());
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-    }
+    // The underlay is one quad per tile; points are point sprites (no corners).
+    glBindVertexArray(underlay_vao_.id());
+    glBindBuffer(GL_ARRAY_BUFFER, corners_.id());
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
@@ -117,32 +116,50 @@ void PointRenderer::draw_underlay(const ViewMapping& mapping, const PointDrawSty
 
 void PointRenderer::draw_points(const GlViewport& viewport, const ViewMapping& mapping,
                                 const PointBuffer& points, const PointDrawStyle& style) {
-    NdcMapping ndc = ndc_of(mapping);
-    // Sprites smaller than a pixel would flicker in and out; 1.5 px keeps every point visible.
-    const float radius = std::max(style.radius_px, 1.5f);
+    // Density-adaptive sprites: below a minimum size a sprite stays that size and its
+    // opacity carries its coverage, so dense sets read as density instead of a solid blob.
+    constexpr float kMinRadius = 0.75f;
+    const float radius = std::max(style.radius_px, kMinRadius);
+    const float density_alpha = std::min(1.0f, (style.radius_px / kMinRadius) *
+                                                   (style.radius_px / kMinRadius));
+    const float size = 2 * radius + 1;  // + the antialiased edge
+    // Point sprites are dropped whole when their centre leaves the viewport: draw into a
+    // viewport wider by half a sprite (the scissor still keeps them in the view), so that
+    // points at the view's edge are cut, not dropped.
+    const int pad = int(std::ceil(size / 2)) + 1;
+    ViewMapping wide = mapping;
+    wide.origin_x += pad;
+    wide.origin_y += pad;
+    wide.width += 2 * pad;
+    wide.height += 2 * pad;
+    glViewport(viewport.x - pad, viewport.y - pad, viewport.width + 2 * pad,
+               viewport.height + 2 * pad);
+    const NdcMapping ndc = ndc_of(wide);
     point_program_.use();
     glUniform2fv(point_program_.uniform("domain_to_ndc_scale"), 1, ndc.scale);
     glUniform2fv(point_program_.uniform("domain_to_ndc_offset"), 1, ndc.offset);
-    glUniform2f(point_program_.uniform("radius_ndc"), 2 * radius / float(viewport.width),
-                2 * radius / float(viewport.height));
-    glUniform1f(point_program_.uniform("edge_softness"), std::min(1.0f, 1.5f / radius));
+    glUniform1f(point_program_.uniform("point_size"), size);
+    glUniform1f(point_program_.uniform("density_alpha"), density_alpha);
+    glUniform1f(point_program_.uniform("edge_softness"), std::min(1.0f, 1.5f / (radius + 0.5f)));
+    glUniform1f(point_program_.uniform("rim_strength"), radius >= 2.5f ? 0.6f : 0.0f);
+    glEnable(GL_PROGRAM_POINT_SIZE);
 
     glBindVertexArray(point_vao_.id());
     glBindBuffer(GL_ARRAY_BUFFER, points.position_buffer());
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glVertexAttribDivisor(1, 1);
     glBindBuffer(GL_ARRAY_BUFFER, points.color_buffer());
     glEnableVertexAttribArray(2);
     glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, 0, nullptr);
-    glVertexAttribDivisor(2, 1);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 
     for_each_tile(style.tiled, [&](float tx, float ty, bool main) {
         glUniform2f(point_program_.uniform("tile_offset"), tx, ty);
         glUniform1f(point_program_.uniform("tile_alpha"), main ? 1.0f : style.outer_tile_alpha);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(points.count()));
+        glDrawArrays(GL_POINTS, 0, GLsizei(points.count()));
     });
+    glDisable(GL_PROGRAM_POINT_SIZE);
+    glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
 }
 
 }  // namespace fsot::ui

@@ -20,7 +20,7 @@ struct GlViewport {
     int x = 0, y = 0, width = 1, height = 1;
 };
 
-// Draws points as instanced sprites (one quad per point, a disc in the fragment shader)
+// Draws points as point sprites (one vertex per point, a disc in the fragment shader)
 // straight into a viewport of the current framebuffer, clipped to `scissor`: the domain
 // square (a scissored clear), the optional target underlay, then the points. One draw call
 // per tile whatever the point count. Backgrounds are scissored clears, which cost next to

@@ -10,62 +10,73 @@
 namespace fsot::ui {
 namespace {
 
-void toolbar(PointsViewState& state, const Scene& scene, const PointsViewInfo& info) {
-    const float font = ImGui::GetFontSize();
+// The toolbar's controls flow left to right and wrap on a narrow panel.
+void toolbar(PointsViewState& state, const Scene& scene, const PointsViewInfo& info,
+             LayoutProbe* probe) {
+    const float font = ImGui::GetFontSize(), spacing = ImGui::GetStyle().ItemSpacing.x;
+    FlowRow row;
+    row.next(ImGui::CalcTextSize("Size").x + spacing + font * 6);
     ImGui::AlignTextToFramePadding();
     ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "Size");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(font * 6);
     ImGui::SliderFloat("##size", &state.size_factor, 0.25f, 3.0f, "%.2fx",
                        ImGuiSliderFlags_Logarithmic);
-    ImGui::SameLine();
+    probe_widget(probe, "points.size");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("sprite size, times the automatic size (which follows the density)");
+    row.next(checkbox_width("Tile 3x3"));
     if (ImGui::Checkbox("Tile 3x3", &state.tiled)) state.camera = PointViewCamera{};
+    probe_widget(probe, "points.tile");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("preview the set tiled toroidally (T)");
-    ImGui::SameLine();
+    row.next(checkbox_width("Target underlay"));
     ImGui::BeginDisabled(!info.has_underlay);
     ImGui::Checkbox("Target underlay", &state.underlay);
     ImGui::EndDisabled();
-    ImGui::SameLine();
+    probe_widget(probe, "points.underlay");
+    row.next(button_width("Fit"));
     if (ImGui::Button("Fit")) state.camera = PointViewCamera{};
-    ImGui::SameLine();
-    std::string count = info.shown == info.total ? std::to_string(info.total) + " points"
-                                                 : std::to_string(info.shown) + " of " +
-                                                       std::to_string(info.total) + " points";
-    float tw = ImGui::CalcTextSize(count.c_str()).x;
+    probe_widget(probe, "points.fit");
+    const std::string count = info.shown == info.total
+                                  ? std::to_string(info.total) + " points"
+                                  : std::to_string(info.shown) + " of " +
+                                        std::to_string(info.total) + " points";
+    const float tw = ImGui::CalcTextSize(count.c_str()).x;
+    row.next(tw);
     ImGui::SetCursorPosX(
         std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - tw));
     ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "%s", count.c_str());
 
     PointFilter& f = state.filter;
     f.class_visible.resize(scene.classes.size(), true);
+    FlowRow classes;
     for (int t = 0; t < int(scene.classes.size()); ++t) {
         ImGui::PushID(t);
         Rgb c = class_color(scene.classes[t].name, t);
         ImGui::PushStyleColor(ImGuiCol_CheckMark, ImVec4(c.r, c.g, c.b, 1));
         bool visible = f.class_visible[t];
+        classes.next(checkbox_width(scene.classes[t].name.c_str()));
         if (ImGui::Checkbox(scene.classes[t].name.c_str(), &visible)) f.class_visible[t] = visible;
+        probe_widget(probe, "points.class." + std::to_string(t) + ".visible");
         ImGui::PopStyleColor();
-        ImGui::SameLine();
         ImGui::PopID();
     }
-    ImGui::TextColored(theme_vec4(ThemeColor::Grid), "|");
-    ImGui::SameLine();
+    classes.next(checkbox_width("Only subclass"));
     ImGui::Checkbox("Only subclass", &f.only_subclass);
+    probe_widget(probe, "points.only_subclass");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("show only the points with w_t(c_i) > z");
     if (f.only_subclass) {
         f.subclass_class = std::clamp(f.subclass_class, 0, int(scene.classes.size()) - 1);
-        ImGui::SameLine();
+        classes.next(font * 6);
         ImGui::SetNextItemWidth(font * 6);
-        if (ImGui::BeginCombo("##subclass", scene.classes[f.subclass_class].name.c_str())) {
-            for (int t = 0; t < int(scene.classes.size()); ++t)
-                if (ImGui::Selectable(scene.classes[t].name.c_str(), t == f.subclass_class))
-                    f.subclass_class = t;
-            ImGui::EndCombo();
-        }
-        ImGui::SameLine();
-        ImGui::SetNextItemWidth(-1);
+        std::vector<std::string> names;
+        for (const ClassSpec& c : scene.classes) names.push_back(c.name);
+        combo("##subclass", &f.subclass_class, names, probe, "points.subclass_class");
+        classes.next(font * 7);
+        ImGui::SetNextItemWidth(std::max(font * 7, ImGui::GetContentRegionAvail().x));
         float z = float(f.subclass_threshold);
         if (ImGui::SliderFloat("##z", &z, 0.0f, 0.999f, "z = %.3f")) f.subclass_threshold = z;
+        probe_widget(probe, "points.subclass_threshold");
     }
 }
 
@@ -86,12 +97,12 @@ void overlay(ImDrawList* draw, ImVec2 origin, const ViewMapping& m, bool tiled) 
 
 float point_radius_px(const PointsViewState& state, const ViewMapping& mapping, std::size_t n) {
     double spacing = mapping.scale / std::sqrt(double(std::max<std::size_t>(n, 1)));
-    return std::clamp(float(0.32 * spacing) * state.size_factor, 1.5f, 40.0f);
+    return std::clamp(float(0.32 * spacing) * state.size_factor, 0.2f, 40.0f);
 }
 
 void points_panel(PointsViewState& state, const Scene& scene, const PointsViewInfo& info,
                   LayoutProbe* probe) {
-    toolbar(state, scene, info);
+    toolbar(state, scene, info, probe);
     ImVec2 size = ImGui::GetContentRegionAvail();
     size.x = std::max(size.x, 16.0f);
     size.y = std::max(size.y, 16.0f);
@@ -109,7 +120,7 @@ void points_panel(PointsViewState& state, const Scene& scene, const PointsViewIn
         draw->AddCallback(info.draw, info.draw_data);
         draw->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
     }
-    if (probe) probe->record("points.view", origin, corner);
+    probe_widget(probe, "points.view");
     const ImGuiIO& io = ImGui::GetIO();
     const double w = state.view_width, h = state.view_height;
     if (ImGui::IsItemActive() && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))

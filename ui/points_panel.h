@@ -32,7 +32,8 @@ struct PointsViewInfo {
 };
 
 // Sprite radius in pixels: about a third of the mean spacing of n points at this zoom, so
-// that points neither vanish nor merge, times the user's size factor.
+// that points neither vanish nor merge, times the user's size factor. Below a pixel the
+// renderer turns the rest of the size into opacity (density-adaptive sprites).
 float point_radius_px(const PointsViewState& state, const ViewMapping& mapping, std::size_t n);
 
 // The points view: toolbar (size, tiling, underlay, fit; per-class visibility, "only this

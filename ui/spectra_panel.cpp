@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 
 #include "ui/class_palette.h"
@@ -17,27 +18,77 @@ std::string class_name(const Scene& scene, int t) {
                                                    : "class " + std::to_string(t);
 }
 
-void section_body(const SpectrumSection& section, const Scene& scene, const SpectrumView& view,
-                  PathPrompt& prompt, LayoutProbe* probe) {
-    const float avail = ImGui::GetContentRegionAvail().x;
-    const float side = std::min(avail * 0.44f, ImGui::GetFontSize() * 11.5f);
-    const ImVec2 at = ImGui::GetCursorScreenPos();
+// The periodogram with its frequency axes (k_x, k_y in units of sqrt(m), DC at the centre)
+// and a colour bar of the tone map (core/analysis/spectrum_image.h: log10 P from 0.01 to 10,
+// white noise at 2/3 of the way up).
+void spectrum_image(const SpectrumView& view, float side, const std::string& name,
+                    LayoutProbe* probe) {
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const float font = ImGui::GetFontSize();
+    const ImU32 dim = theme_u32(ThemeColor::TextDim), grid = theme_u32(ThemeColor::Grid);
+    const float axis_w = ImGui::CalcTextSize("-1.5").x + 4;  // the k_y labels
+    const float bar_w = font * 0.6f, bar_gap = 4, bar_labels = ImGui::CalcTextSize("0.01").x + 3;
+    const float top = font * 1.3f;  // the caption, level with the radial plot's axis name
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    const ImVec2 a(origin.x + axis_w, origin.y + top), b(a.x + side, a.y + side);
+    ImGui::Dummy(ImVec2(axis_w + side + bar_gap + bar_w + bar_labels, top + side + font * 1.4f));
     if (view.image && !view.image->empty()) {
-        ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(view.image->id())),
-                     ImVec2(side, side));
+        draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(view.image->id())),
+                       a, b);
     } else {
-        ImGui::Dummy(ImVec2(side, side));
-        ImGui::GetWindowDrawList()->AddRectFilled(at, ImVec2(at.x + side, at.y + side),
-                                                  theme_u32(ThemeColor::Canvas), 4);
+        draw->AddRectFilled(a, b, theme_u32(ThemeColor::Canvas), 4);
         const char* wait = view.error.empty() ? "computing..." : "no spectrum";
-        ImVec2 ts = ImGui::CalcTextSize(wait);
-        ImGui::GetWindowDrawList()->AddText(
-            ImVec2(at.x + (side - ts.x) / 2, at.y + (side - ts.y) / 2),
-            theme_u32(ThemeColor::TextDim), wait);
+        const ImVec2 ts = ImGui::CalcTextSize(wait);
+        draw->AddText(ImVec2(a.x + (side - ts.x) / 2, a.y + (side - ts.y) / 2), dim, wait);
     }
-    if (probe)
-        probe->record("spectrum." + std::to_string(section.id) + ".image", at,
-                      ImVec2(at.x + side, at.y + side));
+    if (probe) probe->record(name + ".image", a, b);
+    // Frequency ticks at whole and half multiples of sqrt(m), as many as fit.
+    if (view.extent > 0) {
+        const double e = view.extent;
+        const double step = e > 2.2 ? 1.0 : 0.5;
+        for (double k = -std::floor(e / step) * step; k <= e + 1e-9; k += step) {
+            const float f = float((k + e) / (2 * e));
+            const float x = a.x + f * side, y = b.y - f * side;
+            char buf[16];
+            std::snprintf(buf, sizeof buf, "%g", k);
+            const ImVec2 ts = ImGui::CalcTextSize(buf);
+            draw->AddLine(ImVec2(x, b.y), ImVec2(x, b.y + 3), grid);
+            draw->AddLine(ImVec2(a.x - 3, y), ImVec2(a.x, y), grid);
+            if (std::abs(k - std::round(k)) > 1e-9 && step < 1) continue;  // label whole ones
+            draw->AddText(ImVec2(x - ts.x / 2, b.y + 3), dim, buf);
+            draw->AddText(ImVec2(a.x - ts.x - 4, y - ts.y / 2), dim, buf);
+        }
+        draw->AddText(ImVec2(a.x, origin.y + 2), dim, "k / sqrt(m)");
+    }
+    // Colour bar: black (P <= 0.01) to white (P >= 10), on the image's log scale.
+    const ImVec2 c0(b.x + bar_gap, a.y), c1(c0.x + bar_w, b.y);
+    draw->AddRectFilledMultiColor(c0, c1, IM_COL32(255, 255, 255, 255), IM_COL32(255, 255, 255, 255),
+                                  IM_COL32(0, 0, 0, 255), IM_COL32(0, 0, 0, 255));
+    draw->AddRect(c0, c1, grid);
+    for (double p : {0.01, 0.1, 1.0, 10.0}) {
+        const float f = float((std::log10(p) + 2) / 3);
+        const float y = c1.y - f * side;
+        char buf[16];
+        std::snprintf(buf, sizeof buf, "%g", p);
+        const ImVec2 ts = ImGui::CalcTextSize(buf);
+        draw->AddLine(ImVec2(c1.x, y), ImVec2(c1.x + 2, y), grid);
+        draw->AddText(ImVec2(c1.x + 3, std::clamp(y - ts.y / 2, a.y - 2, b.y - ts.y + 2)),
+                      p == 1.0 ? theme_u32(ThemeColor::Reference) : dim, buf);
+    }
+    if (probe) probe->record(name + ".colour_bar", c0, c1);
+    if (ImGui::IsMouseHoveringRect(c0, c1))
+        ImGui::SetTooltip("power P on a log scale (0.01 to 10); white noise, P = 1, in orange");
+}
+
+// `name`: the section's probe name, "spectrum.<position in the panel>" (positions, unlike
+// ids, are the same in every run).
+void section_body(const SpectrumSection& section, const Scene& scene, const SpectrumView& view,
+                  const std::string& name, bool log_power, FileRequests& files,
+                  LayoutProbe* probe) {
+    const float avail = ImGui::GetContentRegionAvail().x;
+    const float font = ImGui::GetFontSize();
+    const float side = std::min(avail * 0.33f, font * 10.0f);
+    spectrum_image(view, side, name, probe);
     ImGui::SameLine();
     std::vector<PlotSeries> series;
     // The plot takes floats; a radial average is a few hundred values, cheap to convert.
@@ -53,15 +104,17 @@ void section_body(const SpectrumSection& section, const Scene& scene, const Spec
             {&fx, &fy, ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1)), "radial"});
     }
     PlotAxes axes;
-    axes.x_label = "f / sqrt(m)";
+    axes.x_label = "|k| / sqrt(m)";
     axes.y_label = "power";
+    axes.log_y = log_power;
     axes.has_reference = true;
     axes.reference_y = 1.0f;
     axes.reference_label = "white noise";
+    axes.reference_short = "P = 1";
     const ImVec2 plot_at = ImGui::GetCursorScreenPos();
-    line_plot("##radial", series, axes, ImVec2(-1, side));
+    line_plot("##radial", series, axes, ImVec2(-1, font * 1.3f + side + font * 1.4f));
     if (probe)
-        probe->record("spectrum." + std::to_string(section.id) + ".plot", plot_at,
+        probe->record(name + ".plot", plot_at,
                       ImGui::GetItemRectMax());
 
     if (!view.error.empty()) {
@@ -95,45 +148,51 @@ void section_body(const SpectrumSection& section, const Scene& scene, const Spec
         ImGui::SetCursorPosX(right);
     const std::string slug = subset_slug(scene, section.subset);
     const int id = section.id;
-    if (ImGui::SmallButton("PNG"))
-        request_path(prompt,
-                     "Export the spectrum image of '" + subset_title(scene, section.subset) + "'",
-                     "out/spectrum_" + slug + ".png", "PNG, the periodogram on a log scale",
-                     [id](const std::string& p) {
-                         return Command(ExportSpectrum{id, p});
-                     });
+    const bool png = ImGui::SmallButton("PNG");
+    probe_widget(probe, name + ".png");
+    auto ask = [&](const char* what, const char* ext, const char* label) {
+        FileRequest r;
+        r.title = std::string("Export the ") + what + " of '" +
+                  subset_title(scene, section.subset) + "'";
+        r.mode = FileRequest::Mode::Save;
+        r.place = FileRequest::Place::Export;
+        r.name = (scene.name.empty() ? "" : probe_slug(scene.name) + "-") + "spectrum-" + slug +
+                 ext;
+        r.filter_label = label;
+        r.extensions = {ext};
+        r.make = [id](const std::string& p) { return Command(ExportSpectrum{id, p}); };
+        files.ask(r);
+    };
+    if (png) ask("spectrum image", ".png", "PNG, the periodogram on a log scale");
     ImGui::SameLine();
-    if (ImGui::SmallButton("CSV"))
-        request_path(prompt,
-                     "Export the radial average of '" + subset_title(scene, section.subset) + "'",
-                     "out/spectrum_" + slug + ".csv", "CSV: frequency, power, anisotropy (dB)",
-                     [id](const std::string& p) {
-                         return Command(ExportSpectrum{id, p});
-                     });
+    const bool csv = ImGui::SmallButton("CSV");
+    probe_widget(probe, name + ".csv");
+    if (csv) ask("radial average", ".csv", "CSV: frequency, power, anisotropy (dB)");
 }
 
-void add_form(SpectraPanelState& state, const Scene& scene) {
+void add_form(SpectraPanelState& state, const Scene& scene, LayoutProbe* probe) {
     section_title("Add a spectrum");
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
-    ImGui::Combo("##addkind", &state.add_kind, "All points\0Class support\0Subclass\0");
+    combo("##addkind", &state.add_kind, {"All points", "Class support", "Subclass"}, probe,
+          "spectra.add_kind");
     if (state.add_kind > 0) {
         state.add_class = std::clamp(state.add_class, 0, int(scene.classes.size()) - 1);
         ImGui::SameLine();
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
-        if (ImGui::BeginCombo("##addclass", class_name(scene, state.add_class).c_str())) {
-            for (int t = 0; t < int(scene.classes.size()); ++t)
-                if (ImGui::Selectable(class_name(scene, t).c_str(), t == state.add_class))
-                    state.add_class = t;
-            ImGui::EndCombo();
-        }
+        std::vector<std::string> names;
+        for (int t = 0; t < int(scene.classes.size()); ++t) names.push_back(class_name(scene, t));
+        combo("##addclass", &state.add_class, names, probe, "spectra.add_class");
     }
     if (state.add_kind == 2) {
         ImGui::SameLine();
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
         ImGui::SliderFloat("##addz", &state.add_threshold, 0.0f, 0.999f, "z = %.3f");
+        probe_widget(probe, "spectra.add_threshold");
     }
     ImGui::SameLine();
-    if (ImGui::Button("Add")) {
+    const bool add = ImGui::Button("Add");
+    probe_widget(probe, "spectra.add");
+    if (add) {
         SpectrumSection s;
         s.id = state.next_id++;
         if (state.add_kind > 0) {
@@ -191,38 +250,64 @@ void reset_sections(SpectraPanelState& state, const Scene& scene) {
         s.subset.kind = SubsetSpec::Kind::Subclass;
         s.subset.class_index = t;
         // The class's smallest (densest-weighted) subclass: its own points, not the union.
+        s.follow_densest = true;
+        state.sections.push_back(s);
+    }
+    follow_thresholds(state, scene);
+}
+
+void follow_thresholds(SpectraPanelState& state, const Scene& scene) {
+    for (SpectrumSection& s : state.sections) {
+        const int t = s.subset.class_index;
+        if (!s.follow_densest || t < 0 || t >= int(scene.classes.size())) continue;
+        // The class's smallest (densest-weighted) subclass: its own points, not the union.
         std::vector<SubclassSize> sizes = subclass_sizes(scene, scene.classes[t].function);
         s.subset.threshold = sizes.empty() ? 0.0 : sizes.back().threshold;
-        state.sections.push_back(s);
     }
 }
 
 void spectra_panel(SpectraPanelState& state, const Scene& scene,
-                   const std::function<SpectrumView(int)>& view_of, PathPrompt& prompt,
+                   const std::function<SpectrumView(int)>& view_of, FileRequests& files,
                    LayoutProbe* probe) {
-    for (auto& section : state.sections) {
+    for (std::size_t k = 0; k < state.sections.size(); ++k) {
+        SpectrumSection& section = state.sections[k];
+        const std::string name = "spectrum." + std::to_string(k);
         ImGui::PushID(section.id);
         std::string header = subset_title(scene, section.subset) + "###section";
         ImGui::SetNextItemOpen(true, ImGuiCond_Once);
         section.expanded = ImGui::CollapsingHeader(header.c_str(), &section.open);
-        if (probe)
-            probe->record("spectrum." + std::to_string(section.id) + ".header",
-                          ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+        if (probe) {
+            const ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+            // The header's close button sits at its right end (ImGui draws it there, one
+            // font size wide, inside the frame padding).
+            const float pad = ImGui::GetStyle().FramePadding.x, font = ImGui::GetFontSize();
+            const float close_x = std::max(min.x, max.x - pad * 2 - font);
+            probe->record_widget(name + ".header", min, ImVec2(close_x - 2, max.y),
+                                 WidgetKind::Widget);
+            probe->record_widget(name + ".close", ImVec2(close_x, min.y),
+                                 ImVec2(close_x + font, max.y), WidgetKind::Widget);
+        }
         if (section.expanded && section.open)
-            section_body(section, scene, view_of(section.id), prompt, probe);
+            section_body(section, scene, view_of(section.id), name, state.log_power, files,
+                         probe);
         ImGui::PopID();
     }
     state.sections.erase(std::remove_if(state.sections.begin(), state.sections.end(),
                                         [](auto& s) { return !s.open; }),
                          state.sections.end());
-    add_form(state, scene);
+    add_form(state, scene, probe);
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
     ImGui::SliderFloat("Max frequency", &state.resolution, 0.5f, 3.0f, "%.2f sqrt(m)");
+    probe_widget(probe, "spectra.max_frequency");
     help_marker(
         "Frequencies computed: |k| up to this many times sqrt(m) (1 is the frequency of a regular "
         "grid of m points). Higher costs more.");
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
     ImGui::SliderFloat("Refresh every", &state.refresh_seconds, 0.1f, 2.0f, "%.2f s");
+    probe_widget(probe, "spectra.refresh");
+    ImGui::Checkbox("Log power axis", &state.log_power);
+    probe_widget(probe, "spectra.log_power");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("radial averages on a log power axis");
 }
 
 }  // namespace fsot::ui

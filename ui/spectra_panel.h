@@ -9,7 +9,7 @@
 #include "core/scene.h"
 #include "ui/commands.h"
 #include "ui/layout_probe.h"
-#include "ui/path_prompt.h"
+#include "ui/file_request.h"
 #include "ui/texture_image.h"
 
 namespace fsot::ui {
@@ -20,6 +20,9 @@ struct SpectrumSection {
     SubsetSpec subset;
     bool open = true;      // closing removes the section
     bool expanded = true;  // written each frame: collapsed sections compute nothing
+    // A class's densest subclass (the default sections): its threshold follows the class's
+    // function as it is edited.
+    bool follow_densest = false;
 };
 
 struct SpectraPanelState {
@@ -32,6 +35,7 @@ struct SpectraPanelState {
     // Frequencies shown: |k| up to resolution * sqrt(m) (1 = a regular grid's frequency).
     float resolution = 1.5f;
     float refresh_seconds = 0.25f;
+    bool log_power = false;  // radial plots on a log power axis
 };
 
 // What the panel shows of a section: the latest finished result (kept until the next one is
@@ -43,6 +47,7 @@ struct SpectrumView {
     std::size_t points = 0;
     std::uint64_t iteration = 0;
     double compute_ms = 0;
+    double extent = 0;  // the image reaches |k| = extent * sqrt(m) from its centre
     std::string error;
 };
 
@@ -52,10 +57,13 @@ std::string subset_title(const Scene& scene, const SubsetSpec& subset);
 std::string subset_slug(const Scene& scene, const SubsetSpec& subset);
 // The default sections of a scene: the union, then each class's densest subclass.
 void reset_sections(SpectraPanelState& state, const Scene& scene);
+// Moves the thresholds of the sections that follow their class's densest subclass to the
+// scene's current functions (call when the scene changed).
+void follow_thresholds(SpectraPanelState& state, const Scene& scene);
 
-// Export buttons ask for a path through `prompt`, which pushes ExportSpectrum commands.
+// Export buttons ask for a file through `files`; the answer runs ExportSpectrum.
 void spectra_panel(SpectraPanelState& state, const Scene& scene,
-                   const std::function<SpectrumView(int)>& view_of, PathPrompt& prompt,
+                   const std::function<SpectrumView(int)>& view_of, FileRequests& files,
                    LayoutProbe* probe);
 
 }  // namespace fsot::ui

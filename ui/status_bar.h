@@ -1,4 +1,5 @@
 #pragma once
+#include "ui/layout_probe.h"
 #include "ui/notice_log.h"
 #include "ui/run_status.h"
 
@@ -10,8 +11,9 @@ struct StatusBarState {
 
 // The bottom bar: the latest notice (errors in red; click for the log) on the left, the
 // iteration count, iterations per second, error and frame rate on the right.
-void status_bar(StatusBarState& state, const NoticeLog& notices, const RunStatus& run);
+void status_bar(StatusBarState& state, const NoticeLog& notices, const RunStatus& run,
+                LayoutProbe* probe);
 // The full notice log, when opened from the status bar or the View menu.
-void notice_window(StatusBarState& state, const NoticeLog& notices);
+void notice_window(StatusBarState& state, const NoticeLog& notices, LayoutProbe* probe);
 
 }  // namespace fsot::ui

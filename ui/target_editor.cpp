@@ -7,15 +7,17 @@
 namespace fsot::ui {
 namespace {
 
-constexpr const char* kChannels =
-    "Luminance\0Red\0Green\0Blue\0Alpha\0Cyan\0Magenta\0Yellow\0Black (K)\0";
+const std::vector<std::string> kChannels = {"Luminance", "Red",     "Green",  "Blue",     "Alpha",
+                                            "Cyan",      "Magenta", "Yellow", "Black (K)"};
 
-// Channel, invert and gamma of an image target; returns true when one changed.
-bool image_options(ClassPanelState& state, TargetSpec& t, float label_w) {
+// Channel, invert and gamma of an image target; returns true when one changed. `name`
+// prefixes the recorded widget names.
+bool image_options(ClassPanelState& state, TargetSpec& t, float label_w, LayoutProbe* probe,
+                   const std::string& name) {
     bool changed = false;
     row_label("Channel", label_w);
     int channel = int(t.channel);
-    if (ImGui::Combo("##channel", &channel, kChannels)) {
+    if (combo("##channel", &channel, kChannels, probe, name + ".channel")) {
         t.channel = ImageChannel(channel);
         changed = true;
     }
@@ -26,20 +28,23 @@ bool image_options(ClassPanelState& state, TargetSpec& t, float label_w) {
         changed = true;
     }
     if (ImGui::IsItemActivated()) ++state.gesture;
+    probe_widget(probe, name + ".gamma");
     ImGui::Dummy(ImVec2(label_w - ImGui::GetStyle().ItemSpacing.x, 0));
     ImGui::SameLine(label_w);
     changed |= ImGui::Checkbox("Invert (dark = dense, for stippling)", &t.invert);
+    probe_widget(probe, name + ".invert");
     return changed;
 }
 
 void mixture_editor(ClassPanelState& state, const Scene& scene, int class_index,
-                    CommandQueue& commands) {
+                    CommandQueue& commands, LayoutProbe* probe) {
     Scene edited = scene;
     TargetSpec& target = edited.classes[class_index].target;
     bool changed = false;
     int remove = -1;
     for (int k = 0; k < int(target.components.size()); ++k) {
         ImGui::PushID(k);
+        const std::string name = "target.component." + std::to_string(k);
         auto& comp = target.components[k];
         ImGui::Separator();
         ImGui::AlignTextToFramePadding();
@@ -53,11 +58,13 @@ void mixture_editor(ClassPanelState& state, const Scene& scene, int class_index,
             changed = true;
         }
         if (ImGui::IsItemActivated()) ++state.gesture;
+        probe_widget(probe, name + ".weight");
         ImGui::SameLine();
         if (ImGui::SmallButton("remove")) remove = k;
+        probe_widget(probe, name + ".remove");
         int kind = comp.target.kind == TargetKind::Image ? 1 : 0;
         ImGui::SetNextItemWidth(-1);
-        if (ImGui::Combo("##kind", &kind, "Uniform\0Image\0")) {
+        if (combo("##kind", &kind, {"Uniform", "Image"}, probe, name + ".kind")) {
             comp.target.kind = kind == 1 ? TargetKind::Image : TargetKind::Uniform;
             changed = true;
         }
@@ -66,7 +73,8 @@ void mixture_editor(ClassPanelState& state, const Scene& scene, int class_index,
             changed |=
                 ImGui::InputTextWithHint("##path", "image path (Enter to apply)", &comp.target.path,
                                          ImGuiInputTextFlags_EnterReturnsTrue);
-            changed |= image_options(state, comp.target, ImGui::GetFontSize() * 5);
+            probe_widget(probe, name + ".path");
+            changed |= image_options(state, comp.target, ImGui::GetFontSize() * 5, probe, name);
         }
         ImGui::PopID();
     }
@@ -78,6 +86,7 @@ void mixture_editor(ClassPanelState& state, const Scene& scene, int class_index,
         target.components.push_back({1.0, TargetSpec::uniform()});
         changed = true;
     }
+    probe_widget(probe, "target.add_component");
     if (changed)
         commands.push(
             EditScene{edited, "mixture target", "mixture." + std::to_string(state.gesture)});
@@ -86,13 +95,12 @@ void mixture_editor(ClassPanelState& state, const Scene& scene, int class_index,
 }  // namespace
 
 void target_editor(ClassPanelState& state, const Scene& scene, int t, CommandQueue& commands,
-                   PathPrompt& prompt) {
+                   FileRequests& files, LayoutProbe* probe) {
     const float label_w = ImGui::GetFontSize() * 5.5f;
     const TargetSpec& current = scene.classes[t].target;
     row_label("Target", label_w);
     int kind = int(current.kind);
-    if (ImGui::Combo("##target", &kind, "Uniform\0Image channel\0Mixture\0") &&
-        kind != int(current.kind)) {
+    if (combo("##target", &kind, {"Uniform", "Image channel", "Mixture"}, probe, "target.kind")) {
         Scene edited = scene;
         TargetSpec& target = edited.classes[t].target;
         if (kind == int(TargetKind::Uniform)) {
@@ -105,12 +113,7 @@ void target_editor(ClassPanelState& state, const Scene& scene, int t, CommandQue
             target = mix;
         } else {
             // An image target needs a path: ask for it; SetTargetImage switches the type.
-            request_path(prompt, "Target image for class '" + scene.classes[t].name + "'",
-                         state.image_path,
-                         "PNG, JPEG, EXR, PGM/PPM, PFM; relative to the scene file's folder",
-                         [t](const std::string& path) {
-                             return Command(SetTargetImage{t, path});
-                         });
+            files.ask(target_image_request(t, scene.classes[t].name));
         }
         if (kind != int(TargetKind::Image)) commands.push(EditScene{edited, "target type", ""});
     }
@@ -125,12 +128,13 @@ void target_editor(ClassPanelState& state, const Scene& scene, int t, CommandQue
                                      &state.image_path, ImGuiInputTextFlags_EnterReturnsTrue))
             commands.push(SetTargetImage{t, state.image_path});
         state.image_path_editing = ImGui::IsItemActive();
+        probe_widget(probe, "target.image");
         Scene edited = scene;
-        if (image_options(state, edited.classes[t].target, label_w))
+        if (image_options(state, edited.classes[t].target, label_w, probe, "target"))
             commands.push(
                 EditScene{edited, "image target", "image." + std::to_string(state.gesture)});
     } else if (current.kind == TargetKind::Mixture) {
-        mixture_editor(state, scene, t, commands);
+        mixture_editor(state, scene, t, commands, probe);
     }
 }
 

@@ -8,6 +8,6 @@ namespace fsot::ui {
 // gamma) or a mixture of uniform and image components. An image path is applied with
 // SetTargetImage, which loads the image first so that a bad file is reported and not kept.
 void target_editor(ClassPanelState& state, const Scene& scene, int class_index,
-                   CommandQueue& commands, PathPrompt& prompt);
+                   CommandQueue& commands, FileRequests& files, LayoutProbe* probe);
 
 }  // namespace fsot::ui

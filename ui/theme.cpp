@@ -46,8 +46,9 @@ void set_colors(ImGuiStyle& style) {
     c[ImGuiCol_ScrollbarGrabHovered] = rgb(0.34f, 0.36f, 0.40f);
     c[ImGuiCol_ScrollbarGrabActive] = rgb(0.40f, 0.42f, 0.47f);
     c[ImGuiCol_CheckMark] = accent;
-    c[ImGuiCol_SliderGrab] = accent_soft;
-    c[ImGuiCol_SliderGrabActive] = accent;
+    // The value is drawn over the grab: a faint grab keeps it readable.
+    c[ImGuiCol_SliderGrab] = rgb(accent.x, accent.y, accent.z, 0.30f);
+    c[ImGuiCol_SliderGrabActive] = rgb(accent.x, accent.y, accent.z, 0.55f);
     c[ImGuiCol_Button] = frame;
     c[ImGuiCol_ButtonHovered] = frame_hover;
     c[ImGuiCol_ButtonActive] = accent_soft;
@@ -113,7 +114,7 @@ ImU32 theme_u32(ThemeColor color, float alpha) {
     return ImGui::ColorConvertFloat4ToU32(theme_vec4(color, alpha));
 }
 
-void apply_theme() {
+void apply_theme(float scale) {
     ImGuiStyle& style = ImGui::GetStyle();
     style = ImGuiStyle();
     style.WindowPadding = ImVec2(12, 10);
@@ -123,7 +124,7 @@ void apply_theme() {
     style.CellPadding = ImVec2(6, 3);
     style.IndentSpacing = 16;
     style.ScrollbarSize = 12;
-    style.GrabMinSize = 10;
+    style.GrabMinSize = 6;
     style.WindowBorderSize = 1;
     style.ChildBorderSize = 1;
     style.PopupBorderSize = 1;
@@ -138,16 +139,21 @@ void apply_theme() {
     style.WindowTitleAlign = ImVec2(0.0f, 0.5f);
     style.WindowMenuButtonPosition = ImGuiDir_None;
     set_colors(style);
+    style.ScaleAllSizes(scale);
 
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
     bool loaded = false;
     for (const char* path : kFontPaths)
-        if (file_exists(path) && io.Fonts->AddFontFromFileTTF(path, kFontSize)) {
+        if (file_exists(path) && io.Fonts->AddFontFromFileTTF(path, kFontSize * scale)) {
             loaded = true;
             break;
         }
-    if (!loaded) io.Fonts->AddFontDefault();
+    if (!loaded) {
+        ImFontConfig config;
+        config.SizePixels = 13.0f * scale;
+        io.Fonts->AddFontDefault(&config);
+    }
 }
 
 }  // namespace fsot::ui

@@ -26,8 +26,9 @@ ImU32 theme_u32(ThemeColor color, float alpha = 1.0f);
 ImVec4 theme_vec4(ThemeColor color, float alpha = 1.0f);
 
 // Sets ImGui's style (spacing, rounding, the dark palette) and loads the UI font: DejaVu Sans
-// when the system has it (fonts-dejavu-core), else ImGui's built-in font. Call once, before
-// the first frame.
-void apply_theme();
+// when the system has it (fonts-dejavu-core), else ImGui's built-in font; sizes and the font
+// times `scale` (the monitor's content scale times the user's UI scale). Call outside a frame;
+// the font texture must be made again after it.
+void apply_theme(float scale = 1.0f);
 
 }  // namespace fsot::ui

@@ -43,7 +43,7 @@ EglOffscreenWindow::~EglOffscreenWindow() {
     glDeleteRenderbuffers(1, &color_);
 }
 
-void EglOffscreenWindow::begin_frame() {
+void EglOffscreenWindow::begin_frame(double) {
     ImGui_ImplOpenGL3_NewFrame();
     set_font_filter();
     ImGuiIO& io = ImGui::GetIO();

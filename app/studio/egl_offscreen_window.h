@@ -24,7 +24,7 @@ class EglOffscreenWindow final : public Window {
 
     bool should_close() const override { return close_; }
     void request_close() override { close_ = true; }
-    void begin_frame() override;
+    void begin_frame(double wait_seconds) override;  // never waits: there is no input
     void render_ui() override;
     void swap() override;
     int framebuffer_width() const override { return width_; }

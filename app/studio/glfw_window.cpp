@@ -71,9 +71,13 @@ GlfwWindow::~GlfwWindow() {
 
 bool GlfwWindow::should_close() const { return glfwWindowShouldClose(window_); }
 void GlfwWindow::request_close() { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+void GlfwWindow::cancel_close() { glfwSetWindowShouldClose(window_, GLFW_FALSE); }
 
-void GlfwWindow::begin_frame() {
-    glfwPollEvents();
+void GlfwWindow::begin_frame(double wait_seconds) {
+    if (wait_seconds > 0)
+        glfwWaitEventsTimeout(wait_seconds);
+    else
+        glfwPollEvents();
     ImGui_ImplOpenGL3_NewFrame();
     set_font_filter();
     ImGui_ImplGlfw_NewFrame();
@@ -90,6 +94,8 @@ void GlfwWindow::render_ui() {
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
+
+void GlfwWindow::wake() { glfwPostEmptyEvent(); }
 
 void GlfwWindow::swap() { glfwSwapBuffers(window_); }
 
@@ -108,6 +114,12 @@ int GlfwWindow::framebuffer_height() const {
 void GlfwWindow::client_rect(int* x, int* y, int* width, int* height) const {
     glfwGetWindowPos(window_, x, y);
     glfwGetWindowSize(window_, width, height);
+}
+
+float GlfwWindow::content_scale() const {
+    float x = 1, y = 1;
+    glfwGetWindowContentScale(window_, &x, &y);
+    return x > 0 ? x : 1.0f;
 }
 
 std::vector<std::string> GlfwWindow::take_dropped_paths() { return std::exchange(dropped_, {}); }

@@ -20,7 +20,9 @@ class GlfwWindow final : public Window {
 
     bool should_close() const override;
     void request_close() override;
-    void begin_frame() override;
+    void cancel_close() override;
+    void begin_frame(double wait_seconds) override;
+    void wake() override;
     void render_ui() override;
     void swap() override;
     int framebuffer_width() const override;
@@ -28,6 +30,7 @@ class GlfwWindow final : public Window {
     void client_rect(int* x, int* y, int* width, int* height) const override;
     std::vector<std::string> take_dropped_paths() override;
     std::vector<KeyPress> take_key_presses() override;
+    float content_scale() const override;
 
   private:
     static void on_drop(GLFWwindow* window, int count, const char** paths);

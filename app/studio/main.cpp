@@ -1,4 +1,3 @@
-#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 
@@ -7,12 +6,8 @@
 
 int main(int argc, char** argv) {
     fsot::studio::StudioOptions options;
-    try {
-        options = fsot::studio::parse_studio_options(argc, argv);
-    } catch (const CLI::ParseError& e) {
-        CLI::App help{"fsot-studio"};
-        return help.exit(e);
-    }
+    if (int status = fsot::studio::parse_studio_options(argc, argv, &options); status >= 0)
+        return status;
     // Errors inside the app show in its status bar and log; only failing to open a window
     // at all ends up here.
     try {

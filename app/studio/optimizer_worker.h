@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/studio/device_positions_source.h"
+#include "app/studio/host_copy_policy.h"
 #include "app/studio/point_snapshot.h"
 #include "core/optimizer.h"
 
@@ -51,11 +52,16 @@ class OptimizerWorker {
     bool running() const;
     void step(int iterations);       // runs even while paused
     void reset(std::uint64_t seed);  // white noise from `seed`, iteration 0
+    // Goes on from `points` (after the scene already sent, which must have their count).
+    void set_points(PointSet points);
     void set_budget_ms(double ms);
     double budget_ms() const;
     // > 0: each batch runs exactly this many iterations instead of a time budget
     // (deterministic headless runs).
     void set_fixed_iterations(int per_batch);
+    // > 0: a run that reaches this iteration stops there (the scene's iteration count); Play
+    // from there on runs on. 0: no stop.
+    void set_stop_at(std::uint64_t iteration);
     // On: snapshots of the CUDA backend also carry the points' device copy (for CUDA-OpenGL
     // interop drawing). Off by default; no effect with other backends.
     void set_device_positions(bool on);
@@ -65,7 +71,15 @@ class OptimizerWorker {
     // Blocks until every command and granted batch has been carried out.
     void wait_idle();
 
+    // Called on the worker thread after each publication (the app wakes an idle loop).
+    void on_publish(std::function<void()> callback);
+
     std::shared_ptr<const PointSnapshot> latest() const;
+    // The latest snapshot with the points on the host (readers: spectra, loss, exports).
+    std::shared_ptr<const PointSnapshot> latest_with_host_points() const;
+    // Whether anything reads host points now (spectra shown, the loss measured): with a
+    // device copy for drawing, host copies are made only then (and when a run pauses).
+    void set_host_readers(bool any);
     OptimizerWorkerStatus status() const;
     std::vector<WorkerMessage> take_messages();
 
@@ -74,17 +88,21 @@ class OptimizerWorker {
         std::shared_ptr<const Scene> scene;
         std::uint64_t revision = 0;
         std::optional<std::uint64_t> reset_seed;
+        std::optional<PointSet> points;
         int steps = 0;
         bool batch = false;
         double budget_ms = 0;
         int fixed_iterations = 0;
+        std::uint64_t stop_at = 0;
+        bool final_host_copy = false;
     };
     void run();
     bool has_work() const;  // with mutex_ held
     void carry_out(const Work& work);
     void apply_scene(const Scene& scene);
-    void run_batch(const Work& work);
-    void publish();
+    // Returns whether the batch reached the stop (the run then pauses).
+    bool run_batch(const Work& work);
+    void publish(bool final_points = false);
     void post(bool error, std::string text);
 
     OptimizerFactory factory_;
@@ -92,10 +110,12 @@ class OptimizerWorker {
     std::unique_ptr<Optimizer> optimizer_;
     BackendChoice backend_ = BackendChoice::Auto;
     std::uint64_t revision_ = 0;
+    std::size_t count_ = 0;  // points of the optimizer's set
     double optimize_seconds_ = 0;
     double seconds_per_iteration_ = 0;  // moving average, sizes the step calls of a batch
     std::uint64_t sequence_ = 0;
     DevicePositionsSource device_positions_;
+    HostCopyPolicy host_copy_;
     std::atomic<bool> want_device_positions_{false};  // set from the UI thread
 
     mutable std::mutex mutex_;
@@ -104,13 +124,18 @@ class OptimizerWorker {
     std::shared_ptr<const Scene> pending_scene_;
     std::uint64_t pending_revision_ = 0;
     std::optional<std::uint64_t> pending_reset_;
+    std::optional<PointSet> pending_points_;
     int pending_steps_ = 0;
     double budget_ms_ = 8.0;
     int fixed_iterations_ = 0;
-    std::shared_ptr<const PointSnapshot> latest_;
+    std::uint64_t stop_at_ = 0;
+    std::shared_ptr<const PointSnapshot> latest_, latest_host_;
+    bool host_readers_ = true;
+    bool final_host_copy_ = false;  // a pause asks for the last points on the host
     OptimizerWorkerStatus status_;
     std::deque<std::pair<double, std::uint64_t>> throughput_;  // (time, iteration) samples
     std::vector<WorkerMessage> messages_;
+    std::function<void()> on_publish_;
 
     std::thread thread_;  // last: starts after every member above exists
 };

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 
@@ -13,7 +14,12 @@ namespace fsot::studio {
 // Points the optimizer worker published, immutable once published: the renderer, the
 // spectrum worker and the exporters share one through a shared_ptr without copying.
 struct PointSnapshot {
+    // The points on the host. With a device copy (CUDA interop) they are copied only when a
+    // reader wants them, at a bounded rate (HostCopyPolicy): then `has_host_points` is false
+    // and `points` empty; readers take the latest snapshot that has them.
     PointSet points;
+    bool has_host_points = true;
+    std::size_t count = 0;             // points in the set, host copy or not
     std::uint64_t iteration = 0;
     double displacement = 0;           // RMS displacement of the last iteration
     std::uint64_t sequence = 0;        // increases with every publication

@@ -9,6 +9,11 @@
 #if FSOT_HAVE_CUDA_GL
 #include "gpu/device_positions.h"
 #include "gpu/gl_interop.h"
+#else
+namespace fsot {
+// Builds without CUDA-OpenGL interop never make one; the unique_ptr needs a complete type.
+class GlBufferInterop {};
+}  // namespace fsot
 #endif
 
 namespace fsot::studio {
@@ -50,7 +55,10 @@ void PointsView::sync(const PointSnapshot* snapshot, const Scene& scene, std::ui
     if (snapshot && snapshot->sequence != drawn_sequence_) {
         drawn_from_device_ =
             snapshot->device_positions && write_device_positions(*snapshot->device_positions);
-        if (!drawn_from_device_) buffer_.upload_positions(snapshot->points);
+        // A snapshot without host points always has a device copy (HostCopyPolicy); when that
+        // copy cannot be drawn the previous points stay up until the next host snapshot.
+        if (!drawn_from_device_ && snapshot->has_host_points)
+            buffer_.upload_positions(snapshot->points);
         drawn_sequence_ = snapshot->sequence;
     }
     const std::size_t n = buffer_.count();
@@ -67,14 +75,17 @@ void PointsView::sync(const PointSnapshot* snapshot, const Scene& scene, std::ui
     shown_ = 0;
     for (std::uint32_t c : colors) shown_ += (c >> 24) != 0;
     buffer_.upload_colors(colors);
+    ++colors_version_;
     colored_revision_ = revision;
     colored_count_ = n;
     colored_filter_ = filter;
 }
 
-void PointsView::prepare(const ui::PointsViewState* state, const ui::TextureImage* underlay) {
+void PointsView::prepare(const ui::PointsViewState* state, const ui::TextureImage* underlay,
+                         std::uint64_t underlay_version) {
     state_ = state;
     underlay_ = underlay;
+    underlay_version_ = underlay_version;
 }
 
 void PointsView::draw_callback(const ImDrawList*, const ImDrawCmd* command) {
@@ -107,7 +118,19 @@ void PointsView::draw(const ImDrawCmd& command) {
     style.radius_px = ui::point_radius_px(*state_, mapping, buffer_.count());
     style.tiled = state_->tiled;
     style.underlay = state_->underlay ? underlay_ : nullptr;
-    renderer_.draw(viewport, scissor, mapping, buffer_, style);
+    // Drawn again only when what the view shows changed; else the last drawing is copied.
+    const CacheKey key{drawn_sequence_, colors_version_,  viewport.width, viewport.height,
+                       state_->camera.zoom, state_->camera.center_x, state_->camera.center_y,
+                       style.tiled,    style.radius_px, style.underlay,  underlay_version_};
+    GLint screen = cache_.current_framebuffer();
+    if (!(key == cached_)) {
+        screen = cache_.begin_drawing(viewport.width, viewport.height);
+        const ui::GlViewport whole{0, 0, viewport.width, viewport.height};
+        renderer_.draw(whole, whole, mapping, buffer_, style);
+        cached_ = key;
+        ++redraws_;
+    }
+    cache_.copy(screen, viewport, scissor);
 }
 
 }  // namespace fsot::studio

@@ -11,6 +11,7 @@
 #include "core/scene.h"
 #include "ui/point_buffer.h"
 #include "ui/point_renderer.h"
+#include "ui/render_cache.h"
 #include "ui/points_panel.h"
 
 namespace fsot {
@@ -35,7 +36,11 @@ class PointsView {
               const ui::PointFilter& filter);
     // What the next draw callback draws: the panel's view state (read at draw time) and
     // the underlay. `state` must outlive the frame's rendering.
-    void prepare(const ui::PointsViewState* state, const ui::TextureImage* underlay);
+    // `underlay_version` changes whenever the underlay's content does.
+    void prepare(const ui::PointsViewState* state, const ui::TextureImage* underlay,
+                 std::uint64_t underlay_version);
+    // How many times the points were drawn (not copied from the cache), for tests.
+    std::uint64_t redraws() const { return redraws_; }
     // For ui::PointsViewInfo: ImGui calls it with `this` as the callback data.
     static void draw_callback(const ImDrawList* list, const ImDrawCmd* command);
 
@@ -51,8 +56,28 @@ class PointsView {
     void draw(const ImDrawCmd& command);
     bool write_device_positions(const DevicePositions& positions);
 
+    // What the cached drawing shows: it is drawn again when any of this changes.
+    struct CacheKey {
+        std::uint64_t sequence = 0, colors = 0;
+        int width = 0, height = 0;
+        double zoom = 0, center_x = 0, center_y = 0;
+        bool tiled = false;
+        float radius = 0;
+        const ui::TextureImage* underlay = nullptr;
+        std::uint64_t underlay_version = 0;
+        bool operator==(const CacheKey& o) const {
+            return sequence == o.sequence && colors == o.colors && width == o.width &&
+                   height == o.height && zoom == o.zoom && center_x == o.center_x &&
+                   center_y == o.center_y && tiled == o.tiled && radius == o.radius &&
+                   underlay == o.underlay && underlay_version == o.underlay_version;
+        }
+    };
+
     ui::PointRenderer renderer_;
     ui::PointBuffer buffer_;
+    ui::RenderCache cache_;
+    CacheKey cached_;
+    std::uint64_t colors_version_ = 0, underlay_version_ = 0, redraws_ = 0;
     const ui::PointsViewState* state_ = nullptr;
     const ui::TextureImage* underlay_ = nullptr;
     std::uint64_t drawn_sequence_ = 0, colored_revision_ = 0;

@@ -9,11 +9,15 @@ namespace fsot::studio {
 // fails (bad file, refused edit) reports an error notice and the rest still run.
 void run_commands(StudioContext& context);
 
-// What to do with a file dropped on the window: scenes open, images become the selected
-// class's target.
+// What to do with a file dropped on the window: scenes open (asking first when the scene has
+// unsaved edits), images become the selected class's target, point files (.txt, .csv, .npy,
+// .bin) replace the optimizer's points.
 void handle_dropped_file(StudioContext& context, const std::string& path);
 
 // Hands the document's scene to the optimizer worker when it changed.
 void send_scene(StudioContext& context);
+
+// What File > New starts: one uniform class (the blue-noise preset), untitled.
+Scene new_scene();
 
 }  // namespace fsot::studio

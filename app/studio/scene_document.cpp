@@ -11,7 +11,17 @@ Scene checked(const Scene& scene) { return scene_from_json(scene_to_json(scene),
 }  // namespace
 
 SceneDocument::SceneDocument(const Scene& scene, std::string path)
-    : scene_(std::make_shared<const Scene>(checked(scene))), path_(std::move(path)) {}
+    : scene_(std::make_shared<const Scene>(checked(scene))),
+      path_(std::move(path)),
+      saved_json_(scene_to_json(*scene_).dump()) {}
+
+bool SceneDocument::modified() const {
+    if (compared_revision_ != revision_) {
+        modified_ = scene_to_json(*scene_).dump() != saved_json_;
+        compared_revision_ = revision_;
+    }
+    return modified_;
+}
 
 void SceneDocument::set(Scene scene) {
     scene_ = std::make_shared<const Scene>(std::move(scene));
@@ -31,7 +41,8 @@ void SceneDocument::replace(const Scene& scene, const std::string& what, const s
     history_.record(*scene_, what, "");
     set(std::move(next));
     path_ = path;
-    if (!path.empty()) saved_revision_ = revision_;
+    saved_json_ = scene_to_json(*scene_).dump();
+    compared_revision_ = 0;  // compare again with what was saved
 }
 
 void SceneDocument::undo() {
@@ -45,7 +56,8 @@ void SceneDocument::redo() {
 void SceneDocument::save(const std::string& path) {
     save_scene(*scene_, path);
     path_ = path;
-    saved_revision_ = revision_;
+    saved_json_ = scene_to_json(*scene_).dump();
+    compared_revision_ = 0;  // compare again with what was saved
 }
 
 }  // namespace fsot::studio

@@ -29,6 +29,7 @@ class SceneDocument {
 
     bool can_undo() const { return history_.can_undo(); }
     bool can_redo() const { return history_.can_redo(); }
+    std::size_t undo_depth() const { return history_.undo_depth(); }
     std::string undo_label() const { return history_.undo_label(); }
     std::string redo_label() const { return history_.redo_label(); }
     void undo();
@@ -37,7 +38,9 @@ class SceneDocument {
     // Writes the scene (same JSON as the CLI) to `path` and makes it the document's file.
     void save(const std::string& path);
     const std::string& path() const { return path_; }
-    bool modified() const { return revision_ != saved_revision_; }
+    // Whether the scene differs from the one last saved or opened (an edit undone is not a
+    // change); a scene from a preset is modified once edited.
+    bool modified() const;
 
   private:
     void set(Scene scene);
@@ -45,7 +48,10 @@ class SceneDocument {
     std::shared_ptr<const Scene> scene_;
     SceneHistory history_;
     std::string path_;
-    std::uint64_t revision_ = 1, saved_revision_ = 1;
+    std::uint64_t revision_ = 1;
+    std::string saved_json_;  // the scene as last saved or opened
+    mutable std::uint64_t compared_revision_ = 0;
+    mutable bool modified_ = false;
 };
 
 }  // namespace fsot::studio

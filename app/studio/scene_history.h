@@ -15,6 +15,7 @@ class SceneHistory {
     void record(const Scene& before, const std::string& what, const std::string& gesture);
     bool can_undo() const { return !undo_.empty(); }
     bool can_redo() const { return !redo_.empty(); }
+    std::size_t undo_depth() const { return undo_.size(); }
     std::string undo_label() const { return undo_.empty() ? "" : undo_.back().what; }
     std::string redo_label() const { return redo_.empty() ? "" : redo_.back().what; }
     // The scene to go back (forward) to; `current` is kept for the opposite direction.

@@ -10,7 +10,7 @@ void handle_shortcuts(StudioContext& c, const std::vector<Window::KeyPress>& pre
     auto& q = c.commands;
     // A screenshot may show an open menu or dialog: F12 works everywhere.
     for (const Window::KeyPress& p : presses)
-        if (p.key == GLFW_KEY_F12) q.push(ui::SaveScreenshot{"out/screenshot.png"});
+        if (p.key == GLFW_KEY_F12) q.push(ui::SaveScreenshot{""});
     if (ImGui::GetIO().WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
     for (const Window::KeyPress& p : presses) {
         const bool ctrl = p.mods & GLFW_MOD_CONTROL, shift = p.mods & GLFW_MOD_SHIFT;
@@ -23,23 +23,23 @@ void handle_shortcuts(StudioContext& c, const std::vector<Window::KeyPress>& pre
                     q.push(ui::Redo{});
                     break;
                 case GLFW_KEY_S:
-                    q.push(ui::SaveScene{""});
+                    if (shift)
+                        c.ui.files.ask(ui::save_scene_request(c.document.path(),
+                                                              c.document.scene().name));
+                    else
+                        q.push(ui::SaveScene{""});
+                    break;
+                case GLFW_KEY_N:
+                    q.push(ui::NewScene{});
                     break;
                 case GLFW_KEY_Q:
                     q.push(ui::Quit{});
                     break;
                 case GLFW_KEY_O:
-                    ui::request_path(
-                        c.ui.prompt, "Open a scene file", c.document.path(),
-                        "JSON, as written by fsot and fsot-studio",
-                        [](const std::string& path) { return ui::Command(ui::OpenScene{path}); });
+                    c.ui.files.ask(ui::open_scene_request());
                     break;
                 case GLFW_KEY_E:
-                    ui::request_path(c.ui.prompt, "Export the points", "out/points.txt",
-                                     ".txt, .csv, .npy or .bin (from the extension)",
-                                     [](const std::string& path) {
-                                         return ui::Command(ui::ExportPoints{path});
-                                     });
+                    c.ui.files.ask(ui::export_points_request(c.document.scene().name));
                     break;
             }
             continue;

@@ -1,6 +1,7 @@
 #include "app/studio/spectrum_views.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace fsot::studio {
 
@@ -35,6 +36,7 @@ ui::SpectrumView SpectrumViews::view(int id) const {
     v.points = r.points;
     v.iteration = r.iteration;
     v.compute_ms = r.seconds * 1000;
+    if (r.points > 0) v.extent = (r.width - 1) / 2.0 / std::sqrt(double(r.points));
     if (r.error.empty()) {
         v.image = it->second.texture.get();
         v.radial = &r.radial;

@@ -1,6 +1,7 @@
 #include "app/studio/spectrum_worker.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "app/backend.h"
@@ -41,44 +42,25 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
 
 }  // namespace
 
-SpectrumWorker::SpectrumWorker() : thread_([this] { run(); }) {}
-
-SpectrumWorker::~SpectrumWorker() {
-    {
-        std::lock_guard<std::mutex> lock(mutex_);
-        stop_ = true;
-    }
-    wake_.notify_all();
-    thread_.join();
-}
+SpectrumWorker::SpectrumWorker() : thread_(*this, 0.25) {}
 
 void SpectrumWorker::update(std::vector<SpectrumJob> jobs,
                             std::shared_ptr<const PointSnapshot> points,
                             std::shared_ptr<const Scene> scene, std::uint64_t scene_revision) {
     {
-        std::lock_guard<std::mutex> lock(mutex_);
+        auto lock = thread_.lock();
         jobs_ = std::move(jobs);
         points_ = std::move(points);
         scene_ = std::move(scene);
         scene_revision_ = scene_revision;
     }
-    wake_.notify_all();
-}
-
-void SpectrumWorker::set_interval(double seconds) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    interval_ = std::max(0.0, seconds);
+    thread_.notify();
 }
 
 std::shared_ptr<const SpectrumResult> SpectrumWorker::result(int id) const {
-    std::lock_guard<std::mutex> lock(mutex_);
+    auto lock = thread_.lock();
     auto it = results_.find(id);
     return it == results_.end() ? nullptr : it->second;
-}
-
-std::uint64_t SpectrumWorker::results_published() const {
-    std::lock_guard<std::mutex> lock(mutex_);
-    return published_;
 }
 
 bool SpectrumWorker::current(const SpectrumJob& job) const {
@@ -91,67 +73,25 @@ bool SpectrumWorker::current(const SpectrumJob& job) const {
            res->second == job.resolution;
 }
 
-bool SpectrumWorker::wait_current(double timeout_seconds) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    auto all_current = [&] {
-        return !busy_ && std::all_of(jobs_.begin(), jobs_.end(),
-                                     [&](const SpectrumJob& j) { return current(j); });
-    };
-    // Waiting means "now": the throttle must not delay a job that is already due.
-    double saved = interval_;
-    interval_ = 0;
-    wake_.notify_all();
-    bool ok = done_.wait_for(lock, std::chrono::duration<double>(timeout_seconds), all_current);
-    interval_ = saved;
-    return ok;
+std::vector<int> SpectrumWorker::stale_keys() const {
+    std::vector<int> stale;
+    for (const SpectrumJob& job : jobs_)
+        if (!current(job)) stale.push_back(job.id);
+    return stale;
 }
 
-void SpectrumWorker::run() {
-    std::unique_lock<std::mutex> lock(mutex_);
-    for (;;) {
-        if (stop_) return;
-        // The stale job that started longest ago, if its throttle allows it now.
-        const SpectrumJob* next = nullptr;
-        Clock::time_point due_at = Clock::time_point::max();
-        const Clock::time_point now = Clock::now();
-        for (const SpectrumJob& job : jobs_) {
-            if (current(job)) continue;
-            auto last = last_start_.find(job.id);
-            Clock::time_point due =
-                last == last_start_.end()
-                    ? now
-                    : last->second + std::chrono::duration_cast<Clock::duration>(
-                                         std::chrono::duration<double>(interval_));
-            if (due < due_at) {
-                due_at = due;
-                next = &job;
-            }
-        }
-        if (!next) {
-            done_.notify_all();
-            wake_.wait(lock);
-            continue;
-        }
-        if (due_at > now) {
-            wake_.wait_until(lock, due_at);
-            continue;
-        }
-        const SpectrumJob job = *next;
-        const auto points = points_;
-        const auto scene = scene_;
-        const std::uint64_t revision = scene_revision_;
-        last_start_[job.id] = now;
-        busy_ = true;
-        lock.unlock();
+ThrottledThread::Task SpectrumWorker::prepare(int id) {
+    SpectrumJob job;
+    for (const SpectrumJob& j : jobs_)
+        if (j.id == id) job = j;
+    return [this, job, points = points_, scene = scene_, revision = scene_revision_] {
         std::shared_ptr<SpectrumResult> result = compute(job, *points, *scene);
         result->scene_revision = revision;
-        lock.lock();
-        busy_ = false;
-        results_[job.id] = std::move(result);
-        last_resolution_[job.id] = job.resolution;
-        ++published_;
-        done_.notify_all();
-    }
+        return [this, job, result] {
+            results_[job.id] = result;
+            last_resolution_[job.id] = job.resolution;
+        };
+    };
 }
 
 }  // namespace fsot::studio

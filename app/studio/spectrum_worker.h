@@ -1,15 +1,13 @@
 #pragma once
-#include <chrono>
-#include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "app/studio/point_snapshot.h"
+#include "app/studio/throttled_thread.h"
 #include "core/analysis/power_spectrum.h"
 #include "core/analysis/subset.h"
 #include "core/scene.h"
@@ -35,44 +33,36 @@ struct SpectrumResult {
     std::string error;   // set instead of the above when it failed
 };
 
-// Computes spectra off the UI thread on a throttled schedule: each job is recomputed when
-// the points or the scene changed and at least `interval` has passed since it last started.
-// Jobs the UI stops asking for (closed or collapsed sections) cost nothing. The UI keeps
-// showing a job's previous result until the next one is ready.
-class SpectrumWorker {
+// Computes spectra off the UI thread on a throttled schedule (ThrottledThread): each job is
+// recomputed when the points or the scene changed and at least `interval` has passed since it
+// last started. Jobs the UI stops asking for (closed or collapsed sections) cost nothing. The
+// UI keeps showing a job's previous result until the next one is ready.
+class SpectrumWorker final : private ThrottledThread::Owner {
   public:
     SpectrumWorker();
-    ~SpectrumWorker();
-    SpectrumWorker(const SpectrumWorker&) = delete;
-    SpectrumWorker& operator=(const SpectrumWorker&) = delete;
 
     void update(std::vector<SpectrumJob> jobs, std::shared_ptr<const PointSnapshot> points,
                 std::shared_ptr<const Scene> scene, std::uint64_t scene_revision);
-    void set_interval(double seconds);
+    void set_interval(double seconds) { thread_.set_interval(seconds); }
+    void on_publish(std::function<void()> callback) { thread_.on_publish(std::move(callback)); }
     std::shared_ptr<const SpectrumResult> result(int id) const;
     // Blocks (up to `timeout_seconds`) until every job has a result for the latest points
     // and scene; returns whether it got there. For headless screenshots and tests.
-    bool wait_current(double timeout_seconds);
-    std::uint64_t results_published() const;
+    bool wait_current(double timeout_seconds) { return thread_.wait_current(timeout_seconds); }
+    std::uint64_t results_published() const { return thread_.published(); }
 
   private:
-    using Clock = std::chrono::steady_clock;
-    bool current(const SpectrumJob& job) const;  // with mutex_ held
-    void run();
+    bool current(const SpectrumJob& job) const;  // with the lock held
+    std::vector<int> stale_keys() const override;
+    ThrottledThread::Task prepare(int id) override;
 
-    mutable std::mutex mutex_;
-    std::condition_variable wake_, done_;
-    bool stop_ = false, busy_ = false;
     std::vector<SpectrumJob> jobs_;
     std::shared_ptr<const PointSnapshot> points_;
     std::shared_ptr<const Scene> scene_;
     std::uint64_t scene_revision_ = 0;
-    double interval_ = 0.25;
     std::map<int, std::shared_ptr<const SpectrumResult>> results_;
-    std::map<int, Clock::time_point> last_start_;
     std::map<int, double> last_resolution_;
-    std::uint64_t published_ = 0;
-    std::thread thread_;  // last: starts after every member above exists
+    mutable ThrottledThread thread_;  // last: its thread ends before the members above go
 };
 
 }  // namespace fsot::studio

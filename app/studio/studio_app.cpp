@@ -1,8 +1,10 @@
 #include "app/studio/studio_app.h"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -12,6 +14,7 @@
 #include "app/studio/egl_offscreen_window.h"
 #endif
 #include "app/studio/glfw_window.h"
+#include "app/studio/image_scene.h"
 #include "app/studio/png_file.h"
 #include "app/studio/run_commands.h"
 #include "app/studio/shortcuts.h"
@@ -24,6 +27,11 @@
 
 namespace fsot::studio {
 namespace {
+
+// Frames drawn after input before the loop may idle (a click shows over two or three), and
+// the longest wait of an idle loop (it then draws one frame: the layout file, the clock).
+constexpr int kBusyFrames = 6;
+constexpr double kIdleWaitSeconds = 0.5;
 
 double clock_seconds() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
@@ -66,6 +74,18 @@ std::unique_ptr<Window> make_window(const StudioOptions& o) {
 #endif
 }
 
+// Interactive runs open the window at the size it had when the studio last closed.
+StudioOptions with_remembered_size(StudioOptions o) {
+    if (o.headless() || o.size_given) return o;
+    std::string problem;
+    const StudioSettings s = load_settings(default_settings_path(), &problem);
+    if (s.window_width >= 640 && s.window_height >= 480) {
+        o.width = s.window_width;
+        o.height = s.window_height;
+    }
+    return o;
+}
+
 }  // namespace
 
 Scene initial_scene(const StudioOptions& o, std::string* path, std::string* error) {
@@ -75,6 +95,8 @@ Scene initial_scene(const StudioOptions& o, std::string* path, std::string* erro
         if (!o.scene_path.empty()) {
             scene = load_scene(o.scene_path);
             *path = o.scene_path;
+        } else if (!o.image_path.empty()) {
+            scene = stippling_scene_for_image(o.image_path);
         } else {
             scene = make_preset(o.preset.empty() ? default_preset_name() : o.preset);
         }
@@ -98,7 +120,7 @@ Scene initial_scene(const StudioOptions& o, std::string* path, std::string* erro
 }
 
 StudioApp::StudioApp(const StudioOptions& options)
-    : options_(options), window_(make_window(options)) {
+    : options_(with_remembered_size(options)), window_(make_window(options_)) {
     window_->ignore_mouse(options_.headless());
     std::string path, error;
     Scene scene = initial_scene(options_, &path, &error);
@@ -119,6 +141,11 @@ StudioApp::StudioApp(const StudioOptions& options)
         }
     }
     c.note(ui::Notice::Level::Info, "OpenGL renderer: " + window_->renderer_name());
+    // The loop idles when nothing moves; a finished spectrum or loss wakes it.
+    Window* window = window_.get();
+    c.spectra.on_publish([window] { window->wake(); });
+    c.loss.on_publish([window] { window->wake(); });
+    c.optimizer.on_publish([window] { window->wake(); });
     send_scene(c);
     if (!options_.paused) c.optimizer.play();
 }
@@ -140,9 +167,26 @@ void StudioApp::frame() {
         mark = t;
     };
 
-    window_->begin_frame();
+    // HiDPI and the View menu's UI scale: restyle between frames when either changed.
+    if (const float scale = window_->content_scale() * c.ui.menu.ui_scale;
+        std::abs(scale - window_->ui_scale()) > 0.01f) {
+        window_->apply_ui_scale(scale);
+        if (c.settings.ui_scale != c.ui.menu.ui_scale) {
+            c.settings.ui_scale = c.ui.menu.ui_scale;
+            c.save_settings();
+        }
+    }
+    const double wait = idle_wait();
+    window_->begin_frame(wait);
+    // An early end of the wait is an event (input, a worker's result): draw a few frames, as
+    // ImGui needs some to show what a click does (press, release, what it opened).
+    const double woke_after = clock_seconds() - start;
+    if (wait == 0 || woke_after < wait * 0.95) busy_frames_ = std::max(busy_frames_, 1);
     lap(FrameStats::Events, false);
-    for (const std::string& path : window_->take_dropped_paths()) handle_dropped_file(c, path);
+    const std::vector<std::string> dropped = window_->take_dropped_paths();
+    const std::vector<Window::KeyPress> presses = window_->take_key_presses();
+    if (input_this_frame(!dropped.empty() || !presses.empty())) busy_frames_ = kBusyFrames;
+    for (const std::string& path : dropped) handle_dropped_file(c, path);
     for (const WorkerMessage& m : c.optimizer.take_messages())
         c.note(m.error ? ui::Notice::Level::Error : ui::Notice::Level::Info, m.text);
 
@@ -151,6 +195,7 @@ void StudioApp::frame() {
     if (snapshot && snapshot != c.snapshot)
         c.convergence.add(snapshot->iteration, snapshot->optimize_seconds, snapshot->displacement);
     c.snapshot = snapshot;
+    c.host_snapshot = c.optimizer.latest_with_host_points();
     const Scene& scene = c.document.scene();
     // Sections name classes by index: a class added or removed makes a fresh default set.
     if (scene.classes.size() != c.sections_class_count) {
@@ -158,7 +203,20 @@ void StudioApp::frame() {
             ui::reset_sections(c.ui.spectra, scene);
         c.sections_class_count = scene.classes.size();
     }
-    c.underlay.update(scene, c.ui.classes.selected);
+    if (c.document.revision() != c.seen_revision) {
+        // Spectra of a class's densest subclass follow its function as it is edited.
+        ui::follow_thresholds(c.ui.spectra, scene);
+        // A new point count or dimension starts from white noise: a new convergence log.
+        if (c.seen_revision != 0 &&
+            (scene.points.count != c.seen_count || scene.domain.dim != c.seen_dim)) {
+            c.convergence.clear();
+            c.has_loss = false;
+        }
+        c.seen_revision = c.document.revision();
+        c.seen_count = scene.points.count;
+        c.seen_dim = scene.domain.dim;
+    }
+    c.underlay.update(scene, ui::shown_class(c.ui.classes, scene));
     if (std::string e = c.underlay.take_error(); !e.empty()) c.error("target underlay: " + e);
     c.points_view.sync(c.snapshot.get(), scene, c.document.revision(), c.ui.points.filter);
     if (std::string n = c.points_view.take_notice(); !n.empty()) c.note(ui::Notice::Level::Info, n);
@@ -175,26 +233,49 @@ void StudioApp::frame() {
     if (std::string e = c.loss.take_error(); !e.empty()) c.note(ui::Notice::Level::Warning, e);
 
     draw_ui(c);
-    handle_shortcuts(c, window_->take_key_presses());
+    const bool popup_open =
+        ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+    const bool typing = ImGui::GetIO().WantTextInput;
+    const ImGuiWindow* modal = ImGui::GetTopMostPopupModal();
+    const std::string modal_open = modal ? modal->Name : "";
+    handle_shortcuts(c, presses);
+    if (window_->should_close()) {
+        // The window's close button asks like Quit does when there are unsaved edits.
+        window_->cancel_close();
+        if (!c.pending) c.commands.push(ui::Quit{});
+    }
     run_commands(c);
-    if (window_->should_close()) c.quit = true;
 
     c.spectra.set_interval(c.ui.spectra.refresh_seconds);
-    c.spectra.update(SpectrumViews::jobs(c.ui.spectra), c.snapshot, c.document.shared_scene(),
-                     c.document.revision());
+    const std::vector<SpectrumJob> jobs = SpectrumViews::jobs(c.ui.spectra);
+    c.spectra.update(jobs, c.host_snapshot, c.document.shared_scene(), c.document.revision());
     // The loss is defined for index-coordinate classes (core/analysis/scene_loss.h).
-    if (c.document.scene().points.coordinate == ClassCoordinate::Index)
-        c.loss.update(c.snapshot, c.document.shared_scene(), c.document.revision());
+    const bool measures_loss = c.document.scene().points.coordinate == ClassCoordinate::Index;
+    if (measures_loss)
+        c.loss.update(c.host_snapshot, c.document.shared_scene(), c.document.revision());
+    c.optimizer.set_host_readers(!jobs.empty() || measures_loss);
+    c.optimizer.set_stop_at(c.ui.run.stop_at_target
+                                ? std::uint64_t(std::max(0, scene.optimizer.iterations))
+                                : 0);
     c.optimizer.request_batch();
     lap(FrameStats::BuildUi, false);
 
-    c.points_view.prepare(&c.ui.points, c.underlay.texture());
+    c.points_view.prepare(&c.ui.points, c.underlay.texture(), c.underlay.version());
     window_->render_ui();  // the points are drawn within, from the points panel's callback
     lap(FrameStats::DrawUi, true);
     if (!c.screenshot_request.empty()) take_screenshot(std::exchange(c.screenshot_request, {}));
     if (!options_.test_layout.empty()) {
         try {
-            write_test_layout(options_.test_layout, c.probe, *window_, frame_index_);
+            TestLayoutState state;
+            state.scene = c.document.scene().name;
+            state.undo_depth = c.document.undo_depth();
+            state.modified = c.document.modified();
+            state.running = c.optimizer.running();
+            state.selected_class = ui::shown_class(c.ui.classes, c.document.scene());
+            state.typing = typing;
+            state.popup = popup_open;
+            state.modal = modal_open;
+            write_test_layout(options_.test_layout, c.probe, *window_, frame_index_, state);
         } catch (const Error& e) {
             c.error(e.what());
         }
@@ -202,6 +283,7 @@ void StudioApp::frame() {
     window_->swap();
     lap(FrameStats::Swap, true);
     ++frame_index_;
+    if (busy_frames_ > 0) --busy_frames_;
 
     const double work = clock_seconds() - start;
     c.frames.add(work, interval, options_.bench_frames > 0);
@@ -210,6 +292,24 @@ void StudioApp::frame() {
         double left = 1.0 / options_.max_fps - work;
         if (left > 0) std::this_thread::sleep_for(std::chrono::duration<double>(left));
     }
+}
+
+double StudioApp::idle_wait() const {
+    const StudioContext& c = *context_;
+    if (options_.headless() || busy_frames_ > 0 || c.optimizer.running() || !c.commands.empty())
+        return 0;
+    // A native file dialog is polled; otherwise the workers wake the loop with their results.
+    return c.file_dialogs.waiting() || c.underlay.loading() ? 0.05 : kIdleWaitSeconds;
+}
+
+bool StudioApp::input_this_frame(bool keys_or_drops) const {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (keys_or_drops || io.MouseDelta.x != 0 || io.MouseDelta.y != 0 || io.MouseWheel != 0 ||
+        io.MouseWheelH != 0 || io.InputQueueCharacters.Size > 0)
+        return true;
+    for (int b = 0; b < IM_ARRAYSIZE(io.MouseDown); ++b)
+        if (io.MouseDown[b] || io.MouseReleased[b]) return true;
+    return false;
 }
 
 void StudioApp::take_screenshot(const std::string& path) {
@@ -287,6 +387,13 @@ int StudioApp::run() {
         run_headless();
     else
         while (!context_->quit) frame();
+    if (window_) {
+        int x = 0, y = 0, w = 0, h = 0;
+        window_->client_rect(&x, &y, &w, &h);
+        context_->settings.window_width = w;
+        context_->settings.window_height = h;
+    }
+    context_->save_settings();
     return 0;
 }
 

@@ -19,11 +19,15 @@ class StudioApp {
     void run_headless();
     void run_benchmark();
     void take_screenshot(const std::string& path);
+    // How long the next frame may wait for an event: 0 while anything moves or may move.
+    double idle_wait() const;
+    bool input_this_frame(bool keys_or_drops) const;
 
     StudioOptions options_;
     std::unique_ptr<Window> window_;
     std::unique_ptr<StudioContext> context_;  // after the window: it needs the GL context
     long frame_index_ = 0;
+    int busy_frames_ = 0;  // frames to draw before the loop may idle again
     double last_frame_start_ = 0;
 };
 

@@ -1,8 +1,10 @@
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/studio/convergence_log.h"
+#include "app/studio/file_dialogs.h"
 #include "app/studio/frame_stats.h"
 #include "app/studio/loss_worker.h"
 #include "app/studio/optimizer_worker.h"
@@ -11,18 +13,21 @@
 #include "app/studio/spectrum_views.h"
 #include "app/studio/spectrum_worker.h"
 #include "app/studio/studio_options.h"
+#include "app/studio/studio_settings.h"
 #include "app/studio/target_underlay.h"
 #include "ui/class_panel.h"
 #include "ui/commands.h"
 #include "ui/convergence_panel.h"
+#include "ui/file_browser.h"
+#include "ui/file_request.h"
 #include "ui/layout_probe.h"
 #include "ui/menu_bar.h"
 #include "ui/notice_log.h"
-#include "ui/path_prompt.h"
 #include "ui/points_panel.h"
 #include "ui/run_panel.h"
 #include "ui/spectra_panel.h"
 #include "ui/status_bar.h"
+#include "ui/unsaved_prompt.h"
 
 namespace fsot::studio {
 
@@ -35,7 +40,10 @@ struct UiState {
     ui::ConvergencePanelState convergence;
     ui::StatusBarState status;
     ui::MenuBarState menu;
-    ui::PathPrompt prompt;
+    ui::FileRequests files;      // a panel's ask for a file, answered by the app
+    ui::FileBrowserState browser;
+    ui::UnsavedPromptState unsaved;
+    ui::LayoutSizes layout;      // seams the user dragged
     float optimizer_height = 0;  // measured each frame: the layout fits the optimizer panel to it
 };
 
@@ -45,6 +53,10 @@ struct StudioContext {
     StudioContext(const StudioOptions& options, const Scene& scene, const std::string& scene_path);
 
     StudioOptions options;
+    // Interactive runs only: what the studio remembers between runs, and where.
+    bool remember = false;
+    std::string settings_path;
+    StudioSettings settings;
     SceneDocument document;
     OptimizerWorker optimizer;
     SpectrumWorker spectra;
@@ -59,18 +71,31 @@ struct StudioContext {
     PointsView points_view;
     SpectrumViews spectrum_views;
     TargetUnderlay underlay;
+    FileDialogs file_dialogs;
+    std::vector<ui::ExampleScene> examples;  // assets/scenes, for the Presets menu
 
     std::shared_ptr<const PointSnapshot> snapshot;  // the latest the worker published
+    // The latest with the points on the host: what spectra, the loss and exports read.
+    std::shared_ptr<const PointSnapshot> host_snapshot;
     bool has_loss = false;
     LossSample last_loss;
     std::uint64_t sent_revision = 0;       // the scene revision the worker has
     std::size_t sections_class_count = 0;  // classes the spectrum sections were made for
+    std::uint64_t seen_revision = 0;       // the scene revision the views last followed
+    std::size_t seen_count = 0;            // ... and its point count and dimension
+    int seen_dim = 0;
     std::string screenshot_request;        // taken after this frame is drawn
+    // A command that would drop unsaved edits, held back while the user is asked.
+    std::optional<ui::Command> pending;
     bool quit = false;
 
     double now() const;  // seconds since start, for notices
     void note(ui::Notice::Level level, const std::string& text);
     void error(const std::string& text) { note(ui::Notice::Level::Error, text); }
+    // Writes the settings (interactive runs); a failure is reported, never fatal.
+    void save_settings();
+    // The folder a file dialog starts in for `place`.
+    std::string start_folder(ui::FileRequest::Place place) const;
 
   private:
     double start_;

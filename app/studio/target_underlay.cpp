@@ -77,6 +77,7 @@ void TargetUnderlay::update(const Scene& scene, int class_index) {
         UnderlayImage image = loading_.get();
         has_image_ = image.width > 0;
         if (has_image_) texture_.upload_r8(image.width, image.height, image.values, true);
+        ++version_;
         error_ = image.error;
     }
     const int t = class_for_underlay(scene, class_index);

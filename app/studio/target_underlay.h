@@ -30,6 +30,10 @@ class TargetUnderlay {
     // Null when there is nothing to show.
     const ui::TextureImage* texture() const { return has_image_ ? &texture_ : nullptr; }
     bool available() const { return has_image_; }
+    // Changes whenever the texture's content does.
+    std::uint64_t version() const { return version_; }
+    // A load is on its way (the app polls for it instead of idling).
+    bool loading() const { return loading_.valid(); }
     // Error of the last load, once (for the notice log).
     std::string take_error() { return std::exchange(error_, {}); }
 
@@ -38,6 +42,7 @@ class TargetUnderlay {
     std::future<UnderlayImage> loading_;
     ui::TextureImage texture_;
     bool has_image_ = false;
+    std::uint64_t version_ = 0;
     std::string error_;
 };
 

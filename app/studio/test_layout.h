@@ -6,11 +6,27 @@
 
 namespace fsot::studio {
 
+// What a test driving the window needs to know besides where the widgets are.
+struct TestLayoutState {
+    std::string scene;            // the scene's name
+    std::size_t undo_depth = 0;   // edits that Ctrl+Z can take back
+    bool modified = false;        // unsaved changes
+    bool running = false;         // the optimizer is playing
+    int selected_class = 0;       // the class the editors show
+    bool popup = false;           // a menu, combo list or popup is open
+    bool typing = false;          // a text field has the keyboard
+    std::string modal;            // the open modal dialog's window ("" = none): only its
+                                  // widgets take clicks
+};
+
 // Writes the probed widget rectangles (window coordinates, pixels) with the window's place
 // on the screen, as JSON, for GUI tests that drive the window with xdotool:
 //   {"frame": 12, "window": {"x": 0, "y": 0, "width": 1440, "height": 900},
-//    "rects": {"curve.0.handle.1": [x0, y0, x1, y1], ...}}
+//    "rects": {"curve.0.handle.1": [x0, y0, x1, y1], ...},
+//    "widgets": {"classes.add_class": "widget", "menu.file": "menu", ...},
+//    "duplicates": [], "state": {"scene": "two-class", "undo_depth": 0, ...}}
+// Every name in "widgets" is clickable and has its rectangle in "rects".
 void write_test_layout(const std::string& path, const ui::LayoutProbe& probe,
-                       const Window& window, long frame);
+                       const Window& window, long frame, const TestLayoutState& state);
 
 }  // namespace fsot::studio

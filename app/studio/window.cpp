@@ -1,16 +1,26 @@
 #include "app/studio/window.h"
 
+#include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
 #include <cstdint>
 
 #include "ui/gl.h"
+#include "ui/theme.h"
 
 namespace fsot::studio {
 
 std::string Window::renderer_name() const {
     const GLubyte* name = glGetString(GL_RENDERER);
     return name ? reinterpret_cast<const char*>(name) : "unknown";
+}
+
+void Window::apply_ui_scale(float scale) {
+    ui::apply_theme(scale);
+    ImGui_ImplOpenGL3_DestroyFontsTexture();
+    ImGui_ImplOpenGL3_CreateFontsTexture();
+    font_filter_set_ = false;
+    ui_scale_ = scale;
 }
 
 void Window::set_font_filter() {

@@ -13,8 +13,14 @@ class Window {
 
     virtual bool should_close() const = 0;
     virtual void request_close() = 0;
-    // Polls events and starts an ImGui frame.
-    virtual void begin_frame() = 0;
+    // Clears a close request (from the window's close button) that the app has taken over.
+    virtual void cancel_close() {}
+    // Takes the events that came (waiting up to `wait_seconds` for one when that is > 0: the
+    // app idles so when nothing changes) and starts an ImGui frame.
+    virtual void begin_frame(double wait_seconds = 0) = 0;
+    // Ends a wait in begin_frame early; callable from any thread (the workers call it when
+    // a result is ready).
+    virtual void wake() {}
     // Headless runs: the pointer (wherever Xvfb put it) must not hover anything, so that
     // screenshots do not depend on it.
     void ignore_mouse(bool ignore) { ignore_mouse_ = ignore; }
@@ -40,6 +46,12 @@ class Window {
     virtual std::vector<KeyPress> take_key_presses() = 0;
     std::string renderer_name() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
+    // The monitor's content scale (HiDPI: 2 on a 200% display); 1 offscreen.
+    virtual float content_scale() const { return 1.0f; }
+    // Restyles the UI and remakes the font at `scale` (between frames).
+    void apply_ui_scale(float scale);
+    float ui_scale() const { return ui_scale_; }
+
   protected:
     // For both kinds: the font atlas sampled with nearest filtering (see the .cpp), once.
     void set_font_filter();
@@ -47,6 +59,7 @@ class Window {
 
   private:
     bool font_filter_set_ = false;
+    float ui_scale_ = 1.0f;
 };
 
 }  // namespace fsot::studio

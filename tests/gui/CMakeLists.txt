@@ -11,6 +11,10 @@ else()
   target_sources(fsot_studio_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/catch_main.cpp)
   target_link_libraries(fsot_studio_tests PRIVATE Catch2::Catch2)
 endif()
+if(TARGET fsot_egl)
+  # Tests of the app's commands run on a StudioContext in an offscreen EGL context.
+  target_compile_definitions(fsot_studio_tests PRIVATE FSOT_HAVE_EGL=1)
+endif()
 catch_discover_tests(fsot_studio_tests TEST_PREFIX "studio: ")
 
 # Reads screenshots and layout files for the GUI tests (stb_image comes with ImGui's libstb).
@@ -30,6 +34,28 @@ endfunction()
 fsot_gui_test(screenshot test_screenshot.sh)
 fsot_gui_test(curve_drag_and_save test_curve_drag.sh)
 fsot_gui_test(bad_files_keep_running test_bad_files.sh)
+
+# Every widget the studio records, clicked on every preset and example scene, the app alive
+# after each click (tools/studio-sanitize runs the same walk on a sanitizer build).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND)
+  set(CLICK_SCENES "--preset blue-noise" "--preset two-class" "--preset three-class")
+  file(GLOB FSOT_EXAMPLE_SCENES ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
+  foreach(f ${FSOT_EXAMPLE_SCENES})
+    list(APPEND CLICK_SCENES "--scene ${f}")
+  endforeach()
+  foreach(s ${CLICK_SCENES})
+    string(REGEX REPLACE ".*[ /]" "" name "${s}")
+    string(REGEX REPLACE "\\.json$" "" name "${name}")
+    separate_arguments(args UNIX_COMMAND "${s}")
+    add_test(NAME "gui: click_every_widget ${name}"
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_click_test.sh
+                     ${CMAKE_CURRENT_SOURCE_DIR}/click_every_widget.py $<TARGET_FILE:fsot-studio>
+                     ${GUI_WORK}/click/${name} ${args})
+    set_tests_properties("gui: click_every_widget ${name}" PROPERTIES
+                         SKIP_RETURN_CODE 77 RESOURCE_LOCK display TIMEOUT 900)
+  endforeach()
+endif()
 
 # The offscreen (EGL) mode needs no display, so it runs without the display gate.
 if(TARGET fsot_egl)

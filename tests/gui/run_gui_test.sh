@@ -11,4 +11,6 @@ fi
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
+# Settings (recent files, panel sizes) go to the test's folder, never the user's.
+export XDG_CONFIG_HOME=$work/config
 exec bash "$script" "$studio" "$check"

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Drives the real window with xdotool: drags a control point of the red class's curve down and
 # saves with Ctrl+S (the saved class function changed); exports the points with Ctrl+E and
-# Enter in the path prompt; undoes the drag with Ctrl+Z and saves again (the function is back);
+# Enter in the studio's file dialog (which suggests <scene>.txt in the working folder); undoes the drag with Ctrl+Z and saves again (the function is back);
 # quits with Ctrl+Q.
 set -euo pipefail
 studio=$1 check=$2
 command -v xdotool >/dev/null || { echo "skipped: xdotool is not installed"; exit 77; }
-"$studio" --preset two-class --paused --max-fps 30 --test-layout layout.json --save-path saved.json 2> log.txt &
+"$studio" --preset two-class --paused --max-fps 30 --test-layout layout.json --save-path saved.json \
+          --file-dialog builtin 2> log.txt &
 pid=$!
 trap 'kill $pid 2>/dev/null || true; cat log.txt' EXIT
 
@@ -39,18 +40,22 @@ wait_for saved.json "Ctrl+S saved nothing"
 mv saved.json after_drag.json
 press ctrl+e
 press Return
-wait_for out/points.txt "Ctrl+E and Enter exported no points"
+wait_for two-class.txt "Ctrl+E and Enter exported no points"
 press ctrl+z
 press ctrl+s
 wait_for saved.json "Ctrl+S after Ctrl+Z saved nothing"
 press ctrl+q
 for _ in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
-if kill -0 $pid 2>/dev/null; then echo "FAIL: Ctrl+Q did not quit the studio"; exit 1; fi
+if kill -0 $pid 2>/dev/null; then
+  echo "FAIL: Ctrl+Q did not quit the studio; its state:"
+  grep -A12 '"state"' layout.json
+  exit 1
+fi
 wait $pid
 trap - EXIT
 cat log.txt
 "$check" function-changed two-class after_drag.json 0
 "$check" function-same two-class saved.json 0
-lines=$(wc -l < out/points.txt)
+lines=$(wc -l < two-class.txt)
 [ "$lines" -eq 1024 ] || { echo "FAIL: exported $lines points, expected 1024"; exit 1; }
 echo "PASS: drag, save, export, undo, save"

@@ -1,5 +1,6 @@
 #include <atomic>
 
+#include "app/studio/host_copy_policy.h"
 #include "app/studio/optimizer_worker.h"
 #include "core/error.h"
 #include "core/presets.h"
@@ -161,4 +162,21 @@ TEST_CASE("the real CPU optimizer runs on the worker and keeps points across a w
     worker.set_scene(scene_ptr(s), 3);
     worker.wait_idle();
     CHECK(worker.latest()->points.size() == 300);
+}
+
+TEST_CASE("with a device copy, the host copy is made for readers, at a bounded rate") {
+    using fsot::studio::HostCopyPolicy;
+    HostCopyPolicy policy(0.2);
+    // No device copy (CPU backend): every snapshot carries host points.
+    for (double t = 0; t < 1; t += 0.01) CHECK(policy.due(t, false, false, false));
+    // A device copy and nobody reading: none.
+    HostCopyPolicy quiet(0.2);
+    for (double t = 0; t < 1; t += 0.01) CHECK_FALSE(quiet.due(t, true, false, false));
+    // Readers at 100 snapshots a second: five copies a second.
+    HostCopyPolicy reading(0.2);
+    int copies = 0;
+    for (int k = 0; k < 100; ++k) copies += reading.due(k * 0.01, true, true, false);
+    CHECK(copies == 5);
+    // The last points of a run that pauses always come to the host.
+    CHECK(reading.due(1.0, true, false, true));
 }

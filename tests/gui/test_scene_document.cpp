@@ -59,6 +59,25 @@ TEST_CASE("one drag is one undo entry, and undo and redo walk the history") {
     CHECK_FALSE(doc.can_redo());
 }
 
+TEST_CASE("modified means different from the file: an undone edit is no change, a save clears it") {
+    SceneDocument doc(make_preset("two-class"));
+    CHECK_FALSE(doc.modified());
+    Scene s = doc.scene();
+    s.classes[0].weight = 2;
+    doc.apply(s, "weight");
+    CHECK(doc.modified());
+    doc.undo();
+    CHECK_FALSE(doc.modified());
+    doc.redo();
+    CHECK(doc.modified());
+    const std::string path = "studio_test_modified.json";
+    doc.save(path);
+    CHECK_FALSE(doc.modified());  // same revision as before the save: not a cached answer
+    doc.undo();
+    CHECK(doc.modified());  // now it differs from the file
+    std::remove(path.c_str());
+}
+
 TEST_CASE("saving writes the CLI's scene format") {
     SceneDocument doc(make_preset("three-class"));
     Scene s = doc.scene();
