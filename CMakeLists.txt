@@ -5,6 +5,7 @@ project(fsot_studio LANGUAGES C CXX VERSION 0.1.0)
 set(FSOT_WITH_CUDA AUTO CACHE STRING "Build the CUDA backend (AUTO, ON, OFF)")
 set(FSOT_WITH_APP  AUTO CACHE STRING "Build the fsot-studio GUI (AUTO, ON, OFF)")
 set(FSOT_WITH_OIIO AUTO CACHE STRING "Read images with OpenImageIO (AUTO, ON, OFF)")
+set(FSOT_WITH_CAIRO AUTO CACHE STRING "Draw stipples as PNG, SVG and PDF with cairo (AUTO, ON, OFF)")
 option(FSOT_BUILD_TESTS "Build the Catch2 tests" ON)
 # libFuzzer targets (tests/fuzz, tools/fuzz): Clang only; everything is then built with
 # AddressSanitizer and UBSan, so configure a build folder of its own for them.
@@ -25,6 +26,14 @@ if(FSOT_BUILD_FUZZERS)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Sanitizers for every C and C++ target, e.g. -DFSOT_SANITIZE=address,undefined
+# (tools/studio-sanitize builds the studio so and clicks every widget of it).
+set(FSOT_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+if(FSOT_SANITIZE)
+  add_compile_options("$<$<COMPILE_LANGUAGE:C,CXX>:-fsanitize=${FSOT_SANITIZE};-fno-omit-frame-pointer;-fno-sanitize-recover=all>")
+  add_link_options("-fsanitize=${FSOT_SANITIZE}")
 endif()
 
 find_package(Threads REQUIRED)
@@ -51,6 +60,22 @@ if(NOT FSOT_WITH_OIIO STREQUAL "OFF")
     message(FATAL_ERROR "FSOT_WITH_OIIO=ON but OpenImageIO was not found")
   else()
     message(STATUS "OpenImageIO not found: only PGM/PPM/PFM images can be read")
+  endif()
+endif()
+
+# --- cairo: drawn stipples (fsot stipple -o OUT.png/.svg/.pdf) ------------------------
+set(FSOT_HAVE_CAIRO OFF)
+if(NOT FSOT_WITH_CAIRO STREQUAL "OFF")
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(CAIRO QUIET IMPORTED_TARGET cairo)
+  endif()
+  if(CAIRO_FOUND)
+    set(FSOT_HAVE_CAIRO ON)
+  elseif(FSOT_WITH_CAIRO STREQUAL "ON")
+    message(FATAL_ERROR "FSOT_WITH_CAIRO=ON but cairo was not found")
+  else()
+    message(STATUS "cairo not found: stipples are written as point files only")
   endif()
 endif()
 
@@ -93,7 +118,7 @@ if(NOT FSOT_WITH_APP STREQUAL "OFF")
   endif()
 endif()
 
-message(STATUS "fsot: CUDA=${FSOT_HAVE_CUDA} app=${FSOT_HAVE_APP} OpenImageIO=${FSOT_HAVE_OIIO}")
+message(STATUS "fsot: CUDA=${FSOT_HAVE_CUDA} app=${FSOT_HAVE_APP} OpenImageIO=${FSOT_HAVE_OIIO} cairo=${FSOT_HAVE_CAIRO}")
 
 add_subdirectory(core)
 if(FSOT_HAVE_CUDA AND EXISTS ${PROJECT_SOURCE_DIR}/gpu/CMakeLists.txt)

@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/point_io.h"
+#include "core/tile_export.h"
 
 namespace fsot::cli {
 namespace {
@@ -58,8 +59,10 @@ private:
 
 void run(const RunOptions& opt) {
     Scene scene = opt.scene.resolve();
-    // Every output is checked before the work, not after it.
-    const PointFormat format = point_format_from_path(opt.output);
+    // Every output is checked before the work, not after it (error tiles: also that the scene is one).
+    const std::optional<TileFormat> tile_format = tile_format_from_path(opt.output);
+    if (tile_format) check_tile_output(opt.output, scene);
+    const PointFormat format = tile_format ? PointFormat::Bin : point_format_from_path(opt.output);
     check_output_path(opt.output, "-o");
     if (!opt.log.empty()) {
         check_output_path(opt.log, "--log");
@@ -90,8 +93,10 @@ void run(const RunOptions& opt) {
     bar.finish();
     // Both outputs are staged, then renamed into place: a failure leaves neither behind.
     const PointSet points = optimizer->points();
-    StagedFile points_file(opt.output, [&](std::ostream& out) { write_points_to(out, format, points, scene); },
-                           format == PointFormat::Npy || format == PointFormat::Bin);
+    StagedFile points_file(opt.output, [&](std::ostream& out) {
+        if (tile_format) write_tile_to(out, *tile_format, points, scene, opt.output);
+        else write_points_to(out, format, points, scene);
+    }, tile_format ? *tile_format != TileFormat::Header : format == PointFormat::Npy || format == PointFormat::Bin);
     std::unique_ptr<StagedFile> log_file = log.stage();
     points_file.commit();
     if (log_file) log_file->commit();
@@ -107,7 +112,7 @@ void add_run_command(CLI::App& app) {
     auto opt = std::make_shared<RunOptions>();
     auto* cmd = app.add_subcommand("run", "Optimise a point set for a scene (default: the built-in default scene)");
     opt->scene.add_to(*cmd);
-    cmd->add_option("-o,--output", opt->output, "Point file to write (.txt, .csv, .npy, .bin)");
+    cmd->add_option("-o,--output", opt->output, "Point file to write (.txt, .csv, .npy, .bin; error tiles also .h, .tile, .exr)");
     cmd->add_option("--init", opt->init, "Start from this point file instead of white noise");
     cmd->add_option("--log", opt->log, "Write the loss against iterations and time to this CSV");
     cmd->add_option("--log-every", opt->log_every, "Iterations between loss rows (default: 32 rows)")->check(CLI::PositiveNumber);
