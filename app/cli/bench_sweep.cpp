@@ -99,7 +99,7 @@ std::vector<SweepPoint> sweep_points(const std::string& sweep, bool quick) {
                 out.push_back(p);
             }
         } else if (sweep == "dim") {
-            p.n = quick ? 1024 : 16384;
+            p.n = quick ? 1024 : 4096;  // exact bins in 8D take seconds per iteration even so
             for (int d = 2; d <= (quick ? 3 : 8); ++d) {
                 p.dim = d;
                 out.push_back(p);
@@ -129,11 +129,14 @@ void run_sweep_point(const SweepPoint& p, const std::string& backend, int thread
     reset_peak_resident();
 
     std::unique_ptr<Optimizer> optimizer = make_optimizer(scene);
+    const auto t_warm = Clock::now();
     optimizer->step(1);  // warm-up: first-use costs
     finish_work(*optimizer);
-    // Whole iterations until a second has passed (at least 2, at most 64; quick: 1).
+    const double warm_up = std::chrono::duration<double>(Clock::now() - t_warm).count();
+    // Whole iterations until a second has passed (at least 2, at most 64; 1 where an iteration
+    // takes seconds, as exact targets in high dimension do, or in quick mode).
     const double min_seconds = quick ? 0.0 : 1.0;
-    const int min_iterations = quick ? 1 : 2;
+    const int min_iterations = quick || warm_up > 5 ? 1 : 2;
     int timed = 0;
     const auto t0 = Clock::now();
     const double c0 = process_cpu_seconds();
