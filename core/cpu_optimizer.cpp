@@ -12,6 +12,7 @@
 #include "core/projection.h"
 #include "core/projection_sort.h"
 #include "core/sampled_bins.h"
+#include "core/scratch_block.h"
 #include "core/target_distribution.h"
 #include "core/thread_pool.h"
 
@@ -26,12 +27,11 @@ int resolve_threads(int requested) {
 
 // Per-thread working memory, reused across projections.
 struct Scratch {
-    std::vector<ProjectedPoint> projected, buffer;  // kept points (or target samples) to sort
+    std::vector<ProjectedPoint> projected;  // kept points, sorted by projection
+    ScratchBlock block;                     // a sort's scratch, then the projection's bins
     std::vector<std::uint32_t> counts;
-    std::vector<std::uint32_t> kept;             // pixel-class kept sets
-    std::vector<ProjectedPoint> target_samples;
-    std::vector<double> sorted;                  // sampled targets
-    std::vector<TargetBin> bins;
+    std::vector<std::uint32_t> kept;        // pixel-class kept sets
+    std::vector<double> sorted;             // a sampled target's projected samples
     std::vector<double> offsets;                 // n * d accumulator
 };
 
@@ -78,6 +78,8 @@ public:
         if (!pool_ || pool_->size() != threads) pool_ = std::make_unique<ThreadPool>(threads);
         scratch_.resize(threads);
         if (!keep) reset(scene.optimizer.seed);
+        // A live switch to Adam starts its moments at zero (as a fresh run does).
+        else if (scene.optimizer.rule == StepRule::Adam && adam_m_.size() != points_.coords.size()) reset_moments();
     }
 
     void set_points(const PointSet& p) override {
@@ -86,8 +88,19 @@ public:
                         std::to_string(p.dim) + ", the scene has " + std::to_string(scene_.points.count) +
                         " of dimension " + std::to_string(scene_.domain.dim));
         points_ = p;
-        adam_m_.assign(points_.coords.size(), 0.0);
-        adam_v_.assign(points_.coords.size(), 0.0);
+        reset_moments();
+    }
+
+    // Adam's moments, zero, when the scene steps by Adam; none otherwise (2 n d doubles: at a
+    // million 2D points, 32 MB that SGD never reads).
+    void reset_moments() {
+        if (scene_.optimizer.rule == StepRule::Adam) {
+            adam_m_.assign(points_.coords.size(), 0.0);
+            adam_v_.assign(points_.coords.size(), 0.0);
+        } else {
+            std::vector<double>().swap(adam_m_);
+            std::vector<double>().swap(adam_v_);
+        }
     }
 
     void reset(std::uint64_t seed) override {
@@ -167,52 +180,65 @@ private:
         const std::size_t m = kept.size;
         if (m == 0) return;
 
+        // The block holds the sorts' scratch, then the bins: room for all of them at once.
+        const std::size_t samples = target_sample_count(c.class_index, m);
+        s.block.reserve(std::max({sizeof(ProjectedPoint) * m, sizeof(double) * samples, sizeof(TargetBin) * m}));
         s.projected.resize(m);
         for (std::size_t r = 0; r < m; ++r) {
             std::uint32_t i = kept.index[r];
             s.projected[r] = {project(points_.point(i), c.theta, c.shift, d, torus), i};
         }
-        sort_projected(s.projected, s.buffer, s.counts);
+        sort_projected(s.projected.data(), m, s.block.as<ProjectedPoint>(m), s.counts);
 
-        target_bins(c, m, s);
+        const TargetBin* bins = target_bins(c, m, s);
         const double scale = o.offset_scale == OffsetScale::KeptFraction ? double(m) / double(points_.size()) : 1.0;
         for (std::size_t r = 0; r < m; ++r) {
             const std::uint32_t i = s.projected[r].index;
-            const double delta = rank_offset(s.bins[r], s.projected[r].p, scale);
+            const double delta = rank_offset(bins[r], s.projected[r].p, scale);
             double* acc = s.offsets.data() + std::size_t(i) * d;
             for (int j = 0; j < d; ++j) acc[j] += delta * c.theta[j];
         }
     }
 
+    // How many samples of its pool a sampled target's projection of m points takes (0 for
+    // analytic targets): c * m, at most the pool.
+    std::size_t target_sample_count(int class_index, std::size_t m) const {
+        if (targets_[class_index].analytic()) return 0;
+        const std::size_t P = pools_[class_index].size() / scene_.domain.dim;
+        return std::min(P, static_cast<std::size_t>(std::ceil(scene_.optimizer.target_oversampling * double(m))));
+    }
+
     // The m bins of the class's projected target: closed form for uniform targets, else from
-    // c * m samples of the class's pool.
-    void target_bins(const ProjectionChoice& c, std::size_t m, Scratch& s) {
+    // c * m samples of the class's pool. They live in the thread's scratch block (the sorts are
+    // done with it) until the next projection.
+    const TargetBin* target_bins(const ProjectionChoice& c, std::size_t m, Scratch& s) {
         const OptimizerSettings& o = scene_.optimizer;
         const int d = scene_.domain.dim;
         const bool torus = scene_.domain.boundary == Boundary::Toroidal;
         const double max_gamma = o.offset_correction ? o.max_offset_correction : 1.0;
-        s.bins.resize(m);
         const TargetDistribution& target = targets_[c.class_index];
+        TargetBin* bins = nullptr;
         if (target.analytic()) {
-            uniform_bins(ProjectedUniformCube(c.theta, d), static_cast<int>(m), max_gamma, s.bins.data());
+            bins = s.block.as<TargetBin>(m);
+            uniform_bins(ProjectedUniformCube(c.theta, d), static_cast<int>(m), max_gamma, bins);
         } else {
             // c * m samples from this iteration's pool of the class: every (pool / N)-th one, which
             // keeps a stratified pool stratified.
             const std::vector<double>& pool = pools_[c.class_index];
             const std::size_t P = pool.size() / d;
-            const std::size_t N = std::min(P, static_cast<std::size_t>(std::ceil(o.target_oversampling * double(m))));
-            s.target_samples.resize(N);
+            const std::size_t N = target_sample_count(c.class_index, m);
+            s.sorted.resize(N);
             for (std::size_t q = 0; q < N; ++q) {
                 const double* x = pool.data() + (q * P / N) * d;
-                s.target_samples[q] = {project(x, c.theta, c.shift, d, torus), static_cast<std::uint32_t>(q)};
+                s.sorted[q] = project(x, c.theta, c.shift, d, torus);
             }
-            sort_projected(s.target_samples, s.buffer, s.counts);
-            s.sorted.resize(N);
-            for (std::size_t q = 0; q < N; ++q) s.sorted[q] = s.target_samples[q].p;
-            sampled_bins(s.sorted.data(), N, m, max_gamma, s.bins.data());
+            sort_values(s.sorted.data(), N, s.block.as<double>(N), s.counts);
+            bins = s.block.as<TargetBin>(m);
+            sampled_bins(s.sorted.data(), N, m, max_gamma, bins);
         }
         if (!o.offset_correction)
-            for (auto& b : s.bins) b.gamma = 1.0;
+            for (std::size_t j = 0; j < m; ++j) bins[j].gamma = 1.0;
+        return bins;
     }
 
     // Every point moves by its mean offset (core/point_step.h), in parallel over points; the
@@ -224,14 +250,15 @@ private:
         const int d = scene_.domain.dim, T = pool_->size();
         const std::size_t n = points_.size();
         double* D = scratch_[0].offsets.data();
+        const bool adam = rule.adam;
         std::vector<double> moved2(T, 0.0);
         pool_->run([&](int thread) {
             double sum = 0;
             for (std::size_t i = thread * n / T; i < (thread + 1) * n / T; ++i) {
                 double* mean = D + i * d;
                 for (int j = 0; j < d; ++j) mean[j] *= inv_k;
-                sum += step_point(rule, d, mean, points_.coords.data() + i * d, adam_m_.data() + i * d,
-                                  adam_v_.data() + i * d);
+                sum += step_point(rule, d, mean, points_.coords.data() + i * d,
+                                  adam ? adam_m_.data() + i * d : nullptr, adam ? adam_v_.data() + i * d : nullptr);
             }
             moved2[thread] = sum;
         });

@@ -14,6 +14,7 @@
 #include "core/read_file.h"
 
 #include "core/module_loader.h"
+#include "core/oiio/image_oiio.h"
 
 namespace fsot {
 namespace {
@@ -146,8 +147,8 @@ Image read_netpbm(const std::string& bytes, const std::string& name) {
 #ifdef FSOT_HAVE_OIIO
 // OpenImageIO lives in a module loaded on first use (core/oiio/image_oiio.cpp says why).
 struct OiioModule {
-    bool (*read)(const char*, const unsigned char*, std::size_t, Image*, std::string*) = nullptr;
-    bool (*write_8bit)(const char*, int, int, int, const unsigned char*, std::string*) = nullptr;
+    OiioReadFunction read = nullptr;
+    OiioWriteFunction write_8bit = nullptr;
     std::string error;
 };
 
@@ -155,9 +156,18 @@ const OiioModule& oiio_module() {
     static const OiioModule module = [] {
         OiioModule m;
         void* handle = load_module("libfsot_image_oiio.so", FSOT_OIIO_MODULE, &m.error);
-        m.read = reinterpret_cast<decltype(m.read)>(module_symbol(handle, "fsot_oiio_read"));
-        m.write_8bit = reinterpret_cast<decltype(m.write_8bit)>(module_symbol(handle, "fsot_oiio_write_8bit"));
-        if (handle && (!m.read || !m.write_8bit)) m.error = "libfsot_image_oiio.so lacks its entry points";
+        if (!handle) return m;
+        auto signature = reinterpret_cast<const char* (*)()>(module_symbol(handle, "fsot_oiio_signature"));
+        if (!signature || oiio_module_signature() != signature()) {
+            m.error = "libfsot_image_oiio.so is from another build of fsot (rebuild both)";
+            return m;
+        }
+        m.read = reinterpret_cast<OiioReadFunction>(module_symbol(handle, "fsot_oiio_read"));
+        m.write_8bit = reinterpret_cast<OiioWriteFunction>(module_symbol(handle, "fsot_oiio_write_8bit"));
+        if (!m.read || !m.write_8bit) {
+            m.read = nullptr, m.write_8bit = nullptr;
+            m.error = "libfsot_image_oiio.so lacks its entry points";
+        }
         return m;
     }();
     return module;

@@ -3,19 +3,22 @@
 #include <algorithm>
 
 namespace fsot {
+namespace {
 
-void sort_projected(std::vector<ProjectedPoint>& points, std::vector<ProjectedPoint>& buffer,
-                    std::vector<std::uint32_t>& counts) {
-    const std::size_t n = points.size();
-    auto less = [](const ProjectedPoint& a, const ProjectedPoint& b) { return a.p < b.p; };
+double key(const ProjectedPoint& q) { return q.p; }
+double key(double v) { return v; }
+
+template <typename T>
+void distribution_sort(T* points, std::size_t n, T* buffer, std::vector<std::uint32_t>& counts) {
+    auto less = [](const T& a, const T& b) { return key(a) < key(b); };
     if (n < 32) {
-        std::sort(points.begin(), points.end(), less);
+        std::sort(points, points + n, less);
         return;
     }
-    double lo = points[0].p, hi = points[0].p;
-    for (const auto& q : points) {
-        lo = q.p < lo ? q.p : lo;
-        hi = q.p > hi ? q.p : hi;
+    double lo = key(points[0]), hi = key(points[0]);
+    for (std::size_t i = 0; i < n; ++i) {
+        lo = key(points[i]) < lo ? key(points[i]) : lo;
+        hi = key(points[i]) > hi ? key(points[i]) : hi;
     }
     if (!(hi > lo)) return;  // all equal
     const std::uint32_t buckets = static_cast<std::uint32_t>(n);
@@ -28,33 +31,43 @@ void sort_projected(std::vector<ProjectedPoint>& points, std::vector<ProjectedPo
     };
     counts.assign(n, 0);
     std::uint32_t* size = counts.data();
-    for (std::size_t i = 0; i < n; ++i) ++size[bucket(points[i].p)];
+    for (std::size_t i = 0; i < n; ++i) ++size[bucket(key(points[i]))];
     std::uint32_t sum = 0;
     for (std::uint32_t b = 0; b < buckets; ++b) {
         std::uint32_t c = size[b];
         size[b] = sum;
         sum += c;
     }
-    buffer.resize(n);
-    for (std::size_t i = 0; i < n; ++i) buffer[size[bucket(points[i].p)]++] = points[i];
+    for (std::size_t i = 0; i < n; ++i) buffer[size[bucket(key(points[i]))]++] = points[i];
+    std::copy(buffer, buffer + n, points);
     // Buckets are now in order; finish with one insertion pass, which costs little because
     // disorder is confined to buckets of about one element. A crowded bucket (clustered data)
     // is sorted on its own so that the pass stays linear.
     std::uint32_t first = 0;
     for (std::uint32_t b = 0; b < buckets; ++b) {
         std::uint32_t last = size[b];
-        if (last - first > 16) std::sort(buffer.begin() + first, buffer.begin() + last, less);
+        if (last - first > 16) std::sort(points + first, points + last, less);
         first = last;
     }
-    ProjectedPoint* a = buffer.data();
+    T* a = points;
     for (std::size_t i = 1; i < n; ++i) {
-        if (!(a[i].p < a[i - 1].p)) continue;
-        ProjectedPoint v = a[i];
+        if (!(key(a[i]) < key(a[i - 1]))) continue;
+        T v = a[i];
         std::size_t j = i;
-        do { a[j] = a[j - 1]; --j; } while (j > 0 && a[j - 1].p > v.p);
+        do { a[j] = a[j - 1]; --j; } while (j > 0 && key(a[j - 1]) > key(v));
         a[j] = v;
     }
-    points.swap(buffer);
+}
+
+}  // namespace
+
+void sort_projected(ProjectedPoint* points, std::size_t n, ProjectedPoint* buffer,
+                    std::vector<std::uint32_t>& counts) {
+    distribution_sort(points, n, buffer, counts);
+}
+
+void sort_values(double* values, std::size_t n, double* buffer, std::vector<std::uint32_t>& counts) {
+    distribution_sort(values, n, buffer, counts);
 }
 
 }  // namespace fsot

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -17,9 +18,14 @@ static_assert(sizeof(ProjectedPoint) == 12, "ProjectedPoint is packed");
 // (about one bucket per element, then insertion within buckets) runs in linear time: several
 // times faster than a comparison sort for the thousands of keys of a projection. Crowded
 // buckets (strongly clustered data) fall back to std::sort, so the worst case stays n log n.
-// Ties keep no particular order; the order is deterministic for given input. `counts` holds
-// one bucket count per point (4 bytes each).
-void sort_projected(std::vector<ProjectedPoint>& points, std::vector<ProjectedPoint>& buffer,
+// Ties keep no particular order; the order is deterministic for given input. Sorts the n
+// `points` in place, with room for n more at `buffer` (overwritten) and one bucket count per
+// point in `counts` (4 bytes each).
+void sort_projected(ProjectedPoint* points, std::size_t n, ProjectedPoint* buffer,
                     std::vector<std::uint32_t>& counts);
+
+// The same for plain values (a sampled target's projected samples, whose order is all the bins
+// need): n values sorted in place, n more of scratch at `buffer`.
+void sort_values(double* values, std::size_t n, double* buffer, std::vector<std::uint32_t>& counts);
 
 }  // namespace fsot

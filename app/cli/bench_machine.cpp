@@ -70,4 +70,6 @@ bool reset_peak_resident() {
 
 void release_free_memory() { malloc_trim(0); }
 
+void map_large_allocations() { mallopt(M_MMAP_THRESHOLD, 1 << 20); }
+
 }  // namespace fsot::cli

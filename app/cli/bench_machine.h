@@ -27,5 +27,9 @@ std::size_t peak_resident_bytes();
 bool reset_peak_resident();
 // Gives freed heap memory back to the system, so that it is not counted as resident.
 void release_free_memory();
+// Has every allocation of 1 MiB or more mapped on its own (glibc's threshold otherwise rises with
+// the sizes freed, and large arrays then land in the heap, where the holes they leave stay
+// resident): peaks then measure the arrays alive, not the allocation history.
+void map_large_allocations();
 
 }  // namespace fsot::cli

@@ -12,6 +12,7 @@
 #include "app/cli/bench_case_run.h"
 #include "app/cli/bench_cases.h"
 #include "app/cli/bench_child.h"
+#include "app/cli/bench_machine.h"
 #include "app/cli/bench_results.h"
 #include "app/cli/bench_sweep.h"
 #include "app/cli/commands.h"
@@ -156,6 +157,7 @@ void say(const std::string& line) {
 
 void bench(const BenchOptions& o) {
     if (!o.child_case.empty() || !o.child_sweep.empty()) {
+        map_large_allocations();
         std::ofstream out(o.child_out);
         if (!out) throw Error("bench: cannot write '" + o.child_out + "'");
         if (!o.child_case.empty())

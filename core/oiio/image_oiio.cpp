@@ -11,10 +11,12 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/error.h"
 #include "core/image.h"
+#include "core/oiio/image_oiio.h"
 #include "core/oiio/png_data_check.h"
 #include "core/png_check.h"
 
@@ -96,6 +98,14 @@ __attribute__((visibility("default"))) bool fsot_oiio_write_8bit(const char* pat
         return false;
     }
     return true;
+}
+
+// The types of the entry points above (core/oiio/image_oiio.h).
+__attribute__((visibility("default"))) const char* fsot_oiio_signature() {
+    static_assert(std::is_same_v<decltype(&fsot_oiio_read), fsot::OiioReadFunction>);
+    static_assert(std::is_same_v<decltype(&fsot_oiio_write_8bit), fsot::OiioWriteFunction>);
+    static const std::string signature = fsot::oiio_module_signature();
+    return signature.c_str();
 }
 
 }  // extern "C"

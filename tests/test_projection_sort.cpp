@@ -1,0 +1,58 @@
+// The CPU optimizer's distribution sorts (core/projection_sort.h): a sorted permutation of
+// their input for spread, clustered, tied and tiny inputs.
+#include "tests/catch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "core/projection_sort.h"
+
+namespace {
+
+using fsot::ProjectedPoint;
+
+void check_sorts(std::vector<ProjectedPoint> v) {
+    std::vector<ProjectedPoint> expected = v;
+    std::vector<ProjectedPoint> buffer(v.size());
+    std::vector<std::uint32_t> counts;
+    fsot::sort_projected(v.data(), v.size(), buffer.data(), counts);
+    for (std::size_t i = 1; i < v.size(); ++i) REQUIRE(v[i - 1].p <= v[i].p);
+    // the same (p, index) pairs: a permutation
+    auto by_index = [](const ProjectedPoint& a, const ProjectedPoint& b) { return a.index < b.index; };
+    std::sort(v.begin(), v.end(), by_index);
+    std::sort(expected.begin(), expected.end(), by_index);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        REQUIRE(v[i].index == expected[i].index);
+        REQUIRE(v[i].p == expected[i].p);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("sort_projected and sort_values sort spread, clustered, tied and tiny inputs") {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-0.7, 0.7);
+    for (std::size_t n : {0, 1, 2, 31, 32, 33, 1000, 65536}) {
+        INFO("n = " << n);
+        std::vector<ProjectedPoint> spread(n), clustered(n), tied(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const auto index = static_cast<std::uint32_t>(i);
+            spread[i] = {u(rng), index};
+            // most keys in a sliver: crowded buckets take the comparison-sort fallback
+            clustered[i] = {i % 10 ? 0.1 + 1e-9 * u(rng) : u(rng), index};
+            tied[i] = {std::floor(4 * u(rng)) / 4, index};
+        }
+        for (const auto* v : {&spread, &clustered, &tied}) {
+            check_sorts(*v);
+            std::vector<double> values, expected, buffer(n);
+            for (const ProjectedPoint& q : *v) values.push_back(q.p);
+            expected = values;
+            std::sort(expected.begin(), expected.end());
+            std::vector<std::uint32_t> counts;
+            fsot::sort_values(values.data(), n, buffer.data(), counts);
+            REQUIRE(values == expected);
+        }
+    }
+}
