@@ -149,6 +149,7 @@ Image read_netpbm(const std::string& bytes, const std::string& name) {
 struct OiioModule {
     OiioReadFunction read = nullptr;
     OiioWriteFunction write_8bit = nullptr;
+    OiioWriteFloatFunction write_float = nullptr;
     std::string error;
 };
 
@@ -164,8 +165,9 @@ const OiioModule& oiio_module() {
         }
         m.read = reinterpret_cast<OiioReadFunction>(module_symbol(handle, "fsot_oiio_read"));
         m.write_8bit = reinterpret_cast<OiioWriteFunction>(module_symbol(handle, "fsot_oiio_write_8bit"));
-        if (!m.read || !m.write_8bit) {
-            m.read = nullptr, m.write_8bit = nullptr;
+        m.write_float = reinterpret_cast<OiioWriteFloatFunction>(module_symbol(handle, "fsot_oiio_write_float"));
+        if (!m.read || !m.write_8bit || !m.write_float) {
+            m.read = nullptr, m.write_8bit = nullptr, m.write_float = nullptr;
             m.error = "libfsot_image_oiio.so lacks its entry points";
         }
         return m;
@@ -242,6 +244,41 @@ void write_image_8bit(const std::string& path, int width, int height, int channe
     }
 #else
     throw Error("cannot write '" + path + "': this build has no OpenImageIO (use .pgm or .ppm)");
+#endif
+}
+
+void write_image_float(const std::string& path, int width, int height, int channels,
+                       const std::vector<float>& pixels) {
+    if (ends_with(path, ".pfm")) {
+        if (channels != 1 && channels != 3) throw Error("'" + path + "': .pfm holds 1 or 3 channels");
+        write_file_atomically(path, [&](std::ostream& out) {
+            out << (channels == 1 ? "Pf\n" : "PF\n") << width << " " << height << "\n-1\n";  // -1: little-endian
+            const std::size_t row = std::size_t(width) * channels;
+            for (int y = height - 1; y >= 0; --y)  // PFM stores the bottom row first
+                out.write(reinterpret_cast<const char*>(&pixels[std::size_t(y) * row]), std::streamsize(row * 4));
+        }, true);
+        return;
+    }
+    const bool exr = ends_with(path, ".exr"), png = ends_with(path, ".png");
+    if (!exr && !png) throw Error("'" + path + "': unknown image extension (known: .pfm, .exr, .png)");
+#ifdef FSOT_HAVE_OIIO
+    const OiioModule& oiio = oiio_module();
+    if (!oiio.write_float) throw Error("cannot write image '" + path + "': " + oiio.error);
+    std::vector<float> clamped = pixels;
+    if (png)
+        for (float& v : clamped) v = v < 0 ? 0.0f : v > 1 ? 1.0f : v;
+    const std::string tmp_path = path.substr(0, path.find_last_of('.')) + ".partial" + path.substr(path.find_last_of('.'));
+    std::string error;
+    if (!oiio.write_float(tmp_path.c_str(), width, height, channels, clamped.data(), png, &error)) {
+        std::remove(tmp_path.c_str());
+        throw Error("cannot write image '" + path + "': " + error);
+    }
+    if (std::rename(tmp_path.c_str(), path.c_str()) != 0) {
+        std::remove(tmp_path.c_str());
+        throw Error("cannot write image '" + path + "' (rename failed)");
+    }
+#else
+    throw Error("cannot write '" + path + "': this build has no OpenImageIO (use .pfm)");
 #endif
 }
 

@@ -15,9 +15,12 @@ using OiioReadFunction = bool (*)(const char* path, const unsigned char* data, s
                                   std::string* error);
 using OiioWriteFunction = bool (*)(const char* path, int width, int height, int channels,
                                    const unsigned char* pixels, std::string* error);
+using OiioWriteFloatFunction = bool (*)(const char* path, int width, int height, int channels, const float* pixels,
+                                        bool sixteen_bit, std::string* error);
 
 inline std::string oiio_module_signature() {
-    return std::string(typeid(OiioReadFunction).name()) + ";" + typeid(OiioWriteFunction).name();
+    return std::string(typeid(OiioReadFunction).name()) + ";" + typeid(OiioWriteFunction).name() + ";" +
+           typeid(OiioWriteFloatFunction).name();
 }
 
 }  // namespace fsot
