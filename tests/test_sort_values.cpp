@@ -1,5 +1,6 @@
-// The CPU optimizer's distribution sorts (core/projection_sort.h): a sorted permutation of
-// their input for spread, clustered, tied and tiny inputs.
+// The CPU optimizer's distribution sorts on raw arrays with caller-given scratch
+// (core/projection_sort.h): sort_projected gives a sorted permutation of (key, index) pairs,
+// sort_values sorted values, for spread, clustered, tied and tiny inputs.
 #include "tests/catch.h"
 
 #include <algorithm>
@@ -18,15 +19,14 @@ void check_sorts(std::vector<ProjectedPoint> v) {
     std::vector<ProjectedPoint> buffer(v.size());
     std::vector<std::uint32_t> counts;
     fsot::sort_projected(v.data(), v.size(), buffer.data(), counts);
-    for (std::size_t i = 1; i < v.size(); ++i) REQUIRE(v[i - 1].p <= v[i].p);
+    CHECK(std::is_sorted(v.begin(), v.end(), [](const ProjectedPoint& a, const ProjectedPoint& b) { return a.p < b.p; }));
     // the same (p, index) pairs: a permutation
     auto by_index = [](const ProjectedPoint& a, const ProjectedPoint& b) { return a.index < b.index; };
     std::sort(v.begin(), v.end(), by_index);
     std::sort(expected.begin(), expected.end(), by_index);
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        REQUIRE(v[i].index == expected[i].index);
-        REQUIRE(v[i].p == expected[i].p);
-    }
+    std::size_t same = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) same += v[i].index == expected[i].index && v[i].p == expected[i].p;
+    CHECK(same == v.size());
 }
 
 }  // namespace
@@ -52,7 +52,7 @@ TEST_CASE("sort_projected and sort_values sort spread, clustered, tied and tiny 
             std::sort(expected.begin(), expected.end());
             std::vector<std::uint32_t> counts;
             fsot::sort_values(values.data(), n, buffer.data(), counts);
-            REQUIRE(values == expected);
+            CHECK(values == expected);
         }
     }
 }
