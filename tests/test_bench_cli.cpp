@@ -111,7 +111,7 @@ TEST_CASE("fsot bench --quick writes well-formed CSV and a summary without speed
     }
 
     const auto sweeps = read_csv(dir / "sweeps.csv", &header);
-    CHECK(sweeps.size() == 12);  // n, classes, dim: 2 points x exact and sampled
+    CHECK(sweeps.size() == 14);  // n, classes: 2 points x exact and sampled; dim: and auto
     for (const auto& s : sweeps) {
         REQUIRE(s.at("status") == "ok");
         CHECK(number(s.at("seconds_per_iteration")) > 0);

@@ -26,7 +26,7 @@ matplotlib.use("Agg")  # files only: no display needed
 import matplotlib.pyplot as plt
 
 BACKEND_COLOURS = {"cpu": "tab:blue", "cuda": "tab:green"}
-TARGET_STYLES = {"exact": "-", "sampled": "--"}
+TARGET_STYLES = {"exact": "-", "sampled": "--", "auto": ":"}
 
 
 def rows(path):

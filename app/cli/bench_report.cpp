@@ -292,8 +292,9 @@ std::string summary_markdown(const BenchReport& report) {
     if (!report.sweeps.empty()) {
         md << "\n## Scaling sweeps\n\nK = 64 projections per iteration, 1 warm-up iteration, then whole iterations "
               "for at least a second (one where the warm-up took more than 5 s). Classes: class 0 is the union (half the projections), the others equal "
-              "slices of the index range (the other half). Sampled: the uniform target given as an image (a 1 x 1 "
-              "white one), so that it is sampled as images are. Working memory: peak resident memory of the run over what the process held "
+              "slices of the index range (the other half). Exact: the closed-form projection of the uniform "
+              "cube in every dimension; sampled: the uniform target given as an image (a 1 x 1 white one), so "
+              "that it is sampled as images are; auto (dimension sweep): the optimizer's own choice. Working memory: peak resident memory of the run over what the process held "
               "before the optimizer was made.\n\n";
         sweeps_table(report, md);
     }

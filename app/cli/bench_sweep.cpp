@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 
@@ -81,7 +82,11 @@ SweepPoint SweepPoint::from_text(const std::string& text) {
 
 std::vector<SweepPoint> sweep_points(const std::string& sweep, bool quick) {
     std::vector<SweepPoint> out;
-    for (const char* target : {"exact", "sampled"}) {
+    // The dimension sweep adds the optimizer's own choice, "auto" (exact up to a dimension,
+    // sampled above: core/target_distribution.h), to the two forced ways.
+    const std::vector<const char*> targets = sweep == "dim" ? std::vector<const char*>{"exact", "sampled", "auto"}
+                                                            : std::vector<const char*>{"exact", "sampled"};
+    for (const char* target : targets) {
         SweepPoint p;
         p.sweep = sweep;
         p.target = target;
@@ -115,7 +120,10 @@ void run_sweep_point(const SweepPoint& p, const std::string& backend, int thread
     out << std::setprecision(9);
     std::unique_ptr<FlatImage> image;
     if (p.target == "sampled") image = std::make_unique<FlatImage>();
-    else if (p.target != "exact") throw Error("bench: unknown sweep target '" + p.target + "'");
+    // Exact: the closed form in every dimension (this child's only scene: the optimizer reads the
+    // limit once per process). Auto: the optimizer's default limit.
+    else if (p.target == "exact") ::setenv("FSOT_EXACT_UNIFORM_MAX_DIM", "8", 1);
+    else if (p.target != "auto") throw Error("bench: unknown sweep target '" + p.target + "'");
     Scene scene = sweep_scene(p, image ? image->path() : "");
     scene.optimizer.backend = backend_from_string(backend);
     scene.optimizer.threads = threads;
