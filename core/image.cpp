@@ -248,7 +248,10 @@ void write_image_8bit(const std::string& path, int width, int height, int channe
 }
 
 void write_image_float(const std::string& path, int width, int height, int channels,
-                       const std::vector<float>& pixels) {
+                       const std::vector<float>& pixels, const std::vector<std::string>& channel_names) {
+    if (pixels.size() != std::size_t(width) * height * channels ||
+        (!channel_names.empty() && channel_names.size() != std::size_t(channels)))
+        throw Error("cannot write image '" + path + "': pixel or channel-name count does not match the size");
     if (ends_with(path, ".pfm")) {
         if (channels != 1 && channels != 3) throw Error("'" + path + "': .pfm holds 1 or 3 channels");
         write_file_atomically(path, [&](std::ostream& out) {
@@ -269,7 +272,7 @@ void write_image_float(const std::string& path, int width, int height, int chann
         for (float& v : clamped) v = v < 0 ? 0.0f : v > 1 ? 1.0f : v;
     const std::string tmp_path = path.substr(0, path.find_last_of('.')) + ".partial" + path.substr(path.find_last_of('.'));
     std::string error;
-    if (!oiio.write_float(tmp_path.c_str(), width, height, channels, clamped.data(), png, &error)) {
+    if (!oiio.write_float(tmp_path.c_str(), width, height, channels, clamped.data(), png, channel_names.empty() ? nullptr : &channel_names, &error)) {
         std::remove(tmp_path.c_str());
         throw Error("cannot write image '" + path + "': " + error);
     }
@@ -279,6 +282,14 @@ void write_image_float(const std::string& path, int width, int height, int chann
     }
 #else
     throw Error("cannot write '" + path + "': this build has no OpenImageIO (use .pfm)");
+#endif
+}
+
+bool float_images_supported() {
+#ifdef FSOT_HAVE_OIIO
+    return true;
+#else
+    return false;
 #endif
 }
 

@@ -50,7 +50,7 @@ TEST_CASE("fsot reports bad input in one line with a non-zero exit and writes no
         std::string args, message;
     } cases[] = {
         {"run " + scene + " -o " + out, "fsot: error: " + scene + ": scene classes[0].weight: must be in [0, 1e+06]\n"},
-        {"run --preset nope -o " + out, "fsot: error: unknown preset 'nope' (known: blue-noise, two-class, three-class, stipple, cmyk-stipple)\n"},
+        {"run --preset nope -o " + out, "fsot: error: unknown preset 'nope' (known: blue-noise, two-class, three-class, stipple, cmyk-stipple, error-tile-64, error-tile-128)\n"},
         {"run --preset two-class --iterations -3 -o " + out, "fsot: error: --iterations: -3 is out of range (0 to 1073741824)\n"},
         {"run --preset two-class --backend gpu -o " + out, "fsot: error: --backend: unknown backend 'gpu' (known: auto, cpu, cuda)\n"},
         {"run --preset two-class -o " + out + ".xyz", "fsot: error: " + out + ".xyz: unknown point file extension 'xyz' (known: .txt, .csv, .npy, .bin)\n"},
@@ -86,4 +86,21 @@ TEST_CASE("fsot run --log writes a decreasing loss against time") {
     CHECK(loss.back() < 0.2 * loss.front());
     std::remove((out + ".csv").c_str());
     std::remove((out + ".txt").c_str());
+}
+
+TEST_CASE("fsot run writes error tiles for renderers; analyze measures them; other scenes are refused") {
+    const std::string base = "/tmp/fsot_cli_tile_" + std::to_string(::getpid());
+    Result r = run_cli("run --preset error-tile-64 --iterations 4 --projections 64 -o " + base + ".tile");
+    REQUIRE(r.status == 0);
+    r = run_cli("analyze " + base + ".tile --preset error-tile-64 --integrands 16 --no-progressive --image none -o " +
+                base + "_an");
+    REQUIRE(r.status == 0);
+    CHECK(r.err.find("error tile: low-frequency error power") != std::string::npos);
+    CHECK(exists(base + "_an/error_tile.csv"));
+    CHECK(exists(base + "_an/error_radial.csv"));
+    r = run_cli("run --preset two-class --iterations 1 -o " + base + ".h");
+    CHECK(r.status == 1);
+    CHECK(r.err == "fsot: error: " + base + ".h: only pixel-coordinate scenes (error tiles) can be written as .h; use .txt, .csv, .npy or .bin\n");
+    CHECK(!exists(base + ".h"));
+    std::system(("rm -rf " + base + ".tile " + base + "_an").c_str());
 }

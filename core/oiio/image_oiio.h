@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <string>
 #include <typeinfo>
+#include <vector>
 
 #include "core/image.h"
 
@@ -16,7 +17,8 @@ using OiioReadFunction = bool (*)(const char* path, const unsigned char* data, s
 using OiioWriteFunction = bool (*)(const char* path, int width, int height, int channels,
                                    const unsigned char* pixels, std::string* error);
 using OiioWriteFloatFunction = bool (*)(const char* path, int width, int height, int channels, const float* pixels,
-                                        bool sixteen_bit, std::string* error);
+                                        bool sixteen_bit, const std::vector<std::string>* channel_names,
+                                        std::string* error);
 
 inline std::string oiio_module_signature() {
     return std::string(typeid(OiioReadFunction).name()) + ";" + typeid(OiioWriteFunction).name() + ";" +
