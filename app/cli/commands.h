@@ -8,5 +8,6 @@ void add_run_command(CLI::App& app);
 void add_presets_command(CLI::App& app);
 void add_analyze_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_sample_command(CLI::App& app);
 
 }  // namespace fsot::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
     fsot::cli::add_presets_command(app);
     fsot::cli::add_analyze_command(app);
     fsot::cli::add_bench_command(app);
+    fsot::cli::add_sample_command(app);
     try {
         app.parse(argc, argv);
         // `fsot` alone runs the embedded default scene.
