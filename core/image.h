@@ -44,11 +44,16 @@ Image decode_image(const std::string& bytes, const std::string& name, const std:
 void write_image_8bit(const std::string& path, int width, int height, int channels,
                       const std::vector<unsigned char>& pixels);
 
-// Writes a float32 image with named channels (EXR through OpenImageIO), atomically. Throws an
-// Error naming the file when the build has no OpenImageIO or the write fails.
+// Writes linear float values (row 0 at the top, channels interleaved), atomically: .pfm always,
+// .exr (32-bit float) and .png (16-bit, values clamped to [0, 1]) through OpenImageIO.
 void write_image_float(const std::string& path, int width, int height, int channels,
-                       const std::vector<float>& pixels, const std::vector<std::string>& channel_names);
-// True when this build writes float images (it has OpenImageIO).
-bool float_images_supported();
+                       const std::vector<float>& pixels);
+
+// Writes a 32-bit float EXR with named channels and no alpha, atomically (error tiles:
+// core/tile_export.h). Throws an Error naming the file when the build has no OpenImageIO.
+void write_exr_channels(const std::string& path, int width, int height, const std::vector<float>& pixels,
+                        const std::vector<std::string>& channel_names);
+// True when this build writes EXR (it has OpenImageIO).
+bool exr_supported();
 
 }  // namespace fsot

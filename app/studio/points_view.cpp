@@ -11,8 +11,7 @@
 #include "gpu/gl_interop.h"
 #else
 namespace fsot {
-// Builds without CUDA-OpenGL interop never make one; the unique_ptr needs a complete type.
-class GlBufferInterop {};
+class GlBufferInterop {};  // never made without CUDA; complete so that interop_ can be destroyed
 }  // namespace fsot
 #endif
 
