@@ -148,9 +148,8 @@ Image read_netpbm(const std::string& bytes, const std::string& name) {
 struct OiioModule {
     bool (*read)(const char*, const unsigned char*, std::size_t, Image*, std::string*) = nullptr;
     bool (*write_8bit)(const char*, int, int, int, const unsigned char*, std::string*) = nullptr;
-    bool (*write_float)(const char*, int, int, int, const float*, bool, std::string*) = nullptr;
-    bool (*write_float_channels)(const char*, int, int, int, const float*, const std::vector<std::string>*,
-                                 std::string*) = nullptr;
+    bool (*write_float)(const char*, int, int, int, const float*, bool, const std::vector<std::string>*,
+                        std::string*) = nullptr;
     std::string error;
 };
 
@@ -161,9 +160,7 @@ const OiioModule& oiio_module() {
         m.read = reinterpret_cast<decltype(m.read)>(module_symbol(handle, "fsot_oiio_read"));
         m.write_8bit = reinterpret_cast<decltype(m.write_8bit)>(module_symbol(handle, "fsot_oiio_write_8bit"));
         m.write_float = reinterpret_cast<decltype(m.write_float)>(module_symbol(handle, "fsot_oiio_write_float"));
-        m.write_float_channels = reinterpret_cast<decltype(m.write_float_channels)>(
-            module_symbol(handle, "fsot_oiio_write_float_channels"));
-        if (handle && (!m.read || !m.write_8bit || !m.write_float || !m.write_float_channels))
+        if (handle && (!m.read || !m.write_8bit || !m.write_float))
             m.error = "libfsot_image_oiio.so lacks its entry points";
         return m;
     }();
@@ -243,7 +240,10 @@ void write_image_8bit(const std::string& path, int width, int height, int channe
 }
 
 void write_image_float(const std::string& path, int width, int height, int channels,
-                       const std::vector<float>& pixels) {
+                       const std::vector<float>& pixels, const std::vector<std::string>& channel_names) {
+    if (pixels.size() != std::size_t(width) * height * channels ||
+        (!channel_names.empty() && channel_names.size() != std::size_t(channels)))
+        throw Error("cannot write image '" + path + "': pixel or channel-name count does not match the size");
     if (ends_with(path, ".pfm")) {
         if (channels != 1 && channels != 3) throw Error("'" + path + "': .pfm holds 1 or 3 channels");
         write_file_atomically(path, [&](std::ostream& out) {
@@ -264,7 +264,7 @@ void write_image_float(const std::string& path, int width, int height, int chann
         for (float& v : clamped) v = v < 0 ? 0.0f : v > 1 ? 1.0f : v;
     const std::string tmp_path = path.substr(0, path.find_last_of('.')) + ".partial" + path.substr(path.find_last_of('.'));
     std::string error;
-    if (!oiio.write_float(tmp_path.c_str(), width, height, channels, clamped.data(), png, &error)) {
+    if (!oiio.write_float(tmp_path.c_str(), width, height, channels, clamped.data(), png, channel_names.empty() ? nullptr : &channel_names, &error)) {
         std::remove(tmp_path.c_str());
         throw Error("cannot write image '" + path + "': " + error);
     }
@@ -277,30 +277,7 @@ void write_image_float(const std::string& path, int width, int height, int chann
 #endif
 }
 
-void write_exr_channels(const std::string& path, int width, int height, const std::vector<float>& pixels,
-                        const std::vector<std::string>& channel_names) {
-    const int channels = static_cast<int>(channel_names.size());
-    if (channels < 1 || pixels.size() != std::size_t(width) * height * channels)
-        throw Error("cannot write image '" + path + "': pixel or channel-name count does not match the size");
-#ifdef FSOT_HAVE_OIIO
-    const OiioModule& oiio = oiio_module();
-    if (!oiio.write_float_channels) throw Error("cannot write image '" + path + "': " + oiio.error);
-    const std::string tmp_path = path.substr(0, path.find_last_of('.')) + ".partial" + path.substr(path.find_last_of('.'));
-    std::string error;
-    if (!oiio.write_float_channels(tmp_path.c_str(), width, height, channels, pixels.data(), &channel_names, &error)) {
-        std::remove(tmp_path.c_str());
-        throw Error("cannot write image '" + path + "': " + error);
-    }
-    if (std::rename(tmp_path.c_str(), path.c_str()) != 0) {
-        std::remove(tmp_path.c_str());
-        throw Error("cannot write image '" + path + "' (rename failed)");
-    }
-#else
-    throw Error("cannot write '" + path + "': this build has no OpenImageIO");
-#endif
-}
-
-bool exr_supported() {
+bool float_images_supported() {
 #ifdef FSOT_HAVE_OIIO
     return true;
 #else

@@ -3,8 +3,8 @@
 #include <cstdlib>
 
 #include "core/error.h"
-#include "core/error_tile_presets.h"
 #include "core/stipple_scene.h"
+#include "core/error_tile_presets.h"
 
 namespace fsot {
 namespace {

@@ -119,7 +119,7 @@ void write_exr(std::ostream& out, const PointSet& p, const Scene& s) {
     const std::string temp = (std::filesystem::temp_directory_path() /
                               ("fsot_tile_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + ".exr"))
                                  .string();
-    write_exr_channels(temp, T * spp, T, pixels, exr_channel_names(p.dim));
+    write_image_float(temp, T * spp, T, p.dim, pixels, exr_channel_names(p.dim));
     std::ifstream in(temp, std::ios::binary);
     out << in.rdbuf();
     in.close();
@@ -142,7 +142,7 @@ void check_tile_output(const std::string& path, const Scene& scene) {
     if (scene.points.coordinate != ClassCoordinate::Pixel)
         throw Error(path + ": only pixel-coordinate scenes (error tiles) can be written as ." +
                     lower_extension(path) + "; use .txt, .csv, .npy or .bin");
-    if (*format == TileFormat::Exr && !exr_supported())
+    if (*format == TileFormat::Exr && !float_images_supported())
         throw Error(path + ": this build has no OpenImageIO to write EXR (use .tile or .h)");
 }
 
