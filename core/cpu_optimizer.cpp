@@ -104,6 +104,8 @@ public:
         }
     }
 
+    void finish() override {}  // step() returns when its work is done
+
     PointSet points() const override { return points_; }
     std::uint64_t iteration() const override { return iteration_; }
     double last_displacement() const override { return last_displacement_; }

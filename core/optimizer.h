@@ -19,8 +19,13 @@ public:
     virtual void set_scene(const Scene& scene) = 0;
     // Replace the points (e.g. --init FILE); size and dimension must match the scene.
     virtual void set_points(const PointSet& points) = 0;
-    // Run `iterations` FSOT iterations (K projections each, then one step).
+    // Run `iterations` FSOT iterations (K projections each, then one step). A backend may return
+    // before the work is done (the CUDA backend queues it on the device); finish() waits for it.
+    // Every other call sees the iterations done.
     virtual void step(int iterations) = 0;
+    // Returns once all work step() started is done: timings read a clock after it, so they
+    // measure finished iterations, not queued ones.
+    virtual void finish() = 0;
     // A host copy of the current points in index order.
     virtual PointSet points() const = 0;
     // Iterations run since construction or the last reset.

@@ -114,6 +114,7 @@ public:
         stream_.sync();
     }
 
+    // Queues the iterations' graph launches and returns; finish() waits for them.
     void step(int iterations) override {
         if (iterations <= 0) return;
         int left = iterations;
@@ -124,6 +125,8 @@ public:
         while (left-- > 0) graph_one_.launch(stream_.get());
         iteration_ += static_cast<std::uint64_t>(iterations);
     }
+
+    void finish() override { stream_.sync(); }
 
     PointSet points() const override {
         PointSet out(n_, dim_);
@@ -144,7 +147,6 @@ public:
     const double* device_points() const override { return x_.data(); }
     std::size_t size() const override { return n_; }
     int dim() const override { return dim_; }
-    void synchronize() const override { stream_.sync(); }
 
     void copy_xy_to_device(float* dst, std::size_t stride, int first) const override {
         if (first < 0 || first >= dim_) throw Error("copy_xy_to_device: no coordinate " + std::to_string(first));

@@ -24,13 +24,11 @@ std::unique_ptr<Optimizer> make_cuda_optimizer(const Scene& scene);
 class CudaOptimizer : public Optimizer {
 public:
     // The points on the device: size() * dim() doubles, point after point in index order.
-    // Valid until the next set_scene, set_points or reset; read it only on the stream ordered
-    // after the optimizer's work (see synchronize()).
+    // Valid until the next set_scene, set_points or reset; read it only after finish() or on a
+    // stream ordered after the optimizer's work.
     virtual const double* device_points() const = 0;
     virtual std::size_t size() const = 0;
     virtual int dim() const = 0;
-    // Waits for all queued work (steps are asynchronous: step() returns once it is queued).
-    virtual void synchronize() const = 0;
     // Writes coordinates (first, first + 1) of every point as floats into device memory at
     // `device_dst`, `stride_floats` apart (e.g. a mapped OpenGL vertex buffer); waits until done.
     // Where coordinate first + 1 does not exist (a 1D set) it writes 0.5: the middle of the

@@ -13,25 +13,14 @@
 #include "core/point_io.h"
 #include "tests/analysis_fixtures.h"
 #include "tests/catch.h"
+#include "tests/cli_run.h"
 
 using namespace fsot;
 
 namespace {
 
-struct CliResult {
-    int status;
-    std::string err;
-};
-
-CliResult run_fsot(const std::string& args) {
-    const std::string err_path = "/tmp/fsot_analyze_err_" + std::to_string(::getpid());
-    const std::string cmd = std::string(FSOT_CLI) + " " + args + " 2>" + err_path + " >/dev/null";
-    const int raw = std::system(cmd.c_str());
-    std::stringstream err;
-    err << std::ifstream(err_path).rdbuf();
-    std::remove(err_path.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, err.str()};
-}
+using test::CliResult;
+using test::run_cli;
 
 // summary.csv as rows of named fields.
 std::vector<std::map<std::string, std::string>> read_csv(const std::string& path) {
@@ -65,7 +54,7 @@ TEST_CASE("fsot analyze of a regular grid reports its known measures") {
     TempDir dir;
     const std::string points = dir.path + "/grid.txt", out = dir.path + "/out";
     write_points(points, test::regular_grid(32), Scene{});
-    const CliResult r = run_fsot("analyze " + points + " -o " + out + " -q");
+    const CliResult r = run_cli("analyze " + points + " -o " + out + " -q");
     INFO(r.err);
     REQUIRE(r.status == 0);
     const auto rows = read_csv(out + "/summary.csv");
@@ -96,7 +85,7 @@ TEST_CASE("fsot analyze writes one row per requested subset of a scene") {
     TempDir dir;
     const std::string points = dir.path + "/p.txt", out = dir.path + "/out";
     write_points(points, white_noise(1024, 2, 3), Scene{});
-    const CliResult r = run_fsot("analyze " + points + " " + points + " --preset two-class --subclass red:0.75 " +
+    const CliResult r = run_cli("analyze " + points + " " + points + " --preset two-class --subclass red:0.75 " +
                                  "--prefix 100 --range 10:20 --image none -o " + out + " -q");
     INFO(r.err);
     REQUIRE(r.status == 0);
@@ -129,7 +118,7 @@ TEST_CASE("fsot analyze reports bad input in one line and writes nothing") {
          "fsot: error: --device: unknown device 'gpu' (known: auto, cpu, cuda)\n"},
     };
     for (const auto& c : cases) {
-        const CliResult r = run_fsot("analyze " + c.args);
+        const CliResult r = run_cli("analyze " + c.args);
         INFO(c.args);
         CHECK(r.status == 1);
         CHECK(r.err == c.message);
@@ -141,10 +130,10 @@ TEST_CASE("fsot analyze takes spectra on the device asked for, with the same res
     TempDir dir;
     const std::string points = dir.path + "/p.txt";
     write_points(points, white_noise(500, 2, 4), Scene{});
-    const CliResult cpu = run_fsot("analyze " + points + " --device cpu -o " + dir.path + "/cpu");
+    const CliResult cpu = run_cli("analyze " + points + " --device cpu -o " + dir.path + "/cpu");
     REQUIRE(cpu.status == 0);
     CHECK(cpu.err.find("(spectra on the CPU)") != std::string::npos);
-    const CliResult cuda = run_fsot("analyze " + points + " --device cuda -o " + dir.path + "/cuda");
+    const CliResult cuda = run_cli("analyze " + points + " --device cuda -o " + dir.path + "/cuda");
     if (cuda.status != 0) {
         // No GPU (CI): a clear refusal, and nothing written.
         CHECK(cuda.err ==

@@ -9,24 +9,12 @@
 #include <vector>
 
 #include "core/point_io.h"
+#include "tests/cli_run.h"
 
 namespace {
 
-struct Result {
-    int status;
-    std::string err;
-};
-
-Result run_cli(const std::string& args) {
-    std::string err_path = "/tmp/fsot_cli_err_" + std::to_string(::getpid());
-    std::string cmd = std::string(FSOT_CLI) + " " + args + " 2>" + err_path + " >/dev/null";
-    int raw = std::system(cmd.c_str());
-    std::ifstream in(err_path);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::remove(err_path.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
-}
+using Result = fsot::test::CliResult;
+using fsot::test::run_cli;
 
 bool exists(const std::string& p) { return std::ifstream(p).good(); }
 

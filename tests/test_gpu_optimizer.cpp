@@ -1,6 +1,9 @@
 // The CUDA backend against the CPU backend. Where no CUDA device is present (CI) each test
 // passes with a message saying it was skipped; on the GPU machine they run in full.
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <unistd.h>
 
@@ -13,6 +16,7 @@
 #include "core/optimizer.h"
 #include "core/presets.h"
 #include "tests/catch.h"
+#include "tests/cli_run.h"
 #include "tests/gpu_test_support.h"
 
 using namespace fsot;
@@ -304,4 +308,44 @@ TEST_CASE("gpu: CPU and GPU runs reach the same per-class quality (low-frequency
             CHECK(sw[1][q] == Approx(sw[0][q]).epsilon(0.25));
         }
     }
+}
+
+// `fsot run` times finished iterations: step() on the CUDA backend only queues graph launches,
+// so a timing without finish() reads the enqueue time (microseconds), not the work. The run is
+// long enough (262144 points, 192 iterations: about 0.3 s on an H100) that start-up costs stay
+// far below the 10% tolerance.
+TEST_CASE("gpu: fsot run reports the time of finished work (within 10% of a synchronised measurement)", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    const std::size_t n = 262144;
+    const int iterations = 192;
+    Scene s = with_backend(make_preset("blue-noise"), BackendChoice::Cuda);
+    s.points.count = n;
+    double synchronised = 0;
+    {
+        auto opt = make_optimizer(s);
+        opt->step(8);  // warm-up: module loading, first graph launches
+        opt->finish();
+        std::vector<double> t;
+        for (int r = 0; r < 3; ++r) {
+            opt->reset(s.optimizer.seed);
+            const auto start = std::chrono::steady_clock::now();
+            opt->step(iterations);
+            opt->finish();
+            t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        }
+        std::sort(t.begin(), t.end());
+        synchronised = t[1];
+    }
+    const std::string out = "/tmp/fsot_gpu_timing_" + std::to_string(::getpid()) + ".bin";
+    const CliResult r = run_cli("run --preset blue-noise --backend cuda --points " + std::to_string(n) +
+                                " --iterations " + std::to_string(iterations) + " -o " + out);
+    std::remove(out.c_str());
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const std::size_t at = r.err.find(" projections in ");
+    REQUIRE(at != std::string::npos);
+    const double reported = std::stod(r.err.substr(at + std::strlen(" projections in ")));
+    std::printf("fsot run --backend cuda: reported %.4f s, synchronised measurement %.4f s\n", reported,
+                synchronised);
+    CHECK(reported == Approx(synchronised).epsilon(0.10));
 }

@@ -182,6 +182,7 @@ void bench(const BenchGpuOptions& opt) {
             auto cpu = make_cpu_optimizer(cs);
             auto t0 = std::chrono::steady_clock::now();
             cpu->step(cpu_it);
+            cpu->finish();
             cpu_seconds = seconds_since(t0) * double(total) / double(cpu_it);
             if (cpu_it == total) {
                 cpu_worst = worst(cpu_lfp(cpu->points(), c.subsets));
@@ -195,7 +196,7 @@ void bench(const BenchGpuOptions& opt) {
         auto opt_gpu = make_optimizer(gs);
         auto* gpu = dynamic_cast<CudaOptimizer*>(opt_gpu.get());
         gpu->step(8);  // warm-up: module loading, first graph launches
-        gpu->synchronize();
+        gpu->finish();
         gpu->reset(s.optimizer.seed);
         const double setup = seconds_since(t_setup);
 
@@ -210,7 +211,7 @@ void bench(const BenchGpuOptions& opt) {
         for (int mark : marks) {
             auto t0 = std::chrono::steady_clock::now();
             gpu->step(mark - done);
-            gpu->synchronize();
+            gpu->finish();
             gpu_seconds += seconds_since(t0);
             done = mark;
             lfp_gpu = gpu_lfp(*gpu, c.subsets);
@@ -225,7 +226,7 @@ void bench(const BenchGpuOptions& opt) {
         gpu->reset(s.optimizer.seed);
         auto t_plain = std::chrono::steady_clock::now();
         gpu->step(total);
-        gpu->synchronize();
+        gpu->finish();
         const double plain_seconds = seconds_since(t_plain);
 
         // Floor: sorting K x E[m] keys per iteration at CUB's rate on this card.

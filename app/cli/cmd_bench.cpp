@@ -78,6 +78,7 @@ Run timed_run(const Scene& s, int checkpoints = 0) {
         int now = std::min(chunk, total - done);
         auto t0 = std::chrono::steady_clock::now();
         opt->step(now);
+        opt->finish();
         r.seconds += seconds_since(t0);
         done += now;
         if (checkpoints > 0) r.loss_curve.push_back({r.seconds, scene_sliced_loss(s, opt->points(), targets)});

@@ -72,6 +72,7 @@ void run(const RunOptions& opt) {
         int now = std::min(chunk, total - done);
         auto start = std::chrono::steady_clock::now();
         optimizer->step(now);
+        optimizer->finish();  // time finished work: the CUDA backend's step() only queues it
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         done += now;
         bar.update(static_cast<std::uint64_t>(done));

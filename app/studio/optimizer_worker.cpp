@@ -167,6 +167,7 @@ void OptimizerWorker::carry_out(const Work& work) {
         if (optimizer_ && work.steps > 0) {
             Clock::time_point start = Clock::now();
             optimizer_->step(work.steps);
+            optimizer_->finish();
             optimize_seconds_ += seconds_since(start);
             changed = true;
         }
@@ -210,6 +211,7 @@ void OptimizerWorker::run_batch(const Work& work) {
     const Clock::time_point start = Clock::now();
     if (work.fixed_iterations > 0) {
         optimizer_->step(work.fixed_iterations);
+        optimizer_->finish();
     } else {
         // Step in chunks sized from the measured cost of an iteration, so that a batch ends
         // near the budget without calling step() once per (cheap) iteration.
@@ -222,6 +224,7 @@ void OptimizerWorker::run_batch(const Work& work) {
                 chunk = int(std::clamp((budget - elapsed) / seconds_per_iteration_, 1.0, 4096.0));
             Clock::time_point t = Clock::now();
             optimizer_->step(chunk);
+            optimizer_->finish();  // the budget bounds finished work, not queued work
             double per = seconds_since(t) / chunk;
             seconds_per_iteration_ =
                 seconds_per_iteration_ > 0 ? 0.7 * seconds_per_iteration_ + 0.3 * per : per;

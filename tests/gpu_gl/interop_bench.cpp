@@ -49,6 +49,7 @@ int interop_bench() {
         s.optimizer.backend = BackendChoice::Cuda;
         auto opt = make_optimizer(s);
         opt->step(2);
+        opt->finish();
         const auto& cuda = dynamic_cast<const CudaOptimizer&>(*opt);
         GLuint buffer = 0;
         glGenBuffers(1, &buffer);

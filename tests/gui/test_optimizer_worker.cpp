@@ -23,6 +23,7 @@ class CountingOptimizer : public Optimizer {
     }
     void set_points(const PointSet& p) override { points_ = p; }
     void step(int n) override { iteration_ += std::uint64_t(n); }
+    void finish() override {}
     PointSet points() const override { return points_; }
     std::uint64_t iteration() const override { return iteration_; }
     double last_displacement() const override { return 1.0 / double(iteration_ + 1); }
