@@ -43,13 +43,37 @@ if(NOT FSOT_WITH_OIIO STREQUAL "OFF")
 endif()
 
 # --- CUDA ------------------------------------------------------------------------
+# Default architectures: every card the device check accepts (compute capability 7.0 and up,
+# gpu/cuda_device.cu). Machine code for each major version the compiler can build, and for 8.6
+# (a card runs the code of an older minor version of its own major one: 8.0 code on an A30,
+# 8.6 on 8.7 and 8.9, 10.0 on 10.3, 12.0 on 12.1), and PTX of the newest, which the driver
+# compiles for later cards. CUDA 13 builds no 7.0 (Volta) code: its device check finds no image
+# there and `backend auto` runs on the CPU. -DCMAKE_CUDA_ARCHITECTURES=90
+# (or native) builds for one card only, several times faster.
+function(fsot_default_cuda_architectures out)
+  execute_process(COMMAND ${CMAKE_CUDA_COMPILER} --list-gpu-code OUTPUT_VARIABLE codes ERROR_QUIET)
+  set(archs "")
+  set(newest "")
+  foreach(a 70 75 80 86 90 100 110 120)
+    if(codes MATCHES "sm_${a}[^0-9]")
+      list(APPEND archs ${a}-real)
+      set(newest ${a})
+    endif()
+  endforeach()
+  if(newest STREQUAL "")
+    set(${out} 90 PARENT_SCOPE)  # a compiler that cannot list its targets
+    return()
+  endif()
+  list(APPEND archs ${newest}-virtual)
+  set(${out} "${archs}" PARENT_SCOPE)
+endfunction()
 set(FSOT_HAVE_CUDA OFF)
 if(NOT FSOT_WITH_CUDA STREQUAL "OFF")
   include(CheckLanguage)
   check_language(CUDA)
   if(CMAKE_CUDA_COMPILER)
     if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
-      set(CMAKE_CUDA_ARCHITECTURES 90)
+      fsot_default_cuda_architectures(CMAKE_CUDA_ARCHITECTURES)
     endif()
     enable_language(CUDA)
     set(CMAKE_CUDA_STANDARD 17)

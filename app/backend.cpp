@@ -25,11 +25,9 @@ std::unique_ptr<Optimizer> make_optimizer(const Scene& scene, std::string* notic
         return make_cpu_optimizer(scene);
     case BackendChoice::Cuda: {
 #ifdef FSOT_HAVE_CUDA
-        std::string name;
-        if (!cuda_device_present(&name))
-            throw Error("backend cuda: no CUDA device is present (use --backend cpu or auto)");
-        say("backend cuda: " + name);
-        return make_cuda_optimizer(scene);
+        auto optimizer = make_cuda_optimizer(scene);  // throws, naming the problem, without a usable device
+        say("backend cuda: " + cuda_device_check().name);
+        return optimizer;
 #else
         throw Error("backend cuda: this build has no CUDA backend (use --backend cpu or auto)");
 #endif
@@ -44,7 +42,9 @@ std::unique_ptr<Optimizer> make_optimizer(const Scene& scene, std::string* notic
 #endif
         }
 #ifdef FSOT_HAVE_CUDA
-        say("backend auto: no CUDA device found, using the CPU");
+        const std::string& problem = cuda_device_check().problem;
+        say(problem.empty() ? "backend auto: no CUDA device found, using the CPU"
+                            : "backend auto: " + problem + "; using the CPU");
 #else
         say("backend auto: built without CUDA, using the CPU");
 #endif

@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/kept_points.h"
+
 namespace fsot {
 
-std::size_t ClassMembers::kept_entries(double z) const {
-    // weight is decreasing: the first entry with w <= z ends the prefix
-    auto it = std::upper_bound(weight.begin(), weight.end(), z, [](double v, double w) { return w <= v; });
-    return static_cast<std::size_t>(it - weight.begin());
-}
+std::size_t ClassMembers::kept_entries(double z) const { return kept_entry_count(weight.data(), weight.size(), z); }
 
 ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec) {
     ClassMembers m;
@@ -62,15 +60,9 @@ KeptSet kept_set(const ClassMembers& members, const PointLayout& layout, double 
                  std::vector<std::uint32_t>& scratch) {
     const std::size_t entries = members.kept_entries(z);
     if (!members.pixel) return {members.index.data(), entries};
-    const int T = layout.tile, spp = layout.spp;
-    const int px = static_cast<int>(pixel % T), py = static_cast<int>(pixel / T);
-    scratch.resize(entries * spp);
-    std::uint32_t* out = scratch.data();
-    for (std::size_t e = 0; e < entries; ++e) {
-        int qx = ((px + members.dx[e]) % T + T) % T, qy = ((py + members.dy[e]) % T + T) % T;
-        std::uint32_t first = static_cast<std::uint32_t>((qy * T + qx) * spp);
-        for (int s = 0; s < spp; ++s) *out++ = first + s;
-    }
+    scratch.resize(entries * layout.spp);
+    for (std::size_t r = 0; r < scratch.size(); ++r)
+        scratch[r] = pixel_kept_point(members.dx.data(), members.dy.data(), layout.tile, layout.spp, pixel, r);
     return {scratch.data(), scratch.size()};
 }
 

@@ -7,7 +7,9 @@
 
 #include "core/class_members.h"
 #include "core/error.h"
+#include "core/kept_points.h"
 #include "core/optimizer.h"
+#include "core/optimizer_setup.h"
 #include "core/point_step.h"
 #include "core/projection.h"
 #include "core/projection_sort.h"
@@ -40,42 +42,17 @@ public:
     explicit CpuOptimizer(const Scene& scene) { set_scene(scene); }
 
     void set_scene(const Scene& scene) override {
-        scene.validate();
-        std::vector<ClassMembers> members;
-        std::vector<TargetDistribution> targets;
-        std::vector<int> active;
-        for (std::size_t t = 0; t < scene.classes.size(); ++t) {
-            const ClassSpec& c = scene.classes[t];
-            if (c.weight <= 0) continue;  // zero-weight classes cost nothing, not even their image
-            ClassMembers m = build_class_members(scene, c);
-            if (m.weight.empty()) continue;
-            members.push_back(std::move(m));
-            targets.push_back(TargetDistribution::build(c.target, scene.domain.dim, scene.base_dir,
-                                                        "classes[" + std::to_string(t) + "].target", &images_));
-            active.push_back(static_cast<int>(t));
-        }
-        if (members.empty()) throw Error("classes: no class with a positive weight selects any point");
+        OptimizerSetup setup = build_optimizer_setup(scene, &images_);  // throws before anything changes
+        const int threads = resolve_threads(scene.optimizer.threads);
+        std::unique_ptr<ThreadPool> pool =
+            pool_ && pool_->size() == threads ? std::move(pool_) : std::make_unique<ThreadPool>(threads);
         const bool keep = points_.size() == scene.points.count && points_.dim == scene.domain.dim;
         scene_ = scene;
-        members_ = std::move(members);
-        targets_ = std::move(targets);
-        class_cdf_.clear();
-        instances_.clear();
-        double total = 0;
-        for (int t : active) {
-            total += scene.classes[t].weight;
-            class_cdf_.push_back(total);
-        }
-        for (const auto& m : members_) instances_.push_back(m.instances);
-        pools_.assign(targets_.size(), {});
-        for (std::size_t t = 0; t < targets_.size(); ++t) {
-            if (targets_[t].analytic()) continue;
-            std::size_t largest = members_[t].weight.size() * (members_[t].pixel ? scene.points.spp : 1);
-            pools_[t].resize(static_cast<std::size_t>(std::ceil(scene.optimizer.target_oversampling * largest)) *
-                             scene.domain.dim);
-        }
-        int threads = resolve_threads(scene.optimizer.threads);
-        if (!pool_ || pool_->size() != threads) pool_ = std::make_unique<ThreadPool>(threads);
+        setup_ = std::move(setup);
+        pool_ = std::move(pool);
+        pools_.assign(setup_.classes.size(), {});
+        for (std::size_t t = 0; t < setup_.classes.size(); ++t) pools_[t].resize(setup_.classes[t].pool_size * scene.domain.dim);
+        choices_.resize(scene.optimizer.projections);
         scratch_.resize(threads);
         if (!keep) reset(scene.optimizer.seed);
     }
@@ -114,17 +91,33 @@ public:
     }
 
 private:
-    // Sampled targets draw one pool per class and iteration, c times the class's largest kept
-    // set, shared by the iteration's projections: drawing (Philox, CDF inversion) costs more than
-    // projecting and sorting, so this divides the sampling work by about K. Each sample has its
-    // own counter, so the pool does not depend on the thread count.
+    // Every projection's class, threshold, instance, direction and shift, from its own Philox
+    // stream (so they do not depend on the thread count), before any work: the pools below are
+    // drawn only for the classes some projection picked.
+    void choose_projections() {
+        const OptimizerSettings& o = scene_.optimizer;
+        const int d = scene_.domain.dim;
+        const bool torus = scene_.domain.boundary == Boundary::Toroidal;
+        for (int k = 0; k < o.projections; ++k) {
+            Philox rng(o.seed, stream_id(Stream::Projection, iteration_), static_cast<std::uint64_t>(k));
+            choices_[k] = choose_projection(rng, setup_.class_cdf.data(), static_cast<int>(setup_.class_cdf.size()),
+                                            setup_.instances.data(), d, torus, o.axis_probability, k, o.projections);
+        }
+    }
+
+    // Sampled targets draw one pool per picked class and iteration, c times the class's largest
+    // kept set, shared by the iteration's projections: drawing (Philox, CDF inversion) costs more
+    // than projecting and sorting, so this divides the sampling work by about K. Each sample has
+    // its own counter, so the pool does not depend on the thread count.
     void draw_target_pools() {
         const OptimizerSettings& o = scene_.optimizer;
         const int d = scene_.domain.dim, T = pool_->size();
-        for (std::size_t t = 0; t < targets_.size(); ++t) {
-            if (targets_[t].analytic()) continue;
-            const std::size_t N = pools_[t].size() / d;
-            const TargetSampler sampler = targets_[t].sampler();
+        std::vector<char> picked(setup_.classes.size(), 0);
+        for (const ProjectionChoice& c : choices_) picked[c.class_index] = 1;
+        for (std::size_t t = 0; t < setup_.classes.size(); ++t) {
+            if (!picked[t] || setup_.classes[t].target.analytic()) continue;
+            const std::size_t N = setup_.classes[t].pool_size;
+            const TargetSampler sampler = setup_.classes[t].target.sampler();
             double shift[8];
             pool_shift(o.seed, iteration_, static_cast<int>(t), d, shift);
             pool_->run([&](int thread) {
@@ -139,6 +132,7 @@ private:
     }
 
     void accumulate_offsets() {
+        choose_projections();
         draw_target_pools();
         const int K = scene_.optimizer.projections, T = pool_->size();
         pool_->run([&](int thread) {
@@ -162,10 +156,8 @@ private:
         const OptimizerSettings& o = scene_.optimizer;
         const int d = scene_.domain.dim;
         const bool torus = scene_.domain.boundary == Boundary::Toroidal;
-        Philox rng(o.seed, stream_id(Stream::Projection, iteration_), static_cast<std::uint64_t>(k));
-        ProjectionChoice c = choose_projection(rng, class_cdf_.data(), static_cast<int>(class_cdf_.size()),
-                                               instances_.data(), d, torus, o.axis_probability, k, o.projections);
-        KeptSet kept = kept_set(members_[c.class_index], scene_.points, c.z, c.instance, s.kept);
+        const ProjectionChoice& c = choices_[k];
+        KeptSet kept = kept_set(setup_.classes[c.class_index].members, scene_.points, c.z, c.instance, s.kept);
         const std::size_t m = kept.size;
         if (m == 0) return;
 
@@ -177,7 +169,7 @@ private:
         sort_projected(s.projected, s.buffer, s.counts);
 
         target_bins(c, m, s);
-        const double scale = o.offset_scale == OffsetScale::KeptFraction ? double(m) / double(points_.size()) : 1.0;
+        const double scale = offset_scale(o.offset_scale == OffsetScale::Unit, m, points_.size());
         for (std::size_t r = 0; r < m; ++r) {
             const std::uint32_t i = s.projected[r].index;
             const double delta = rank_offset(s.bins[r], s.projected[r].p, scale);
@@ -194,7 +186,7 @@ private:
         const bool torus = scene_.domain.boundary == Boundary::Toroidal;
         const double max_gamma = o.offset_correction ? o.max_offset_correction : 1.0;
         s.bins.resize(m);
-        const TargetDistribution& target = targets_[c.class_index];
+        const TargetDistribution& target = setup_.classes[c.class_index].target;
         if (target.analytic()) {
             uniform_bins(ProjectedUniformCube(c.theta, d), static_cast<int>(m), max_gamma, s.bins.data());
         } else {
@@ -202,7 +194,7 @@ private:
             // keeps a stratified pool stratified.
             const std::vector<double>& pool = pools_[c.class_index];
             const std::size_t P = pool.size() / d;
-            const std::size_t N = std::min(P, static_cast<std::size_t>(std::ceil(o.target_oversampling * double(m))));
+            const std::size_t N = target_sample_count(o.target_oversampling, m, P);
             s.target_samples.resize(N);
             for (std::size_t q = 0; q < N; ++q) {
                 const double* x = pool.data() + (q * P / N) * d;
@@ -244,11 +236,9 @@ private:
 
     Scene scene_;
     PointSet points_;
-    std::vector<ClassMembers> members_;
-    std::vector<TargetDistribution> targets_;
+    OptimizerSetup setup_;
     DensityImageCache images_;  // live edits keep their loaded images
-    std::vector<double> class_cdf_;
-    std::vector<std::uint32_t> instances_;
+    std::vector<ProjectionChoice> choices_;   // this iteration's, one per projection
     std::vector<std::vector<double>> pools_;  // per class: this iteration's target samples (n x d)
     std::unique_ptr<ThreadPool> pool_;
     std::vector<Scratch> scratch_;

@@ -3,6 +3,7 @@
 // the CPU and CUDA backends. Random numbers come from the projection's own Philox stream, in
 // this order: class, threshold z, pixel instance, direction, toroidal shift.
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "host_device.h"
@@ -156,6 +157,12 @@ FSOT_HOST_DEVICE inline void uniform_bins(const ProjectedUniformCube& cube, int 
     bins[t.first] = general_uniform_bin(cube, m, t.first, max_gamma);
     if (t.last - 1 > t.first) bins[t.last - 1] = general_uniform_bin(cube, m, t.last - 1, max_gamma);
     for (int j = t.first + 1; j < t.last - 1; ++j) bins[j] = {t.base + (j + 0.5) * t.width, t.gamma};
+}
+
+// Eq. 15's scale of a projection's offsets (docs/algorithm.md, "Offset scaling"): the kept
+// fraction m / n (kept_fraction), or 1 (unit).
+FSOT_HOST_DEVICE inline double offset_scale(bool unit, std::size_t m, std::size_t n) {
+    return unit ? 1.0 : double(m) / double(n);
 }
 
 // The offset of the point of rank j along theta: gamma_j (b_j - p_(j)) times the scale

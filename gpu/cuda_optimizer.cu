@@ -2,18 +2,19 @@
 // graph and replayed; the host sees the points only when it asks for them.
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "core/class_members.h"
 #include "core/error.h"
+#include "core/kept_points.h"
 #include "core/optimizer.h"
-#include "core/target_distribution.h"
+#include "core/optimizer_setup.h"
+#include "core/point_step.h"
 #include "gpu/cuda_check.cuh"
 #include "gpu/cuda_optimizer.h"
 #include "gpu/cuda_spectrum.cuh"
+#include "gpu/cuda_test_hooks.h"
 #include "gpu/device_buffer.cuh"
 #include "gpu/optimizer_kernels.cuh"
 
@@ -28,6 +29,33 @@ constexpr int kIterationsPerGraph = 8;
 // anything back to the host, which a graph needs.
 constexpr int kMaxChunk = 256;
 
+// cuda_testing hooks.
+int g_shared_memory_limit = 0;
+int g_fail_at = 0;      // the set_scene step to fail at (1-based; 0: none)
+int g_steps_taken = 0;  // steps the last (or current) set_scene took
+
+// One step of set_scene that can fail on the device (an allocation, an upload, a graph
+// capture): counted, and failed on purpose where a test asks.
+void device_step() {
+    ++g_steps_taken;
+    if (g_fail_at > 0 && g_steps_taken == g_fail_at) {
+        g_fail_at = 0;
+        throw Error("cuda backend: injected failure at set_scene step " + std::to_string(g_steps_taken));
+    }
+}
+
+template <typename T>
+void upload(DeviceBuffer<T>& buffer, const std::vector<T>& host, cudaStream_t stream) {
+    device_step();
+    buffer.upload(host, stream);
+}
+
+template <typename T>
+void allocate(DeviceBuffer<T>& buffer, std::size_t count) {
+    device_step();
+    buffer.resize(count);
+}
+
 // Device copies of one class's tables.
 struct ClassBuffers {
     DeviceBuffer<double> weight;
@@ -40,6 +68,36 @@ struct ClassBuffers {
     DeviceBuffer<double> pool;
 };
 
+// The points and Adam's moments, n x dim each; kept across edits of the same count and dimension.
+struct DevicePoints {
+    std::size_t n = 0;
+    int dim = 0;
+    DeviceBuffer<double> x, adam_m, adam_v;
+};
+
+// Everything set_scene builds on the device for one scene besides the points: class tables,
+// working memory, kernel parameters and the captured graphs. Built whole into a new object,
+// then swapped in, so a failed edit leaves the previous one running.
+struct DeviceScene {
+    std::vector<ClassBuffers> class_buffers;
+    DeviceBuffer<gpu::DeviceClass> classes;
+    DeviceBuffer<double> class_cdf;
+    DeviceBuffer<std::uint32_t> instances;
+    DeviceBuffer<unsigned char> picked;
+    DeviceBuffer<double> partial;
+    DeviceBuffer<unsigned long long> acc;
+    DeviceBuffer<gpu::Plan> plan;
+    DeviceBuffer<int> seg_begin, seg_end, tseg_begin, tseg_end;
+    DeviceBuffer<std::uint32_t> keys[2], vals[2], tkeys[2], tvals[2];
+    DeviceBuffer<unsigned long long> keys64[2];
+    DeviceBuffer<double> tproj, tsorted;
+    DeviceBuffer<unsigned char> sort_temp;
+    std::size_t sort_temp_bytes = 0;
+    gpu::Params params;
+    gpu::LaunchShape shape;
+    gpu::Graph graph_one, graph_many;
+};
+
 class CudaOptimizerImpl final : public CudaOptimizer {
 public:
     explicit CudaOptimizerImpl(const Scene& scene) {
@@ -47,7 +105,7 @@ public:
         cudaDeviceProp prop{};
         FSOT_CUDA_CHECK(cudaGetDeviceProperties(&prop, 0));
         device_name_ = prop.name;
-        gpu::configure_kernels();
+        tier_limits_ = gpu::configure_kernels(g_shared_memory_limit);
         iteration_counter_.resize(1);
         iteration_counter_.zero(stream_.get());
         state_.resize(1);
@@ -57,61 +115,48 @@ public:
 
     ~CudaOptimizerImpl() override { cudaStreamSynchronize(stream_.get()); }
 
+    // Transactional: the new scene's tables, buffers and graphs (and its points, when the count
+    // or dimension changes) are built beside the current ones; they replace them only once
+    // every step succeeded.
     void set_scene(const Scene& scene) override {
-        scene.validate();
-        // The same active classes, in the same order, as the CPU optimizer.
-        std::vector<ClassMembers> members;
-        std::vector<TargetDistribution> targets;
-        std::vector<double> class_cdf;
-        double total = 0;
-        for (std::size_t t = 0; t < scene.classes.size(); ++t) {
-            const ClassSpec& c = scene.classes[t];
-            if (c.weight <= 0) continue;
-            ClassMembers m = build_class_members(scene, c);
-            if (m.weight.empty()) continue;
-            members.push_back(std::move(m));
-            targets.push_back(TargetDistribution::build(c.target, scene.domain.dim, scene.base_dir,
-                                                        "classes[" + std::to_string(t) + "].target", &images_));
-            total += c.weight;
-            class_cdf.push_back(total);
-        }
-        if (members.empty()) throw Error("classes: no class with a positive weight selects any point");
+        g_steps_taken = 0;
+        OptimizerSetup setup = build_optimizer_setup(scene, &images_);  // the CPU optimizer's own
         if (scene.points.count > (std::size_t(1) << 30))
             throw Error("points.count: the CUDA backend takes at most 2^30 points");
+        stream_.sync();  // the current scene's queued iterations run to the end first
+        const bool keep = points_ && points_->n == scene.points.count && points_->dim == scene.domain.dim;
+        std::unique_ptr<DevicePoints> fresh;
+        if (!keep) fresh = make_points(white_noise(scene.points.count, scene.domain.dim, scene.optimizer.seed));
+        DevicePoints& points = keep ? *points_ : *fresh;
+        auto next = std::make_unique<DeviceScene>();
+        upload_tables(scene, setup, *next);
+        allocate_work(scene, setup, points, *next);
+        build_graphs(*next);
+        stream_.sync();  // every upload done (the host tables may go) and its errors seen
 
-        stream_.sync();
-        graph_one_.reset();
-        graph_many_.reset();
-        const bool keep = n_ == scene.points.count && dim_ == scene.domain.dim;
         scene_ = scene;
-        n_ = scene.points.count;
-        dim_ = scene.domain.dim;
-        upload_tables(members, targets, class_cdf);
-        allocate_work(members);
+        device_ = std::move(next);
         if (!keep) {
-            reset(scene.optimizer.seed);
+            points_ = std::move(fresh);
+            restart_count();
         }
-        build_graphs();
     }
 
     void set_points(const PointSet& p) override {
-        if (p.size() != n_ || p.dim != dim_)
+        if (p.size() != points_->n || p.dim != points_->dim)
             throw Error("initial points: " + std::to_string(p.size()) + " points of dimension " +
-                        std::to_string(p.dim) + ", the scene has " + std::to_string(n_) +
-                        " of dimension " + std::to_string(dim_));
+                        std::to_string(p.dim) + ", the scene has " + std::to_string(points_->n) +
+                        " of dimension " + std::to_string(points_->dim));
         stream_.sync();
-        x_.upload(p.coords, stream_.get());
-        adam_m_.zero(stream_.get());
-        adam_v_.zero(stream_.get());
+        points_->x.upload(p.coords, stream_.get());
+        points_->adam_m.zero(stream_.get());
+        points_->adam_v.zero(stream_.get());
         stream_.sync();
     }
 
     void reset(std::uint64_t seed) override {
-        set_points(white_noise(n_, dim_, seed));
-        iteration_ = 0;
-        iteration_counter_.zero(stream_.get());
-        state_.zero(stream_.get());
-        stream_.sync();
+        set_points(white_noise(points_->n, points_->dim, seed));
+        restart_count();
     }
 
     // Queues the iterations' graph launches and returns; finish() waits for them.
@@ -119,18 +164,18 @@ public:
         if (iterations <= 0) return;
         int left = iterations;
         while (left >= kIterationsPerGraph) {
-            graph_many_.launch(stream_.get());
+            device_->graph_many.launch(stream_.get());
             left -= kIterationsPerGraph;
         }
-        while (left-- > 0) graph_one_.launch(stream_.get());
+        while (left-- > 0) device_->graph_one.launch(stream_.get());
         iteration_ += static_cast<std::uint64_t>(iterations);
     }
 
     void finish() override { stream_.sync(); }
 
     PointSet points() const override {
-        PointSet out(n_, dim_);
-        x_.download(out.coords.data(), out.coords.size(), stream_.get());
+        PointSet out(points_->n, points_->dim);
+        points_->x.download(out.coords.data(), out.coords.size(), stream_.get());
         return out;
     }
 
@@ -144,123 +189,136 @@ public:
 
     std::string description() const override { return "cuda (" + device_name_ + ")"; }
 
-    const double* device_points() const override { return x_.data(); }
-    std::size_t size() const override { return n_; }
-    int dim() const override { return dim_; }
+    const double* device_points() const override { return points_->x.data(); }
+    std::size_t size() const override { return points_->n; }
+    int dim() const override { return points_->dim; }
 
     void copy_xy_to_device(float* dst, std::size_t stride, int first) const override {
-        if (first < 0 || first >= dim_) throw Error("copy_xy_to_device: no coordinate " + std::to_string(first));
-        gpu::enqueue_copy_xy(x_.data(), static_cast<int>(n_), dim_, first, dst, stride, stream_.get());
+        const int d = points_->dim;
+        if (first < 0 || first >= d) throw Error("copy_xy_to_device: no coordinate " + std::to_string(first));
+        gpu::enqueue_copy_xy(points_->x.data(), static_cast<int>(points_->n), d, first, dst, stride, stream_.get());
         stream_.sync();
     }
 
     PowerSpectrum spectrum(const std::vector<std::size_t>& indices,
                            const SpectrumOptions& options) const override {
+        const std::size_t n = points_->n;
         if (indices.empty())
-            return gpu::device_power_spectrum(x_.data(), dim_, nullptr, n_, options,
+            return gpu::device_power_spectrum(points_->x.data(), points_->dim, nullptr, n, options,
                                               spectrum_workspace_, stream_.get());
         std::vector<int> idx(indices.size());
         for (std::size_t k = 0; k < indices.size(); ++k) {
-            if (indices[k] >= n_) throw Error("spectrum: point index out of range");
+            if (indices[k] >= n) throw Error("spectrum: point index out of range");
             idx[k] = static_cast<int>(indices[k]);
         }
         DeviceBuffer<int> d_idx;
         d_idx.upload(idx, stream_.get());
-        return gpu::device_power_spectrum(x_.data(), dim_, d_idx.data(), idx.size(), options,
-                                          spectrum_workspace_,
-                                          stream_.get());
+        return gpu::device_power_spectrum(points_->x.data(), points_->dim, d_idx.data(), idx.size(), options,
+                                          spectrum_workspace_, stream_.get());
     }
 
 private:
-    void upload_tables(const std::vector<ClassMembers>& members,
-                       const std::vector<TargetDistribution>& targets,
-                       const std::vector<double>& class_cdf) {
+    std::unique_ptr<DevicePoints> make_points(const PointSet& start) {
+        auto p = std::make_unique<DevicePoints>();
+        p->n = start.size();
+        p->dim = start.dim;
         cudaStream_t s = stream_.get();
-        class_buffers_.clear();
-        class_buffers_.resize(members.size());
-        std::vector<gpu::DeviceClass> classes(members.size());
-        std::vector<std::uint32_t> instances;
-        shape_ = gpu::LaunchShape{};
-        targets_analytic_.clear();
-        for (std::size_t t = 0; t < members.size(); ++t) {
-            const ClassMembers& m = members[t];
-            const TargetDistribution& target = targets[t];
-            ClassBuffers& b = class_buffers_[t];
+        upload(p->x, start.coords, s);
+        allocate(p->adam_m, start.coords.size());
+        allocate(p->adam_v, start.coords.size());
+        p->adam_m.zero(s);
+        p->adam_v.zero(s);
+        stream_.sync();  // `start` leaves scope
+        return p;
+    }
+
+    // Iteration 0: the host's count and the device's counter and state.
+    void restart_count() {
+        iteration_ = 0;
+        iteration_counter_.zero(stream_.get());
+        state_.zero(stream_.get());
+        stream_.sync();
+    }
+
+    // The setup's classes on the device (class_members.h, target_sampler.h), in its order.
+    void upload_tables(const Scene& scene, const OptimizerSetup& setup, DeviceScene& d) {
+        cudaStream_t s = stream_.get();
+        const int dim = scene.domain.dim;
+        d.class_buffers.resize(setup.classes.size());
+        std::vector<gpu::DeviceClass> classes(setup.classes.size());
+        // Host arrays the uploads read from until the stream is synchronised.
+        std::vector<std::vector<SamplerImage>> images(setup.classes.size());
+        for (std::size_t t = 0; t < setup.classes.size(); ++t) {
+            const ActiveClass& a = setup.classes[t];
+            const ClassMembers& m = a.members;
+            ClassBuffers& b = d.class_buffers[t];
             gpu::DeviceClass& c = classes[t];
-            b.weight.upload(m.weight, s);
+            upload(b.weight, m.weight, s);
             c.weight = b.weight.data();
             c.entries = static_cast<std::uint32_t>(m.weight.size());
             c.pixel = m.pixel ? 1 : 0;
             if (m.pixel) {
-                b.dx.upload(m.dx, s);
-                b.dy.upload(m.dy, s);
+                upload(b.dx, m.dx, s);
+                upload(b.dy, m.dy, s);
                 c.dx = b.dx.data();
                 c.dy = b.dy.data();
             } else {
-                b.index.upload(m.index, s);
+                upload(b.index, m.index, s);
                 c.index = b.index.data();
             }
-            instances.push_back(m.instances);
-            c.sampled = target.analytic() ? 0 : 1;
-            targets_analytic_.push_back(target.analytic());
-            if (c.sampled) {
-                const auto& comps = target.components();
-                std::vector<SamplerImage> images(comps.size());
-                b.image_cdf.resize(comps.size());
-                b.image_guide.resize(comps.size());
-                for (std::size_t q = 0; q < comps.size(); ++q) {
-                    if (!comps[q].image) continue;
-                    const DensityImage& img = *comps[q].image;
-                    b.image_cdf[q].upload(img.cdf, s);
-                    b.image_guide[q].upload(img.guide, s);
-                    images[q] = sampler_image(img, b.image_cdf[q].data(), b.image_guide[q].data());
-                }
-                b.component_cdf.upload(target.component_cdf(), s);
-                b.images.upload(images, s);
-                c.target.dim = dim_;
-                c.target.components = static_cast<int>(comps.size());
-                c.target.component_cdf = b.component_cdf.data();
-                c.target.images = b.images.data();
-                c.target.set_kronecker();
-                // the CPU's pool: c times the class's largest kept set
-                const std::size_t largest = m.weight.size() * (m.pixel ? scene_.points.spp : 1);
-                const std::size_t P = static_cast<std::size_t>(
-                    std::ceil(scene_.optimizer.target_oversampling * double(largest)));
-                if (P >= (std::size_t(1) << 32)) throw Error("cuda backend: target pool too large");
-                b.pool.resize(P * dim_);
-                c.pool = b.pool.data();
-                c.pool_size = static_cast<std::uint32_t>(P);
-                shape_.pools.push_back({static_cast<int>(t), c.pool_size});
-                shape_.sampled = true;
-                stream_.sync();  // `images` and `cdf` leave scope
+            c.sampled = a.target.analytic() ? 0 : 1;
+            if (!c.sampled) continue;
+            const auto& comps = a.target.components();
+            images[t].resize(comps.size());
+            b.image_cdf.resize(comps.size());
+            b.image_guide.resize(comps.size());
+            for (std::size_t q = 0; q < comps.size(); ++q) {
+                if (!comps[q].image) continue;
+                const DensityImage& img = *comps[q].image;
+                upload(b.image_cdf[q], img.cdf, s);
+                upload(b.image_guide[q], img.guide, s);
+                images[t][q] = sampler_image(img, b.image_cdf[q].data(), b.image_guide[q].data());
             }
+            upload(b.component_cdf, a.target.component_cdf(), s);
+            upload(b.images, images[t], s);
+            c.target.dim = dim;
+            c.target.components = static_cast<int>(comps.size());
+            c.target.component_cdf = b.component_cdf.data();
+            c.target.images = b.images.data();
+            c.target.set_kronecker();
+            if (a.pool_size >= (std::size_t(1) << 32)) throw Error("cuda backend: target pool too large");
+            allocate(b.pool, a.pool_size * dim);
+            c.pool = b.pool.data();
+            c.pool_size = static_cast<std::uint32_t>(a.pool_size);
+            d.shape.pools.push_back({static_cast<int>(t), c.pool_size});
+            d.shape.sampled = true;
         }
-        classes_.upload(classes, s);
-        class_cdf_.upload(class_cdf, s);
-        instances_.upload(instances, s);
+        upload(d.classes, classes, s);
+        upload(d.class_cdf, setup.class_cdf, s);
+        upload(d.instances, setup.instances, s);
+        allocate(d.picked, setup.classes.size());
         stream_.sync();  // the host vectors above go out of scope
     }
 
-    // Which kernels the scene's projections can need, and their working memory.
-    void allocate_work(const std::vector<ClassMembers>& members) {
-        const OptimizerSettings& o = scene_.optimizer;
+    // Which kernels the scene's projections can need (from each class's fewest and most kept
+    // points), their working memory and parameters.
+    void allocate_work(const Scene& scene, const OptimizerSetup& setup, DevicePoints& points, DeviceScene& d) {
+        const OptimizerSettings& o = scene.optimizer;
         const int K = o.projections;
         std::size_t max_m = 0, max_n = 0;
         bool large = false, large_sampled = false, large_fixed = true;
-        for (std::size_t t = 0; t < members.size(); ++t) {
-            const ClassMembers& m = members[t];
-            const std::size_t per = m.pixel ? static_cast<std::size_t>(scene_.points.spp) : 1;
-            const std::size_t lo = m.kept_entries(std::nextafter(1.0, 0.0)) * per;
-            const std::size_t hi = m.kept_entries(0.0) * per;
-            const bool sampled = !targets_analytic_[t];
-            auto samples = [&](std::size_t k) {
-                return sampled ? static_cast<std::size_t>(std::ceil(o.target_oversampling * double(k))) : k;
+        const int tiers = d.shape.sampled ? tier_limits_.sampled : tier_limits_.plain;
+        for (const ActiveClass& a : setup.classes) {
+            const std::size_t lo = a.fewest_kept, hi = a.most_kept;
+            const bool sampled = !a.target.analytic();
+            auto sort_size = [&](std::size_t m) {
+                return sampled ? target_sample_count(o.target_oversampling, m, a.pool_size) : m;
             };
-            const std::size_t size_lo = std::max<std::size_t>(1, samples(lo)), size_hi = samples(hi);
+            const std::size_t size_lo = std::max<std::size_t>(1, sort_size(lo)), size_hi = sort_size(hi);
             std::size_t below = 0;
-            for (int tier = 0; tier < gpu::kTierCount; ++tier) {
+            for (int tier = 0; tier < tiers; ++tier) {
                 const std::size_t cap = gpu::kTierCapacity[tier];
-                if (size_lo <= cap && size_hi > below) shape_.tier_used[tier] = true;
+                if (size_lo <= cap && size_hi > below) d.shape.tier_used[tier] = true;
                 below = cap;
             }
             if (size_hi > below) {
@@ -273,20 +331,17 @@ private:
                 }
             }
         }
-        shape_.large = large;
-        shape_.large_sampled = large_sampled;
+        d.shape.large = large;
+        d.shape.large_sampled = large_sampled;
 
         cudaStream_t s = stream_.get();
-        const std::size_t coords = n_ * dim_;
-        x_.resize(coords);
-        adam_m_.resize(coords);
-        adam_v_.resize(coords);
-        acc_.resize(coords);
-        plan_.resize(K);
-        params_ = gpu::Params{};
-        gpu::Params& p = params_;
-        p.step_blocks = static_cast<int>(std::min<std::size_t>((n_ + 255) / 256, 1024));  // a thread per point
-        partial_.resize(p.step_blocks);
+        const std::size_t n = points.n;
+        allocate(d.acc, n * points.dim);
+        allocate(d.plan, K);
+        gpu::Params& p = d.params;
+        p.tiers = tiers;
+        p.step_blocks = static_cast<int>(std::min<std::size_t>((n + 255) / 256, 1024));  // a thread per point
+        allocate(d.partial, p.step_blocks);
 
         if (large) {
             p.chunk = std::min(K, kMaxChunk);
@@ -297,52 +352,51 @@ private:
                 throw Error("cuda backend: kept sets too large for one segmented sort");
             const std::size_t padded = (K + p.chunk - 1) / p.chunk * p.chunk;
             p.stride = max_m;
-            seg_begin_.resize(padded);
-            seg_end_.resize(padded);
-            seg_begin_.zero(s);
-            seg_end_.zero(s);
+            allocate(d.seg_begin, padded);
+            allocate(d.seg_end, padded);
+            d.seg_begin.zero(s);
+            d.seg_end.zero(s);
+            // one radix sort of slot-prefixed keys when every large kept set has one size (box
+            // classes: about 1.5x faster on an H100), else the segmented sort
             p.large_radix = large_fixed ? 1 : 0;
-            if (const char* e = std::getenv("FSOT_GPU_LARGE_SORT")) {  // benchmarks compare both
-                if (std::string(e) == "segmented") p.large_radix = 0;
-                if (std::string(e) == "radix") p.large_radix = 1;
-            }
             while ((1 << p.slot_bits) < p.chunk) ++p.slot_bits;
             for (int b = 0; b < 2; ++b) {
-                if (p.large_radix) keys64_[b].resize(p.chunk * max_m);
-                else keys_[b].resize(p.chunk * max_m);
-                vals_[b].resize(p.chunk * max_m);
+                if (p.large_radix) allocate(d.keys64[b], p.chunk * max_m);
+                else allocate(d.keys[b], p.chunk * max_m);
+                allocate(d.vals[b], p.chunk * max_m);
             }
             if (large_sampled) {
                 p.target_stride = max_n;
-                tseg_begin_.resize(padded);
-                tseg_end_.resize(padded);
-                tseg_begin_.zero(s);
-                tseg_end_.zero(s);
+                allocate(d.tseg_begin, padded);
+                allocate(d.tseg_end, padded);
+                d.tseg_begin.zero(s);
+                d.tseg_end.zero(s);
                 for (int b = 0; b < 2; ++b) {
-                    tkeys_[b].resize(p.chunk * max_n);
-                    tvals_[b].resize(p.chunk * max_n);
+                    allocate(d.tkeys[b], p.chunk * max_n);
+                    allocate(d.tvals[b], p.chunk * max_n);
                 }
-                tproj_.resize(p.chunk * max_n);
-                tsorted_.resize(p.chunk * max_n);
+                allocate(d.tproj, p.chunk * max_n);
+                allocate(d.tsorted, p.chunk * max_n);
             }
         }
 
-        p.x = x_.data();
-        p.acc = acc_.data();
-        p.adam_m = adam_m_.data();
-        p.adam_v = adam_v_.data();
-        p.partial = partial_.data();
-        p.n = static_cast<int>(n_);
-        p.dim = dim_;
+        p.x = points.x.data();
+        p.adam_m = points.adam_m.data();
+        p.adam_v = points.adam_v.data();
+        p.acc = d.acc.data();
+        p.partial = d.partial.data();
+        p.n = static_cast<int>(n);
+        p.dim = points.dim;
         p.K = K;
-        p.toroidal = scene_.domain.boundary == Boundary::Toroidal ? 1 : 0;
-        p.tile = scene_.points.tile;
-        p.spp = scene_.points.spp;
-        p.classes = static_cast<int>(members.size());
-        p.cls = classes_.data();
-        p.class_cdf = class_cdf_.data();
-        p.instances = instances_.data();
-        p.plan = plan_.data();
+        p.toroidal = scene.domain.boundary == Boundary::Toroidal ? 1 : 0;
+        p.tile = scene.points.tile;
+        p.spp = scene.points.spp;
+        p.classes = static_cast<int>(setup.classes.size());
+        p.cls = d.classes.data();
+        p.class_cdf = d.class_cdf.data();
+        p.instances = d.instances.data();
+        p.picked = d.picked.data();
+        p.plan = d.plan.data();
         p.state = state_.data();
         p.iteration = iteration_counter_.data();
         p.seed = o.seed;
@@ -352,39 +406,40 @@ private:
         p.max_gamma = o.offset_correction ? o.max_offset_correction : 1.0;
         p.offset_correction = o.offset_correction ? 1 : 0;
         p.unit_scale = o.offset_scale == OffsetScale::Unit ? 1 : 0;
-        p.rule = point_step_rule(scene_);
+        p.rule = point_step_rule(scene);
         if (large) {
-            p.seg_begin = seg_begin_.data();
-            p.seg_end = seg_end_.data();
+            p.seg_begin = d.seg_begin.data();
+            p.seg_end = d.seg_end.data();
             for (int b = 0; b < 2; ++b) {
-                p.keys[b] = keys_[b].data();
-                p.keys64[b] = keys64_[b].data();
-                p.vals[b] = vals_[b].data();
+                p.keys[b] = d.keys[b].data();
+                p.keys64[b] = d.keys64[b].data();
+                p.vals[b] = d.vals[b].data();
             }
             if (large_sampled) {
-                p.tseg_begin = tseg_begin_.data();
-                p.tseg_end = tseg_end_.data();
+                p.tseg_begin = d.tseg_begin.data();
+                p.tseg_end = d.tseg_end.data();
                 for (int b = 0; b < 2; ++b) {
-                    p.tkeys[b] = tkeys_[b].data();
-                    p.tvals[b] = tvals_[b].data();
+                    p.tkeys[b] = d.tkeys[b].data();
+                    p.tvals[b] = d.tvals[b].data();
                 }
-                p.tproj = tproj_.data();
-                p.tsorted = tsorted_.data();
+                p.tproj = d.tproj.data();
+                p.tsorted = d.tsorted.data();
             }
-            sort_temp_bytes_ = gpu::segmented_sort_temp_bytes(p);
-            sort_temp_.resize(sort_temp_bytes_);
+            d.sort_temp_bytes = gpu::segmented_sort_temp_bytes(p);
+            allocate(d.sort_temp, d.sort_temp_bytes);
         }
-        stream_.sync();
     }
 
-    void build_graphs() {
+    void build_graphs(DeviceScene& d) {
         cudaStream_t s = stream_.get();
-        graph_one_.capture(s, [&] {
-            gpu::enqueue_iteration(params_, shape_, sort_temp_.data(), sort_temp_bytes_, s);
+        device_step();
+        d.graph_one.capture(s, [&] {
+            gpu::enqueue_iteration(d.params, d.shape, d.sort_temp.data(), d.sort_temp_bytes, s);
         });
-        graph_many_.capture(s, [&] {
+        device_step();
+        d.graph_many.capture(s, [&] {
             for (int i = 0; i < kIterationsPerGraph; ++i)
-                gpu::enqueue_iteration(params_, shape_, sort_temp_.data(), sort_temp_bytes_, s);
+                gpu::enqueue_iteration(d.params, d.shape, d.sort_temp.data(), d.sort_temp_bytes, s);
         });
     }
 
@@ -392,40 +447,27 @@ private:
     std::string device_name_;
     gpu::Stream stream_;
     mutable gpu::SpectrumWorkspace spectrum_workspace_;  // live spectra of the device points
-    std::size_t n_ = 0;
-    int dim_ = 0;
     std::uint64_t iteration_ = 0;
-    std::vector<bool> targets_analytic_;
     DensityImageCache images_;  // live edits keep their loaded images
+    gpu::TierLimits tier_limits_;
 
-    std::vector<ClassBuffers> class_buffers_;
-    DeviceBuffer<gpu::DeviceClass> classes_;
-    DeviceBuffer<double> class_cdf_;
-    DeviceBuffer<std::uint32_t> instances_;
-
-    DeviceBuffer<double> x_, adam_m_, adam_v_, partial_;
-    DeviceBuffer<unsigned long long> acc_, iteration_counter_;
-    DeviceBuffer<gpu::Plan> plan_;
+    DeviceBuffer<unsigned long long> iteration_counter_;
     DeviceBuffer<gpu::IterationState> state_;
-
-    DeviceBuffer<int> seg_begin_, seg_end_, tseg_begin_, tseg_end_;
-    DeviceBuffer<std::uint32_t> keys_[2], vals_[2], tkeys_[2], tvals_[2];
-    DeviceBuffer<unsigned long long> keys64_[2];
-    DeviceBuffer<double> tproj_, tsorted_;
-    DeviceBuffer<unsigned char> sort_temp_;
-    std::size_t sort_temp_bytes_ = 0;
-
-    gpu::Params params_;
-    gpu::LaunchShape shape_;
-    gpu::Graph graph_one_, graph_many_;
+    std::unique_ptr<DevicePoints> points_;
+    std::unique_ptr<DeviceScene> device_;
 };
 
 }  // namespace
 
+void cuda_testing::set_shared_memory_limit(int bytes) { g_shared_memory_limit = bytes; }
+void cuda_testing::fail_set_scene_at(int step) { g_fail_at = step; }
+int cuda_testing::set_scene_steps() { return g_steps_taken; }
+
 std::unique_ptr<Optimizer> make_cuda_optimizer(const Scene& scene) {
-    std::string name;
-    if (!cuda_device_present(&name))
-        throw Error("backend cuda: no CUDA device is present (use --backend cpu or auto)");
+    const CudaDeviceCheck& device = cuda_device_check();
+    if (!device.usable)
+        throw Error("backend cuda: " + (device.problem.empty() ? "no CUDA device is present" : device.problem) +
+                    " (use --backend cpu or auto)");
     return std::make_unique<CudaOptimizerImpl>(scene);
 }
 

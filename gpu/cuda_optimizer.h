@@ -11,10 +11,23 @@
 
 namespace fsot {
 
-// True when a CUDA device of compute capability 7.0 or newer is usable; `name` receives its name
-// ("NVIDIA H100 80GB HBM3"). Never throws: a missing driver or device reads as false. The
-// device is queried once per process; later calls are free.
+// What the device check found on device 0. It is usable when its compute capability is 7.0 or
+// newer and a kernel of this build loads on it (the build has machine code or PTX for it).
+struct CudaDeviceCheck {
+    bool usable = false;
+    std::string name;     // "NVIDIA H100 80GB HBM3"; empty without a device
+    std::string problem;  // one line: why a present device is not usable; empty otherwise
+};
+// Queried once per process; later calls are free. Never throws: a missing driver or device
+// reads as not usable, with no problem named.
+const CudaDeviceCheck& cuda_device_check();
+// cuda_device_check().usable; `name` receives the device's name when it is.
 bool cuda_device_present(std::string* name);
+// The verdict on a device of compute capability major.minor whose kernel-image probe failed
+// with `probe_error` (empty: it loaded).
+CudaDeviceCheck judge_cuda_device(const std::string& name, int major, int minor, const std::string& probe_error);
+// The CUDA architectures this build was compiled for, as CMake was given them ("75-real;...;90").
+const char* cuda_built_architectures();
 
 // The FSOT optimizer on the GPU (device 0). Throws an Error when no device is usable.
 std::unique_ptr<Optimizer> make_cuda_optimizer(const Scene& scene);

@@ -15,6 +15,7 @@
 
 #include "core/error.h"
 
+#include "core/kept_points.h"
 #include "core/sampled_bin.h"
 #include "core/uniform_bin_at.h"
 #include "core/uniform_projection.h"
@@ -36,13 +37,7 @@ __device__ __forceinline__ std::uint32_t key_bits(const Plan& plan, double p) {
 // Point index of kept entry r (class_members.cpp, kept_set()).
 __device__ __forceinline__ std::uint32_t kept_point(const DeviceClass& c, const Plan& plan,
                                                     std::uint32_t r, int tile, int spp) {
-    if (!c.pixel) return c.index[r];
-    const std::uint32_t e = r / spp, s = r % spp;
-    const int px = static_cast<int>(plan.choice.instance % tile);
-    const int py = static_cast<int>(plan.choice.instance / tile);
-    const int qx = ((px + c.dx[e]) % tile + tile) % tile;
-    const int qy = ((py + c.dy[e]) % tile + tile) % tile;
-    return static_cast<std::uint32_t>((qy * tile + qx) * spp) + s;
+    return c.pixel ? pixel_kept_point(c.dx, c.dy, tile, spp, plan.choice.instance, r) : c.index[r];
 }
 
 __device__ __forceinline__ double point_projection(const Params& p, const Plan& plan,
@@ -69,12 +64,12 @@ __device__ __forceinline__ void accumulate(const Params& p, const Plan& plan, st
 }
 
 __device__ __forceinline__ double offset_scale(const Params& p, std::uint32_t m) {
-    return p.unit_scale ? 1.0 : double(m) / double(p.n);
+    return ::fsot::offset_scale(p.unit_scale != 0, m, static_cast<std::size_t>(p.n));
 }
 
-__device__ __forceinline__ int tier_of(std::uint32_t size) {
-    // kTierCapacity: 1024 << t
-    for (int t = 0; t < kTierCount; ++t)
+__device__ __forceinline__ int tier_of(std::uint32_t size, int tiers) {
+    // kTierCapacity: 1024 << t; tiers past `tiers` do not fit this device's shared memory
+    for (int t = 0; t < tiers; ++t)
         if (size <= (1024u << t)) return t;
     return kTierLarge;
 }
@@ -97,19 +92,12 @@ __global__ void plan_kernel(Params p) {
     plan.choice = choose_projection(rng, p.class_cdf, p.classes, p.instances, p.dim,
                                     p.toroidal != 0, p.axis_probability, k, p.K);
     const DeviceClass& c = p.cls[plan.choice.class_index];
-    // kept entries: the first entry with w <= z ends the prefix (ClassMembers::kept_entries)
-    std::uint32_t lo = 0, hi = c.entries;
-    const double z = plan.choice.z;
-    while (lo < hi) {
-        std::uint32_t mid = lo + (hi - lo) / 2;
-        if (c.weight[mid] <= z) hi = mid; else lo = mid + 1;
-    }
-    plan.entries = lo;
-    plan.m = c.pixel ? lo * static_cast<std::uint32_t>(p.spp) : lo;
-    if (c.sampled && plan.m) {
-        const double want = ceil(p.oversampling * double(plan.m));
-        plan.samples = want < double(c.pool_size) ? static_cast<std::uint32_t>(want) : c.pool_size;
-    }
+    p.picked[plan.choice.class_index] = 1;  // its target pool is drawn this iteration
+    const std::uint32_t entries = static_cast<std::uint32_t>(kept_entry_count(c.weight, c.entries, plan.choice.z));
+    plan.entries = entries;
+    plan.m = c.pixel ? entries * static_cast<std::uint32_t>(p.spp) : entries;
+    if (c.sampled && plan.m)
+        plan.samples = static_cast<std::uint32_t>(target_sample_count(p.oversampling, plan.m, c.pool_size));
     double key_lo = 0, span = 0;
     for (int j = 0; j < p.dim; ++j) {
         const double t = plan.choice.theta[j];
@@ -119,7 +107,7 @@ __global__ void plan_kernel(Params p) {
     plan.key_lo = key_lo;
     plan.key_scale = span > 0 ? 4294967296.0 / span : 0.0;
     const std::uint32_t size = plan.samples > plan.m ? plan.samples : plan.m;
-    plan.tier = plan.m == 0 ? kTierNone : tier_of(size);
+    plan.tier = plan.m == 0 ? kTierNone : tier_of(size, p.tiers);
     p.plan[k] = plan;
     if (p.chunk > 0) {
         const int slot = k % p.chunk;
@@ -136,11 +124,12 @@ __global__ void plan_kernel(Params p) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Target pools: one sample per thread, each from its own counter (as the CPU draws them).
+// Target pools: one sample per thread, each from its own counter (as the CPU draws them), for
+// the classes the iteration's projections picked.
 __global__ void pool_kernel(Params p, int t) {
     const std::uint32_t q = blockIdx.x * blockDim.x + threadIdx.x;
     const DeviceClass& c = p.cls[t];
-    if (q >= c.pool_size) return;
+    if (q >= c.pool_size || !p.picked[t]) return;
     Philox rng = pool_sample_rng(p.seed, p.state->iteration, t, q);
     double x[8];
     if (p.stratified) {
@@ -244,16 +233,19 @@ __global__ void __launch_bounds__(THREADS, 1) block_tier_kernel(Params p, int ti
     }
 }
 
+// Allows the tier the shared memory it needs (with sampled targets if they fit, else without)
+// and records in `fit` the first tier that does not fit each case.
 template <int THREADS, int ITEMS>
-void configure_tier(int optin_limit) {
+void configure_tier(int tier, int limit, TierLimits& fit) {
     using Tier = BlockTier<THREADS, ITEMS>;
-    if (static_cast<int>(Tier::shared_bytes(true)) > optin_limit)
-        throw Error("cuda backend: block tier " + std::to_string(Tier::kCapacity) + " needs " +
-                    std::to_string(Tier::shared_bytes(true)) + " bytes of shared memory, the device has " +
-                    std::to_string(optin_limit));
-    FSOT_CUDA_CHECK(cudaFuncSetAttribute(block_tier_kernel<THREADS, ITEMS>,
-                                         cudaFuncAttributeMaxDynamicSharedMemorySize,
-                                         static_cast<int>(Tier::shared_bytes(true))));
+    const int plain = static_cast<int>(Tier::shared_bytes(false));
+    const int sampled = static_cast<int>(Tier::shared_bytes(true));
+    if (sampled > limit && fit.sampled > tier) fit.sampled = tier;
+    if (plain > limit && fit.plain > tier) fit.plain = tier;
+    const int bytes = sampled <= limit ? sampled : plain <= limit ? plain : 0;
+    if (bytes > 0)
+        FSOT_CUDA_CHECK(cudaFuncSetAttribute(block_tier_kernel<THREADS, ITEMS>,
+                                             cudaFuncAttributeMaxDynamicSharedMemorySize, bytes));
 }
 
 template <int THREADS, int ITEMS>
@@ -430,13 +422,21 @@ cudaError_t segmented_sort(const Params& p, int k0, void* temp, std::size_t& tem
 
 }  // namespace
 
-void configure_kernels() {
+cudaError_t probe_kernel_image() {
+    cudaFuncAttributes attributes{};
+    return cudaFuncGetAttributes(&attributes, plan_kernel);
+}
+
+TierLimits configure_kernels(int shared_limit) {
     int device = 0, optin = 0;
     FSOT_CUDA_CHECK(cudaGetDevice(&device));
     FSOT_CUDA_CHECK(cudaDeviceGetAttribute(&optin, cudaDevAttrMaxSharedMemoryPerBlockOptin, device));
-#define FSOT_CONFIGURE(i, T, I) configure_tier<T, I>(optin);
+    if (shared_limit > 0 && shared_limit < optin) optin = shared_limit;
+    TierLimits fit;
+#define FSOT_CONFIGURE(i, T, I) configure_tier<T, I>(i, optin, fit);
     FSOT_TIERS(FSOT_CONFIGURE)
 #undef FSOT_CONFIGURE
+    return fit;
 }
 
 static cudaError_t radix_sort(const Params& p, int slots, void* temp, std::size_t& temp_bytes, cudaStream_t stream) {
@@ -461,6 +461,7 @@ std::size_t segmented_sort_temp_bytes(const Params& p) {
 
 void enqueue_iteration(const Params& p, const LaunchShape& shape, void* sort_temp,
                        std::size_t sort_temp_bytes, cudaStream_t stream) {
+    FSOT_CUDA_CHECK(cudaMemsetAsync(p.picked, 0, p.classes, stream));
     plan_kernel<<<(p.K + 127) / 128, 128, 0, stream>>>(p);
     FSOT_CUDA_CHECK_LAUNCH();
     FSOT_CUDA_CHECK(cudaMemsetAsync(p.acc, 0, sizeof(unsigned long long) * p.n * p.dim, stream));
@@ -470,7 +471,7 @@ void enqueue_iteration(const Params& p, const LaunchShape& shape, void* sort_tem
     }
 
 #define FSOT_LAUNCH(i, T, I) \
-    if (shape.tier_used[i]) launch_tier<T, I>(p, i, shape.sampled, stream);
+    if (i < p.tiers && shape.tier_used[i]) launch_tier<T, I>(p, i, shape.sampled, stream);
     FSOT_TIERS(FSOT_LAUNCH)
 #undef FSOT_LAUNCH
 

@@ -73,6 +73,7 @@ struct Params {
     const DeviceClass* cls = nullptr;
     const double* class_cdf = nullptr;
     const std::uint32_t* instances = nullptr;
+    unsigned char* picked = nullptr;  // per class: some projection of the iteration picked it
     Plan* plan = nullptr;
     IterationState* state = nullptr;
     unsigned long long* iteration = nullptr;  // next iteration to run
@@ -104,6 +105,7 @@ struct Params {
     double* tproj = nullptr;    // target projections, unsorted
     double* tsorted = nullptr;  // target projections, sorted
     int step_blocks = 0;
+    int tiers = kTierCount;  // usable block tiers (TierLimits for this scene)
 };
 
 // What a scene needs of the kernels: which tiers can occur, whether the large path can.
@@ -115,8 +117,22 @@ struct LaunchShape {
     std::vector<std::pair<int, std::uint32_t>> pools;  // (class, pool size) per sampled class
 };
 
-// Shared memory and attributes for the block-sort kernels; call once before launching.
-void configure_kernels();
+// Loads one of the optimizer's kernels on the current device: cudaErrorNoKernelImageForDevice
+// (or a PTX error) when this build has no code the device runs.
+cudaError_t probe_kernel_image();
+
+// How many block tiers, from the smallest, fit the device's shared memory per block: without
+// and with sampled targets (whose samples a tier keeps in shared memory too). An H100 or H200
+// fits all; an A100 (163 KiB) not the largest with samples, a Turing card (64 KiB) fewer.
+// Projections above the last usable tier take the large path.
+struct TierLimits {
+    int plain = kTierCount;
+    int sampled = kTierCount;
+};
+
+// Sets the block-sort kernels' shared memory; call once before launching. `shared_limit`
+// (bytes; 0: the device's own) makes a card look smaller, for tests.
+TierLimits configure_kernels(int shared_limit = 0);
 
 // Temporary storage the segmented sorts need for one chunk (bytes).
 std::size_t segmented_sort_temp_bytes(const Params& p);

@@ -17,6 +17,9 @@
 #include "core/presets.h"
 #include "tests/catch.h"
 #include "tests/cli_run.h"
+#ifdef FSOT_HAVE_CUDA
+#include "gpu/cuda_test_hooks.h"
+#endif
 #include "tests/gpu_test_support.h"
 
 using namespace fsot;
@@ -156,9 +159,9 @@ TEST_CASE("backend selection: auto falls back to the CPU, cuda fails clearly wit
     }
 }
 
-TEST_CASE("gpu: the first iterations match the CPU optimizer on every kind of scene", "[gpu]") {
-    FSOT_REQUIRE_GPU_OR_SKIP();
-    for (const Case& c : comparison_scenes()) {
+// One, then three iterations of both backends from the same points agree.
+static void check_first_iterations(const Case& c) {
+    {
         INFO(c.name);
         auto cpu = make_cpu_optimizer(c.scene);
         auto gpu = make_optimizer(with_backend(c.scene, BackendChoice::Cuda));
@@ -190,6 +193,28 @@ TEST_CASE("gpu: the first iterations match the CPU optimizer on every kind of sc
                     c.name.c_str(), d1, 100 * f1, tol, d3, 100 * f3);
     }
 }
+
+TEST_CASE("gpu: the first iterations match the CPU optimizer on every kind of scene", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    for (const Case& c : comparison_scenes()) check_first_iterations(c);
+}
+
+#ifdef FSOT_HAVE_CUDA
+// Cards with less shared memory per block than a Hopper card use fewer block tiers; their larger
+// projections take the large path (an A100 has 163 KiB, a Turing card 64 KiB).
+TEST_CASE("gpu: with the shared memory of smaller cards the first iterations still match the CPU", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    for (int bytes : {166912, 65536, 16384}) {
+        INFO("shared memory limit " << bytes << " bytes");
+        cuda_testing::set_shared_memory_limit(bytes);
+        for (const Case& c : comparison_scenes())
+            if (c.name.find("tier") != std::string::npos || c.name.find("image") != std::string::npos ||
+                c.name.find("three-class") != std::string::npos)
+                check_first_iterations(c);
+    }
+    cuda_testing::set_shared_memory_limit(0);
+}
+#endif
 
 TEST_CASE("gpu: the same scene and seed give bit-identical points", "[gpu]") {
     FSOT_REQUIRE_GPU_OR_SKIP();
@@ -349,3 +374,40 @@ TEST_CASE("gpu: fsot run reports the time of finished work (within 10% of a sync
                 synchronised);
     CHECK(reported == Approx(synchronised).epsilon(0.10));
 }
+
+#ifdef FSOT_HAVE_CUDA
+// set_scene is transactional: an edit that fails at any of its device steps (allocation, upload,
+// graph capture) leaves the previous scene, points and graphs in place, bit for bit.
+TEST_CASE("gpu: a set_scene that fails at any device step keeps the previous scene and points", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    Scene a = with_backend(make_preset("two-class"), BackendChoice::Cuda);
+    a.optimizer.projections = 16;
+    Scene same_count = a;  // kept points, new tables: an image target
+    same_count.classes[0].target = TargetSpec::image(ramp_image());
+    Scene new_count = same_count;  // new points too, and the large path
+    new_count.points.count = 20000;
+    for (const Scene& edit : {same_count, new_count}) {
+        INFO("edit to " << edit.points.count << " points");
+        { make_optimizer(a)->set_scene(edit); }
+        const int steps = cuda_testing::set_scene_steps();
+        REQUIRE(steps > 10);
+        auto reference = make_optimizer(a), opt = make_optimizer(a);
+        reference->step(3);
+        opt->step(3);
+        for (int k = 1; k <= steps; ++k) {
+            cuda_testing::fail_set_scene_at(k);
+            CHECK_THROWS_AS(opt->set_scene(edit), Error);
+            CHECK(cuda_testing::set_scene_steps() == k);
+        }
+        cuda_testing::fail_set_scene_at(0);
+        CHECK(opt->iteration() == 3);
+        CHECK(opt->points().coords == reference->points().coords);
+        reference->step(2);
+        opt->step(2);
+        CHECK(opt->points().coords == reference->points().coords);
+        CHECK(opt->last_displacement() == reference->last_displacement());
+        opt->set_scene(edit);
+        CHECK(opt->points().size() == edit.points.count);
+    }
+}
+#endif

@@ -104,6 +104,26 @@ TEST_CASE("live scene edits keep the points unless the count changes") {
     CHECK(opt->points().size() == 100);
 }
 
+TEST_CASE("a refused live edit keeps the previous scene and points") {
+    Scene s = make_preset("two-class");
+    s.optimizer.projections = 8;
+    auto opt = make_cpu_optimizer(s), reference = make_cpu_optimizer(s);
+    opt->step(3);
+    reference->step(3);
+    Scene bad = s;
+    bad.points.count = 500;
+    bad.classes[1].target = TargetSpec::image("/nonexistent/fsot-test.png");
+    CHECK_THROWS_AS(opt->set_scene(bad), Error);
+    bad.classes[1].target = TargetSpec::uniform();
+    bad.classes[0].weight = 0;
+    bad.classes[1].weight = 0;
+    CHECK_THROWS_AS(opt->set_scene(bad), Error);
+    CHECK(opt->iteration() == 3);
+    opt->step(2);
+    reference->step(2);
+    CHECK(opt->points().coords == reference->points().coords);
+}
+
 TEST_CASE("zero-weight classes are skipped; scenes with no usable class are refused") {
     Scene s = make_preset("two-class");
     s.classes[1].weight = 0;
