@@ -43,19 +43,38 @@ if(NOT FSOT_WITH_OIIO STREQUAL "OFF")
 endif()
 
 # --- CUDA ------------------------------------------------------------------------
-# Default architectures: every card the device check accepts (compute capability 7.0 and up,
-# gpu/cuda_device.cu). Machine code for each major version the compiler can build, and for 8.6
-# (a card runs the code of an older minor version of its own major one: 8.0 code on an A30,
-# 8.6 on 8.7 and 8.9, 10.0 on 10.3, 12.0 on 12.1), and PTX of the newest, which the driver
-# compiles for later cards. CUDA 13 builds no 7.0 (Volta) code: its device check finds no image
-# there and `backend auto` runs on the CPU. -DCMAKE_CUDA_ARCHITECTURES=90
-# (or native) builds for one card only, several times faster.
+# Default architectures, when CMAKE_CUDA_ARCHITECTURES is not given (docs/gpu.md, "Which
+# cards"): on a machine with NVIDIA GPUs, those GPUs' own (machine code and PTX: one
+# architecture builds several times faster than many); elsewhere every card the device check
+# accepts (compute capability 7.0 and up, gpu/cuda_device.cu): machine code for each major
+# version the compiler can build, and for 8.6 (a card runs the code of an older minor version of
+# its own major one: 8.0 code on an A30, 8.6 on 8.7 and 8.9, 10.0 on 10.3, 12.0 on 12.1), and
+# PTX of the newest, which the driver compiles for later cards. CUDA 13 builds no 7.0 (Volta)
+# code: there the device check finds no image and `backend auto` runs on the CPU.
 function(fsot_default_cuda_architectures out)
   execute_process(COMMAND ${CMAKE_CUDA_COMPILER} --list-gpu-code OUTPUT_VARIABLE codes ERROR_QUIET)
+  execute_process(COMMAND nvidia-smi --query-gpu=compute_cap --format=csv,noheader
+                  OUTPUT_VARIABLE caps RESULT_VARIABLE smi ERROR_QUIET)
+  set(present "")
+  if(smi EQUAL 0)
+    string(REGEX MATCHALL "[0-9]+\\.[0-9]+" caps "${caps}")
+    foreach(c ${caps})
+      string(REPLACE "." "" a "${c}")
+      if(codes MATCHES "sm_${a}([^0-9]|$)")
+        list(APPEND present ${a})
+      endif()
+    endforeach()
+    list(REMOVE_DUPLICATES present)
+  endif()
+  if(present)
+    message(STATUS "fsot: CUDA code for this machine's GPUs: ${present}")
+    set(${out} "${present}" PARENT_SCOPE)
+    return()
+  endif()
   set(archs "")
   set(newest "")
   foreach(a 70 75 80 86 90 100 110 120)
-    if(codes MATCHES "sm_${a}[^0-9]")
+    if(codes MATCHES "sm_${a}([^0-9]|$)")
       list(APPEND archs ${a}-real)
       set(newest ${a})
     endif()
@@ -124,3 +143,4 @@ if(FSOT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+

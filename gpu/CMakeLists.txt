@@ -16,7 +16,8 @@ target_link_libraries(fsot_gpu PUBLIC fsot_core CUDA::cudart_static)
 target_include_directories(fsot_gpu PRIVATE ${CUDAToolkit_INCLUDE_DIRS})
 target_compile_definitions(fsot_gpu PRIVATE FSOT_CUBLAS_DIR="${CUDAToolkit_LIBRARY_DIR}")
 # The device check names the architectures in its message when a card has no code here.
-target_compile_definitions(fsot_gpu PRIVATE FSOT_CUDA_ARCHITECTURES="${CMAKE_CUDA_ARCHITECTURES}")
+list(JOIN CMAKE_CUDA_ARCHITECTURES "," fsot_cuda_architectures)
+target_compile_definitions(fsot_gpu PRIVATE FSOT_CUDA_ARCHITECTURES="${fsot_cuda_architectures}")
 set_target_properties(fsot_gpu PROPERTIES CUDA_SEPARABLE_COMPILATION OFF
                                           CUDA_RESOLVE_DEVICE_SYMBOLS ON)
 target_compile_options(fsot_gpu PRIVATE

@@ -26,7 +26,7 @@ bool cuda_device_present(std::string* name);
 // The verdict on a device of compute capability major.minor whose kernel-image probe failed
 // with `probe_error` (empty: it loaded).
 CudaDeviceCheck judge_cuda_device(const std::string& name, int major, int minor, const std::string& probe_error);
-// The CUDA architectures this build was compiled for, as CMake was given them ("75-real;...;90").
+// The CUDA architectures this build was compiled for, as CMake was given them ("75-real,...,90").
 const char* cuda_built_architectures();
 
 // The FSOT optimizer on the GPU (device 0). Throws an Error when no device is usable.
