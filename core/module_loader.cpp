@@ -6,7 +6,6 @@
 #include <climits>
 
 namespace fsot {
-namespace {
 
 std::string program_folder() {
     char path[PATH_MAX];
@@ -16,11 +15,10 @@ std::string program_folder() {
     return s.substr(0, s.find_last_of('/') + 1);
 }
 
-}  // namespace
-
 void* load_module(const std::string& file_name, const std::string& built_path, std::string* error) {
     std::string tried;
-    for (const std::string& candidate : {program_folder() + file_name, built_path}) {
+    const std::string here = program_folder();
+    for (const std::string& candidate : {here + file_name, here + "../lib/fsot/" + file_name, built_path}) {
         if (candidate.empty() || candidate == file_name) continue;
         if (void* handle = ::dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL)) return handle;
         const char* why = ::dlerror();

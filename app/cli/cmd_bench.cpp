@@ -17,6 +17,7 @@
 #include "app/cli/commands.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/module_loader.h"
 
 namespace fsot::cli {
 namespace {
@@ -37,10 +38,18 @@ struct BenchOptions {
     std::string child_case, child_sweep, child_backend, child_out;
 };
 
+// Where the project's files are: the current folder (a source tree), an installed tree
+// (PREFIX/share/fsot from PREFIX/bin), else the source tree this was built from.
+std::string project_file(const std::string& name) {
+    for (const std::string& dir : {std::string("."), program_folder() + "../share/fsot", std::string(FSOT_SOURCE_DIR)})
+        if (fs::exists(dir + "/" + name)) return dir + "/" + name;
+    return "";
+}
+
 std::string assets_dir(const BenchOptions& o) {
     if (!o.assets.empty()) return o.assets;
-    if (fs::is_directory("assets/scenes")) return "assets";
-    return FSOT_SOURCE_DIR "/assets";
+    const std::string found = project_file("assets/scenes");
+    return found.empty() ? FSOT_SOURCE_DIR "/assets" : found.substr(0, found.size() - std::string("/scenes").size());
 }
 
 std::vector<std::string> backends(const std::string& choice) {
@@ -125,12 +134,7 @@ SweepResult run_sweep_child(const BenchOptions& o, const SweepPoint& p, const st
 
 // PNG plots by tools/plot_bench.py (python3-matplotlib), where the script and Python are.
 void draw_plots(const BenchOptions& o, BenchReport& report) {
-    std::string script;
-    for (const std::string& s : {std::string("tools/plot_bench.py"), std::string(FSOT_SOURCE_DIR "/tools/plot_bench.py")})
-        if (fs::exists(s)) {
-            script = s;
-            break;
-        }
+    const std::string script = project_file("tools/plot_bench.py");
     const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
     if (script.empty()) {
         report.plot_note = "No plots: tools/plot_bench.py was not found (run it on this folder where it is).";
