@@ -148,6 +148,7 @@ Image read_netpbm(const std::string& bytes, const std::string& name) {
 struct OiioModule {
     bool (*read)(const char*, const unsigned char*, std::size_t, Image*, std::string*) = nullptr;
     bool (*write_8bit)(const char*, int, int, int, const unsigned char*, std::string*) = nullptr;
+    bool (*write_float)(const char*, int, int, int, const float*, bool, std::string*) = nullptr;
     std::string error;
 };
 
@@ -157,7 +158,8 @@ const OiioModule& oiio_module() {
         void* handle = load_module("libfsot_image_oiio.so", FSOT_OIIO_MODULE, &m.error);
         m.read = reinterpret_cast<decltype(m.read)>(module_symbol(handle, "fsot_oiio_read"));
         m.write_8bit = reinterpret_cast<decltype(m.write_8bit)>(module_symbol(handle, "fsot_oiio_write_8bit"));
-        if (handle && (!m.read || !m.write_8bit)) m.error = "libfsot_image_oiio.so lacks its entry points";
+        m.write_float = reinterpret_cast<decltype(m.write_float)>(module_symbol(handle, "fsot_oiio_write_float"));
+        if (handle && (!m.read || !m.write_8bit || !m.write_float)) m.error = "libfsot_image_oiio.so lacks its entry points";
         return m;
     }();
     return module;
@@ -232,6 +234,41 @@ void write_image_8bit(const std::string& path, int width, int height, int channe
     }
 #else
     throw Error("cannot write '" + path + "': this build has no OpenImageIO (use .pgm or .ppm)");
+#endif
+}
+
+void write_image_float(const std::string& path, int width, int height, int channels,
+                       const std::vector<float>& pixels) {
+    if (ends_with(path, ".pfm")) {
+        if (channels != 1 && channels != 3) throw Error("'" + path + "': .pfm holds 1 or 3 channels");
+        write_file_atomically(path, [&](std::ostream& out) {
+            out << (channels == 1 ? "Pf\n" : "PF\n") << width << " " << height << "\n-1\n";  // -1: little-endian
+            const std::size_t row = std::size_t(width) * channels;
+            for (int y = height - 1; y >= 0; --y)  // PFM stores the bottom row first
+                out.write(reinterpret_cast<const char*>(&pixels[std::size_t(y) * row]), std::streamsize(row * 4));
+        }, true);
+        return;
+    }
+    const bool exr = ends_with(path, ".exr"), png = ends_with(path, ".png");
+    if (!exr && !png) throw Error("'" + path + "': unknown image extension (known: .pfm, .exr, .png)");
+#ifdef FSOT_HAVE_OIIO
+    const OiioModule& oiio = oiio_module();
+    if (!oiio.write_float) throw Error("cannot write image '" + path + "': " + oiio.error);
+    std::vector<float> clamped = pixels;
+    if (png)
+        for (float& v : clamped) v = v < 0 ? 0.0f : v > 1 ? 1.0f : v;
+    const std::string tmp_path = path.substr(0, path.find_last_of('.')) + ".partial" + path.substr(path.find_last_of('.'));
+    std::string error;
+    if (!oiio.write_float(tmp_path.c_str(), width, height, channels, clamped.data(), png, &error)) {
+        std::remove(tmp_path.c_str());
+        throw Error("cannot write image '" + path + "': " + error);
+    }
+    if (std::rename(tmp_path.c_str(), path.c_str()) != 0) {
+        std::remove(tmp_path.c_str());
+        throw Error("cannot write image '" + path + "' (rename failed)");
+    }
+#else
+    throw Error("cannot write '" + path + "': this build has no OpenImageIO (use .pfm)");
 #endif
 }
 

@@ -8,5 +8,6 @@ void add_run_command(CLI::App& app);
 void add_presets_command(CLI::App& app);
 void add_analyze_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_stipple_command(CLI::App& app);  // cmd_stipple.cpp
 
 }  // namespace fsot::cli
