@@ -3,6 +3,7 @@
 // the CPU and CUDA backends. Random numbers come from the projection's own Philox stream, in
 // this order: class, threshold z, pixel instance, direction, toroidal shift.
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "host_device.h"
@@ -158,8 +159,9 @@ FSOT_HOST_DEVICE inline void uniform_bins(const ProjectedUniformCube& cube, int 
     for (int j = t.first + 1; j < t.last - 1; ++j) bins[j] = {t.base + (j + 0.5) * t.width, t.gamma};
 }
 
-// The scale of a projection's offsets: m/n for kept_fraction, 1 for unit, times the class's
-// offset factor (1 for index classes; ClassMembers::offset_factor).
+// Eq. 15's scale of a projection's offsets (docs/algorithm.md, "Offset scaling"): the kept
+// fraction m / n (kept_fraction) or 1 (unit), times the class's offset factor (1 for index
+// classes; ClassMembers::offset_factor).
 FSOT_HOST_DEVICE inline double projection_offset_scale(bool unit, std::size_t m, std::size_t n, double factor) {
     return (unit ? 1.0 : double(m) / double(n)) * factor;
 }

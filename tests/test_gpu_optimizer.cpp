@@ -1,6 +1,9 @@
 // The CUDA backend against the CPU backend. Where no CUDA device is present (CI) each test
 // passes with a message saying it was skipped; on the GPU machine they run in full.
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstring>
 #include <string>
 #include <unistd.h>
 
@@ -13,6 +16,10 @@
 #include "core/optimizer.h"
 #include "core/presets.h"
 #include "tests/catch.h"
+#include "tests/cli_run.h"
+#ifdef FSOT_HAVE_CUDA
+#include "gpu/cuda_test_hooks.h"
+#endif
 #include "tests/gpu_test_support.h"
 
 using namespace fsot;
@@ -152,9 +159,9 @@ TEST_CASE("backend selection: auto falls back to the CPU, cuda fails clearly wit
     }
 }
 
-TEST_CASE("gpu: the first iterations match the CPU optimizer on every kind of scene", "[gpu]") {
-    FSOT_REQUIRE_GPU_OR_SKIP();
-    for (const Case& c : comparison_scenes()) {
+// One, then three iterations of both backends from the same points agree.
+static void check_first_iterations(const Case& c) {
+    {
         INFO(c.name);
         auto cpu = make_cpu_optimizer(c.scene);
         auto gpu = make_optimizer(with_backend(c.scene, BackendChoice::Cuda));
@@ -186,6 +193,28 @@ TEST_CASE("gpu: the first iterations match the CPU optimizer on every kind of sc
                     c.name.c_str(), d1, 100 * f1, tol, d3, 100 * f3);
     }
 }
+
+TEST_CASE("gpu: the first iterations match the CPU optimizer on every kind of scene", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    for (const Case& c : comparison_scenes()) check_first_iterations(c);
+}
+
+#ifdef FSOT_HAVE_CUDA
+// Cards with less shared memory per block than a Hopper card use fewer block tiers; their larger
+// projections take the large path (an A100 has 163 KiB, a Turing card 64 KiB).
+TEST_CASE("gpu: with the shared memory of smaller cards the first iterations still match the CPU", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    for (int bytes : {166912, 65536, 16384}) {
+        INFO("shared memory limit " << bytes << " bytes");
+        cuda_testing::set_shared_memory_limit(bytes);
+        for (const Case& c : comparison_scenes())
+            if (c.name.find("tier") != std::string::npos || c.name.find("image") != std::string::npos ||
+                c.name.find("three-class") != std::string::npos)
+                check_first_iterations(c);
+    }
+    cuda_testing::set_shared_memory_limit(0);
+}
+#endif
 
 TEST_CASE("gpu: the same scene and seed give bit-identical points", "[gpu]") {
     FSOT_REQUIRE_GPU_OR_SKIP();
@@ -305,3 +334,80 @@ TEST_CASE("gpu: CPU and GPU runs reach the same per-class quality (low-frequency
         }
     }
 }
+
+// `fsot run` times finished iterations: step() on the CUDA backend only queues graph launches,
+// so a timing without finish() reads the enqueue time (microseconds), not the work. The run is
+// long enough (262144 points, 192 iterations: about 0.3 s on an H100) that start-up costs stay
+// far below the 10% tolerance.
+TEST_CASE("gpu: fsot run reports the time of finished work (within 10% of a synchronised measurement)", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    const std::size_t n = 262144;
+    const int iterations = 192;
+    Scene s = with_backend(make_preset("blue-noise"), BackendChoice::Cuda);
+    s.points.count = n;
+    double synchronised = 0;
+    {
+        auto opt = make_optimizer(s);
+        opt->step(8);  // warm-up: module loading, first graph launches
+        opt->finish();
+        std::vector<double> t;
+        for (int r = 0; r < 3; ++r) {
+            opt->reset(s.optimizer.seed);
+            const auto start = std::chrono::steady_clock::now();
+            opt->step(iterations);
+            opt->finish();
+            t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        }
+        std::sort(t.begin(), t.end());
+        synchronised = t[1];
+    }
+    const std::string out = "/tmp/fsot_gpu_timing_" + std::to_string(::getpid()) + ".bin";
+    const CliResult r = run_cli("run --preset blue-noise --backend cuda --points " + std::to_string(n) +
+                                " --iterations " + std::to_string(iterations) + " -o " + out);
+    std::remove(out.c_str());
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const std::size_t at = r.err.find(" projections in ");
+    REQUIRE(at != std::string::npos);
+    const double reported = std::stod(r.err.substr(at + std::strlen(" projections in ")));
+    std::printf("fsot run --backend cuda: reported %.4f s, synchronised measurement %.4f s\n", reported,
+                synchronised);
+    CHECK(reported == Approx(synchronised).epsilon(0.10));
+}
+
+#ifdef FSOT_HAVE_CUDA
+// set_scene is transactional: an edit that fails at any of its device steps (allocation, upload,
+// graph capture) leaves the previous scene, points and graphs in place, bit for bit.
+TEST_CASE("gpu: a set_scene that fails at any device step keeps the previous scene and points", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    Scene a = with_backend(make_preset("two-class"), BackendChoice::Cuda);
+    a.optimizer.projections = 16;
+    Scene same_count = a;  // kept points, new tables: an image target
+    same_count.classes[0].target = TargetSpec::image(ramp_image());
+    Scene new_count = same_count;  // new points too, and the large path
+    new_count.points.count = 20000;
+    for (const Scene& edit : {same_count, new_count}) {
+        INFO("edit to " << edit.points.count << " points");
+        { make_optimizer(a)->set_scene(edit); }
+        const int steps = cuda_testing::set_scene_steps();
+        REQUIRE(steps > 10);
+        auto reference = make_optimizer(a), opt = make_optimizer(a);
+        reference->step(3);
+        opt->step(3);
+        for (int k = 1; k <= steps; ++k) {
+            cuda_testing::fail_set_scene_at(k);
+            CHECK_THROWS_AS(opt->set_scene(edit), Error);
+            CHECK(cuda_testing::set_scene_steps() == k);
+        }
+        cuda_testing::fail_set_scene_at(0);
+        CHECK(opt->iteration() == 3);
+        CHECK(opt->points().coords == reference->points().coords);
+        reference->step(2);
+        opt->step(2);
+        CHECK(opt->points().coords == reference->points().coords);
+        CHECK(opt->last_displacement() == reference->last_displacement());
+        opt->set_scene(edit);
+        CHECK(opt->points().size() == edit.points.count);
+    }
+}
+#endif

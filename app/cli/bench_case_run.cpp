@@ -94,7 +94,7 @@ void run_case(const CaseRunOptions& opt, std::ostream& out) {
     std::unique_ptr<Optimizer> optimizer = make_optimizer(scene);
     optimizer->step(std::min(2, total));
     optimizer->reset(scene.optimizer.seed);
-    finish_work(*optimizer);
+    optimizer->finish();
     const double setup_seconds = seconds_since(t_setup);
     memory.end_phase();
 
@@ -108,7 +108,7 @@ void run_case(const CaseRunOptions& opt, std::ostream& out) {
         const auto t0 = Clock::now();
         const double c0 = process_cpu_seconds();
         optimizer->step(mark - done);
-        finish_work(*optimizer);
+        optimizer->finish();
         seconds += seconds_since(t0);
         cpu_seconds += process_cpu_seconds() - c0;
         memory.end_phase();
@@ -140,10 +140,10 @@ void run_case(const CaseRunOptions& opt, std::ostream& out) {
     if (runs_on_gpu(*optimizer) && done > 0) {
         // The same iterations again in one segment: the time without the checkpoints' pauses.
         optimizer->reset(scene.optimizer.seed);
-        finish_work(*optimizer);
+        optimizer->finish();
         const auto t0 = Clock::now();
         optimizer->step(done);
-        finish_work(*optimizer);
+        optimizer->finish();
         write_run(out, "seconds_unsegmented", seconds_since(t0));
         write_run(out, "floor_seconds_per_iteration", sort_floor_seconds_per_iteration(scene));
     }

@@ -9,14 +9,6 @@
 
 namespace fsot::cli {
 
-void finish_work(const Optimizer& optimizer) {
-#ifdef FSOT_HAVE_CUDA
-    if (auto* gpu = dynamic_cast<const CudaOptimizer*>(&optimizer)) gpu->synchronize();
-#else
-    (void)optimizer;
-#endif
-}
-
 bool device_memory_in_use(std::size_t* bytes) {
 #ifdef FSOT_HAVE_CUDA
     return cuda_memory_in_use(bytes);

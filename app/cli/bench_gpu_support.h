@@ -8,10 +8,6 @@
 
 namespace fsot::cli {
 
-// Waits until the optimizer's queued work is done, so that a clock read after it times finished
-// work (the CUDA backend's steps return once queued).
-void finish_work(const Optimizer& optimizer);
-
 // Device memory in use (bytes); false without a usable device.
 bool device_memory_in_use(std::size_t* bytes);
 

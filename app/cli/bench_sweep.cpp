@@ -139,7 +139,7 @@ void run_sweep_point(const SweepPoint& p, const std::string& backend, int thread
     std::unique_ptr<Optimizer> optimizer = make_optimizer(scene);
     const auto t_warm = Clock::now();
     optimizer->step(1);  // warm-up: first-use costs
-    finish_work(*optimizer);
+    optimizer->finish();
     const double warm_up = std::chrono::duration<double>(Clock::now() - t_warm).count();
     // Whole iterations until a second has passed (at least 2, at most 64; 1 where an iteration
     // takes seconds, as exact targets in high dimension do, or in quick mode).
@@ -151,7 +151,7 @@ void run_sweep_point(const SweepPoint& p, const std::string& backend, int thread
     double seconds = 0;
     while (timed < min_iterations || (seconds < min_seconds && timed < 64)) {
         optimizer->step(1);
-        finish_work(*optimizer);
+        optimizer->finish();
         ++timed;
         seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     }

@@ -208,6 +208,7 @@ void OptimizerWorker::carry_out(const Work& work) {
         if (optimizer_ && work.steps > 0) {
             Clock::time_point start = Clock::now();
             optimizer_->step(work.steps);
+            optimizer_->finish();
             optimize_seconds_ += seconds_since(start);
             changed = true;
         }
@@ -265,6 +266,7 @@ bool OptimizerWorker::run_batch(const Work& work) {
     };
     if (work.fixed_iterations > 0) {
         optimizer_->step(int(std::min(double(work.fixed_iterations), left())));
+        optimizer_->finish();
     } else {
         // Step in chunks sized from the measured cost of an iteration, so that a batch ends
         // near the budget without calling step() once per (cheap) iteration.
@@ -278,6 +280,7 @@ bool OptimizerWorker::run_batch(const Work& work) {
             chunk = int(std::min(double(chunk), left()));
             Clock::time_point t = Clock::now();
             optimizer_->step(chunk);
+            optimizer_->finish();  // the budget bounds finished work, not queued work
             double per = seconds_since(t) / chunk;
             seconds_per_iteration_ =
                 seconds_per_iteration_ > 0 ? 0.7 * seconds_per_iteration_ + 0.3 * per : per;
