@@ -3,12 +3,25 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/kept_points.h"
+
 namespace fsot {
 
-std::size_t ClassMembers::kept_entries(double z) const {
-    // weight is decreasing: the first entry with w <= z ends the prefix
-    auto it = std::upper_bound(weight.begin(), weight.end(), z, [](double v, double w) { return w <= v; });
-    return static_cast<std::size_t>(it - weight.begin());
+std::size_t ClassMembers::kept_entries(double z) const { return kept_entry_count(weight.data(), weight.size(), z); }
+
+double pixel_offset_factor(const std::vector<double>& weight, int tile, OffsetScale scale) {
+    // Over z ~ U[0,1) a pixel's kept set holds k(z) = #{w_j > z} pixels. A point is kept with
+    // probability W / T^2 per projection (W = sum w_j); for kept_fraction its scale m / n =
+    // k / T^2 then has mean E[k | kept] / T^2 = int k^2 / (T^2 int k) = sum_j (2 j - 1) w_j / (W T^2)
+    // (j from 1, weights decreasing).
+    double W = 0, square = 0;
+    for (std::size_t j = 0; j < weight.size(); ++j) {
+        W += weight[j];
+        square += double(2 * j + 1) * weight[j];
+    }
+    const double T2 = double(tile) * tile;
+    const double rho = scale == OffsetScale::Unit ? W / T2 : (W / T2) * (square / W) / T2;
+    return 1 / rho;
 }
 
 ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec) {
@@ -21,9 +34,11 @@ ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec) {
         const int r = std::min(f.pixel_radius(), (T - 1) / 2);  // a kernel wider than the tile wraps onto itself
         m.instances = static_cast<std::uint32_t>(T) * T;
         std::vector<double> w;
+        const std::vector<double> table = f.pixel_weights(r);
+        const std::size_t side = 2 * static_cast<std::size_t>(r) + 1;
         for (int y = -r; y <= r; ++y)
             for (int x = -r; x <= r; ++x) {
-                double v = f.pixel_weight(x, y);
+                double v = table[(y + r) * side + (x + r)];
                 if (v <= 0) continue;
                 m.dx.push_back(x);
                 m.dy.push_back(y);
@@ -40,6 +55,7 @@ ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec) {
         }
         m.dx = std::move(dx);
         m.dy = std::move(dy);
+        m.offset_factor = pixel_offset_factor(m.weight, T, scene.optimizer.offset_scale);
         return m;
     }
     const std::size_t n = scene.points.count;
@@ -62,15 +78,9 @@ KeptSet kept_set(const ClassMembers& members, const PointLayout& layout, double 
                  std::vector<std::uint32_t>& scratch) {
     const std::size_t entries = members.kept_entries(z);
     if (!members.pixel) return {members.index.data(), entries};
-    const int T = layout.tile, spp = layout.spp;
-    const int px = static_cast<int>(pixel % T), py = static_cast<int>(pixel / T);
-    scratch.resize(entries * spp);
-    std::uint32_t* out = scratch.data();
-    for (std::size_t e = 0; e < entries; ++e) {
-        int qx = ((px + members.dx[e]) % T + T) % T, qy = ((py + members.dy[e]) % T + T) % T;
-        std::uint32_t first = static_cast<std::uint32_t>((qy * T + qx) * spp);
-        for (int s = 0; s < spp; ++s) *out++ = first + s;
-    }
+    scratch.resize(entries * layout.spp);
+    for (std::size_t r = 0; r < scratch.size(); ++r)
+        scratch[r] = pixel_kept_point(members.dx.data(), members.dy.data(), layout.tile, layout.spp, pixel, r);
     return {scratch.data(), scratch.size()};
 }
 

@@ -3,6 +3,7 @@
 // the CPU and CUDA backends. Random numbers come from the projection's own Philox stream, in
 // this order: class, threshold z, pixel instance, direction, toroidal shift.
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "host_device.h"
@@ -158,8 +159,15 @@ FSOT_HOST_DEVICE inline void uniform_bins(const ProjectedUniformCube& cube, int 
     for (int j = t.first + 1; j < t.last - 1; ++j) bins[j] = {t.base + (j + 0.5) * t.width, t.gamma};
 }
 
+// Eq. 15's scale of a projection's offsets (docs/algorithm.md, "Offset scaling"): the kept
+// fraction m / n (kept_fraction) or 1 (unit), times the class's offset factor (1 for index
+// classes; ClassMembers::offset_factor).
+FSOT_HOST_DEVICE inline double projection_offset_scale(bool unit, std::size_t m, std::size_t n, double factor) {
+    return (unit ? 1.0 : double(m) / double(n)) * factor;
+}
+
 // The offset of the point of rank j along theta: gamma_j (b_j - p_(j)) times the scale
-// (m/n for kept_fraction, 1 for unit).
+// (projection_offset_scale).
 FSOT_HOST_DEVICE inline double rank_offset(const TargetBin& bin, double p, double scale) {
     return bin.gamma * (bin.mean - p) * scale;
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sys/stat.h>
 
 #include "core/error.h"
@@ -17,7 +18,7 @@ std::string resolve(const std::string& base_dir, const std::string& path) {
 
 std::shared_ptr<const DensityImage> load_density(const std::string& file, const TargetSpec& spec) {
     return std::make_shared<DensityImage>(
-        make_density_image(read_image(file), spec.channel, spec.invert, spec.gamma, file));
+        make_density_image(read_image(file), spec, file));
 }
 
 void flatten(const TargetSpec& spec, double weight, int dim, const std::string& base_dir, const std::string& where,
@@ -52,9 +53,10 @@ void flatten(const TargetSpec& spec, double weight, int dim, const std::string& 
 std::shared_ptr<const DensityImage> DensityImageCache::get(const std::string& file, const TargetSpec& spec) {
     struct stat info {};
     const long long mtime = ::stat(file.c_str(), &info) == 0 ? static_cast<long long>(info.st_mtime) : -1;
-    char settings[96];
-    std::snprintf(settings, sizeof settings, "|%lld|%s|%d|%.17g", mtime, to_string(spec.channel), spec.invert ? 1 : 0,
-                  spec.gamma);
+    char settings[160];
+    std::snprintf(settings, sizeof settings, "|%lld|%s|%d|%.17g|%d|%d|%.17g|%.17g", mtime, to_string(spec.channel),
+                  spec.invert ? 1 : 0, spec.gamma, spec.auto_gamma ? 1 : 0, static_cast<int>(spec.levels.mode),
+                  spec.levels.black, spec.levels.white);
     const std::string key = file + settings;
     for (auto it = entries_.begin(); it != entries_.end(); ++it)
         if (it->key == key) {
@@ -69,6 +71,14 @@ std::shared_ptr<const DensityImage> DensityImageCache::get(const std::string& fi
     return image;
 }
 
+int exact_uniform_max_dim() {
+    static const int max_dim = [] {
+        const char* v = std::getenv("FSOT_EXACT_UNIFORM_MAX_DIM");
+        return v && *v ? std::atoi(v) : kExactUniformMaxDim;
+    }();
+    return max_dim;
+}
+
 TargetDistribution TargetDistribution::build(const TargetSpec& spec, int dim, const std::string& base_dir,
                                              const std::string& where, DensityImageCache* cache) {
     TargetDistribution t;
@@ -78,8 +88,9 @@ TargetDistribution TargetDistribution::build(const TargetSpec& spec, int dim, co
     for (const auto& c : t.components_) {
         total += c.weight;
         t.component_cdf_.push_back(total);
-        if (c.image) t.analytic_ = false;
+        if (c.image) t.uniform_ = false;
     }
+    t.analytic_ = t.uniform_ && dim <= exact_uniform_max_dim();
     for (auto& c : t.components_) {
         c.weight /= total;
         t.sampler_images_.push_back(c.image ? sampler_image(*c.image, c.image->cdf.data(), c.image->guide.data())

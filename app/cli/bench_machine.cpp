@@ -1,6 +1,7 @@
 #include "app/cli/bench_machine.h"
 
 #include <malloc.h>
+#include <sys/resource.h>
 
 #include <ctime>
 #include <fstream>
@@ -51,6 +52,12 @@ Machine describe_machine() {
     return m;
 }
 
+double process_cpu_seconds() {
+    struct rusage u {};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 std::size_t resident_bytes() { return status_kb("VmRSS"); }
 std::size_t peak_resident_bytes() { return status_kb("VmHWM"); }
 
@@ -62,5 +69,7 @@ bool reset_peak_resident() {
 }
 
 void release_free_memory() { malloc_trim(0); }
+
+void map_large_allocations() { mallopt(M_MMAP_THRESHOLD, 1 << 20); }
 
 }  // namespace fsot::cli

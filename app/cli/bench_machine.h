@@ -15,6 +15,10 @@ struct Machine {
 Machine describe_machine();
 std::string load_average();
 
+// CPU seconds (user and system, all threads) this process has used: on a shared machine a
+// measure of the work that other jobs' load inflates less than wall time.
+double process_cpu_seconds();
+
 // Resident memory of this process now (VmRSS) and its peak since the last reset (VmHWM), bytes.
 std::size_t resident_bytes();
 std::size_t peak_resident_bytes();
@@ -23,5 +27,9 @@ std::size_t peak_resident_bytes();
 bool reset_peak_resident();
 // Gives freed heap memory back to the system, so that it is not counted as resident.
 void release_free_memory();
+// Has every allocation of 1 MiB or more mapped on its own (glibc's threshold otherwise rises with
+// the sizes freed, and large arrays then land in the heap, where the holes they leave stay
+// resident): peaks then measure the arrays alive, not the allocation history.
+void map_large_allocations();
 
 }  // namespace fsot::cli

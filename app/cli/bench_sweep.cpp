@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iomanip>
 #include <sstream>
 
@@ -81,7 +82,11 @@ SweepPoint SweepPoint::from_text(const std::string& text) {
 
 std::vector<SweepPoint> sweep_points(const std::string& sweep, bool quick) {
     std::vector<SweepPoint> out;
-    for (const char* target : {"exact", "sampled"}) {
+    // The dimension sweep adds the optimizer's own choice, "auto" (exact up to a dimension,
+    // sampled above: core/target_distribution.h), to the two forced ways.
+    const std::vector<const char*> targets = sweep == "dim" ? std::vector<const char*>{"exact", "sampled", "auto"}
+                                                            : std::vector<const char*>{"exact", "sampled"};
+    for (const char* target : targets) {
         SweepPoint p;
         p.sweep = sweep;
         p.target = target;
@@ -99,7 +104,7 @@ std::vector<SweepPoint> sweep_points(const std::string& sweep, bool quick) {
                 out.push_back(p);
             }
         } else if (sweep == "dim") {
-            p.n = quick ? 1024 : 16384;
+            p.n = quick ? 1024 : 4096;  // exact bins in 8D take seconds per iteration even so
             for (int d = 2; d <= (quick ? 3 : 8); ++d) {
                 p.dim = d;
                 out.push_back(p);
@@ -115,37 +120,47 @@ void run_sweep_point(const SweepPoint& p, const std::string& backend, int thread
     out << std::setprecision(9);
     std::unique_ptr<FlatImage> image;
     if (p.target == "sampled") image = std::make_unique<FlatImage>();
-    else if (p.target != "exact") throw Error("bench: unknown sweep target '" + p.target + "'");
+    // Exact: the closed form in every dimension (this child's only scene: the optimizer reads the
+    // limit once per process). Auto: the optimizer's default limit.
+    else if (p.target == "exact") ::setenv("FSOT_EXACT_UNIFORM_MAX_DIM", "8", 1);
+    else if (p.target != "auto") throw Error("bench: unknown sweep target '" + p.target + "'");
     Scene scene = sweep_scene(p, image ? image->path() : "");
     scene.optimizer.backend = backend_from_string(backend);
     scene.optimizer.threads = threads;
     const double mean_kept = mean_kept_points(scene);
 
+    // Device memory is watched on CUDA runs only: a CPU run must not start CUDA.
+    std::size_t device_before = 0, device_peak = 0;
+    const bool gpu_memory = backend == "cuda" && device_memory_in_use(&device_before);
     release_free_memory();
     const std::size_t rss_before = resident_bytes();
-    std::size_t device_before = 0, device_peak = 0;
-    const bool gpu_memory = device_memory_in_use(&device_before);
     reset_peak_resident();
 
     std::unique_ptr<Optimizer> optimizer = make_optimizer(scene);
+    const auto t_warm = Clock::now();
     optimizer->step(1);  // warm-up: first-use costs
-    finish_work(*optimizer);
-    // Whole iterations until a second has passed (at least 2, at most 64; quick: 1).
+    optimizer->finish();
+    const double warm_up = std::chrono::duration<double>(Clock::now() - t_warm).count();
+    // Whole iterations until a second has passed (at least 2, at most 64; 1 where an iteration
+    // takes seconds, as exact targets in high dimension do, or in quick mode).
     const double min_seconds = quick ? 0.0 : 1.0;
-    const int min_iterations = quick ? 1 : 2;
+    const int min_iterations = quick || warm_up > 5 ? 1 : 2;
     int timed = 0;
     const auto t0 = Clock::now();
+    const double c0 = process_cpu_seconds();
     double seconds = 0;
     while (timed < min_iterations || (seconds < min_seconds && timed < 64)) {
         optimizer->step(1);
-        finish_work(*optimizer);
+        optimizer->finish();
         ++timed;
         seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     }
+    const double cpu_seconds = process_cpu_seconds() - c0;
     const std::size_t peak = peak_resident_bytes();
     if (gpu_memory) device_memory_in_use(&device_peak);
 
     out << "sweep,seconds_per_iteration," << seconds / timed << "\n"
+        << "sweep,cpu_seconds_per_iteration," << cpu_seconds / timed << "\n"
         << "sweep,iterations_timed," << timed << "\n"
         << "sweep,mean_kept," << mean_kept << "\n"
         << "sweep,rss_before_bytes," << rss_before << "\n"

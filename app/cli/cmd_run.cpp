@@ -1,5 +1,6 @@
 #include <chrono>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 
 #include "app/backend.h"
@@ -10,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/point_io.h"
+#include "core/tile_export.h"
 
 namespace fsot::cli {
 namespace {
@@ -42,8 +44,10 @@ public:
                       scene_sliced_loss(scene_, points, targets_));
         text_ << row;
     }
-    void write() const {
-        if (enabled()) write_file_atomically(path_, [&](std::ostream& out) { out << text_.str(); });
+    // Written to a temporary file, renamed into place only when the points are written too.
+    std::unique_ptr<StagedFile> stage() const {
+        if (!enabled()) return nullptr;
+        return std::make_unique<StagedFile>(path_, [&](std::ostream& out) { out << text_.str(); });
     }
 
 private:
@@ -55,7 +59,16 @@ private:
 
 void run(const RunOptions& opt) {
     Scene scene = opt.scene.resolve();
-    point_format_from_path(opt.output);  // fail on a bad extension before the work, not after
+    // Every output is checked before the work, not after it (error tiles: also that the scene is one).
+    const std::optional<TileFormat> tile_format = tile_format_from_path(opt.output);
+    if (tile_format) check_tile_output(opt.output, scene);
+    const PointFormat format = tile_format ? PointFormat::Bin : point_format_from_path(opt.output);
+    check_output_path(opt.output, "-o");
+    if (!opt.log.empty()) {
+        check_output_path(opt.log, "--log");
+        if (same_output_file(opt.output, opt.log))
+            throw Error("-o " + opt.output + " and --log " + opt.log + " name the same file");
+    }
     std::string notice;
     auto optimizer = make_optimizer(scene, &notice);
     if (!opt.quiet) std::fprintf(stderr, "%s\n", notice.c_str());
@@ -72,14 +85,22 @@ void run(const RunOptions& opt) {
         int now = std::min(chunk, total - done);
         auto start = std::chrono::steady_clock::now();
         optimizer->step(now);
+        optimizer->finish();  // time finished work: the CUDA backend's step() only queues it
         seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         done += now;
         bar.update(static_cast<std::uint64_t>(done));
         if (log.enabled()) log.add(static_cast<std::uint64_t>(done), seconds, optimizer->points());
     }
     bar.finish();
-    write_points(opt.output, optimizer->points(), scene);
-    log.write();
+    // Both outputs are staged, then renamed into place: a failure leaves neither behind.
+    const PointSet points = optimizer->points();
+    StagedFile points_file(opt.output, [&](std::ostream& out) {
+        if (tile_format) write_tile_to(out, *tile_format, points, scene, opt.output);
+        else write_points_to(out, format, points, scene);
+    }, tile_format ? *tile_format != TileFormat::Header : format == PointFormat::Npy || format == PointFormat::Bin);
+    std::unique_ptr<StagedFile> log_file = log.stage();
+    points_file.commit();
+    if (log_file) log_file->commit();
     if (!opt.quiet)
         std::fprintf(stderr, "%s: %zu points, %d iterations x %d projections in %.3f s (%s) -> %s\n",
                      scene.name.empty() ? "scene" : scene.name.c_str(), scene.points.count, total,
@@ -92,7 +113,7 @@ void add_run_command(CLI::App& app) {
     auto opt = std::make_shared<RunOptions>();
     auto* cmd = app.add_subcommand("run", "Optimise a point set for a scene (default: the built-in default scene)");
     opt->scene.add_to(*cmd);
-    cmd->add_option("-o,--output", opt->output, "Point file to write (.txt, .csv, .npy, .bin)");
+    cmd->add_option("-o,--output", opt->output, "Point file to write (.txt, .csv, .npy, .bin; error tiles also .h, .tile, .exr)");
     cmd->add_option("--init", opt->init, "Start from this point file instead of white noise");
     cmd->add_option("--log", opt->log, "Write the loss against iterations and time to this CSV");
     cmd->add_option("--log-every", opt->log_every, "Iterations between loss rows (default: 32 rows)")->check(CLI::PositiveNumber);
