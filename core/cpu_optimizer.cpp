@@ -13,7 +13,7 @@
 #include "core/point_step.h"
 #include "core/projection.h"
 #include "core/projection_sort.h"
-#include "core/sampled_bins.h"
+#include "core/sampled_bin.h"
 #include "core/scratch_block.h"
 #include "core/target_distribution.h"
 #include "core/thread_pool.h"
@@ -255,7 +255,7 @@ private:
             }
             sort_values(s.sorted.data(), N, s.block.as<double>(N), s.counts);
             bins = s.block.as<TargetBin>(m);
-            sampled_bins(s.sorted.data(), N, m, max_gamma, bins);
+            for (std::size_t j = 0; j < m; ++j) bins[j] = sampled_bin(s.sorted.data(), N, m, j, max_gamma);
         }
         if (!o.offset_correction)
             for (std::size_t j = 0; j < m; ++j) bins[j].gamma = 1.0;

@@ -1,11 +1,12 @@
 #pragma once
-// One bin of a point-sampled target, as sampled_bins() (sampled_bins.h) computes all of them:
-// the m bins of N >= m sorted samples y, bin j holding samples [j N / m, (j + 1) N / m), its
-// mean, its edges at the midpoints between neighbouring bins' extreme samples (outer edges: the
-// extreme samples), and gamma_j = ((y[N-1] - y[0]) / m) / (mean bin length over the window of
-// bins around j that holds about 24 samples), bounded by max_gamma. Written once for host and
-// device code; bins can be computed independently, in parallel. tests/test_sampled_bin.cpp
-// checks it against sampled_bins() bit for bit.
+// Bins of a point-sampled target (paper appendix B): N >= m sorted projected samples y are cut
+// into m bins of (nearly) equal count, bin j holding samples [j N / m, (j + 1) N / m); b_j is
+// the mean of bin j's samples, its edges are the midpoints between neighbouring bins' extreme
+// samples (the outer edges are the extreme samples), and gamma_j = ((y[N-1] - y[0]) / m) /
+// (mean bin length over the window of bins around j that holds about 24 samples), bounded by
+// max_gamma. A bin of zero length (repeated samples) gets max_gamma; a zero-density gap makes
+// one long bin with a small gamma. Nothing here divides by zero. Written once for host and
+// device code: each bin is computed on its own, so a GPU computes them in parallel.
 #include <cmath>
 #include <cstddef>
 
@@ -24,7 +25,7 @@ FSOT_HOST_DEVICE inline TargetBin sampled_bin(const Samples& y, std::size_t N, s
         std::size_t s = first(b);
         return 0.5 * (y[s - 1] + y[s]);
     };
-    constexpr double kWindowSamples = 24;  // as sampled_bins()
+    constexpr double kWindowSamples = 24;
     const std::size_t w = static_cast<std::size_t>(ceil(0.5 * kWindowSamples * double(m) / double(N)));
     const double avg = (y[N - 1] - y[0]) / m;
     const std::size_t lo = j > w ? j - w : 0, hi = j + w + 1 < m ? j + w + 1 : m;

@@ -20,7 +20,10 @@ if(FSOT_HAVE_OIIO)
   target_compile_definitions(fsot_tests PRIVATE FSOT_HAVE_OIIO=1)
 endif()
 add_dependencies(fsot_tests fsot)
-catch_discover_tests(fsot_tests)
+# A GPU test that finds no device prints "GPU test skipped: ..." (tests/gpu_test_support.h):
+# CTest reports it skipped, not passed (Catch2 2 has no skip of its own).
+set(FSOT_GPU_SKIP_LINE "GPU test skipped: ")
+catch_discover_tests(fsot_tests PROPERTIES SKIP_REGULAR_EXPRESSION "${FSOT_GPU_SKIP_LINE}")
 
 if(FSOT_HAVE_APP)
   add_subdirectory(gui)

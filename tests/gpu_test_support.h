@@ -14,7 +14,8 @@
 
 namespace fsot::test {
 
-// True when the GPU tests can run; otherwise prints why they are skipped.
+// True when the GPU tests can run; otherwise prints why they are skipped, in the line whose
+// start CTest looks for (tests/CMakeLists.txt).
 inline bool gpu_present() {
     std::string name;
     if (cuda_available(&name)) return true;
@@ -24,15 +25,25 @@ inline bool gpu_present() {
 
 }  // namespace fsot::test
 
-// At the top of a GPU test: passes with a message where no GPU is.
-#define FSOT_REQUIRE_GPU_OR_SKIP()                                                        \
-    do {                                                                                  \
-        if (!::fsot::test::gpu_present()) {                                               \
-            WARN("skipped: no CUDA device present or this build has no CUDA backend");    \
-            SUCCEED();                                                                    \
-            return;                                                                       \
-        }                                                                                 \
+// At the top of a GPU test: where no GPU is, the test is reported as skipped, never as passed.
+// Catch2 3.3 and later skip it themselves (SKIP); Catch2 2 has no skip, so the test returns and
+// the line gpu_present() prints makes CTest report it skipped (SKIP_REGULAR_EXPRESSION in
+// tests/CMakeLists.txt); run outside CTest, Catch2 2 shows the warning.
+#ifdef SKIP
+#define FSOT_REQUIRE_GPU_OR_SKIP()                                                     \
+    do {                                                                               \
+        if (!::fsot::test::gpu_present())                                              \
+            SKIP("no CUDA device present or this build has no CUDA backend");          \
     } while (0)
+#else
+#define FSOT_REQUIRE_GPU_OR_SKIP()                                                     \
+    do {                                                                               \
+        if (!::fsot::test::gpu_present()) {                                            \
+            WARN("skipped: no CUDA device present or this build has no CUDA backend"); \
+            return;                                                                    \
+        }                                                                              \
+    } while (0)
+#endif
 
 namespace fsot::test {
 

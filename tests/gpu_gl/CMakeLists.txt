@@ -7,4 +7,4 @@ target_link_libraries(fsot_gl_interop_tests PRIVATE fsot_gpu_gl fsot_backend fso
 if(Catch2_VERSION VERSION_GREATER_EQUAL 3)
   target_compile_definitions(fsot_gl_interop_tests PRIVATE FSOT_CATCH3=1)
 endif()
-catch_discover_tests(fsot_gl_interop_tests)
+catch_discover_tests(fsot_gl_interop_tests PROPERTIES SKIP_REGULAR_EXPRESSION "${FSOT_GPU_SKIP_LINE}")

@@ -45,8 +45,10 @@ if(Python3_Interpreter_FOUND)
     list(APPEND CLICK_SCENES "--scene ${f}")
   endforeach()
   foreach(s ${CLICK_SCENES})
+    # "preset-blue-noise", "scene-blue-noise": example scenes share some presets' names
+    string(REGEX REPLACE "^--([a-z]+) .*" "\\1" kind "${s}")
     string(REGEX REPLACE ".*[ /]" "" name "${s}")
-    string(REGEX REPLACE "\\.json$" "" name "${name}")
+    string(REGEX REPLACE "\\.json$" "" name "${kind}-${name}")
     separate_arguments(args UNIX_COMMAND "${s}")
     add_test(NAME "gui: click_every_widget ${name}"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_click_test.sh
