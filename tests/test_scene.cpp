@@ -3,6 +3,7 @@
 // field on the Scene (not on the writer's output), so a reader that drops or misreads a key
 // fails here.
 #include <cstdio>
+#include <set>
 #include <string>
 #include <unistd.h>
 #include <utility>
@@ -198,21 +199,42 @@ Scene unusual_pixel_scene() {
     return s;
 }
 
-bool is_type_key(const std::string& key) { return key.size() > 5 && key.compare(key.size() - 5, 5, ".type") == 0; }
+// A key without its indices, as the field of an object of the format: "target.invert" for
+// "classes[2].target.components[0].target.invert".
+std::string field_of(const std::string& key) {
+    std::string plain;
+    for (std::size_t i = 0; i < key.size(); ++i) {
+        if (key[i] == '[') i = key.find(']', i);
+        else plain += key[i];
+    }
+    const std::size_t last = plain.rfind('.');
+    const std::size_t before = last == std::string::npos ? std::string::npos : plain.rfind('.', last - 1);
+    return before == std::string::npos ? plain : plain.substr(before + 1);
+}
 
 }  // namespace
 
 TEST_CASE("the round-trip scenes set every field to a value a reader would not fall back to") {
+    // Each field of the format, somewhere in the two scenes, holds a value other than the one a
+    // reader gives when the key is missing (types, counts and the coordinate are chosen by the
+    // other fields' presence, so they are left out).
+    std::set<std::string> fields, set_somewhere;
     for (const Scene& s : {unusual_index_scene(), unusual_pixel_scene()}) {
         s.validate();
-        std::vector<std::string> defaulted;
-        for (const auto& [key, same] : compare(s, reader_defaults(s)))
-            if (same && !is_type_key(key) && key != "points.coordinate" && key != "classes (count)" &&
-                key.find("(count)") == std::string::npos)
-                defaulted.push_back(key);
-        INFO("scene " << s.name);
-        CHECK(defaulted == std::vector<std::string>{});
+        for (const auto& [key, same] : compare(s, reader_defaults(s))) {
+            const std::string field = field_of(key);
+            if (field.find(".type") != std::string::npos || field.find("(count)") != std::string::npos ||
+                field == "points.coordinate")
+                continue;
+            fields.insert(field);
+            if (!same) set_somewhere.insert(field);
+        }
     }
+    std::vector<std::string> defaulted;
+    for (const std::string& f : fields)
+        if (!set_somewhere.count(f)) defaulted.push_back(f);
+    CHECK(defaulted == std::vector<std::string>{});
+    CHECK(fields.size() == 39);  // every key of docs/scene-format.md but the types
 }
 
 TEST_CASE("a scene with every field set comes back from its file field for field") {
