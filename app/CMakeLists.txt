@@ -29,7 +29,7 @@ target_link_libraries(fsot PRIVATE fsot_backend fsot_render CLI11::CLI11)
 # `fsot bench` finds assets/scenes and tools/plot_bench.py here when not run from the source tree.
 target_compile_definitions(fsot PRIVATE FSOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-if(FSOT_HAVE_APP)
+if(FSOT_HAVE_STUDIO)
   add_subdirectory(studio)
 endif()
 

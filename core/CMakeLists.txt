@@ -21,9 +21,6 @@ if(FSOT_HAVE_OIIO)
   target_compile_definitions(fsot_core PRIVATE FSOT_HAVE_OIIO=1
                              FSOT_OIIO_MODULE="$<TARGET_FILE:fsot_image_oiio>")
 endif()
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(fsot_core PRIVATE -Wall -Wextra)
-endif()
 
 # The power spectrum is one dense matrix product of phasor tables: OpenBLAS when pkg-config finds
 # it, otherwise a blocked loop in core/analysis/matrix_product.cpp, so a compiler is enough.

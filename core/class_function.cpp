@@ -74,7 +74,7 @@ double gaussian(double r2, double sigma) { return std::exp(-r2 / (2 * sigma * si
 // centre so that the maximum is 1. Both Gaussians are products of a function of dx and one of dy,
 // so the 2D sum over the (2 rp + 1)^2 grid is the product of two 1D sums: profile(dx) profile(dy)
 // with profile(x) = sum_u g_p(u) g_s(x - u), u in [-rp, rp]. A weight costs O(rp), not O(rp^2),
-// and a table of the kernel O(r rp) (set-up was 51 s at perceptual_sigma 100 before, issue 9).
+// and a table of the kernel O(r rp) (set-up was 51 s at perceptual_sigma 100 before).
 double perceptual_profile(const ClassFunction& f, int x) {
     const int rp = static_cast<int>(std::ceil(3 * f.perceptual_sigma));
     double s = 0;

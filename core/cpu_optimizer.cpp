@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/class_members.h"
+#include "core/dimension.h"
 #include "core/error.h"
 #include "core/kept_points.h"
 #include "core/optimizer.h"
@@ -146,7 +147,7 @@ private:
             if (!picked[t] || setup_.classes[t].target.analytic()) continue;
             const std::size_t N = setup_.classes[t].pool_size;
             const TargetSampler sampler = setup_.classes[t].target.sampler();
-            double shift[8];
+            double shift[kMaxDimension];
             pool_shift(o.seed, iteration_, static_cast<int>(t), d, shift);
             pool_->run([&](int thread) {
                 for (std::size_t q = thread * N / T; q < (thread + 1) * N / T; ++q) {

@@ -197,6 +197,23 @@ Image read_with_oiio(const std::string& path, const std::string& bytes, const st
         }
     return img;
 }
+
+// Writes through OpenImageIO, which picks the format by the extension, to a temporary name with
+// the same extension, then renames it into place; `write(tmp_path, &error)` returns false with
+// error set.
+template <class Write>
+void write_with_oiio(const std::string& path, Write write) {
+    const std::string tmp_path = path.substr(0, path.find_last_of('.')) + ".partial" + path.substr(path.find_last_of('.'));
+    std::string error;
+    if (!write(tmp_path.c_str(), &error)) {
+        std::remove(tmp_path.c_str());
+        throw Error("cannot write image '" + path + "': " + error);
+    }
+    if (std::rename(tmp_path.c_str(), path.c_str()) != 0) {
+        std::remove(tmp_path.c_str());
+        throw Error("cannot write image '" + path + "' (rename failed)");
+    }
+}
 #endif
 
 }  // namespace
@@ -219,6 +236,8 @@ Image read_image(const std::string& path) {
 
 void write_image_8bit(const std::string& path, int width, int height, int channels,
                       const std::vector<unsigned char>& pixels) {
+    if (pixels.size() != std::size_t(width) * height * channels)
+        throw Error("cannot write image '" + path + "': the pixel count does not match the size");
     if (ends_with(path, ".pgm") || ends_with(path, ".ppm")) {
         if (channels != (ends_with(path, ".pgm") ? 1 : 3))
             throw Error("'" + path + "': .pgm needs 1 channel and .ppm 3");
@@ -231,17 +250,9 @@ void write_image_8bit(const std::string& path, int width, int height, int channe
 #ifdef FSOT_HAVE_OIIO
     const OiioModule& oiio = oiio_module();
     if (!oiio.write_8bit) throw Error("cannot write image '" + path + "': " + oiio.error);
-    // write to a temporary name with the same extension, then rename into place
-    std::string tmp_path = path.substr(0, path.find_last_of('.')) + ".partial" + path.substr(path.find_last_of('.'));
-    std::string error;
-    if (!oiio.write_8bit(tmp_path.c_str(), width, height, channels, pixels.data(), &error)) {
-        std::remove(tmp_path.c_str());
-        throw Error("cannot write image '" + path + "': " + error);
-    }
-    if (std::rename(tmp_path.c_str(), path.c_str()) != 0) {
-        std::remove(tmp_path.c_str());
-        throw Error("cannot write image '" + path + "' (rename failed)");
-    }
+    write_with_oiio(path, [&](const char* tmp_path, std::string* error) {
+        return oiio.write_8bit(tmp_path, width, height, channels, pixels.data(), error);
+    });
 #else
     throw Error("cannot write '" + path + "': this build has no OpenImageIO (use .pgm or .ppm)");
 #endif
@@ -270,16 +281,10 @@ void write_image_float(const std::string& path, int width, int height, int chann
     std::vector<float> clamped = pixels;
     if (png)
         for (float& v : clamped) v = v < 0 ? 0.0f : v > 1 ? 1.0f : v;
-    const std::string tmp_path = path.substr(0, path.find_last_of('.')) + ".partial" + path.substr(path.find_last_of('.'));
-    std::string error;
-    if (!oiio.write_float(tmp_path.c_str(), width, height, channels, clamped.data(), png, channel_names.empty() ? nullptr : &channel_names, &error)) {
-        std::remove(tmp_path.c_str());
-        throw Error("cannot write image '" + path + "': " + error);
-    }
-    if (std::rename(tmp_path.c_str(), path.c_str()) != 0) {
-        std::remove(tmp_path.c_str());
-        throw Error("cannot write image '" + path + "' (rename failed)");
-    }
+    write_with_oiio(path, [&](const char* tmp_path, std::string* error) {
+        return oiio.write_float(tmp_path, width, height, channels, clamped.data(), png,
+                                channel_names.empty() ? nullptr : &channel_names, error);
+    });
 #else
     throw Error("cannot write '" + path + "': this build has no OpenImageIO (use .pfm)");
 #endif

@@ -40,7 +40,9 @@ Image read_image(const std::string& path);
 // formats by name.
 Image decode_image(const std::string& bytes, const std::string& name, const std::string& path = "");
 
-// Writes an 8-bit image (PNG through OpenImageIO; .pgm/.ppm always), atomically.
+// Writes an 8-bit image (PNG through OpenImageIO; .pgm/.ppm always), atomically: `pixels` holds
+// width x height x channels values, row 0 at the top. The one PNG writer: `fsot` and the
+// studio's screenshots and spectrum exports use it.
 void write_image_8bit(const std::string& path, int width, int height, int channels,
                       const std::vector<unsigned char>& pixels);
 

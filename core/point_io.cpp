@@ -12,6 +12,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/finest_class.h"
+#include "core/printable.h"
 #include "core/read_file.h"
 #include "core/tile_export.h"
 
@@ -135,23 +136,6 @@ std::vector<std::string> split(const std::string& line, char sep) {
 
 std::string at_line(const std::string& name, std::size_t line) { return name + ":" + std::to_string(line); }
 
-// Shown form of a token for messages: control bytes (a NUL inside a number) escaped.
-std::string printable(const std::string& token) {
-    std::string s;
-    for (char ch : token) {
-        unsigned char u = static_cast<unsigned char>(ch);
-        if (u < 0x20 || u >= 0x7f) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\x%02x", u);
-            s += buf;
-        } else {
-            s += ch;
-        }
-        if (s.size() > 40) return s + "...";
-    }
-    return s;
-}
-
 // The whole token must be a number: strtod stops at a NUL byte, which must not end it early.
 double parse_number(const std::string& token, const std::string& name, std::size_t line) {
     const char* s = token.c_str();
@@ -160,7 +144,7 @@ double parse_number(const std::string& token, const std::string& name, std::size
     char* end = nullptr;
     double v = std::strtod(s, &end);
     if (end == s || end != last)
-        throw Error(at_line(name, line) + ": '" + printable(token) + "' is not a number");
+        throw Error(at_line(name, line) + ": '" + printable(token, 41) + "' is not a number");
     return v;
 }
 
@@ -366,7 +350,7 @@ PointSet read_npy(std::istream& in, std::uint64_t size, const std::string& name)
     const NpyHeader h = NpyHeaderParser(text, name).parse();
     const bool f8 = h.descr == "<f8", f4 = h.descr == "<f4";
     if (!f8 && !f4)
-        throw Error(name + ": dtype '" + printable(h.descr) + "' is not supported (little-endian float64 '<f8' or float32 '<f4')");
+        throw Error(name + ": dtype '" + printable(h.descr, 41) + "' is not supported (little-endian float64 '<f8' or float32 '<f4')");
     if (h.fortran_order) throw Error(name + ": Fortran-ordered arrays are not supported");
     if (h.shape.size() != 2 || h.shape[0] == 0 || h.shape[1] == 0)
         throw Error(name + ": shape " + shape_text(h.shape) + ", expected a 2D array (n, d) with n, d >= 1");

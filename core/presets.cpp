@@ -30,7 +30,7 @@ Scene blue_noise() {
 // Paper Fig. 2 / 8: red = first half, blue = second half, and their union. Each class function
 // is 1 on its own half and 1/2 on the other, so a projection optimises the union with
 // probability 1/2 and each half with 1/4: the weighting of the authors' code, which this preset
-// is benchmarked against (docs/benchmarks.md).
+// is benchmarked against (docs/bench-cpu.md).
 Scene two_class() {
     Scene s;
     s.name = "two-class";

@@ -6,7 +6,10 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "dimension.h"
 #include "host_device.h"
+#include "normal_vector.h"
+#include "numbers.h"
 #include "philox.h"
 #include "uniform_projection.h"
 
@@ -16,8 +19,8 @@ struct ProjectionChoice {
     int class_index = -1;       // -1: no class drawn (all weights zero)
     double z = 0;               // subclass threshold
     std::uint32_t instance = 0; // pixel of a pixel-kernel class
-    double theta[8];            // unit direction
-    double shift[8];            // toroidal shift (zero when bounded)
+    double theta[kMaxDimension];  // unit direction
+    double shift[kMaxDimension];  // toroidal shift (zero when bounded)
 };
 
 // A direction: a coordinate axis with probability axis_probability; otherwise in 2D a
@@ -34,17 +37,13 @@ FSOT_HOST_DEVICE inline void sample_direction(Philox& rng, int dim, double axis_
         return;
     }
     if (dim == 2) {
-        double angle = (k + u) / K * 3.14159265358979323846;
+        double angle = (k + u) / K * kPi;
         theta[0] = cos(angle);
         theta[1] = sin(angle);
         return;
     }
     double norm2 = 0;
-    for (int j = 0; j < dim; j += 2) {  // Box-Muller, two normals per pair of uniforms
-        double r = sqrt(-2 * log(1 - rng.uniform())), a = 2 * 3.14159265358979323846 * rng.uniform();
-        theta[j] = r * cos(a);
-        if (j + 1 < dim) theta[j + 1] = r * sin(a);
-    }
+    normal_vector(rng, dim, theta);
     for (int j = 0; j < dim; ++j) norm2 += theta[j] * theta[j];
     double inv = 1 / sqrt(norm2);
     for (int j = 0; j < dim; ++j) theta[j] *= inv;

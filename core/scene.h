@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "class_function.h"
+#include "dimension.h"
 #include "target.h"
 
 namespace fsot {
@@ -12,7 +13,6 @@ inline constexpr int kSceneVersion = 1;
 
 // Limits of a scene's values (docs/scene-format.md). The loader refuses values outside them
 // with a message that gives the range; none is clamped.
-inline constexpr int kMaxDimension = 8;
 inline constexpr long long kMaxPoints = 1ll << 31;       // points.count
 inline constexpr int kMaxTile = 4096;                    // points.tile
 inline constexpr int kMaxSpp = 1 << 16;                  // points.spp

@@ -6,6 +6,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "core/dimension.h"
 #include "core/error.h"
 #include "core/image.h"
 #include "core/philox.h"
@@ -223,7 +224,7 @@ PointSet initial_stipple_points(const StippleScene& st) {
         const TargetDistribution target = TargetDistribution::build(
             s.classes[t].target, s.domain.dim, s.base_dir, "classes[" + std::to_string(t) + "].target");
         const TargetSampler sampler = target.sampler();
-        double shift[8];
+        double shift[kMaxDimension];
         Philox shifts(s.optimizer.seed, stream_id(Stream::Init, 1), (std::uint64_t(t) << 40) | (1ull << 39));
         for (int j = 0; j < s.domain.dim; ++j) shift[j] = shifts.uniform();
         const std::size_t m = end - begin;

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
 #include <vector>
 
 #include "core/error.h"
+#include "core/printable.h"
 
 namespace fsot {
 namespace {
@@ -28,21 +28,7 @@ std::string place(const std::string& text, std::size_t byte) {
 }
 
 // Printable, short form of the token the parser stopped at.
-std::string shown(const std::string& token) {
-    std::string s;
-    for (char ch : token) {
-        if (s.size() >= 24) return s + "...";
-        unsigned char u = static_cast<unsigned char>(ch);
-        if (u < 0x20 || u >= 0x7f) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\x%02x", u);
-            s += buf;
-        } else {
-            s += ch;
-        }
-    }
-    return s;
-}
+std::string shown(const std::string& token) { return printable(token, 24); }
 
 // Builds the document like nlohmann's own DOM reader, remembering where it is (for messages)
 // and refusing what that reader lets through.

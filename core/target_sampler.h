@@ -1,15 +1,16 @@
 #pragma once
 // Sampling a flattened target (target_distribution.h) from plain arrays, written once for host
-// and device code: the CUDA backend draws its target pools with it. It draws exactly what
-// TargetDistribution::sample and ::sample_stratified draw, in the same order: one uniform that
-// picks the component and, rescaled within it, the pixel through the guide table; then, for
-// independent samples, two 24-bit jitters inside the pixel and one uniform per further
-// coordinate (uniform components: one uniform per coordinate), for stratified ones the R_d
-// Kronecker point frac(shift + q alpha). tests/test_target_sampler.cpp checks the identity.
+// and device code: TargetDistribution::sampler() gives the CPU backend one, and the CUDA
+// backend draws its target pools with one over device copies of the same arrays. Draws, in
+// order: one uniform that picks the component and, rescaled within it, the pixel through the
+// guide table; then, for independent samples, two 24-bit jitters inside the pixel and one
+// uniform per further coordinate (uniform components: one uniform per coordinate), for
+// stratified ones the R_d Kronecker point frac(shift + q alpha).
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 
+#include "dimension.h"
 #include "host_device.h"
 #include "philox.h"
 
@@ -27,7 +28,7 @@ struct TargetSampler {
     int components = 1;
     const double* component_cdf = nullptr;  // cumulative normalised weights, last = 1
     const SamplerImage* images = nullptr;   // one per component
-    double kronecker[8] = {};               // R_d alphas (set_kronecker)
+    double kronecker[kMaxDimension] = {};   // R_d alphas (set_kronecker)
 
     // alpha_j = phi^-(j+1), phi the positive root of x^(d+1) = x + 1 (as TargetDistribution);
     // call on the host, so the host's pow gives the CPU's numbers.
@@ -91,7 +92,7 @@ struct TargetSampler {
                                             double* x) const {
         double u = (double(q) + rng.uniform()) / double(N);
         const int c = pick(u);
-        double k[8];
+        double k[kMaxDimension];
         for (int j = 0; j < dim; ++j) {
             const double v = shift[j] + double(q % (1u << 26)) * kronecker[j];
             k[j] = v - floor(v);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/dimension.h"
 #include "core/error.h"
 #include "core/image.h"
 
@@ -174,8 +175,9 @@ TileFile read_tile_binary(const std::string& path) {
         throw Error(path + ": tile version " + std::to_string(get_u32(header + 8)) + " (this fsot reads 1)");
     TileFile t;
     const std::uint32_t T = get_u32(header + 12), spp = get_u32(header + 16), dim = get_u32(header + 20);
-    if (T < 1 || T > 4096 || spp < 1 || spp > (1u << 16) || dim < 1 || dim > 8)
-        throw Error(path + ": tile header out of range (tile 1..4096, spp 1..65536, dimension 1..8)");
+    if (T < 1 || T > 4096 || spp < 1 || spp > (1u << 16) || dim < 1 || dim > std::uint32_t(kMaxDimension))
+        throw Error(path + ": tile header out of range (tile 1..4096, spp 1..65536, dimension 1.." +
+                    std::to_string(kMaxDimension) + ")");
     t.tile = static_cast<int>(T);
     t.spp = static_cast<int>(spp);
     t.dim = static_cast<int>(dim);

@@ -20,7 +20,7 @@ inline constexpr double kMinLevelsRange = 2.0 / 255.0;
 // densest tenth of the pixels is at least kAutoGammaContrast times that of the sparsest
 // tenth (for mono stippling, the darkest and lightest tenths). Point density follows the
 // target's within the optimiser's accuracy, so the target asks a quarter more than the
-// 8x at which a stippled photograph was found to read (issue 12).
+// 8x at which a stippled photograph was found to read (docs/stippling.md).
 inline constexpr double kAutoGammaContrast = 10.0;
 inline constexpr double kMaxAutoGamma = 4.0;
 

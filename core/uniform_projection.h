@@ -16,13 +16,14 @@
 // all arithmetic is double. Tests compare against numerical integration for d = 1..8.
 #include <cmath>
 
+#include "dimension.h"
 #include "host_device.h"
 
 namespace fsot {
 
 struct ProjectedUniformCube {
     int d = 0;         // components kept
-    double a[8];       // kept |theta_j|
+    double a[kMaxDimension];  // kept |theta_j|
     double offset = 0; // Y = offset + S
     double length = 0; // L = sum of kept a_j (S in [0, L])
     double norm = 1;   // d! * prod a_j

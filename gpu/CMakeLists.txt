@@ -21,7 +21,7 @@ target_compile_definitions(fsot_gpu PRIVATE FSOT_CUDA_ARCHITECTURES="${fsot_cuda
 set_target_properties(fsot_gpu PROPERTIES CUDA_SEPARABLE_COMPILATION OFF
                                           CUDA_RESOLVE_DEVICE_SYMBOLS ON)
 target_compile_options(fsot_gpu PRIVATE
-  $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -lineinfo -Xcompiler=-Wall>)
+  $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -lineinfo>)
 
 # fsot_gpu_gl: CUDA-OpenGL interop for the studio (and its GPU test), where OpenGL's headers are;
 # the GPU machine has none, the studio's machines do. It calls no GL function itself.
@@ -29,5 +29,4 @@ if(OpenGL_FOUND)
   add_library(fsot_gpu_gl STATIC gl_interop.cu)
   target_include_directories(fsot_gpu_gl PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${OPENGL_INCLUDE_DIR})
   target_link_libraries(fsot_gpu_gl PUBLIC fsot_gpu)
-  target_compile_options(fsot_gpu_gl PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-Wall>)
 endif()

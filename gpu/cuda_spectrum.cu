@@ -100,13 +100,6 @@ __global__ void power_kernel(const cuDoubleComplex* s, int radius, double inv_m,
     power[idx] = p;
 }
 
-int resolve_radius(std::size_t m, const SpectrumOptions& options) {
-    if (options.radius < 0 || options.radius > 4096)
-        throw Error("power spectrum: radius must be 0 (automatic) to 4096");
-    if (options.radius > 0) return options.radius;
-    return default_spectrum_radius(m);
-}
-
 template <class T>
 void grow(DeviceBuffer<T>& buffer, std::size_t count) {
     if (buffer.size() < count) buffer.resize(count);
@@ -131,9 +124,7 @@ SpectrumWorkspace::Buffers& SpectrumWorkspace::buffers() {
 PowerSpectrum device_power_spectrum(const double* d_points, int dim, const int* d_indices,
                                     std::size_t m, const SpectrumOptions& options,
                                     SpectrumWorkspace& workspace, cudaStream_t stream) {
-    if (dim < 2) throw Error("power spectrum: needs at least 2 coordinates");
-    if (m == 0) throw Error("power spectrum: no points");
-    const int radius = resolve_radius(m, options);
+    const int radius = spectrum_radius(dim, m, options);
     const int width = 2 * radius + 1, rows_a = radius + 1;
 
     // Phasor tables of at most ~256 MiB per chunk.
@@ -177,8 +168,7 @@ namespace fsot {
 
 PowerSpectrum cuda_power_spectrum(const PointSet& points, const SpectrumOptions& options) {
     if (!cuda_device_present(nullptr)) throw Error("cuda power spectrum: no CUDA device is present");
-    if (points.dim < 2) throw Error("power spectrum: needs at least 2 coordinates");
-    if (points.size() == 0) throw Error("power spectrum: no points");
+    spectrum_radius(points.dim, points.size(), options);  // refuses what the CPU refuses, before any upload
     // One stream and workspace per calling thread (the studio's spectrum worker, the CLI),
     // reused by every later call on it.
     thread_local gpu::Stream stream;

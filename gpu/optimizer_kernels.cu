@@ -13,6 +13,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/dimension.h"
 #include "core/error.h"
 
 #include "core/kept_points.h"
@@ -142,9 +143,9 @@ __global__ void pool_kernel(Params p, int t) {
     const DeviceClass& c = p.cls[t];
     if (q >= c.pool_size || !p.picked[t]) return;
     Philox rng = pool_sample_rng(p.seed, p.state->iteration, t, q);
-    double x[8];
+    double x[kMaxDimension];
     if (p.stratified) {
-        double shift[8];
+        double shift[kMaxDimension];
         pool_shift(p.seed, p.state->iteration, t, p.dim, shift);
         c.target.sample_stratified(rng, q, c.pool_size, shift, x);
     } else {

@@ -25,7 +25,7 @@ add_dependencies(fsot_tests fsot)
 set(FSOT_GPU_SKIP_LINE "GPU test skipped: ")
 catch_discover_tests(fsot_tests PROPERTIES SKIP_REGULAR_EXPRESSION "${FSOT_GPU_SKIP_LINE}")
 
-if(FSOT_HAVE_APP)
+if(FSOT_HAVE_STUDIO)
   add_subdirectory(gui)
 endif()
 

@@ -1,5 +1,5 @@
 #pragma once
-// What every run must leave (issue 9's stress suite): coordinates finite and inside the unit
+// What every run must leave (the stress suite, tests/test_stress.cpp): coordinates finite and inside the unit
 // cube, and no pile-up of points on corners, faces or one spot. point_health() counts the
 // offences; points_are_healthy() is the verdict tests check.
 #include <algorithm>

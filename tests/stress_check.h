@@ -1,5 +1,5 @@
 #pragma once
-// The invariants every optimizer run must keep, whatever its input (issue 9): every coordinate
+// The invariants every optimizer run must keep, whatever its input: every coordinate
 // finite and inside the domain, and no pile-up on the domain's corners or faces (where the bounded
 // domain's clamp leaves the points that a step throws out). Used by the stress suite
 // (tests/test_stress.cpp) and by any test of a step rule:

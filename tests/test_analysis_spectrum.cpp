@@ -7,14 +7,13 @@
 #include "core/analysis/matrix_product.h"
 #include "core/analysis/power_spectrum.h"
 #include "core/error.h"
+#include "core/numbers.h"
 #include "tests/analysis_fixtures.h"
 #include "tests/catch.h"
 
 using namespace fsot;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // P(k) summed term by term, the definition the fast path must reproduce.
 double direct_power(const PointSet& p, int kx, int ky) {
@@ -113,6 +112,10 @@ TEST_CASE("low-frequency power separates white, jittered and regular sets") {
 TEST_CASE("spectrum arguments and realisations are checked") {
     CHECK_THROWS_AS(power_spectrum(white_noise(10, 1, 1)), Error);
     CHECK_THROWS_AS(power_spectrum(PointSet(0, 2)), Error);
+    // a radius outside 0..kMaxSpectrumRadius is refused, not taken for "automatic"
+    CHECK_THROWS_AS(power_spectrum(white_noise(10, 2, 1), {-1, true}), Error);
+    CHECK_THROWS_AS(power_spectrum(white_noise(10, 2, 1), {kMaxSpectrumRadius + 1, true}), Error);
+    CHECK(power_spectrum(white_noise(10, 2, 1), {0, true}).radius == default_spectrum_radius(10));
     CHECK_THROWS_AS(average_spectra({}), Error);
     CHECK_THROWS_AS(average_spectra({power_spectrum(white_noise(10, 2, 1), {4, true}),
                                      power_spectrum(white_noise(10, 2, 2), {5, true})}),

@@ -1,4 +1,4 @@
-// `fsot bench --quick`: the outputs are well formed and say what they should (issue 14). The
+// `fsot bench --quick`: the outputs are well formed and say what they should. The
 // times of a quick run mean nothing; only the files and the runs' progress are checked.
 #include "tests/catch.h"
 

@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/error_tile_presets.h"
 #include "core/image.h"
+#include "core/numbers.h"
 #include "core/optimizer.h"
 #include "core/point_io.h"
 #include "core/presets.h"
@@ -59,7 +60,7 @@ TEST_CASE("image periodogram: FFT and direct DFT agree with the definition") {
                 std::complex<double> sum = 0;
                 for (int y = 0; y < T; ++y)
                     for (int x = 0; x < T; ++x)
-                        sum += image[y * T + x] * std::polar(1.0, -2 * M_PI * double(kx * x + ky * y) / T);
+                        sum += image[y * T + x] * std::polar(1.0, -2 * kPi * double(kx * x + ky * y) / T);
                 INFO("T " << T << " k " << kx << "," << ky);
                 CHECK(p[ky * T + kx] == Approx(std::norm(sum) / (T * T)).margin(1e-12));
             }

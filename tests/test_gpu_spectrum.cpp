@@ -4,6 +4,8 @@
 #include <complex>
 
 #include "app/backend.h"
+#include "core/error.h"
+#include "core/numbers.h"
 #include "core/presets.h"
 #include "tests/catch.h"
 #include "tests/gpu_test_support.h"
@@ -28,13 +30,27 @@ TEST_CASE("gpu: power spectrum equals the direct sum", "[gpu]") {
         for (int kx = -20; kx <= 20; ++kx) {
             std::complex<double> sum = 0;
             for (std::size_t i = 0; i < p.size(); ++i)
-                sum += std::polar(1.0, -2 * M_PI * (kx * p.at(i, 0) + ky * p.at(i, 1)));
+                sum += std::polar(1.0, -2 * kPi * (kx * p.at(i, 0) + ky * p.at(i, 1)));
             double ref = (kx == 0 && ky == 0) ? 0.0 : std::norm(sum) / 300.0;
             worst = std::max(worst, std::fabs(s.at(kx, ky) - ref));
         }
     CHECK(worst < 1e-9);
     o.remove_dc = false;
     CHECK(cuda_power_spectrum(p, o).at(0, 0) == Approx(300.0).epsilon(1e-12));
+#endif
+}
+
+TEST_CASE("gpu: the GPU spectrum refuses the input the CPU spectrum refuses", "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+#ifdef FSOT_HAVE_CUDA
+    const PointSet p = white_noise(50, 2, 7);
+    for (int radius : {-1, kMaxSpectrumRadius + 1}) {
+        INFO("radius " << radius);
+        CHECK_THROWS_AS(power_spectrum(p, {radius, true}), Error);
+        CHECK_THROWS_AS(cuda_power_spectrum(p, {radius, true}), Error);
+    }
+    CHECK_THROWS_AS(cuda_power_spectrum(white_noise(50, 1, 7)), Error);
+    CHECK(cuda_power_spectrum(p).radius == power_spectrum(p).radius);
 #endif
 }
 

@@ -1,5 +1,5 @@
 // Image files that are corrupt, truncated, huge or hold values a density cannot use: refused in
-// one line naming the file, before any allocation sized by the header (issue 9).
+// one line naming the file, before any allocation sized by the header.
 #include "tests/catch.h"
 
 #include <cmath>

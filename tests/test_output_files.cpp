@@ -1,5 +1,5 @@
 // Output files: checked before the work, written through links, all or nothing, and never a
-// temporary file left behind, not even when a signal ends the process (issue 9).
+// temporary file left behind, not even when a signal ends the process.
 #include "tests/catch.h"
 
 #include <chrono>

@@ -1,5 +1,5 @@
 // Point files that are malformed or hostile: refused in one line naming the file, before any
-// allocation sized by the file's own header (issue 9).
+// allocation sized by the file's own header.
 #include "tests/catch.h"
 
 #include <cstdio>

@@ -1,5 +1,5 @@
 // Scene files as a careless or hostile editor writes them: every one refused with a message
-// that names the file, the key and the accepted range (issue 9).
+// that names the file, the key and the accepted range.
 #include "tests/catch.h"
 
 #include <cstdio>

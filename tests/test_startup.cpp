@@ -1,4 +1,4 @@
-// A run loads only what it needs (issue 14; docs/bench.md, "Start-up"): no OpenImageIO unless an
+// A run loads only what it needs (docs/bench.md, "Start-up"): no OpenImageIO unless an
 // image is read, no cuBLAS unless a GPU spectrum is taken, no CUDA library at all on the CPU
 // backend. Checked through the dynamic linker's own account of the files it opens.
 #include "tests/catch.h"

@@ -1,5 +1,5 @@
 // The bounded step rule (core/point_step.h): what it computes, that it never collapses the set
-// whatever the step size, and that peaked targets end with the points on the target (issue 9).
+// whatever the step size, and that peaked targets end with the points on the target.
 #include "tests/catch.h"
 
 #include <algorithm>

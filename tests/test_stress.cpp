@@ -1,4 +1,4 @@
-// The stress suite (issue 9): extreme targets, counts, classes, steps, boundaries and dimensions.
+// The stress suite: extreme targets, counts, classes, steps, boundaries and dimensions.
 // After every run each coordinate is finite and inside the domain and nothing piles up on the
 // domain's corners or faces (tests/stress_check.h). Cases that need a step rule which cannot
 // collapse the set are tagged [.][step-rule]: hidden from the test command until that rule lands.
@@ -194,7 +194,7 @@ TEST_CASE("stress: dimensions 1 and 8") {
     CHECK_HEALTHY(run_health(uniform_scene(256, 8, Boundary::Toroidal), 16));
 }
 
-// --- Cases for the step rule that cannot collapse the set (issue 9, deliverable 1) -------------
+// --- Cases for the step rule that cannot collapse the set --------------------------------------
 
 TEST_CASE("stress: large steps keep a bounded set spread", "[.][step-rule]") {
     for (double step : {5.0, 10.0, kMaxStepSize}) {

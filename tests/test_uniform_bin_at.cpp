@@ -13,7 +13,7 @@ TEST_CASE("uniform_bin_at reproduces uniform_bins bin for bin") {
     int mismatches = 0, checked = 0;
     for (int trial = 0; trial < 200; ++trial) {
         const int d = 1 + trial % 5;
-        double theta[8], norm = 0;
+        double theta[kMaxDimension], norm = 0;
         for (int j = 0; j < d; ++j) {
             theta[j] = rng.uniform() - 0.5;
             if (trial % 7 == 0 && j == 1) theta[j] = 0;  // axis-like directions

@@ -54,7 +54,7 @@ struct NumericalProjection {
 };
 
 std::vector<double> random_direction(Philox& rng, int d) {
-    double theta[8];
+    double theta[kMaxDimension];
     sample_direction(rng, d, 0.0, 0, 1, theta);
     return std::vector<double>(theta, theta + d);
 }

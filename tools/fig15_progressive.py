@@ -6,7 +6,7 @@ prefix), against the number of points taken, from `fsot analyze`'s progressive_e
     tools/fig15_progressive.py [--fsot build/app/fsot] [--points 4096] [--levels 1 2 4 8]
                                [--realisations 2] [--work DIR] [-o docs/images/fig15-progressive.png]
 
-Scenes written here (the `progressive` presets of issue 13 may replace them): 1024 iterations of
+Scenes written here (the `progressive` presets may replace them): 1024 iterations of
 128 directions, `unit` offsets, step 1 for the single level and 2 otherwise (points late in the
 order are in few subclasses, so they need the larger step).
 """

@@ -16,6 +16,3 @@ add_custom_command(
 
 add_library(fsot_ui STATIC ${FSOT_UI_SOURCES} ${FSOT_SHADER_CPP})
 target_link_libraries(fsot_ui PUBLIC fsot_core PkgConfig::IMGUI OpenGL::GL)
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(fsot_ui PRIVATE -Wall -Wextra)
-endif()

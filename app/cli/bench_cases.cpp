@@ -36,13 +36,13 @@ const std::vector<BenchCase> kCases = {
      "the authors' per-class figure for two classes (quoted)",
      {{"paper's GPU code, 7 classes", 71, kNaN, 0, 0, kPaper}}},
     {"stipple", {"preset:stipple", "scene:stipple-camera.json"}, 0, 0, 0, "default", "sw2_sqrt_m", 0.08,
-     "issue 12's accuracy goal (sliced W2 times sqrt(n))", {}},
+     "the stippling accuracy goal (sliced W2 times sqrt(n), docs/stippling.md)", {}},
     {"progressive", {"preset:progressive", "scene:progressive.json", "builtin:linear-ramp"}, 0, 0, 0,
-     "prefixes", "lfp", 0.03, "issue 13's goal at every prefix",
+     "prefixes", "lfp", 0.03, "the progressive goal at every prefix",
      {{"Yuksel 2015 sample elimination, reordered (worst prefix)", kNaN, 0.10, 0, 0,
        "measurements.md: 4096 points, on this project's 2-core machine; time not given"}}},
     {"error-tile-64", {"preset:error-tile-64", "scene:error-tile-64.json"}, 0, 0, 0, "default", "error_power", 0.06,
-     "issue 13's goal (the paper's code: 0.088)",
+     "the error-tile goal (the paper's code: 0.088)",
      {{"paper's BNED code, 4000 it. x 2048 directions", 170, 0.088, 4000, 2048, kTileNotes},
       {"paper's BNED code, 256 it. x 2048 directions", kNaN, 0.45, 256, 2048, kTileNotes}}},
     {"blue-noise-262144", {"preset:blue-noise"}, 262144, 2000, 2.0, "default", "lfp", 0.0059,
@@ -55,7 +55,7 @@ const std::vector<BenchCase> kCases = {
 Scene builtin_scene(const std::string& name) {
     if (name == "linear-ramp") {
         // Fully progressive: w(c) = 1 - c, so every threshold keeps a prefix of the order. The
-        // best hand-tuned settings of issue 13's table (offset scale unit, step 3, 2048 x 256).
+        // best hand-tuned settings of docs/algorithm.md's table (offset scale unit, step 3, 2048 x 256).
         Scene s;
         s.name = "linear-ramp";
         s.points.count = 4096;

@@ -1,5 +1,5 @@
 #pragma once
-// The scenes `fsot bench` runs (issue 14), one line each in bench_cases.cpp, and the figures of
+// The scenes `fsot bench` runs (docs/bench.md), one line each in bench_cases.cpp, and the figures of
 // other programs quoted beside them.
 #include <cmath>
 #include <limits>

@@ -1,6 +1,6 @@
 // The files of `fsot bench`: CSV for plots and other tools, and summary.md for people. Speed
 // ratios appear only at equal work or equal quality, never in quick mode, and figures of other
-// programs only as quoted, with their source (issue 14).
+// programs only as quoted, with their source.
 #include <cmath>
 #include <cstdio>
 #include <sstream>

@@ -1,5 +1,5 @@
 #pragma once
-// Scaling sweeps (issue 14): time per iteration and working memory as the point count, the
+// Scaling sweeps (docs/bench.md): time per iteration and working memory as the point count, the
 // number of classes and the dimension grow, for exact (closed-form) and sampled uniform targets.
 // Each point runs in a child process of `fsot bench`, so its peak memory is its own.
 #include <ostream>

@@ -69,7 +69,8 @@ std::string image_extension(const AnalyzeOptions& opt) {
 }
 
 AnalysisSettings settings_from(const AnalyzeOptions& opt) {
-    if (opt.radius < 0 || opt.radius > 4096) throw Error("--radius: must be 0 (automatic) to 4096");
+    if (opt.radius < 0 || opt.radius > kMaxSpectrumRadius)
+        throw Error("--radius: must be 0 (automatic) to " + std::to_string(kMaxSpectrumRadius));
     if (opt.directions < 1 || opt.directions > 1 << 16) throw Error("--directions: must be 1 to 65536");
     if (opt.integrands < 1 || opt.integrands > 1 << 16) throw Error("--integrands: must be 1 to 65536");
     AnalysisSettings s;

@@ -1,4 +1,4 @@
-// `fsot bench`: run time against error on every backend, side by side (issue 14). The parent
+// `fsot bench`: run time against error on every backend, side by side (docs/bench.md). The parent
 // process runs each case and sweep point in a child process of this program and writes CSV,
 // PNG plots (tools/plot_bench.py) and summary.md into the output folder.
 #include <chrono>

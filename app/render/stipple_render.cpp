@@ -11,6 +11,7 @@
 
 #include "app/render/stipple_drawing.h"
 #include "core/error.h"
+#include "core/numbers.h"
 
 namespace fsot {
 namespace {
@@ -34,7 +35,7 @@ void draw(cairo_t* cr, const StippleDrawing& d, const PointSet& points, double s
             if (d.ink_of_point[i] != int(ink)) continue;
             const double x = points.at(i, 0) * scale, y = height - points.at(i, 1) * scale;
             cairo_new_sub_path(cr);
-            cairo_arc(cr, x, y, radius, 0, 2 * M_PI);
+            cairo_arc(cr, x, y, radius, 0, 2 * kPi);
         }
         cairo_fill(cr);
         cairo_pop_group_to_source(cr);

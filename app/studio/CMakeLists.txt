@@ -9,9 +9,6 @@ add_library(fsot_studio STATIC ${FSOT_STUDIO_SOURCES})
 target_link_libraries(fsot_studio PUBLIC fsot_ui fsot_backend glfw CLI11::CLI11 Threads::Threads)
 # The example scenes the Presets menu lists.
 target_compile_definitions(fsot_studio PRIVATE FSOT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
-if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  target_compile_options(fsot_studio PRIVATE -Wall -Wextra)
-endif()
 
 # --offscreen: an EGL framebuffer instead of a window.
 if(TARGET fsot_egl)

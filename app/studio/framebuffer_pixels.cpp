@@ -1,25 +1,10 @@
-#include "app/studio/png_file.h"
-
-#include <stb_image_write.h>
+#include "app/studio/framebuffer_pixels.h"
 
 #include <algorithm>
-#include <filesystem>
 
-#include "core/error.h"
 #include "ui/gl.h"
 
 namespace fsot::studio {
-
-void write_png_rgba(const std::string& path, int width, int height,
-                    const std::vector<std::uint8_t>& rgba) {
-    if (rgba.size() != std::size_t(width) * height * 4)
-        throw Error("PNG " + path + ": image data has the wrong size");
-    std::error_code ec;
-    std::filesystem::path parent = std::filesystem::path(path).parent_path();
-    if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-    if (!stbi_write_png(path.c_str(), width, height, 4, rgba.data(), width * 4))
-        throw Error("cannot write PNG file '" + path + "'");
-}
 
 std::vector<std::uint8_t> read_framebuffer_rgba(int width, int height, unsigned int framebuffer) {
     std::vector<std::uint8_t> rows(std::size_t(width) * height * 4);

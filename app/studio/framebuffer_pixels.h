@@ -1,17 +1,11 @@
 #pragma once
 #include <cstdint>
-#include <string>
 #include <vector>
 
 namespace fsot::studio {
 
-// Writes 8-bit RGBA (row 0 at the top) as PNG with stb_image_write, which the studio links
-// anyway (Debian's ImGui needs libstb); creates the parent folder. Throws an Error naming the
-// file when it cannot be written.
-void write_png_rgba(const std::string& path, int width, int height,
-                    const std::vector<std::uint8_t>& rgba);
-
-// Reads the window's back buffer (call before the swap) as RGBA, row 0 at the top.
+// Reads the window's back buffer (call before the swap) as RGBA, row 0 at the top, alpha 255:
+// what a screenshot writes (core/image.h's write_image_8bit, the one PNG writer).
 std::vector<std::uint8_t> read_framebuffer_rgba(int width, int height, unsigned int framebuffer = 0);
 
 }  // namespace fsot::studio

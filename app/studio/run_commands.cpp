@@ -6,8 +6,7 @@
 #include <random>
 
 #include "app/studio/image_scene.h"
-#include "app/studio/png_file.h"
-#include "app/studio/spectrum_image.h"
+#include "core/analysis/analysis_files.h"
 #include "core/error.h"
 #include "core/image.h"
 #include "core/point_io.h"
@@ -163,7 +162,7 @@ void export_spectrum(StudioContext& c, int id, const std::string& path) {
         throw Error("spectrum export '" + path + "': use .png (image) or .csv (radial average)");
     check_writable("spectrum export", path);
     if (ext == ".png")
-        write_png_rgba(path, result->width, result->width, result->rgba);
+        write_image_8bit(path, result->width, result->width, 4, result->rgba);
     else
         write_radial_csv(path, result->radial);
     remember_export(c, path);

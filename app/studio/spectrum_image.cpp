@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
 
 #include "core/analysis/spectrum_image.h"
-#include "core/atomic_file.h"
 
 namespace fsot::studio {
 
@@ -18,15 +16,6 @@ std::vector<std::uint8_t> spectrum_rgba(const PowerSpectrum& s) {
         rgba[4 * i + 3] = 255;
     }
     return rgba;
-}
-
-void write_radial_csv(const std::string& path, const RadialAverage& r) {
-    write_file_atomically(path, [&](std::ostream& out) {
-        out << "frequency,power,anisotropy_db\n" << std::setprecision(9);
-        for (std::size_t i = 0; i < r.frequency.size(); ++i)
-            out << r.frequency[i] << ',' << r.power[i] << ','
-                << (i < r.anisotropy_db.size() ? r.anisotropy_db[i] : 0.0) << '\n';
-    });
 }
 
 }  // namespace fsot::studio

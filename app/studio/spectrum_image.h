@@ -12,7 +12,4 @@ namespace fsot::studio {
 // that the studio shows and exports the same image as `fsot analyze`.
 std::vector<std::uint8_t> spectrum_rgba(const PowerSpectrum& spectrum);
 
-// Radial average as CSV: frequency (units of sqrt(m)), mean power, anisotropy in dB.
-void write_radial_csv(const std::string& path, const RadialAverage& radial);
-
 }  // namespace fsot::studio

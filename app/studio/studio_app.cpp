@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -13,14 +14,15 @@
 #if FSOT_HAVE_EGL
 #include "app/studio/egl_offscreen_window.h"
 #endif
+#include "app/studio/framebuffer_pixels.h"
 #include "app/studio/glfw_window.h"
 #include "app/studio/image_scene.h"
-#include "app/studio/png_file.h"
 #include "app/studio/run_commands.h"
 #include "app/studio/shortcuts.h"
 #include "app/studio/studio_ui.h"
 #include "app/studio/test_layout.h"
 #include "core/error.h"
+#include "core/image.h"
 #include "core/presets.h"
 #include "core/scene_json.h"
 #include "ui/gl.h"
@@ -315,7 +317,10 @@ bool StudioApp::input_this_frame(bool keys_or_drops) const {
 void StudioApp::take_screenshot(const std::string& path) {
     try {
         const int w = window_->framebuffer_width(), h = window_->framebuffer_height();
-        write_png_rgba(path, w, h, read_framebuffer_rgba(w, h, window_->framebuffer()));
+        const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+        std::error_code ec;  // a folder that cannot be made fails the write, which says so
+        if (!folder.empty()) std::filesystem::create_directories(folder, ec);
+        write_image_8bit(path, w, h, 4, read_framebuffer_rgba(w, h, window_->framebuffer()));
         context_->note(ui::Notice::Level::Info, "saved a screenshot to " + path);
     } catch (const Error& e) {
         context_->error(e.what());

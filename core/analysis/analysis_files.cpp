@@ -85,12 +85,15 @@ void write_subset_files(const std::string& dir, const SubsetAnalysis& analysis,
     if (!image_extension.empty())
         write_spectrum_image(base + "_spectrum." + image_extension, analysis.spectrum, tone);
     write_spectrum_floats(base + "_spectrum.f32", analysis.spectrum);
-    write_file_atomically(base + "_radial.csv", [&](std::ostream& out) {
+    write_radial_csv(base + "_radial.csv", analysis.radial);
+}
+
+void write_radial_csv(const std::string& path, const RadialAverage& r) {
+    write_file_atomically(path, [&](std::ostream& out) {
         out << "frequency,power,anisotropy_db\n";
-        const RadialAverage& r = analysis.radial;
         for (std::size_t k = 0; k < r.frequency.size(); ++k)
             out << number(r.frequency[k]) << ',' << number(r.power[k]) << ','
-                << number(r.anisotropy_db[k]) << '\n';
+                << number(k < r.anisotropy_db.size() ? r.anisotropy_db[k] : std::nan("")) << '\n';
     });
 }
 

@@ -16,6 +16,11 @@ namespace fsot {
 void write_subset_files(const std::string& dir, const SubsetAnalysis& analysis,
                         const ToneMapOptions& tone, const std::string& image_extension);
 
+// A radial average as CSV, atomically: a header line "frequency,power,anisotropy_db", then one
+// ring a row, 6 significant digits, NaN as "nan". `fsot analyze` (spectra and error tiles) and
+// the studio's spectrum export write it.
+void write_radial_csv(const std::string& path, const RadialAverage& radial);
+
 // summary.csv (one row per subset, NaN as "nan") and summary.md (the same table, "n/a", with
 // the conventions spelt out). `title` heads the Markdown file (scene and point files); `notes`
 // are lines added below the table (measures of the whole scene).

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <ostream>
 
+#include "core/analysis/analysis_files.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 
@@ -80,13 +81,7 @@ void write_error_tile_files(const std::string& dir, const ErrorTileQuality& q, s
     const PowerSpectrum spectrum = error_tile_spectrum(q);
     if (!image_extension.empty()) write_spectrum_image(join(dir, "error_spectrum." + image_extension), spectrum, tone);
     write_spectrum_floats(join(dir, "error_spectrum.f32"), spectrum);
-    const RadialAverage radial = radial_average(spectrum);
-    write_file_atomically(join(dir, "error_radial.csv"), [&](std::ostream& out) {
-        out << "frequency,power,anisotropy_db\n";
-        for (std::size_t k = 0; k < radial.frequency.size(); ++k)
-            out << number(radial.frequency[k]) << ',' << number(radial.power[k]) << ','
-                << number(radial.anisotropy_db[k]) << '\n';
-    });
+    write_radial_csv(join(dir, "error_radial.csv"), radial_average(spectrum));
 }
 
 }  // namespace fsot

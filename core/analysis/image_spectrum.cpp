@@ -3,11 +3,12 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/numbers.h"
 
 namespace fsot {
 namespace {
 
-constexpr double kTwoPi = 6.28318530717958647692;
+constexpr double kTwoPi = 2 * kPi;
 
 bool power_of_two(int n) { return n > 0 && (n & (n - 1)) == 0; }
 

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/normal_vector.h"
+#include "core/numbers.h"
 #include "core/philox.h"
 #include "core/uniform_projection.h"
 
 namespace fsot {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kSigmaMin = 0.1, kSigmaMax = 0.4;
 
 // Stream numbers of the two integrand families, apart from the other analysis streams.
@@ -20,11 +21,7 @@ std::vector<double> random_direction(Philox& rng, int dim) {
     double norm = 0;
     do {
         norm = 0;
-        for (int k = 0; k < dim; k += 2) {  // Box-Muller pairs
-            const double r = std::sqrt(-2 * std::log(1 - rng.uniform())), a = 2 * kPi * rng.uniform();
-            v[k] = r * std::cos(a);
-            if (k + 1 < dim) v[k + 1] = r * std::sin(a);
-        }
+        normal_vector(rng, dim, v.data());
         for (double c : v) norm += c * c;
     } while (norm < 1e-20);
     for (double& c : v) c /= std::sqrt(norm);

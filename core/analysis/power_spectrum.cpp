@@ -6,12 +6,12 @@
 
 #include "core/analysis/matrix_product.h"
 #include "core/error.h"
+#include "core/numbers.h"
 
 namespace fsot {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586476925286766559;
-constexpr int kMaxRadius = 4096;
+constexpr double kTwoPi = 2 * kPi;
 // Points per phasor-table chunk: bounds memory (2 tables of chunk x 2(R+1) doubles) while
 // keeping each matrix product deep enough to run at full speed.
 constexpr std::size_t kChunk = 1024;
@@ -61,13 +61,17 @@ int default_spectrum_radius(std::size_t m) {
     return std::clamp(r, 16, 512);
 }
 
+int spectrum_radius(int dim, std::size_t m, const SpectrumOptions& options) {
+    if (dim < 2) throw Error("power spectrum: points need at least 2 coordinates");
+    if (m == 0) throw Error("power spectrum: no points");
+    if (options.radius < 0 || options.radius > kMaxSpectrumRadius)
+        throw Error("power spectrum: radius " + std::to_string(options.radius) + " is outside 0 (automatic) to " +
+                    std::to_string(kMaxSpectrumRadius));
+    return options.radius > 0 ? options.radius : default_spectrum_radius(m);
+}
+
 PowerSpectrum power_spectrum(const PointSet& points, const SpectrumOptions& options) {
-    if (points.dim < 2) throw Error("power spectrum: points need at least 2 coordinates");
-    if (points.size() == 0) throw Error("power spectrum: no points");
-    const int radius = options.radius > 0 ? options.radius : default_spectrum_radius(points.size());
-    if (radius > kMaxRadius)
-        throw Error("power spectrum: radius " + std::to_string(radius) + " above " +
-                    std::to_string(kMaxRadius));
+    const int radius = spectrum_radius(points.dim, points.size(), options);
 
     // exp(-2 pi i (kx x + ky y)) = (cx - i sx)(cy - i sy), so with kx, ky >= 0
     //   |S(kx, ky)|^2  = (CC - SS)^2 + (CS + SC)^2,   |S(-kx, ky)|^2 = (CC + SS)^2 + (SC - CS)^2,

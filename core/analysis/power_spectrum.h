@@ -18,8 +18,10 @@ struct PowerSpectrum {
     double at(int kx, int ky) const { return power[(ky + radius) * width() + (kx + radius)]; }
 };
 
+inline constexpr int kMaxSpectrumRadius = 4096;
+
 struct SpectrumOptions {
-    int radius = 0;          // 0: default_spectrum_radius(m)
+    int radius = 0;          // 0: default_spectrum_radius(m); at most kMaxSpectrumRadius
     bool remove_dc = true;   // set P(0) = 0
 };
 
@@ -27,7 +29,12 @@ struct SpectrumOptions {
 // spectrum takes seconds to minutes; ask for a radius explicitly then).
 int default_spectrum_radius(std::size_t m);
 
-// Throws an Error for fewer than 2 coordinates, no points, or a radius above 4096.
+// The radius a spectrum of m points of dimension dim is computed at: options.radius, or
+// default_spectrum_radius(m) for 0. Throws an Error for fewer than 2 coordinates, no points, or
+// a radius outside 0..kMaxSpectrumRadius. Both backends (power_spectrum below, the CUDA
+// backend's spectra) check their input here, so they accept the same.
+int spectrum_radius(int dim, std::size_t m, const SpectrumOptions& options);
+
 PowerSpectrum power_spectrum(const PointSet& points, const SpectrumOptions& options = {});
 // Mean of several realisations (Bartlett's method); all must share radius and point count.
 PowerSpectrum average_spectra(const std::vector<PowerSpectrum>& spectra);

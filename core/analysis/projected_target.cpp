@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/dimension.h"
 #include "core/error.h"
 #include "core/philox.h"
 #include "core/uniform_projection.h"
@@ -63,7 +64,8 @@ ProjectedBins project_sorted_samples(const std::vector<double>& t, std::size_t m
 }  // namespace
 
 ProjectedTarget ProjectedTarget::uniform(int dim) {
-    if (dim < 1 || dim > 8) throw Error("sliced Wasserstein: dimension must be 1 to 8");
+    if (dim < 1 || dim > kMaxDimension)
+        throw Error("sliced Wasserstein: dimension must be 1 to " + std::to_string(kMaxDimension));
     ProjectedTarget t;
     t.dim_ = dim;
     return t;
@@ -86,7 +88,7 @@ ProjectedTarget ProjectedTarget::from_distribution(const TargetDistribution& tar
     // much as a good 4096-point stippling's distance (docs/stippling.md).
     PointSet drawn(samples, target.dim());
     const TargetSampler sampler = target.sampler();
-    double shift[8];
+    double shift[kMaxDimension];
     Philox shifts(seed, stream_id(Stream::Analysis, 1), ~0ull);
     for (int j = 0; j < target.dim(); ++j) shift[j] = shifts.uniform();
     for (std::size_t i = 0; i < samples; ++i) {

@@ -4,12 +4,12 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/normal_vector.h"
+#include "core/numbers.h"
 #include "core/philox.h"
 
 namespace fsot {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void normalise(double* v, int dim) {
     double norm = 0;
@@ -63,12 +63,7 @@ std::vector<double> stratified_directions(int dim, int count) {
             theta[1] = r * std::sin(phi);
             theta[2] = z;
         } else {
-            for (int k = 0; k < dim; k += 2) {  // Box-Muller pairs
-                const double u = 1 - rng.uniform(), v = rng.uniform();
-                const double radius = std::sqrt(-2 * std::log(u));
-                theta[k] = radius * std::cos(2 * kPi * v);
-                if (k + 1 < dim) theta[k + 1] = radius * std::sin(2 * kPi * v);
-            }
+            normal_vector(rng, dim, theta);
             normalise(theta, dim);
         }
     }

@@ -8,7 +8,7 @@
 
 namespace fsot {
 
-// A subset of a point set to analyse (issue 3): a subclass (class t, threshold z: the points
+// A subset of a point set to analyse: a subclass (class t, threshold z: the points
 // with w_t(c_i) > z), a class's support (z = 0), the union, an index range or a prefix.
 struct SubsetSpec {
     enum class Kind { All, Subclass, IndexRange, Prefix } kind = Kind::All;

@@ -1,7 +1,7 @@
-# libFuzzer targets (issue 9), built with FSOT_BUILD_FUZZERS=ON by Clang, which then compiles the
+# libFuzzer targets, built with FSOT_BUILD_FUZZERS=ON by Clang, which then compiles the
 # whole build with AddressSanitizer and UBSan (top-level CMakeLists.txt). tools/fuzz builds and
-# runs them; corpus/ holds the committed seed inputs; what they found lives on as Catch2 tests
-# (tests/test_fuzz_regressions.cpp).
+# runs them; corpus/ holds the committed seed inputs; an input that fails one belongs in a
+# Catch2 test of the reader it broke (tests/test_*_file_errors.cpp).
 foreach(target fuzz_scene fuzz_points fuzz_image)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE fsot_core)

@@ -79,7 +79,7 @@ double fraction(const Shot& shot, const Rect& r, F pred) {
 }
 
 bool reddish(int r, int g, int b) { return r > 150 && g < 140 && b < 140 && r > g + 60; }
-bool bluish(int r, int g, int b) { return b > 160 && r < 150 && b > r + 60; }
+bool bluish(int r, int, int b) { return b > 160 && r < 150 && b > r + 60; }
 bool bright(int r, int g, int b) { return r + g + b > 240; }
 
 void check_points(const Shot& shot, const json& layout, bool two_colours) {
@@ -127,7 +127,7 @@ void check_spectra(const Shot& shot, const json& layout) {
         const std::string plot = name.substr(0, name.size() - 6) + ".plot";
         Rect pr = rect(layout, plot, &shot);
         double line =
-            fraction(shot, pr, [](int r, int g, int b) { return b > 150 && b > r + 40; }) +
+            fraction(shot, pr, [](int r, int, int b) { return b > 150 && b > r + 40; }) +
             fraction(shot, pr, reddish);
         std::printf("%s: %.2f%% curve pixels\n", plot.c_str(), 100 * line);
         if (line < 0.002) fail(plot + " shows no curve");

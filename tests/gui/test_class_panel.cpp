@@ -65,7 +65,7 @@ bool recorded_with_prefix(const ui::LayoutProbe& probe, const std::string& prefi
 
 }  // namespace
 
-TEST_CASE("Add class: the editors never read the class before the scene has it (issue 10)") {
+TEST_CASE("Add class: the editors never read the class before the scene has it") {
     HeadlessUi ui;
     const Scene scene = make_preset("two-class");
     ui::ClassPanelState state;

@@ -23,7 +23,7 @@ TEST_CASE("a single iteration after a reset shows 0 to 1, never a negative axis"
     for (const Tick& t : axis_ticks(r, false, true, 5)) CHECK(t.at >= 0);
 }
 
-TEST_CASE("ticks over a narrow iteration range are whole and distinct (issue 10: 971 971 971)") {
+TEST_CASE("ticks over a narrow iteration range are whole and distinct (not 971 971 971)") {
     AxisRange r = axis_range(971, 971.4, false, true, true);
     CHECK(r.hi - r.lo >= 1);
     auto ticks = axis_ticks(r, false, true, 5);

@@ -103,7 +103,7 @@ TEST_CASE("exports go only to a file in a folder that exists: no folder is ever 
     fs::create_directories(folder);
 
     c.notices = {};
-    run(c, ui::ExportPoints{(folder / "points.txt/").string()});  // the typo of issue 10
+    run(c, ui::ExportPoints{(folder / "points.txt/").string()});  // a typo once taken for a folder
     REQUIRE(c.notices.latest());
     CHECK(c.notices.latest()->level == ui::Notice::Level::Error);
     CHECK(c.notices.latest()->text.find("is a folder") != std::string::npos);
