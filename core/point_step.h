@@ -25,6 +25,8 @@
 //      while longer than kOscillationLimit spacings (an oscillation: the step is too large for
 //      this point), the point's own step multiplier halves. So any step size is safe: a
 //      diverging point backs off to a step it can take, never onto a face.
+//   5. Faces (bounded domain): a step that would leave the cube goes half-way to the face
+//      instead, and the velocity becomes that step.
 #include <cmath>
 #include <cstdint>
 
@@ -152,9 +154,17 @@ FSOT_HOST_DEVICE inline double step_point(const PointStepRule& rule, int dim, co
         if (rule.toroidal) {
             v -= floor(v);
             if (v >= 1.0) v = 0.0;  // -tiny rounds up to exactly 1
-        } else {
-            // Points only leave the cube by overshooting: every bin mean lies inside it.
-            v = v < 0.0 ? 0.0 : v > 1.0 ? 1.0 : v;
+        } else if (v < 0.0 || v > 1.0) {
+            // Points only leave the cube by overshooting: every bin mean lies inside it. The
+            // bounded rule moves such a point half-way to the face it would cross, and its
+            // velocity becomes the step it took, so neither the clamp nor momentum can pin it to
+            // the face; sgd and Adam clamp onto the face.
+            if (rule.rule == StepRule::Bounded) {
+                v = v < 0.0 ? 0.5 * old : 0.5 * (old + 1.0);
+                state.velocity[j] = v - old;
+            } else {
+                v = v < 0.0 ? 0.0 : 1.0;
+            }
         }
         moved2 += (v - old) * (v - old);
         x[j] = v;

@@ -61,22 +61,23 @@ Scene three_class() {
     return s;
 }
 
-// The project's images: $FSOT_ASSETS_DIR/images when set (an installed or copied build), else
-// the source tree's assets/images.
-std::string asset_images() {
-    if (const char* dir = std::getenv("FSOT_ASSETS_DIR"); dir && *dir) return std::string(dir) + "/images";
+// The project's scene folder: $FSOT_ASSETS_DIR/scenes when set (an installed or copied build),
+// else the source tree's assets/scenes. Presets that read images name them from there
+// (../images/NAME), so the preset's text is also the shipped assets/scenes/PRESET.json.
+std::string asset_scenes() {
+    if (const char* dir = std::getenv("FSOT_ASSETS_DIR"); dir && *dir) return std::string(dir) + "/scenes";
 #ifdef FSOT_ASSETS_DIR
-    return std::string(FSOT_ASSETS_DIR) + "/images";
+    return std::string(FSOT_ASSETS_DIR) + "/scenes";
 #else
-    return "assets/images";
+    return "assets/scenes";
 #endif
 }
 
 // Stippling with the defaults of `fsot stipple` (core/stipple_scene.h, docs/stippling.md).
 Scene stipple_preset(const std::string& image, const std::string& colours, const std::string& name) {
     StippleSettings settings;
-    settings.image = image;
-    settings.base_dir = asset_images();
+    settings.image = "../images/" + image;
+    settings.base_dir = asset_scenes();
     settings.colours = parse_stipple_colours(colours);
     settings.auto_gamma = settings.colours.channels.size() == 1;
     Scene s = make_stipple_scene(settings).scene;

@@ -92,7 +92,7 @@ TEST_CASE("output paths are checked before the work, with the system's reason") 
     CHECK(!fs::exists(dir / "p.txt"));  // an unwritable --log leaves no points behind
 }
 
-TEST_CASE("-o and --log naming one file are refused, however they are spelled") {
+TEST_CASE("output: -o and --log naming one file are refused, however they are spelled") {
     Folder dir("same");
     std::ofstream(dir / "a.csv") << "keep me\n";
     ::symlink((dir / "a.csv").c_str(), (dir / "alias.csv").c_str());
@@ -107,7 +107,7 @@ TEST_CASE("-o and --log naming one file are refused, however they are spelled") 
     CHECK(!same_output_file(dir / "a.csv", dir / "b.csv"));
 }
 
-TEST_CASE("-o through a symbolic link writes the link's target and keeps the link") {
+TEST_CASE("output: -o through a symbolic link writes the link's target and keeps the link") {
     Folder dir("link");
     ::symlink("target.txt", (dir / "link.txt").c_str());  // dangling: the target is made
     Result r = run_cli("run --preset two-class --iterations 2 --projections 4 -q -o " + (dir / "link.txt"));

@@ -1,7 +1,7 @@
 // The stress suite (issue 9): extreme targets, counts, classes, steps, boundaries and dimensions.
 // After every run each coordinate is finite and inside the domain and nothing piles up on the
-// domain's corners or faces (tests/stress_check.h). Cases that need a step rule which cannot
-// collapse the set are tagged [.][step-rule]: hidden from the test command until that rule lands.
+// domain's corners or faces (tests/stress_check.h). Cases that need the step rule which cannot
+// collapse the set (the bounded rule, core/point_step.h) are tagged [step-rule].
 #include "tests/catch.h"
 
 #include <cmath>
@@ -155,8 +155,7 @@ TEST_CASE("stress: one projection per iteration, and steps from 1e-6 up") {
     Scene one = uniform_scene(256);
     one.optimizer.projections = 1;
     CHECK_HEALTHY(run_health(one, 64));
-    // bounded: up to 3 today (5 and more collapse the set onto the corners: [step-rule] below);
-    // toroidal: up to the largest step, which the wrap keeps inside the domain
+    // bounded: larger steps in [step-rule] below; toroidal: up to the largest step
     for (auto [b, step] : {std::pair{Boundary::Bounded, 1e-6}, {Boundary::Bounded, 1.0}, {Boundary::Bounded, 3.0},
                            {Boundary::Toroidal, 1e-6}, {Boundary::Toroidal, 1.0}, {Boundary::Toroidal, 10.0},
                            {Boundary::Toroidal, kMaxStepSize}}) {
@@ -190,13 +189,13 @@ TEST_CASE("stress: dimensions 1 and 8") {
         INFO(to_string(b));
         CHECK_HEALTHY(run_health(uniform_scene(256, 1, b), 64));
     }
-    // bounded 8D leaves 2 to 5% of the points clamped on faces today: [step-rule] below
+    // bounded 8D: [step-rule] below
     CHECK_HEALTHY(run_health(uniform_scene(256, 8, Boundary::Toroidal), 16));
 }
 
 // --- Cases for the step rule that cannot collapse the set (issue 9, deliverable 1) -------------
 
-TEST_CASE("stress: large steps keep a bounded set spread", "[.][step-rule]") {
+TEST_CASE("stress: large steps keep a bounded set spread", "[step-rule]") {
     for (double step : {5.0, 10.0, kMaxStepSize}) {
         Scene s = uniform_scene(256, 2, Boundary::Bounded);
         s.optimizer.step_size = step;
@@ -208,18 +207,18 @@ TEST_CASE("stress: large steps keep a bounded set spread", "[.][step-rule]") {
     CHECK_HEALTHY(run_health(line, 64));
 }
 
-TEST_CASE("stress: a bounded 8D set keeps its points off the faces", "[.][step-rule]") {
+TEST_CASE("stress: a bounded 8D set keeps its points off the faces", "[step-rule]") {
     CHECK_HEALTHY(run_health(uniform_scene(256, 8, Boundary::Bounded), 16));
 }
 
-TEST_CASE("stress: two one-pixel dots gather their points, not a corner", "[.][step-rule]") {
+TEST_CASE("stress: two one-pixel dots gather their points, not a corner", "[step-rule]") {
     const std::string path =
         write_pgm("dots", 64, 64, [](int c, int r) { return (c == 16 && r == 16) || (c == 48 && r == 40) ? 1.0 : 0.0; });
     CHECK_HEALTHY(run_health(image_scene(path, 1024), 128));
     std::remove(path.c_str());
 }
 
-TEST_CASE("stress: gamma 200 on a smooth image keeps points off the corners", "[.][step-rule]") {
+TEST_CASE("stress: gamma 200 on a smooth image keeps points off the corners", "[step-rule]") {
     const std::string path = write_pgm("ramp", 64, 64, [](int c, int r) { return (c + r) / 126.0; });
     Scene s = image_scene(path, 1024);
     s.classes[0].target.gamma = 200;

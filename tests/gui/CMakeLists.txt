@@ -35,11 +35,12 @@ fsot_gui_test(screenshot test_screenshot.sh)
 fsot_gui_test(curve_drag_and_save test_curve_drag.sh)
 fsot_gui_test(bad_files_keep_running test_bad_files.sh)
 
-# Every widget the studio records, clicked on every preset and example scene, the app alive
-# after each click (tools/studio-sanitize runs the same walk on a sanitizer build).
+# Every widget the studio records, clicked on every scene in assets/scenes (the presets' JSON
+# copies among them) and once on a preset opened by name, the app alive after each click
+# (tools/studio-sanitize runs the same walk on a sanitizer build).
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
-  set(CLICK_SCENES "--preset blue-noise" "--preset two-class" "--preset three-class")
+  set(CLICK_SCENES "--preset three-class")
   file(GLOB FSOT_EXAMPLE_SCENES ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
   foreach(f ${FSOT_EXAMPLE_SCENES})
     list(APPEND CLICK_SCENES "--scene ${f}")
@@ -47,6 +48,9 @@ if(Python3_Interpreter_FOUND)
   foreach(s ${CLICK_SCENES})
     string(REGEX REPLACE ".*[ /]" "" name "${s}")
     string(REGEX REPLACE "\\.json$" "" name "${name}")
+    if(s MATCHES "^--preset")
+      set(name "preset-${name}")
+    endif()
     separate_arguments(args UNIX_COMMAND "${s}")
     add_test(NAME "gui: click_every_widget ${name}"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_click_test.sh
