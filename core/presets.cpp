@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/stipple_scene.h"
 #include "core/error_tile_presets.h"
+#include "core/sampling_presets.h"
 
 namespace fsot {
 namespace {
@@ -99,6 +100,15 @@ const std::vector<Entry>& registry() {
         {{"three-class", "paper Fig. 9: three colours, 7 subclasses, 2049 points"}, three_class},
         {{"stipple", "assets/images/camera.png stippled in black, 4096 points, auto levels and gamma"}, stipple},
         {{"cmyk-stipple", "paper Fig. 10: assets/images/astronaut.png in CMYK, 15 classes, 4096 points"}, cmyk_stipple},
+        {{"progressive", "paper Fig. 15 (ramp): every prefix of the point order is blue noise, 4096 points"},
+         progressive_preset},
+        {{"progressive-steps", "paper Fig. 15 (staircase): prefixes of 256, 512, ..., 4096 points"},
+         progressive_steps_preset},
+        {{"ramp-split", "paper Fig. 11: two linear ramps, split anywhere into two blue-noise sides, 2048 points"},
+         ramp_split_preset},
+        {{"placement", "paper Fig. 1 middle: 7 colours of objects and their union, 4096 points"}, placement_preset},
+        {{"placement-continuous", "paper Fig. 13: ramp-split's set, its class coordinate the objects' colour or size"},
+         placement_continuous_preset},
     };
     return entries;
 }

@@ -17,7 +17,7 @@ void add_presets_command(CLI::App& app) {
             std::fputs(scene_text(make_preset(*show)).c_str(), stdout);
             return;
         }
-        for (const auto& p : list_presets()) std::printf("%-18s %s\n", p.name.c_str(), p.description.c_str());
+        for (const auto& p : list_presets()) std::printf("%-20s %s\n", p.name.c_str(), p.description.c_str());
     });
 }
 

@@ -7,6 +7,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/progress.h"
 #include "app/cli/scene_options.h"
+#include "app/render/placement_drawing.h"
 #include "core/analysis/scene_loss.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -22,6 +23,7 @@ struct RunOptions {
     std::string init;
     std::string log;    // CSV of iteration, optimizer seconds, loss
     int log_every = 0;  // 0: 32 rows over the run
+    std::string colour_by = "class", size_by = "equal";  // drawings (placements)
     bool quiet = false;
 };
 
@@ -57,12 +59,37 @@ private:
     std::ostringstream text_;
 };
 
+template <class T>
+T parse_flag(const char* flag, const std::string& text, T (*parse)(const std::string&)) {
+    try {
+        return parse(text);
+    } catch (const Error& e) {
+        throw Error(std::string(flag) + ": " + e.what());
+    }
+}
+
+// A drawing (.svg always; .png and .pdf with cairo) of an index-coordinate scene in 2D or more.
+void check_drawing_output(const std::string& path, const Scene& scene) {
+    if (scene.points.coordinate != ClassCoordinate::Index)
+        throw Error("-o " + path + ": drawings are of index-coordinate scenes (error tiles: .h, .tile, .exr)");
+    if (scene.domain.dim < 2) throw Error("-o " + path + ": drawings need a scene of dimension 2 or more");
+    std::string ext = path.substr(path.find_last_of('.'));
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!can_render_stipples() && ext != ".svg")
+        throw Error("-o " + path + ": this build has no cairo to draw PNG or PDF with (install libcairo2-dev and "
+                    "reconfigure), or write .svg");
+}
+
 void run(const RunOptions& opt) {
     Scene scene = opt.scene.resolve();
     // Every output is checked before the work, not after it (error tiles: also that the scene is one).
     const std::optional<TileFormat> tile_format = tile_format_from_path(opt.output);
     if (tile_format) check_tile_output(opt.output, scene);
-    const PointFormat format = tile_format ? PointFormat::Bin : point_format_from_path(opt.output);
+    const bool drawing = !tile_format && is_render_path(opt.output);
+    const PlacementColour colour = parse_flag("--colour-by", opt.colour_by, placement_colour_from_string);
+    const PlacementSize size = parse_flag("--size-by", opt.size_by, placement_size_from_string);
+    if (drawing) check_drawing_output(opt.output, scene);
+    const PointFormat format = tile_format || drawing ? PointFormat::Bin : point_format_from_path(opt.output);
     check_output_path(opt.output, "-o");
     if (!opt.log.empty()) {
         check_output_path(opt.log, "--log");
@@ -94,12 +121,17 @@ void run(const RunOptions& opt) {
     bar.finish();
     // Both outputs are staged, then renamed into place: a failure leaves neither behind.
     const PointSet points = optimizer->points();
-    StagedFile points_file(opt.output, [&](std::ostream& out) {
-        if (tile_format) write_tile_to(out, *tile_format, points, scene, opt.output);
-        else write_points_to(out, format, points, scene);
-    }, tile_format ? *tile_format != TileFormat::Header : format == PointFormat::Npy || format == PointFormat::Bin);
     std::unique_ptr<StagedFile> log_file = log.stage();
-    points_file.commit();
+    if (drawing) {
+        // written atomically by the drawing code (cairo or the SVG writer), then the log
+        render_stipples(opt.output, make_placement_drawing(scene, points, colour, size), points);
+    } else {
+        StagedFile points_file(opt.output, [&](std::ostream& out) {
+            if (tile_format) write_tile_to(out, *tile_format, points, scene, opt.output);
+            else write_points_to(out, format, points, scene);
+        }, tile_format ? *tile_format != TileFormat::Header : format == PointFormat::Npy || format == PointFormat::Bin);
+        points_file.commit();
+    }
     if (log_file) log_file->commit();
     if (!opt.quiet)
         std::fprintf(stderr, "%s: %zu points, %d iterations x %d projections in %.3f s (%s) -> %s\n",
@@ -113,7 +145,11 @@ void add_run_command(CLI::App& app) {
     auto opt = std::make_shared<RunOptions>();
     auto* cmd = app.add_subcommand("run", "Optimise a point set for a scene (default: the built-in default scene)");
     opt->scene.add_to(*cmd);
-    cmd->add_option("-o,--output", opt->output, "Point file to write (.txt, .csv, .npy, .bin; error tiles also .h, .tile, .exr)");
+    cmd->add_option("-o,--output", opt->output,
+                    "Point file to write (.txt, .csv, .npy, .bin; error tiles also .h, .tile, .exr), or a drawing "
+                    "(.svg; .png, .pdf with cairo)");
+    cmd->add_option("--colour-by", opt->colour_by, "Drawings: colour objects by class (default) or coordinate (c)");
+    cmd->add_option("--size-by", opt->size_by, "Drawings: objects of equal size (default) or sized by coordinate (c)");
     cmd->add_option("--init", opt->init, "Start from this point file instead of white noise");
     cmd->add_option("--log", opt->log, "Write the loss against iterations and time to this CSV");
     cmd->add_option("--log-every", opt->log_every, "Iterations between loss rows (default: 32 rows)")->check(CLI::PositiveNumber);

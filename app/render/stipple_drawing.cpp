@@ -57,8 +57,7 @@ void write_stipple_svg(const std::string& path, const StippleDrawing& d, const P
         out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" << buf;
         out << "<rect width=\"100%\" height=\"100%\" fill=\"" << (white ? "#ffffff" : "#000000") << "\"/>\n";
         // one group per ink; groups blend as inks (multiply) or lights (screen), as the PNG and PDF
-        const char* blend = d.inks.size() == 1 ? "normal" : white ? "multiply" : "screen";
-        const double r = 0.5 * d.dot_diameter * scale;
+        const char* blend = d.inks.size() == 1 || !d.blend ? "normal" : white ? "multiply" : "screen";
         for (std::size_t ink = 0; ink < d.inks.size(); ++ink) {
             const auto& c = d.inks[ink];
             std::snprintf(buf, sizeof buf, "<g fill=\"#%02x%02x%02x\" style=\"mix-blend-mode:%s\">\n",
@@ -67,7 +66,7 @@ void write_stipple_svg(const std::string& path, const StippleDrawing& d, const P
             for (std::size_t i = 0; i < points.size(); ++i) {
                 if (d.ink_of_point[i] != int(ink)) continue;
                 std::snprintf(buf, sizeof buf, "<circle cx=\"%.3f\" cy=\"%.3f\" r=\"%.3f\"/>\n", points.at(i, 0) * scale,
-                              h - points.at(i, 1) * scale, r);
+                              h - points.at(i, 1) * scale, 0.5 * d.diameter_of(i) * scale);
                 out << buf;
             }
             out << "</g>\n";

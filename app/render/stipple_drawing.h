@@ -1,6 +1,6 @@
 #pragma once
 // What a stippling looks like on paper: one round dot per point in its ink's colour, at the
-// image's aspect ratio. Drawn by app/render/stipple_render.cpp (cairo: PNG, SVG, PDF); the
+// image's aspect ratio (placements, app/render/placement_drawing.h, draw objects the same way). Drawn by app/render/stipple_render.cpp (cairo: PNG, SVG, PDF); the
 // dot size is computed here so that every output (and the studio's paper view) agrees.
 #include <array>
 #include <string>
@@ -17,6 +17,11 @@ struct StippleDrawing {
     std::vector<std::array<double, 3>> inks;  // colour per ink
     std::vector<int> ink_of_point;            // per point: index into inks (-1: not drawn)
     double dot_diameter = 0.01;               // in domain units (the unit square's side)
+    // Per point: its diameter over dot_diameter (empty: every dot alike; placements size objects).
+    std::vector<double> dot_scale;
+    // Inks blend (multiply on white, screen on black); objects (placements) cover one another.
+    bool blend = true;
+    double diameter_of(std::size_t i) const { return dot_scale.empty() ? dot_diameter : dot_diameter * dot_scale[i]; }
 };
 
 // The adaptive dot diameter: 0.8 of the hexagonal spacing sqrt(2 / (sqrt(3) rho)) of the points

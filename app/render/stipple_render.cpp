@@ -25,7 +25,6 @@ void draw(cairo_t* cr, const StippleDrawing& d, const PointSet& points, double s
     const bool white = d.paper == Paper::White;
     cairo_set_source_rgb(cr, white ? 1 : 0, white ? 1 : 0, white ? 1 : 0);
     cairo_paint(cr);
-    const double radius = 0.5 * d.dot_diameter * scale;
     for (std::size_t ink = 0; ink < d.inks.size(); ++ink) {
         cairo_push_group(cr);
         const auto& c = d.inks[ink];
@@ -34,11 +33,11 @@ void draw(cairo_t* cr, const StippleDrawing& d, const PointSet& points, double s
             if (d.ink_of_point[i] != int(ink)) continue;
             const double x = points.at(i, 0) * scale, y = height - points.at(i, 1) * scale;
             cairo_new_sub_path(cr);
-            cairo_arc(cr, x, y, radius, 0, 2 * M_PI);
+            cairo_arc(cr, x, y, 0.5 * d.diameter_of(i) * scale, 0, 2 * M_PI);
         }
         cairo_fill(cr);
         cairo_pop_group_to_source(cr);
-        cairo_set_operator(cr, d.inks.size() == 1 ? CAIRO_OPERATOR_OVER
+        cairo_set_operator(cr, d.inks.size() == 1 || !d.blend ? CAIRO_OPERATOR_OVER
                                : white            ? CAIRO_OPERATOR_MULTIPLY
                                                   : CAIRO_OPERATOR_SCREEN);
         cairo_paint(cr);
