@@ -38,7 +38,7 @@ TEST_CASE("fsot reports bad input in one line with a non-zero exit and writes no
         std::string args, message;
     } cases[] = {
         {"run " + scene + " -o " + out, "fsot: error: " + scene + ": scene classes[0].weight: must be in [0, 1e+06]\n"},
-        {"run --preset nope -o " + out, "fsot: error: unknown preset 'nope' (known: blue-noise, two-class, three-class, stipple, cmyk-stipple, error-tile-64, error-tile-128)\n"},
+        {"run --preset nope -o " + out, "fsot: error: unknown preset 'nope' (known: blue-noise, two-class, three-class, stipple, cmyk-stipple, progressive, progressive-steps, ramp-split, placement, placement-continuous, error-tile-64, error-tile-128)\n"},
         {"run --preset two-class --iterations -3 -o " + out, "fsot: error: --iterations: -3 is out of range (0 to 1073741824)\n"},
         {"run --preset two-class --backend gpu -o " + out, "fsot: error: --backend: unknown backend 'gpu' (known: auto, cpu, cuda)\n"},
         {"run --preset two-class -o " + out + ".xyz", "fsot: error: " + out + ".xyz: unknown point file extension 'xyz' (known: .txt, .csv, .npy, .bin)\n"},
