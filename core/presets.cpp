@@ -61,24 +61,23 @@ Scene three_class() {
     return s;
 }
 
-// The project's images: $FSOT_ASSETS_DIR/images when set (an installed or copied build), else
-// the source tree's assets/images.
-std::string asset_images() {
-    if (const char* dir = std::getenv("FSOT_ASSETS_DIR"); dir && *dir) return std::string(dir) + "/images";
+// The project's assets: $FSOT_ASSETS_DIR when set (an installed or copied build), else the
+// source tree's assets/.
+std::string assets_dir() {
+    if (const char* dir = std::getenv("FSOT_ASSETS_DIR"); dir && *dir) return dir;
 #ifdef FSOT_ASSETS_DIR
-    return std::string(FSOT_ASSETS_DIR) + "/images";
+    return FSOT_ASSETS_DIR;
 #else
-    return "assets/images";
+    return "assets";
 #endif
 }
 
-// Stippling with the defaults of `fsot stipple` (core/stipple_scene.h, docs/stippling.md).
+// Stippling with the defaults of `fsot stipple` (core/stipple_scene.h, docs/stippling.md). The
+// scene lives in assets/scenes (its shipped file, assets/scenes/NAME.json, is its text) and
+// names its image from there, so that the shipped file opens as it is.
 Scene stipple_preset(const std::string& image, const std::string& colours, const std::string& name) {
-    StippleSettings settings;
-    settings.image = image;
-    settings.base_dir = asset_images();
-    settings.colours = parse_stipple_colours(colours);
-    settings.auto_gamma = settings.colours.channels.size() == 1;
+    StippleSettings settings = default_stipple_settings("../images/" + image, colours);
+    settings.base_dir = assets_dir() + "/scenes";
     Scene s = make_stipple_scene(settings).scene;
     s.name = name;
     return s;
