@@ -31,6 +31,11 @@ StippleChannel channel_named(const std::string& name) {
     return {};
 }
 
+bool same_target(const TargetSpec& a, const TargetSpec& b) {
+    return a.kind == b.kind && a.path == b.path && a.channel == b.channel && a.invert == b.invert &&
+           a.gamma == b.gamma && a.auto_gamma == b.auto_gamma && a.levels == b.levels;
+}
+
 bool is_light(ImageChannel c) { return c == ImageChannel::R || c == ImageChannel::G || c == ImageChannel::B; }
 
 std::string union_name(const std::vector<StippleChannel>& channels, unsigned mask) {
@@ -100,6 +105,14 @@ StippleColours parse_stipple_colours(const std::string& spec) {
         throw Error("at most " + std::to_string(kMaxStippleChannels) + " channels");
     out.paper = lights == int(out.channels.size()) ? Paper::Black : Paper::White;
     return out;
+}
+
+StippleSettings default_stipple_settings(const std::string& image, const std::string& colours) {
+    StippleSettings s;
+    s.image = image;
+    s.colours = parse_stipple_colours(colours);
+    s.auto_gamma = s.colours.channels.size() == 1;
+    return s;
 }
 
 std::vector<double> default_order_weights(int channels) {
@@ -210,6 +223,62 @@ StippleScene make_stipple_scene(const StippleSettings& settings, DensityImageCac
     s.optimizer = default_stipple_optimizer(n, int(s.classes.size()));
     s.validate();
     return out;
+}
+
+std::optional<StippleSettings> stipple_settings_of(const Scene& scene) {
+    const auto& classes = scene.classes;
+    int k = 0;
+    while (k < int(classes.size()) && classes[k].target.kind == TargetKind::Image) ++k;
+    if (k == 0 || k > kMaxStippleChannels || classes.size() != (std::size_t(1) << k) - 1) return std::nullopt;
+    if (scene.domain.dim != 2 || scene.points.coordinate != ClassCoordinate::Index) return std::nullopt;
+    const TargetSpec& first = classes[0].target;
+    std::string list;
+    for (int c = 0; c < k; ++c) {
+        const TargetSpec& t = classes[c].target;
+        if (t.path != first.path || !(t.levels == first.levels) || t.gamma != first.gamma ||
+            t.auto_gamma != first.auto_gamma)
+            return std::nullopt;
+        list += (c ? "," : "") + std::string(to_string(t.channel));
+    }
+    StippleSettings s;
+    try {
+        s.colours = parse_stipple_colours(k == 1 && first.channel == ImageChannel::Luminance && first.invert ? "mono" : list);
+    } catch (const Error&) {
+        return std::nullopt;
+    }
+    for (int c = 0; c < k; ++c)
+        if (classes[c].target.invert != s.colours.channels[c].invert) return std::nullopt;
+    // the unions, in make_stipple_scene's order: by order, then by mask
+    std::size_t t = std::size_t(k);
+    std::vector<double> weights = {classes[0].weight};
+    for (int order = 2; order <= k; ++order)
+        for (unsigned mask = 1; mask < (1u << k); ++mask) {
+            if (__builtin_popcount(mask) != order) continue;
+            const TargetSpec& u = classes[t].target;
+            if (u.kind != TargetKind::Mixture || int(u.components.size()) != order) return std::nullopt;
+            std::size_t j = 0;
+            for (int ch = 0; ch < k; ++ch)
+                if (mask >> ch & 1u && !same_target(u.components[j++].target, classes[ch].target)) return std::nullopt;
+            if (__builtin_popcount(mask) == order && weights.size() < std::size_t(order)) weights.push_back(classes[t].weight);
+            ++t;
+        }
+    while (weights.size() > 1 && weights.back() == weights[weights.size() - 2]) weights.pop_back();
+    s.image = first.path;
+    s.base_dir = scene.base_dir;
+    s.points = scene.points.count;
+    s.levels = first.levels;
+    s.gamma = first.gamma;
+    if (!(weights.size() == 1 && weights[0] == 1.0)) s.order_weights = weights;
+    return s;
+}
+
+std::string stipple_colours_spec(const StippleColours& colours) {
+    std::string list;
+    for (const auto& c : colours.channels) list += (list.empty() ? "" : ",") + std::string(to_string(c.channel));
+    if (list == "luminance" && colours.channels[0].invert) return "mono";
+    if (list == "c,m,y,k") return "cmyk";
+    if (list == "r,g,b") return "rgb";
+    return list;
 }
 
 PointSet initial_stipple_points(const StippleScene& st) {

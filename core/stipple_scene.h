@@ -4,6 +4,7 @@
 // channels as a class whose target is the ink-weighted mixture of its channels (15 classes for
 // CMYK). docs/stippling.md says how the defaults were chosen.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,11 @@ struct StippleSettings {
     std::vector<double> order_weights;
 };
 
+// What `fsot stipple IMAGE --colors COLOURS` stipples when no other option is given: 4096 points,
+// auto levels, auto gamma for one channel (1 for colour: one gamma per ink would shift the
+// hues), the default weights. The presets and the studio start from these too.
+StippleSettings default_stipple_settings(const std::string& image, const std::string& colours = "mono");
+
 // kappa per union order used when StippleSettings::order_weights is empty.
 std::vector<double> default_order_weights(int channels);
 // The optimizer settings stippling scenes start from (docs/stippling.md).
@@ -80,5 +86,15 @@ PointSet initial_stipple_points(const StippleScene& stipple);
 
 // Reads the image once per channel (through `cache` when given) to size the index ranges.
 StippleScene make_stipple_scene(const StippleSettings& settings, DensityImageCache* cache = nullptr);
+
+// The settings that make_stipple_scene would turn into `scene`'s classes, when it is a generated
+// stippling scene (its first classes one image target per channel, of one image, with one levels
+// and gamma; then the unions, mixtures of those targets; 2^k - 1 classes): lets the studio show
+// and change a stippling scene's channels and tone, also one read from a file. Gamma is the
+// number the scene holds (auto_gamma off). Nothing (no image is read) for any other scene.
+std::optional<StippleSettings> stipple_settings_of(const Scene& scene);
+// The channel list that parse_stipple_colours reads back to `colours` ("mono", "cmyk", "rgb",
+// else the channels' names, lower case, comma-separated).
+std::string stipple_colours_spec(const StippleColours& colours);
 
 }  // namespace fsot

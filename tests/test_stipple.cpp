@@ -123,6 +123,41 @@ TEST_CASE("eight channels make 255 classes; weights per union order") {
     std::remove(image.c_str());
 }
 
+TEST_CASE("a stippling scene gives back the settings that make it; other scenes give none") {
+    const std::string image = cyan_and_grey();
+    for (const char* colours : {"mono", "cmyk", "k,c"}) {
+        INFO(colours);
+        StippleSettings s = settings(image, colours, 1500);
+        s.levels = Levels::fixed(0.1, 0.9);
+        s.gamma = 1.5;
+        if (std::string(colours) == "k,c") s.order_weights = {3, 1};
+        const Scene scene = make_stipple_scene(s).scene;
+        const std::optional<StippleSettings> back = stipple_settings_of(scene);
+        REQUIRE(back);
+        CHECK(back->image == image);
+        CHECK(back->points == 1500);
+        CHECK(back->levels == s.levels);
+        CHECK(back->gamma == 1.5);
+        CHECK(back->order_weights == s.order_weights);
+        // the same classes again: the channels kept (cmyk: C and K), in the same order
+        const Scene again = make_stipple_scene(*back).scene;
+        REQUIRE(again.classes.size() == scene.classes.size());
+        for (std::size_t t = 0; t < scene.classes.size(); ++t) CHECK(again.classes[t].name == scene.classes[t].name);
+    }
+    CHECK(stipple_colours_spec(parse_stipple_colours("mono")) == "mono");
+    CHECK(stipple_colours_spec(parse_stipple_colours("c,m,y,k")) == "cmyk");
+    CHECK(stipple_colours_spec(parse_stipple_colours("k,c")) == "k,c");
+    Scene plain;
+    plain.classes.push_back(ClassSpec{});
+    CHECK_FALSE(stipple_settings_of(plain));
+    // an image target that is not a stippling's: one class, luminance not inverted
+    plain.classes[0].target = TargetSpec::image(image);
+    CHECK_FALSE(stipple_settings_of(plain));
+    plain.classes[0].target.invert = true;
+    CHECK(stipple_settings_of(plain));
+    std::remove(image.c_str());
+}
+
 TEST_CASE("CSV files name each point's finest class; readers skip the column") {
     const std::string image = cyan_and_grey();
     StippleScene st = make_stipple_scene(settings(image, "cmyk", 30));
