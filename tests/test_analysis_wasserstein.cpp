@@ -147,5 +147,11 @@ TEST_CASE("SW2 to an image target measures the distance to the image's density")
     CHECK(near < 1e-4);
     // Shifting by 1/2 along x moves every projection by theta_x / 2: mean theta_x^2 / 4 = 1/8.
     CHECK(far == Approx(0.125).epsilon(0.02));
+    // One reference measures both sets as the one-off distance does; a set of another size is
+    // refused rather than measured against the wrong bins.
+    const SlicedDistanceReference reference(target, left.size(), {32, false});
+    CHECK(reference.squared(left) == Approx(near).margin(1e-12));
+    CHECK(reference.squared(right) == Approx(far).epsilon(1e-12));
+    CHECK_THROWS_AS(reference.squared(test::jittered_grid(8, 5)), Error);
     std::filesystem::remove_all(dir);
 }

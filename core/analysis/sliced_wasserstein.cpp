@@ -75,31 +75,49 @@ std::vector<double> stratified_directions(int dim, int count) {
     return out;
 }
 
+SlicedDistanceReference::SlicedDistanceReference(const ProjectedTarget& target, std::size_t m,
+                                                 const SlicedWassersteinOptions& options)
+    : dim_(target.dim()), m_(m), options_(options), directions_(stratified_directions(target.dim(), options.directions)) {
+    if (m == 0) throw Error("sliced Wasserstein: no points");
+    bins_.reserve(std::size_t(options.directions));
+    for (int l = 0; l < options.directions; ++l)
+        bins_.push_back(target.project(directions_.data() + static_cast<std::size_t>(l) * dim_, m));
+}
+
+double SlicedDistanceReference::squared(const PointSet& points) const {
+    if (points.dim != dim_)
+        throw Error("sliced Wasserstein: points have " + std::to_string(points.dim) +
+                    " coordinates, the target " + std::to_string(dim_));
+    if (points.size() != m_)
+        throw Error("sliced Wasserstein: " + std::to_string(points.size()) + " points, the reference is for " +
+                    std::to_string(m_));
+    const int dim = dim_;
+    std::vector<double> projected(points.size()), shift(dim, 0.0);
+    double total = 0;
+    for (int l = 0; l < options_.directions; ++l) {
+        const double* theta = directions_.data() + static_cast<std::size_t>(l) * dim;
+        if (options_.toroidal) toroidal_shift(dim, l, shift.data());
+        for (std::size_t i = 0; i < points.size(); ++i) {
+            double p = 0;
+            for (int k = 0; k < dim; ++k) {
+                double x = points.at(i, k) - shift[k];
+                if (options_.toroidal) x -= std::floor(x);
+                p += theta[k] * x;
+            }
+            projected[i] = p;
+        }
+        total += wasserstein_squared_1d(projected, bins_[std::size_t(l)]);
+    }
+    return total / options_.directions;
+}
+
 double sliced_wasserstein_squared(const PointSet& points, const ProjectedTarget& target,
                                   const SlicedWassersteinOptions& options) {
     if (points.size() == 0) throw Error("sliced Wasserstein: no points");
     if (points.dim != target.dim())
         throw Error("sliced Wasserstein: points have " + std::to_string(points.dim) +
                     " coordinates, the target " + std::to_string(target.dim()));
-    const int dim = points.dim;
-    const std::vector<double> directions = stratified_directions(dim, options.directions);
-    std::vector<double> projected(points.size()), shift(dim, 0.0);
-    double total = 0;
-    for (int l = 0; l < options.directions; ++l) {
-        const double* theta = directions.data() + static_cast<std::size_t>(l) * dim;
-        if (options.toroidal) toroidal_shift(dim, l, shift.data());
-        for (std::size_t i = 0; i < points.size(); ++i) {
-            double p = 0;
-            for (int k = 0; k < dim; ++k) {
-                double x = points.at(i, k) - shift[k];
-                if (options.toroidal) x -= std::floor(x);
-                p += theta[k] * x;
-            }
-            projected[i] = p;
-        }
-        total += wasserstein_squared_1d(projected, target.project(theta, points.size()));
-    }
-    return total / options.directions;
+    return SlicedDistanceReference(target, points.size(), options).squared(points);
 }
 
 }  // namespace fsot

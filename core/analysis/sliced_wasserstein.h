@@ -28,4 +28,23 @@ std::vector<double> stratified_directions(int dim, int count);
 double sliced_wasserstein_squared(const PointSet& points, const ProjectedTarget& target,
                                   const SlicedWassersteinOptions& options = {});
 
+// The target's side of SW2 for sets of m points, computed once: its bins on each direction.
+// Measuring many point sets against one image target (the studio, every refresh) then costs
+// only their own projections and sorts, not the target's samples' (2^16 and more) each time.
+class SlicedDistanceReference {
+  public:
+    SlicedDistanceReference(const ProjectedTarget& target, std::size_t m,
+                            const SlicedWassersteinOptions& options = {});
+    std::size_t points() const { return m_; }
+    // SW2^2 of `points` (exactly m of them) to the target.
+    double squared(const PointSet& points) const;
+
+  private:
+    int dim_;
+    std::size_t m_;
+    SlicedWassersteinOptions options_;
+    std::vector<double> directions_;
+    std::vector<ProjectedBins> bins_;  // per direction
+};
+
 }  // namespace fsot
