@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/scene.h"
+#include "core/stipple_scene.h"
 
 namespace fsot::ui {
 
@@ -67,6 +68,13 @@ struct SetTargetImage {
     int class_index;
     std::string path;
 };  // checked by loading it
+// A stippling scene made again from new settings (core/stipple_scene.h): the generator's
+// classes and targets replace the scene's, and the points start again from the density.
+struct Restipple {
+    StippleSettings settings;
+    std::string what;     // "stippling colours"
+    std::string gesture;  // "" = its own undo entry
+};
 struct LoadPoints {
     std::string path;  // a point file (.txt, .csv, .npy, .bin): the optimizer goes on from it
 };
@@ -74,7 +82,7 @@ struct LoadPoints {
 using Command =
     std::variant<Transport, SetStepBudget, EditScene, Undo, Redo, NewScene, LoadPreset, OpenScene,
                  Quit, SaveScene, ResolveUnsaved, ClearRecent, ExportPoints, ExportSpectrum,
-                 SaveScreenshot, SetTargetImage, LoadPoints>;
+                 SaveScreenshot, SetTargetImage, Restipple, LoadPoints>;
 
 class CommandQueue {
   public:

@@ -57,7 +57,7 @@ void PointRenderer::draw(const GlViewport& viewport, const GlViewport& scissor,
                          const ViewMapping& mapping, const PointBuffer& points,
                          const PointDrawStyle& style) {
     glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
-    clear_backgrounds(viewport, scissor, mapping, style.tiled);
+    clear_backgrounds(viewport, scissor, mapping, style.tiled, style.paper);
     glEnable(GL_SCISSOR_TEST);
     glScissor(scissor.x, scissor.y, scissor.width, scissor.height);
     glEnable(GL_BLEND);
@@ -72,18 +72,23 @@ void PointRenderer::draw(const GlViewport& viewport, const GlViewport& scissor,
 }
 
 void PointRenderer::clear_backgrounds(const GlViewport& viewport, const GlViewport& scissor,
-                                      const ViewMapping& mapping, bool tiled) {
-    const Rgb canvas = theme_color(ThemeColor::Canvas), domain = theme_color(ThemeColor::Domain);
+                                      const ViewMapping& mapping, bool tiled,
+                                      const PaperStyle& paper) {
+    const Rgb canvas = theme_color(ThemeColor::Canvas);
+    const Rgb domain = !paper.on ? theme_color(ThemeColor::Domain)
+                       : paper.white ? Rgb{1.0f, 1.0f, 1.0f}
+                                     : Rgb{0.0f, 0.0f, 0.0f};
     glEnable(GL_SCISSOR_TEST);
     glScissor(scissor.x, scissor.y, scissor.width, scissor.height);
     glClearColor(canvas.r, canvas.g, canvas.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
-    // The domain square (and its tiles) as a lighter rectangle.
-    const int lo = tiled ? -1 : 0, hi = tiled ? 2 : 1;
+    // The domain square (and its tiles) as a lighter rectangle; on paper, the image's rectangle.
+    const double lo = tiled ? -1 : 0, hi_x = paper.on ? paper.extent_x : tiled ? 2 : 1,
+                 hi_y = paper.on ? paper.extent_y : tiled ? 2 : 1;
     // Mapping pixels are y-down within the viewport; GL's are y-up from its bottom.
-    double x0 = viewport.x + mapping.to_pixel_x(lo), x1 = viewport.x + mapping.to_pixel_x(hi);
+    double x0 = viewport.x + mapping.to_pixel_x(lo), x1 = viewport.x + mapping.to_pixel_x(hi_x);
     double y0 = viewport.y + viewport.height - mapping.to_pixel_y(lo);
-    double y1 = viewport.y + viewport.height - mapping.to_pixel_y(hi);
+    double y1 = viewport.y + viewport.height - mapping.to_pixel_y(hi_y);
     int left = int(std::floor(std::max(double(scissor.x), x0)));
     int right = int(std::ceil(std::min(double(scissor.x + scissor.width), x1)));
     int bottom = int(std::floor(std::max(double(scissor.y), y0)));
@@ -141,7 +146,14 @@ void PointRenderer::draw_points(const GlViewport& viewport, const ViewMapping& m
     glUniform1f(point_program_.uniform("point_size"), size);
     glUniform1f(point_program_.uniform("density_alpha"), density_alpha);
     glUniform1f(point_program_.uniform("edge_softness"), std::min(1.0f, 1.5f / (radius + 0.5f)));
-    glUniform1f(point_program_.uniform("rim_strength"), radius >= 2.5f ? 0.6f : 0.0f);
+    glUniform1f(point_program_.uniform("rim_strength"),
+                radius >= 2.5f && !style.paper.on ? 0.6f : 0.0f);
+    // Paper: inks multiply what is under them (the shader writes mix(1, ink, coverage)),
+    // lights add up; the alpha channel keeps the paper's.
+    const int blend = !style.paper.on ? 0 : style.paper.white ? 1 : 2;
+    glUniform1i(point_program_.uniform("blend_mode"), blend);
+    if (blend == 1) glBlendFuncSeparate(GL_ZERO, GL_SRC_COLOR, GL_ZERO, GL_ONE);
+    if (blend == 2) glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE, GL_ZERO, GL_ONE);
     glEnable(GL_PROGRAM_POINT_SIZE);
 
     glBindVertexArray(point_vao_.id());
@@ -159,6 +171,7 @@ void PointRenderer::draw_points(const GlViewport& viewport, const ViewMapping& m
         glDrawArrays(GL_POINTS, 0, GLsizei(points.count()));
     });
     glDisable(GL_PROGRAM_POINT_SIZE);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glViewport(viewport.x, viewport.y, viewport.width, viewport.height);
 }
 

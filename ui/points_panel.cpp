@@ -29,8 +29,19 @@ void toolbar(PointsViewState& state, const Scene& scene, const PointsViewInfo& i
     if (ImGui::Checkbox("Tile 3x3", &state.tiled)) state.camera = PointViewCamera{};
     probe_widget(probe, "points.tile");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("preview the set tiled toroidally (T)");
+    row.next(checkbox_width("Paper"));
+    ImGui::BeginDisabled(!info.has_paper);
+    ImGui::Checkbox("Paper", &state.paper);
+    ImGui::EndDisabled();
+    probe_widget(probe, "points.paper");
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip(info.has_paper
+                              ? "the stippling as printed: ink dots on white (lights on black) "
+                                "over the image's rectangle, dots of the drawing's size"
+                              : "for stippling scenes (open an image)");
+    const bool paper = info.has_paper && state.paper;
     row.next(checkbox_width("Target underlay"));
-    ImGui::BeginDisabled(!info.has_underlay);
+    ImGui::BeginDisabled(!info.has_underlay || paper);
     ImGui::Checkbox("Target underlay", &state.underlay);
     ImGui::EndDisabled();
     probe_widget(probe, "points.underlay");
@@ -121,18 +132,20 @@ void points_panel(PointsViewState& state, const Scene& scene, const PointsViewIn
         draw->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
     }
     probe_widget(probe, "points.view");
+    const bool tiled = state.tiled && !(info.has_paper && state.paper);  // paper is one sheet
     const ImGuiIO& io = ImGui::GetIO();
     const double w = state.view_width, h = state.view_height;
     if (ImGui::IsItemActive() && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0))
-        pan_by(state.camera, io.MouseDelta.x, io.MouseDelta.y, w, h, state.tiled);
+        pan_by(state.camera, io.MouseDelta.x, io.MouseDelta.y, w, h, tiled);
     if (ImGui::IsItemHovered()) {
         if (io.MouseWheel != 0)
             zoom_about(state.camera, io.MousePos.x - origin.x, io.MousePos.y - origin.y,
-                       std::pow(1.15, double(io.MouseWheel)), w, h, state.tiled);
+                       std::pow(1.15, double(io.MouseWheel)), w, h, tiled);
         if (ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) state.camera = PointViewCamera{};
     }
     draw->PushClipRect(origin, corner, true);
-    overlay(draw, origin, map_view(state.camera, w, h, state.tiled), state.tiled);
+    if (!(info.has_paper && state.paper))
+        overlay(draw, origin, map_view(state.camera, w, h, tiled), tiled);
     draw->PopClipRect();
     // The mouse hint shows while the mouse is over the view, so it never covers points in
     // screenshots.

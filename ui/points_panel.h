@@ -15,6 +15,7 @@ struct PointsViewState {
     float size_factor = 1.0f;  // multiplies the automatic sprite radius
     bool tiled = false;        // 3x3 toroidal tiling preview
     bool underlay = true;      // the target density under the points
+    bool paper = true;         // stipplings: ink dots on paper, as `fsot stipple` draws them
     PointFilter filter;
 
     // Written by the panel each frame for the app: where the view is (screen pixels).
@@ -29,6 +30,7 @@ struct PointsViewInfo {
     void* draw_data = nullptr;
     std::size_t shown = 0, total = 0;
     bool has_underlay = false;  // some class has an image target
+    bool has_paper = false;     // the scene is a stippling: the paper view can show it
 };
 
 // Sprite radius in pixels: about a third of the mean spacing of n points at this zoom, so

@@ -80,11 +80,76 @@ void spectrum_image(const SpectrumView& view, float side, const std::string& nam
         ImGui::SetTooltip("power P on a log scale (0.01 to 10); white noise, P = 1, in orange");
 }
 
+// A class that follows an image: the density stippled (dark = dense, at the image's aspect)
+// and the sliced W2 distance of its points to it over the iterations, with the goal.
+void distance_body(const SpectrumSection& section, const Scene& scene, const SpectrumView& view,
+                   const std::string& name, LayoutProbe* probe) {
+    const float avail = ImGui::GetContentRegionAvail().x;
+    const float font = ImGui::GetFontSize();
+    const float side = std::min(avail * 0.33f, font * 10.0f);
+    const float top = font * 1.3f;
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    ImGui::Dummy(ImVec2(side, top + side + font * 1.4f));
+    draw->AddText(ImVec2(origin.x, origin.y + 2), theme_u32(ThemeColor::TextDim), "density stippled");
+    if (view.density && !view.density->empty()) {
+        // the image's aspect within a side x side box, centred
+        const float aspect = float(view.density->width()) / float(view.density->height());
+        const float w = aspect >= 1 ? side : side * aspect, h = aspect >= 1 ? side / aspect : side;
+        const ImVec2 a(origin.x + (side - w) / 2, origin.y + top + (side - h) / 2);
+        const ImVec2 b(a.x + w, a.y + h);
+        draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(view.density->id())), a, b);
+        draw->AddRect(a, b, theme_u32(ThemeColor::Grid));
+        if (probe) probe->record(name + ".density", a, b);
+        if (ImGui::IsMouseHoveringRect(a, b))
+            ImGui::SetTooltip("the density this class's points follow (its target), dark = dense");
+    }
+    ImGui::SameLine();
+    std::vector<PlotSeries> series;
+    if (view.history_iteration && view.history_iteration->size() > 0) {
+        Rgb c = section.subset.kind == SubsetSpec::Kind::Subclass
+                    ? class_color(class_name(scene, section.subset.class_index),
+                                  section.subset.class_index)
+                    : theme_color(ThemeColor::Accent);
+        series.push_back({view.history_iteration, view.history_sw2,
+                          ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1)), "SW2"});
+    }
+    PlotAxes axes;
+    axes.x_label = "iteration";
+    axes.y_label = "SW2 x sqrt(m)";
+    axes.integer_x = true;
+    axes.log_y = true;
+    axes.has_reference = true;
+    axes.reference_y = float(kStippleAccuracyGoal);
+    axes.reference_label = "goal 0.08";
+    axes.reference_short = "0.08";
+    const ImVec2 plot_at = ImGui::GetCursorScreenPos();
+    line_plot("##distance", series, axes, ImVec2(-1, top + side + font * 1.4f));
+    if (probe) probe->record(name + ".plot", plot_at, ImGui::GetItemRectMax());
+    ImGui::Text("m = %zu", view.points);
+    ImGui::SameLine();
+    ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "  SW2 x sqrt(m) to the target");
+    ImGui::SameLine();
+    const bool met = view.sw2_sqrt_m <= kStippleAccuracyGoal;
+    ImGui::TextColored(theme_vec4(met ? ThemeColor::Success : ThemeColor::Warning), "%.4f",
+                       view.sw2_sqrt_m);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("sliced Wasserstein distance of these points to their class's target "
+                          "(64 directions, 2^16 or more draws of the target), times sqrt(m): the "
+                          "goal is at most 0.08; independent draws from the density give about "
+                          "0.4. Points of iteration %" PRIu64 "; computed in %.0f ms",
+                          view.iteration, view.compute_ms);
+}
+
 // `name`: the section's probe name, "spectrum.<position in the panel>" (positions, unlike
 // ids, are the same in every run).
 void section_body(const SpectrumSection& section, const Scene& scene, const SpectrumView& view,
                   const std::string& name, bool log_power, FileRequests& files,
                   LayoutProbe* probe) {
+    if (view.distance) {
+        distance_body(section, scene, view, name, probe);
+        return;
+    }
     const float avail = ImGui::GetContentRegionAvail().x;
     const float font = ImGui::GetFontSize();
     const float side = std::min(avail * 0.33f, font * 10.0f);

@@ -49,7 +49,17 @@ struct SpectrumView {
     double compute_ms = 0;
     double extent = 0;  // the image reaches |k| = extent * sqrt(m) from its centre
     std::string error;
+    // A class with a non-uniform target: the sliced W2 distance to it (times sqrt(m)) and its
+    // history over the iterations, and the density stippled, instead of a spectrum.
+    bool distance = false;
+    double sw2_sqrt_m = 0;
+    const std::vector<float>* history_iteration = nullptr;
+    const std::vector<float>* history_sw2 = nullptr;
+    const TextureImage* density = nullptr;  // dark = dense, the image's aspect
 };
+
+// The accuracy goal of stippling (issue 12, docs/stippling.md): SW2 x sqrt(m) at most this.
+inline constexpr double kStippleAccuracyGoal = 0.08;
 
 // A section's title: "All points", "red", "red, w > 0.333".
 std::string subset_title(const Scene& scene, const SubsetSpec& subset);

@@ -6,7 +6,7 @@ if(NOT TARGET fsot_egl)
   list(REMOVE_ITEM FSOT_STUDIO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/egl_offscreen_window.cpp)
 endif()
 add_library(fsot_studio STATIC ${FSOT_STUDIO_SOURCES})
-target_link_libraries(fsot_studio PUBLIC fsot_ui fsot_backend glfw CLI11::CLI11 Threads::Threads)
+target_link_libraries(fsot_studio PUBLIC fsot_ui fsot_backend fsot_render glfw CLI11::CLI11 Threads::Threads)
 # The example scenes the Presets menu lists.
 target_compile_definitions(fsot_studio PRIVATE FSOT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -4,7 +4,6 @@
 #include <cctype>
 #include <filesystem>
 
-#include "core/image.h"
 
 namespace fsot::studio {
 namespace {
@@ -28,25 +27,12 @@ bool is_image_path(const std::string& path) {
                        [&](const char* e) { return ext == e; });
 }
 
-Scene stippling_scene_for_image(const std::string& image_path) {
-    read_image(image_path);  // a bad image is reported here, before any scene refers to it
-    const fs::path path = fs::absolute(image_path);
-    Scene scene;
-    scene.name = path.stem().string();
-    scene.domain.dim = 2;
-    scene.domain.boundary = Boundary::Bounded;
-    scene.points.count = 8192;  // as the stipple-camera example: a few seconds on two cores
-    scene.base_dir = path.parent_path().string();
-    ClassSpec ink;
-    ink.name = "ink";
-    ink.function = ClassFunction::box(0, 1);
-    ink.target = TargetSpec::image(path.filename().string());
-    ink.target.channel = ImageChannel::Luminance;
-    ink.target.invert = true;
-    scene.classes.push_back(ink);
-    scene.optimizer.iterations = 1024;
-    scene.validate();
-    return scene;
+StippleScene stipple_scene_for_image(const std::string& image_path, std::size_t points) {
+    const fs::path path = fs::absolute(image_path).lexically_normal();
+    StippleSettings settings = default_stipple_settings(path.filename().string());
+    settings.base_dir = path.parent_path().string();
+    if (points > 0) settings.points = points;
+    return make_stipple_scene(settings);
 }
 
 }  // namespace fsot::studio

@@ -50,7 +50,8 @@ bool PointsView::write_device_positions(const DevicePositions&) { return false; 
 #endif
 
 void PointsView::sync(const PointSnapshot* snapshot, const Scene& scene, std::uint64_t revision,
-                      const ui::PointFilter& filter) {
+                      const ui::PointFilter& filter, const StippleDrawing* paper,
+                      std::uint64_t paper_version) {
     if (snapshot && snapshot->sequence != drawn_sequence_) {
         drawn_from_device_ =
             snapshot->device_positions && write_device_positions(*snapshot->device_positions);
@@ -61,12 +62,28 @@ void PointsView::sync(const PointSnapshot* snapshot, const Scene& scene, std::ui
         drawn_sequence_ = snapshot->sequence;
     }
     const std::size_t n = buffer_.count();
-    if (revision == colored_revision_ && n == colored_count_ && filter == colored_filter_) return;
+    if (paper && paper->ink_of_point.size() != n) paper = nullptr;  // not caught up yet
+    const std::uint64_t paper_key = paper ? paper_version : 0;
+    if (revision == colored_revision_ && n == colored_count_ && filter == colored_filter_ &&
+        (paper != nullptr) == (paper_ != nullptr) && paper_key == colored_paper_version_)
+        return;
+    paper_ = paper;
+    colored_paper_version_ = paper_key;
     std::vector<std::uint32_t> colors;
     if (n == scene.points.count) {
         if (revision != colored_revision_ || strongest_.size() != n)
             strongest_ = ui::strongest_classes(scene);
         colors = ui::point_colors(scene, strongest_, filter);
+        if (paper)  // each dot in its ink, as the drawing has it; hidden ones stay hidden
+            for (std::size_t i = 0; i < n; ++i) {
+                const int ink = paper->ink_of_point[i];
+                if (ink < 0 || (colors[i] >> 24) == 0) {
+                    colors[i] = 0;
+                    continue;
+                }
+                const auto& c = paper->inks[std::size_t(ink)];
+                colors[i] = ui::pack_rgba8({float(c[0]), float(c[1]), float(c[2])});
+            }
     } else {
         // The optimizer has not caught up with a new point count yet: neutral until it has.
         colors.assign(n, ui::pack_rgba8({0.55f, 0.56f, 0.60f}));
@@ -112,15 +129,25 @@ void PointsView::draw(const ImDrawCmd& command) {
               ImVec2(std::min(clip.z, state_->view_max.x), std::min(clip.w, state_->view_max.y)));
     // The mapping works in screen units of the view; the renderer scales to its viewport.
     ui::ViewMapping mapping =
-        ui::map_view(state_->camera, viewport.width, viewport.height, state_->tiled);
+        ui::map_view(state_->camera, viewport.width, viewport.height, state_->tiled && !paper_);
     ui::PointDrawStyle style;
     style.radius_px = ui::point_radius_px(*state_, mapping, buffer_.count());
     style.tiled = state_->tiled;
     style.underlay = state_->underlay ? underlay_ : nullptr;
+    if (paper_) {
+        // The drawing's dot (its diameter is in domain units), times the size slider.
+        style.paper = {true, paper_->paper == Paper::White, float(paper_->extent_x),
+                       float(paper_->extent_y)};
+        style.radius_px = std::clamp(
+            float(0.5 * paper_->dot_diameter * mapping.scale) * state_->size_factor, 0.2f, 60.0f);
+        style.tiled = false;
+        style.underlay = nullptr;
+    }
     // Drawn again only when what the view shows changed; else the last drawing is copied.
     const CacheKey key{drawn_sequence_, colors_version_,  viewport.width, viewport.height,
                        state_->camera.zoom, state_->camera.center_x, state_->camera.center_y,
-                       style.tiled,    style.radius_px, style.underlay,  underlay_version_};
+                       style.tiled,    style.paper.on,  style.radius_px, style.underlay,
+                       underlay_version_};
     GLint screen = cache_.current_framebuffer();
     if (!(key == cached_)) {
         screen = cache_.begin_drawing(viewport.width, viewport.height);

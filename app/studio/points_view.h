@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/render/stipple_drawing.h"
 #include "app/studio/point_snapshot.h"
 #include "core/scene.h"
 #include "ui/point_buffer.h"
@@ -32,8 +33,11 @@ class PointsView {
     PointsView();
     ~PointsView();
     // Uploads what changed since the last call; cheap when nothing did.
+    // `paper` (a stippling's drawing, `paper_version` changing with it) when the paper view
+    // is on: the points in their inks, the dot size of the drawing.
     void sync(const PointSnapshot* snapshot, const Scene& scene, std::uint64_t scene_revision,
-              const ui::PointFilter& filter);
+              const ui::PointFilter& filter, const StippleDrawing* paper = nullptr,
+              std::uint64_t paper_version = 0);
     // What the next draw callback draws: the panel's view state (read at draw time) and
     // the underlay. `state` must outlive the frame's rendering.
     // `underlay_version` changes whenever the underlay's content does.
@@ -61,14 +65,15 @@ class PointsView {
         std::uint64_t sequence = 0, colors = 0;
         int width = 0, height = 0;
         double zoom = 0, center_x = 0, center_y = 0;
-        bool tiled = false;
+        bool tiled = false, paper = false;
         float radius = 0;
         const ui::TextureImage* underlay = nullptr;
         std::uint64_t underlay_version = 0;
         bool operator==(const CacheKey& o) const {
             return sequence == o.sequence && colors == o.colors && width == o.width &&
                    height == o.height && zoom == o.zoom && center_x == o.center_x &&
-                   center_y == o.center_y && tiled == o.tiled && radius == o.radius &&
+                   center_y == o.center_y && tiled == o.tiled && paper == o.paper &&
+                   radius == o.radius &&
                    underlay == o.underlay && underlay_version == o.underlay_version;
         }
     };
@@ -83,6 +88,8 @@ class PointsView {
     std::uint64_t drawn_sequence_ = 0, colored_revision_ = 0;
     std::size_t colored_count_ = 0;
     ui::PointFilter colored_filter_;
+    const StippleDrawing* paper_ = nullptr;  // what the colours and the dot size follow
+    std::uint64_t colored_paper_version_ = 0;
     std::vector<int> strongest_;
     std::size_t shown_ = 0;
 

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "app/studio/image_scene.h"
+#include "core/stipple_scene.h"
 #include "app/studio/png_file.h"
 #include "app/studio/spectrum_image.h"
 #include "core/error.h"
@@ -52,6 +53,28 @@ void adopt(StudioContext& c, const Scene& scene, const std::string& what, const 
     c.ui.points.filter = ui::PointFilter{};
     c.ui.points.camera = ui::PointViewCamera{};
     send_scene(c);
+    start_points(c);
+}
+
+// The stippling panel's change: the generator makes the classes again from the new settings
+// (the scene keeps its name, seed, backend and threads), and the points start again from
+// the new density.
+void restipple(StudioContext& c, const ui::Restipple& cmd) {
+    StippleScene made = make_stipple_scene(cmd.settings);
+    const Scene& now = c.document.scene();
+    Scene edited = made.scene;
+    edited.name = now.name;
+    edited.optimizer.seed = now.optimizer.seed;
+    edited.optimizer.backend = now.optimizer.backend;
+    edited.optimizer.threads = now.optimizer.threads;
+    const std::size_t classes_before = now.classes.size();
+    c.document.apply(edited, cmd.what, cmd.gesture);
+    made.scene = c.document.scene();
+    c.stipple.adopt(std::move(made), cmd.settings, c.document.revision());
+    if (c.document.scene().classes.size() != classes_before)
+        ui::reset_sections(c.ui.spectra, c.document.scene());
+    send_scene(c);
+    start_points(c);
 }
 
 void transport(StudioContext& c, ui::TransportAction action) {
@@ -76,6 +99,7 @@ void transport(StudioContext& c, ui::TransportAction action) {
             c.optimizer.reset(c.document.scene().optimizer.seed);
             c.convergence.clear();
             c.has_loss = false;
+            start_points(c);
             break;
         case ui::TransportAction::Reseed: {
             Scene edited = c.document.scene();
@@ -86,6 +110,7 @@ void transport(StudioContext& c, ui::TransportAction action) {
             c.optimizer.reset(edited.optimizer.seed);
             c.convergence.clear();
             c.has_loss = false;
+            start_points(c);
             c.note(ui::Notice::Level::Info, "new seed " + std::to_string(edited.optimizer.seed));
             break;
         }
@@ -133,9 +158,13 @@ void open(StudioContext& c, const std::string& path, bool as_copy) {
         return;
     }
     if (is_image_path(path)) {
-        adopt(c, stippling_scene_for_image(path), "open " + path, "");
-        c.note(ui::Notice::Level::Info, "a stippling scene of " + path +
-                                            " (one class, dark = dense); save it to keep it");
+        StippleScene made = stipple_scene_for_image(path);
+        for (const std::string& n : made.notices) c.note(ui::Notice::Level::Info, n);
+        adopt(c, made.scene, "open " + path, "");
+        c.note(ui::Notice::Level::Info,
+               "a stippling of " + path +
+                   " as `fsot stipple` makes it (Classes > Stippling changes its colours, levels "
+                   "and gamma); save it to keep it");
     } else {
         adopt(c, load_scene(path), "open " + path, path);
     }
@@ -316,6 +345,8 @@ void run(StudioContext& c, const ui::Command& command, bool confirmed) {
                 screenshot(c, cmd.path);
             else if constexpr (std::is_same_v<T, ui::SetTargetImage>)
                 set_target_image(c, cmd.class_index, cmd.path);
+            else if constexpr (std::is_same_v<T, ui::Restipple>)
+                restipple(c, cmd);
             else if constexpr (std::is_same_v<T, ui::LoadPoints>)
                 load_points(c, cmd.path);
         },
@@ -336,6 +367,17 @@ void answer_file_request(StudioContext& c) {
 }
 
 }  // namespace
+
+// A stippling starts from draws of its density, as `fsot stipple` does (the optimizer then
+// only spreads them into blue noise); other scenes from the optimizer's white noise.
+void start_points(StudioContext& c) {
+    c.stipple.follow(c.document.scene(), c.document.revision());
+    if (!c.stipple.active()) return;
+    c.optimizer.reset(c.document.scene().optimizer.seed);  // iteration 0, then the density's points
+    c.optimizer.set_points(c.stipple.start_points());
+    c.convergence.clear();
+    c.has_loss = false;
+}
 
 Scene new_scene() {
     Scene s = make_preset("blue-noise");
@@ -367,7 +409,7 @@ void handle_dropped_file(StudioContext& c, const std::string& path) {
     if (ext == ".json")
         c.commands.push(ui::OpenScene{path});
     else if (is_image_path(path))
-        c.commands.push(ui::SetTargetImage{ui::shown_class(c.ui.classes, c.document.scene()), path});
+        c.commands.push(ui::OpenScene{path});  // a stippling of it (the target editor sets a class's image)
     else if (ext == ".txt" || ext == ".csv" || ext == ".npy" || ext == ".bin")
         c.commands.push(ui::LoadPoints{path});
     else

@@ -9,10 +9,14 @@ namespace fsot::studio {
 // fails (bad file, refused edit) reports an error notice and the rest still run.
 void run_commands(StudioContext& context);
 
-// What to do with a file dropped on the window: scenes open (asking first when the scene has
-// unsaved edits), images become the selected class's target, point files (.txt, .csv, .npy,
+// What to do with a file dropped on the window: scenes open and images open as a stippling
+// of them (asking first when the scene has unsaved edits), point files (.txt, .csv, .npy,
 // .bin) replace the optimizer's points.
 void handle_dropped_file(StudioContext& context, const std::string& path);
+
+// A stippling scene's points start from its density (after a new scene, Reset, a new point
+// count); other scenes keep the optimizer's white noise.
+void start_points(StudioContext& context);
 
 // Hands the document's scene to the optimizer worker when it changed.
 void send_scene(StudioContext& context);

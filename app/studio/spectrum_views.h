@@ -23,6 +23,11 @@ class SpectrumViews {
     struct Entry {
         std::shared_ptr<const SpectrumResult> result;
         std::unique_ptr<ui::TextureImage> texture;
+        // Distance sections: the density's picture (for the reference it was made from) and
+        // the distance at each result since the last start (iterations only grow in one run).
+        std::unique_ptr<ui::TextureImage> density;
+        std::shared_ptr<const TargetReference> density_of;
+        std::vector<float> history_iteration, history_sw2;
     };
     std::map<int, Entry> entries_;
 };

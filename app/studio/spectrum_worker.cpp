@@ -6,13 +6,49 @@
 
 #include "app/backend.h"
 #include "app/studio/spectrum_image.h"
+#include "core/analysis/scene_loss.h"
 #include "core/error.h"
 
 namespace fsot::studio {
 namespace {
 
+// The density of class t as ink on paper (dark = dense), cut to the image's rectangle.
+void density_picture(const Scene& scene, int t, TargetReference& out) {
+    const UnderlayImage u = make_underlay(scene, t);
+    if (!u.error.empty()) throw Error(u.error);
+    const int w = u.content_width, h = u.content_height, top = u.height - h;
+    out.width = w;
+    out.height = h;
+    out.rgba.resize(std::size_t(w) * h * 4);
+    for (int row = 0; row < h; ++row)
+        for (int col = 0; col < w; ++col) {
+            const std::uint8_t v = 255 - u.values[std::size_t(top + row) * u.width + col];
+            std::uint8_t* px = &out.rgba[(std::size_t(row) * w + col) * 4];
+            px[0] = px[1] = px[2] = v;
+            px[3] = 255;
+        }
+}
+
+std::shared_ptr<const TargetReference> target_reference(
+    const Scene& scene, int t, std::size_t m, std::uint64_t revision,
+    const std::shared_ptr<const TargetReference>& previous) {
+    if (previous && previous->scene_revision == revision && previous->class_index == t &&
+        previous->points == m)
+        return previous;
+    auto ref = std::make_shared<TargetReference>();
+    ref->scene_revision = revision;
+    ref->class_index = t;
+    ref->points = m;
+    const ProjectedTarget target = class_target(scene, t, std::max<std::size_t>(1 << 16, 16 * m));
+    ref->distance = std::make_shared<SlicedDistanceReference>(
+        target, m, SlicedWassersteinOptions{kStudioDistanceDirections, false});
+    density_picture(scene, t, *ref);
+    return ref;
+}
+
 std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnapshot& snapshot,
-                                        const Scene& scene) {
+                                        const Scene& scene, std::uint64_t revision,
+                                        const std::shared_ptr<const TargetReference>& previous) {
     auto r = std::make_shared<SpectrumResult>();
     r->id = job.id;
     r->snapshot_sequence = snapshot.sequence;
@@ -23,6 +59,14 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
         PointSet subset = gather(snapshot.points, select_subset(scene, job.subset));
         r->points = subset.size();
         if (subset.size() < 2) throw Error("this subset has fewer than 2 points");
+        r->target_class = distance_class(scene, job.subset);
+        if (r->target_class >= 0) {
+            r->distance = true;
+            r->reference = target_reference(scene, r->target_class, subset.size(), revision, previous);
+            r->sw2_sqrt_m = std::sqrt(r->reference->distance->squared(subset) * double(subset.size()));
+            r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            return r;
+        }
         SpectrumOptions options;
         options.radius =
             std::max(8, int(std::lround(job.resolution * std::sqrt(double(subset.size())))));
@@ -41,6 +85,25 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
 }
 
 }  // namespace
+
+int distance_class(const Scene& scene, const SubsetSpec& subset) {
+    const int n = int(scene.classes.size());
+    if (scene.points.coordinate != ClassCoordinate::Index) return -1;
+    if (subset.kind == SubsetSpec::Kind::Subclass)
+        return subset.class_index >= 0 && subset.class_index < n &&
+                       !scene.classes[subset.class_index].target.is_uniform()
+                   ? subset.class_index
+                   : -1;
+    if (subset.kind != SubsetSpec::Kind::All) return -1;
+    // All points follow a class's target when that class holds every point (a stippling's
+    // union of all its inks, its last class).
+    for (int t = n - 1; t >= 0; --t) {
+        if (scene.classes[t].target.is_uniform()) continue;
+        if (select_subset(scene, SubsetSpec::subclass(scene, t, 0.0)).size() == scene.points.count)
+            return t;
+    }
+    return -1;
+}
 
 SpectrumWorker::SpectrumWorker() : thread_(*this, 0.25) {}
 
@@ -84,8 +147,10 @@ ThrottledThread::Task SpectrumWorker::prepare(int id) {
     SpectrumJob job;
     for (const SpectrumJob& j : jobs_)
         if (j.id == id) job = j;
-    return [this, job, points = points_, scene = scene_, revision = scene_revision_] {
-        std::shared_ptr<SpectrumResult> result = compute(job, *points, *scene);
+    std::shared_ptr<const TargetReference> previous;
+    if (auto it = results_.find(id); it != results_.end()) previous = it->second->reference;
+    return [this, job, points = points_, scene = scene_, revision = scene_revision_, previous] {
+        std::shared_ptr<SpectrumResult> result = compute(job, *points, *scene, revision, previous);
         result->scene_revision = revision;
         return [this, job, result] {
             results_[job.id] = result;

@@ -7,8 +7,10 @@
 #include <vector>
 
 #include "app/studio/point_snapshot.h"
+#include "app/studio/target_underlay.h"
 #include "app/studio/throttled_thread.h"
 #include "core/analysis/power_spectrum.h"
+#include "core/analysis/sliced_wasserstein.h"
 #include "core/analysis/subset.h"
 #include "core/scene.h"
 
@@ -21,6 +23,24 @@ struct SpectrumJob {
     double resolution = 1.5;  // |k| up to resolution * sqrt(m)
 };
 
+// What a section of a class with a non-uniform target is measured against: the class's
+// target for its m points (made once per scene revision: the target's 2^16 and more samples
+// projected on each direction) and the density as a picture (dark = dense, the image's
+// rectangle only).
+struct TargetReference {
+    std::uint64_t scene_revision = 0;
+    int class_index = -1;
+    std::size_t points = 0;
+    std::shared_ptr<const SlicedDistanceReference> distance;
+    int width = 0, height = 0;
+    std::vector<std::uint8_t> rgba;
+};
+
+// SW2 in the studio: `fsot stipple --report`'s target (max(2^16, 16 m) stratified draws), on
+// 64 directions (a quarter of the report's, so that 15 CMYK classes are measured again within
+// seconds after an edit on two cores).
+inline constexpr int kStudioDistanceDirections = 64;
+
 struct SpectrumResult {
     int id = 0;
     std::uint64_t snapshot_sequence = 0, iteration = 0, scene_revision = 0;
@@ -31,7 +51,18 @@ struct SpectrumResult {
     double low_frequency_power = 0;
     double seconds = 0;  // time to compute
     std::string error;   // set instead of the above when it failed
+    // A class with a non-uniform target (an image): a spectrum means nothing there, so the
+    // section measures the sliced W2 distance to the target instead (times sqrt(m), the
+    // figure docs/stippling.md's goals use) and shows the density.
+    bool distance = false;
+    int target_class = -1;
+    double sw2_sqrt_m = 0;
+    std::shared_ptr<const TargetReference> reference;
 };
+
+// The class whose target a section's points should follow when that target is not uniform
+// (its own class; for all points, a class that holds every point), else -1.
+int distance_class(const Scene& scene, const SubsetSpec& subset);
 
 // Computes spectra off the UI thread on a throttled schedule (ThrottledThread): each job is
 // recomputed when the points or the scene changed and at least `interval` has passed since it

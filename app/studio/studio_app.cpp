@@ -96,7 +96,7 @@ Scene initial_scene(const StudioOptions& o, std::string* path, std::string* erro
             scene = load_scene(o.scene_path);
             *path = o.scene_path;
         } else if (!o.image_path.empty()) {
-            scene = stippling_scene_for_image(o.image_path);
+            scene = stipple_scene_for_image(o.image_path, o.points > 0 ? std::size_t(o.points) : 0).scene;
         } else {
             scene = make_preset(o.preset.empty() ? default_preset_name() : o.preset);
         }
@@ -147,6 +147,8 @@ StudioApp::StudioApp(const StudioOptions& options)
     c.loss.on_publish([window] { window->wake(); });
     c.optimizer.on_publish([window] { window->wake(); });
     send_scene(c);
+    start_points(c);
+    if (std::string e = c.stipple.take_error(); !e.empty()) c.error(e);
     if (!options_.paused) c.optimizer.play();
 }
 
@@ -211,14 +213,19 @@ void StudioApp::frame() {
             (scene.points.count != c.seen_count || scene.domain.dim != c.seen_dim)) {
             c.convergence.clear();
             c.has_loss = false;
+            start_points(c);  // a stippling starts again from its density
         }
+        c.stipple.follow(scene, c.document.revision());
+        if (std::string e = c.stipple.take_error(); !e.empty()) c.error(e);
         c.seen_revision = c.document.revision();
         c.seen_count = scene.points.count;
         c.seen_dim = scene.domain.dim;
     }
     c.underlay.update(scene, ui::shown_class(c.ui.classes, scene));
     if (std::string e = c.underlay.take_error(); !e.empty()) c.error("target underlay: " + e);
-    c.points_view.sync(c.snapshot.get(), scene, c.document.revision(), c.ui.points.filter);
+    const bool paper = c.ui.points.paper && c.stipple.active();
+    c.points_view.sync(c.snapshot.get(), scene, c.document.revision(), c.ui.points.filter,
+                       paper ? c.stipple.drawing() : nullptr, c.stipple.version());
     if (std::string n = c.points_view.take_notice(); !n.empty()) c.note(ui::Notice::Level::Info, n);
     if (std::string e = c.points_view.take_error(); !e.empty()) {
         c.note(ui::Notice::Level::Warning, e);

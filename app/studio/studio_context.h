@@ -12,6 +12,7 @@
 #include "app/studio/scene_document.h"
 #include "app/studio/spectrum_views.h"
 #include "app/studio/spectrum_worker.h"
+#include "app/studio/stipple_state.h"
 #include "app/studio/studio_options.h"
 #include "app/studio/studio_settings.h"
 #include "app/studio/target_underlay.h"
@@ -27,6 +28,7 @@
 #include "ui/run_panel.h"
 #include "ui/spectra_panel.h"
 #include "ui/status_bar.h"
+#include "ui/stipple_panel.h"
 #include "ui/unsaved_prompt.h"
 
 namespace fsot::studio {
@@ -35,6 +37,7 @@ namespace fsot::studio {
 struct UiState {
     ui::RunPanelState run;
     ui::ClassPanelState classes;
+    ui::StipplePanelState stipple;
     ui::PointsViewState points;
     ui::SpectraPanelState spectra;
     ui::ConvergencePanelState convergence;
@@ -71,6 +74,7 @@ struct StudioContext {
     PointsView points_view;
     SpectrumViews spectrum_views;
     TargetUnderlay underlay;
+    StippleState stipple;  // the stippling the scene is, when it is one
     FileDialogs file_dialogs;
     std::vector<ui::ExampleScene> examples;  // assets/scenes, for the Presets menu
 

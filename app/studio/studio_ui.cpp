@@ -115,6 +115,8 @@ void draw_ui(StudioContext& c) {
     ImGui::End();
     if (ui::begin_panel("Classes", layout.classes)) {
         record_panel(probe, "classes");
+        if (c.stipple.is_stippling())
+            ui::stipple_panel(u.stipple, c.stipple.panel_info(), c.commands, probe);
         ui::class_panel(u.classes, scene, c.commands, u.files, probe);
     }
     ImGui::End();
@@ -129,6 +131,7 @@ void draw_ui(StudioContext& c) {
         info.shown = c.points_view.shown();
         info.total = c.points_view.total();
         info.has_underlay = c.underlay.available();
+        info.has_paper = c.stipple.active();
         ui::points_panel(u.points, scene, info, probe);
     }
     ImGui::End();

@@ -23,6 +23,8 @@ UnderlayImage density_of(const TargetDistribution& target) {
         }
     if (!first) return out;
     out.width = out.height = std::max(first->width, first->height);
+    out.content_width = first->width;
+    out.content_height = first->height;
     std::vector<double> density(std::size_t(out.width) * out.height, 0.0);
     for (const auto& c : target.components()) {
         if (!c.image) {

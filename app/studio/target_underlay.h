@@ -12,6 +12,9 @@ namespace fsot::studio {
 // A target density as an 8-bit image (row 0 at the top), normalised to its maximum.
 struct UnderlayImage {
     int width = 0, height = 0;
+    // The image's own size (its rectangle is the bottom left content_width x content_height
+    // pixels: the density is 0 outside it).
+    int content_width = 0, content_height = 0;
     std::vector<std::uint8_t> values;
     std::string error;  // why there is none
 };

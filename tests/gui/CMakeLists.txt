@@ -15,6 +15,9 @@ if(TARGET fsot_egl)
   # Tests of the app's commands run on a StudioContext in an offscreen EGL context.
   target_compile_definitions(fsot_studio_tests PRIVATE FSOT_HAVE_EGL=1)
 endif()
+# The studio's stippling scenes are compared with what `fsot stipple` writes.
+target_compile_definitions(fsot_studio_tests PRIVATE FSOT_CLI="$<TARGET_FILE:fsot>")
+add_dependencies(fsot_studio_tests fsot)
 catch_discover_tests(fsot_studio_tests TEST_PREFIX "studio: ")
 
 # Reads screenshots and layout files for the GUI tests (stb_image comes with ImGui's libstb).
@@ -39,10 +42,22 @@ fsot_gui_test(bad_files_keep_running test_bad_files.sh)
 # after each click (tools/studio-sanitize runs the same walk on a sanitizer build).
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
-  set(CLICK_SCENES "--preset blue-noise" "--preset two-class" "--preset three-class")
+  # Every built-in preset (read from core/presets.cpp's table) and every example scene that is
+  # not a preset's own file (assets/scenes/NAME.json is the preset's text: tests/test_presets.cpp).
+  file(STRINGS ${PROJECT_SOURCE_DIR}/core/presets.cpp preset_lines REGEX "^ *{{\"[a-z0-9-]+\",")
+  set(CLICK_SCENES "")
+  set(CLICK_PRESETS "")
+  foreach(line ${preset_lines})
+    string(REGEX MATCH "{{\"([a-z0-9-]+)\"" _ "${line}")
+    list(APPEND CLICK_SCENES "--preset ${CMAKE_MATCH_1}")
+    list(APPEND CLICK_PRESETS "${CMAKE_MATCH_1}")
+  endforeach()
   file(GLOB FSOT_EXAMPLE_SCENES ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
   foreach(f ${FSOT_EXAMPLE_SCENES})
-    list(APPEND CLICK_SCENES "--scene ${f}")
+    get_filename_component(stem "${f}" NAME_WE)
+    if(NOT stem IN_LIST CLICK_PRESETS)
+      list(APPEND CLICK_SCENES "--scene ${f}")
+    endif()
   endforeach()
   foreach(s ${CLICK_SCENES})
     string(REGEX REPLACE ".*[ /]" "" name "${s}")

@@ -2,6 +2,7 @@
 // the native dialogs' command lines, the settings file, the scene made for an image.
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -163,7 +164,7 @@ TEST_CASE("settings survive a round trip; a broken file gives the defaults and s
     CHECK(problem.empty());
 }
 
-TEST_CASE("an image opens as a stippling scene: one class, the image's darkness as density") {
+TEST_CASE("an image opens as the stippling `fsot stipple` makes of it") {
     TempFolder t("image");
     const std::string image = t / "camera.pgm";
     {
@@ -174,14 +175,26 @@ TEST_CASE("an image opens as a stippling scene: one class, the image's darkness 
     CHECK(studio::is_image_path(image));
     CHECK(studio::is_image_path("a/B.JPEG"));
     CHECK_FALSE(studio::is_image_path("scene.json"));
-    Scene s = studio::stippling_scene_for_image(image);
+    const StippleScene st = studio::stipple_scene_for_image(image);
+    const Scene& s = st.scene;
     REQUIRE(s.classes.size() == 1);
-    CHECK(s.name == "camera");
+    CHECK(s.name == "stipple-camera");
+    CHECK(s.points.count == 4096);
     CHECK(s.classes[0].target.kind == TargetKind::Image);
     CHECK(s.classes[0].target.invert);
     CHECK(s.classes[0].target.channel == ImageChannel::Luminance);
+    CHECK(s.classes[0].target.levels == Levels::automatic());
     // The loader reads it back as it is (relative image path, the image's folder as base).
     Scene back = scene_from_json(scene_to_json(s), s.base_dir);
     CHECK(scene_to_json(back) == scene_to_json(s));
-    CHECK_THROWS_AS(studio::stippling_scene_for_image("no-such-image.png"), Error);
+    // The very scene the command writes with its defaults (--scene-out beside the image).
+    const std::string written = t / "stipple.json";
+    const std::string command = std::string(FSOT_CLI) + " stipple " + image + " --iterations 0 --quiet -o " +
+                                (t / "points.txt") + " --scene-out " + written;
+    REQUIRE(std::system(command.c_str()) == 0);
+    Scene cli = load_scene(written);
+    CHECK(cli.optimizer.iterations == 0);  // the override (the test runs none), else the same
+    cli.optimizer.iterations = s.optimizer.iterations;
+    CHECK(scene_to_json(cli) == scene_to_json(s));
+    CHECK_THROWS_AS(studio::stipple_scene_for_image("no-such-image.png"), Error);
 }

@@ -5,12 +5,15 @@
 #include <filesystem>
 
 #include "app/studio/egl_offscreen_window.h"
+#include "app/studio/image_scene.h"
 #include "app/studio/run_commands.h"
 #include "app/studio/studio_context.h"
 #include "core/error.h"
+#include "core/image.h"
 #include "core/point_io.h"
 #include "core/presets.h"
 #include "core/scene_json.h"
+#include "core/stipple_scene.h"
 #include "tests/catch.h"
 
 using namespace fsot;
@@ -141,5 +144,57 @@ TEST_CASE("a dropped point file becomes the optimizer's points and the scene's c
     fs::remove(path);
     handle_dropped_file(c, "notes.md");
     CHECK(c.notices.latest()->level == ui::Notice::Level::Error);
+}
+TEST_CASE("a dropped image opens as a stippling; the stippling panel remakes it with the generator") {
+    EglOffscreenWindow window(640, 480);
+    StudioContext c(headless_options(), make_preset("two-class"), "");
+    send_scene(c);
+    const fs::path folder = fs::absolute("stipple_drop_test");
+    fs::create_directories(folder);
+    const std::string image = (folder / "waves.ppm").string();
+    std::vector<unsigned char> px;  // 60 x 30 (2:1): a colour gradient, every ink present
+    for (int y = 0; y < 30; ++y)
+        for (int x = 0; x < 60; ++x)
+            for (int k : {x * 4, 128 + y * 2, 250 - x * 2}) px.push_back(static_cast<unsigned char>(k));
+    write_image_8bit(image, 60, 30, 3, px);
+    handle_dropped_file(c, image);
+    run_commands(c);
+    REQUIRE(c.stipple.active());
+    // the scene `fsot stipple` makes with its defaults
+    CHECK(scene_to_json(c.document.scene()) == scene_to_json(stipple_scene_for_image(image).scene));
+    // its points start from draws of the density: all on the image (y <= 1/2), where white
+    // noise would put half of them above it
+    c.optimizer.wait_idle();
+    auto latest = c.optimizer.latest();
+    REQUIRE(latest);
+    REQUIRE(latest->points.size() == 4096);
+    std::size_t above = 0;
+    for (std::size_t i = 0; i < latest->points.size(); ++i) above += latest->points.at(i, 1) > 0.5 + 1e-9;
+    CHECK(above == 0);
+
+    // CMYK from the panel: the generator's classes, the inks in the paper view
+    StippleSettings cmyk = c.stipple.panel_info().settings;
+    cmyk.colours = parse_stipple_colours("cmyk");
+    cmyk.auto_gamma = false;
+    run(c, ui::Restipple{cmyk, "stippling colours", ""});
+    REQUIRE(c.stipple.active());
+    const std::size_t inks = c.stipple.drawing()->inks.size();
+    CHECK(inks >= 3);
+    CHECK(c.document.scene().classes.size() == (std::size_t(1) << inks) - 1);
+    CHECK(scene_to_json(c.document.scene())["classes"] == scene_to_json(make_stipple_scene(cmyk).scene)["classes"]);
+    // levels from the panel, then undo: the state follows the document back to mono
+    StippleSettings fixed = cmyk;
+    fixed.levels = Levels::fixed(0.2, 0.8);
+    run(c, ui::Restipple{fixed, "stippling levels", ""});
+    CHECK(c.stipple.panel_info().settings.levels == Levels::fixed(0.2, 0.8));
+    run(c, ui::Undo{});
+    run(c, ui::Undo{});
+    c.stipple.follow(c.document.scene(), c.document.revision());
+    CHECK(c.stipple.panel_info().settings.colours.channels.size() == 1);
+    CHECK(c.stipple.drawing()->inks.size() == 1);
+    // a scene that is no stippling has none
+    run(c, ui::LoadPreset{"blue-noise"});
+    CHECK_FALSE(c.stipple.is_stippling());
+    fs::remove_all(folder);
 }
 #endif
