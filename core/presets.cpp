@@ -61,23 +61,22 @@ Scene three_class() {
     return s;
 }
 
-// The project's assets: $FSOT_ASSETS_DIR when set (an installed or copied build), else the
-// source tree's assets/.
-std::string assets_dir() {
-    if (const char* dir = std::getenv("FSOT_ASSETS_DIR"); dir && *dir) return dir;
+// The project's scene folder: $FSOT_ASSETS_DIR/scenes when set (an installed or copied build),
+// else the source tree's assets/scenes. Presets that read images name them from there
+// (../images/NAME), so the preset's text is also the shipped assets/scenes/PRESET.json.
+std::string asset_scenes() {
+    if (const char* dir = std::getenv("FSOT_ASSETS_DIR"); dir && *dir) return std::string(dir) + "/scenes";
 #ifdef FSOT_ASSETS_DIR
-    return FSOT_ASSETS_DIR;
+    return std::string(FSOT_ASSETS_DIR) + "/scenes";
 #else
-    return "assets";
+    return "assets/scenes";
 #endif
 }
 
-// Stippling with the defaults of `fsot stipple` (core/stipple_scene.h, docs/stippling.md). The
-// scene lives in assets/scenes (its shipped file, assets/scenes/NAME.json, is its text) and
-// names its image from there, so that the shipped file opens as it is.
+// Stippling with the defaults of `fsot stipple` (core/stipple_scene.h, docs/stippling.md).
 Scene stipple_preset(const std::string& image, const std::string& colours, const std::string& name) {
     StippleSettings settings = default_stipple_settings("../images/" + image, colours);
-    settings.base_dir = assets_dir() + "/scenes";
+    settings.base_dir = asset_scenes();
     Scene s = make_stipple_scene(settings).scene;
     s.name = name;
     return s;

@@ -38,30 +38,22 @@ fsot_gui_test(screenshot test_screenshot.sh)
 fsot_gui_test(curve_drag_and_save test_curve_drag.sh)
 fsot_gui_test(bad_files_keep_running test_bad_files.sh)
 
-# Every widget the studio records, clicked on every preset and example scene, the app alive
-# after each click (tools/studio-sanitize runs the same walk on a sanitizer build).
+# Every widget the studio records, clicked on every scene in assets/scenes (the presets' JSON
+# copies among them) and once on a preset opened by name, the app alive after each click
+# (tools/studio-sanitize runs the same walk on a sanitizer build).
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
-  # Every built-in preset (read from core/presets.cpp's table) and every example scene that is
-  # not a preset's own file (assets/scenes/NAME.json is the preset's text: tests/test_presets.cpp).
-  file(STRINGS ${PROJECT_SOURCE_DIR}/core/presets.cpp preset_lines REGEX "^ *{{\"[a-z0-9-]+\",")
-  set(CLICK_SCENES "")
-  set(CLICK_PRESETS "")
-  foreach(line ${preset_lines})
-    string(REGEX MATCH "{{\"([a-z0-9-]+)\"" _ "${line}")
-    list(APPEND CLICK_SCENES "--preset ${CMAKE_MATCH_1}")
-    list(APPEND CLICK_PRESETS "${CMAKE_MATCH_1}")
-  endforeach()
+  set(CLICK_SCENES "--preset three-class")
   file(GLOB FSOT_EXAMPLE_SCENES ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
   foreach(f ${FSOT_EXAMPLE_SCENES})
-    get_filename_component(stem "${f}" NAME_WE)
-    if(NOT stem IN_LIST CLICK_PRESETS)
-      list(APPEND CLICK_SCENES "--scene ${f}")
-    endif()
+    list(APPEND CLICK_SCENES "--scene ${f}")
   endforeach()
   foreach(s ${CLICK_SCENES})
     string(REGEX REPLACE ".*[ /]" "" name "${s}")
     string(REGEX REPLACE "\\.json$" "" name "${name}")
+    if(s MATCHES "^--preset")
+      set(name "preset-${name}")
+    endif()
     separate_arguments(args UNIX_COMMAND "${s}")
     add_test(NAME "gui: click_every_widget ${name}"
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_click_test.sh
