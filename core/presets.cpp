@@ -76,11 +76,8 @@ std::string asset_scenes() {
 
 // Stippling with the defaults of `fsot stipple` (core/stipple_scene.h, docs/stippling.md).
 Scene stipple_preset(const std::string& image, const std::string& colours, const std::string& name) {
-    StippleSettings settings;
-    settings.image = "../images/" + image;
+    StippleSettings settings = default_stipple_settings("../images/" + image, colours);
     settings.base_dir = asset_scenes();
-    settings.colours = parse_stipple_colours(colours);
-    settings.auto_gamma = settings.colours.channels.size() == 1;
     Scene s = make_stipple_scene(settings).scene;
     s.name = name;
     return s;

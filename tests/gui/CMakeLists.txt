@@ -15,6 +15,9 @@ if(TARGET fsot_egl)
   # Tests of the app's commands run on a StudioContext in an offscreen EGL context.
   target_compile_definitions(fsot_studio_tests PRIVATE FSOT_HAVE_EGL=1)
 endif()
+# The studio's stippling scenes are compared with what `fsot stipple` writes.
+target_compile_definitions(fsot_studio_tests PRIVATE FSOT_CLI="$<TARGET_FILE:fsot>")
+add_dependencies(fsot_studio_tests fsot)
 catch_discover_tests(fsot_studio_tests TEST_PREFIX "studio: ")
 
 # Reads screenshots and layout files for the GUI tests (stb_image comes with ImGui's libstb).
