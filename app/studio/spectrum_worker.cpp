@@ -58,15 +58,16 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
         if (snapshot.points.dim < 2) throw Error("spectra need points of dimension 2 or more");
         PointSet subset = gather(snapshot.points, select_subset(scene, job.subset));
         r->points = subset.size();
-        if (subset.size() < 2) throw Error("this subset has fewer than 2 points");
         r->target_class = distance_class(scene, job.subset);
-        if (r->target_class >= 0) {
+        if (r->target_class >= 0) {  // a distance needs one point, a spectrum two
+            if (subset.size() == 0) throw Error("this subset has no points");
             r->distance = true;
             r->reference = target_reference(scene, r->target_class, subset.size(), revision, previous);
             r->sw2_sqrt_m = std::sqrt(r->reference->distance->squared(subset) * double(subset.size()));
             r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             return r;
         }
+        if (subset.size() < 2) throw Error("this subset has fewer than 2 points");
         SpectrumOptions options;
         options.radius =
             std::max(8, int(std::lround(job.resolution * std::sqrt(double(subset.size())))));

@@ -3,8 +3,10 @@
 #include "app/studio/loss_worker.h"
 #include "app/studio/spectrum_worker.h"
 #include "core/analysis/power_spectrum.h"
+#include "core/analysis/scene_loss.h"
 #include "core/analysis/subset.h"
 #include "core/presets.h"
+#include "core/stipple_scene.h"
 #include "tests/catch.h"
 
 using namespace fsot;
@@ -86,6 +88,40 @@ TEST_CASE("a bad subset is an error result, not a crash") {
     REQUIRE(worker.wait_current(30));
     REQUIRE(worker.result(7));
     CHECK_FALSE(worker.result(7)->error.empty());
+}
+
+TEST_CASE("sections of image targets measure SW2 x sqrt(m) to the target, not a spectrum") {
+    auto scene = std::make_shared<const Scene>(make_preset("stipple"));
+    const std::optional<StippleSettings> settings = stipple_settings_of(*scene);
+    REQUIRE(settings);
+    auto drawn = std::make_shared<PointSnapshot>();  // draws of the density: close to it
+    drawn->points = initial_stipple_points(make_stipple_scene(*settings));
+    drawn->sequence = 1;
+    auto noise = snapshot_of(*scene, 2, 3);  // white noise over the square: far from it
+    CHECK(distance_class(*scene, SubsetSpec{}) == 0);  // the one class holds every point
+    CHECK(distance_class(make_preset("two-class"), SubsetSpec{}) == -1);  // uniform targets
+    SpectrumWorker worker;
+    worker.update({{1, SubsetSpec{}, 1.0}}, drawn, scene, 1);
+    REQUIRE(worker.wait_current(120));
+    auto near = worker.result(1);
+    REQUIRE(near);
+    REQUIRE(near->error.empty());
+    CHECK(near->distance);
+    CHECK(near->rgba.empty());  // no spectrum was computed
+    const double expected = std::sqrt(
+        sliced_wasserstein_squared(drawn->points, class_target(*scene, 0, std::size_t(16) * 4096),
+                                   {kStudioDistanceDirections, false}) * 4096.0);
+    CHECK(near->sw2_sqrt_m == Approx(expected).epsilon(1e-9));
+    CHECK(near->sw2_sqrt_m < 0.2);
+    REQUIRE(near->reference);
+    CHECK(near->reference->width == 512);  // the density at the image's own size
+    CHECK(near->reference->height == 512);
+    worker.update({{1, SubsetSpec{}, 1.0}}, noise, scene, 1);
+    REQUIRE(worker.wait_current(120));
+    auto far = worker.result(1);
+    REQUIRE(far);
+    CHECK(far->reference == near->reference);  // the same scene: the target is not made again
+    CHECK(far->sw2_sqrt_m > 2 * near->sw2_sqrt_m);
 }
 
 TEST_CASE("the loss worker measures the sliced loss of new points, off the caller's thread") {
