@@ -37,6 +37,10 @@ OptimizerWorker::~OptimizerWorker() {
 void OptimizerWorker::set_scene(std::shared_ptr<const Scene> scene, std::uint64_t revision) {
     {
         std::lock_guard<std::mutex> lock(mutex_);
+        // Points meant for an older scene of another size (a stippling's start sent just
+        // before an undo of its point count) can never fit this one: they are dropped.
+        if (pending_points_ && scene && pending_points_->size() != scene->points.count)
+            pending_points_.reset();
         pending_scene_ = std::move(scene);
         pending_revision_ = revision;
     }
