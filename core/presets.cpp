@@ -10,13 +10,6 @@
 namespace fsot {
 namespace {
 
-ClassSpec uniform_class(std::string name, ClassFunction f) {
-    ClassSpec c;
-    c.name = std::move(name);
-    c.function = std::move(f);
-    return c;
-}
-
 Scene blue_noise() {
     Scene s;
     s.name = "blue-noise";

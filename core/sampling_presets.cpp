@@ -4,7 +4,6 @@
 #include <string>
 
 namespace fsot {
-namespace {
 
 ClassSpec uniform_class(std::string name, ClassFunction f) {
     ClassSpec c;
@@ -12,6 +11,8 @@ ClassSpec uniform_class(std::string name, ClassFunction f) {
     c.function = std::move(f);
     return c;
 }
+
+namespace {
 
 Scene index_scene(const char* name, std::size_t count) {
     Scene s;

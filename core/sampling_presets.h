@@ -9,10 +9,14 @@
 //   placement-continuous  ramp-split's classes, whose class coordinate is the objects' continuous
 //                      attribute (colour or size, Fig. 13)
 #include <cstddef>
+#include <string>
 
 #include "core/scene.h"
 
 namespace fsot {
+
+// A class of weight 1 with a uniform target: what every index-coordinate preset is made of.
+ClassSpec uniform_class(std::string name, ClassFunction f);
 
 Scene progressive_preset();
 Scene progressive_steps_preset();

@@ -1,4 +1,5 @@
 #include "tests/catch.h"
+#include "tests/uniform_test_scene.h"
 
 #include <cmath>
 
@@ -8,20 +9,9 @@
 #include "core/presets.h"
 
 using namespace fsot;
+using fsot::test::uniform_test_scene;
 
 namespace {
-
-Scene one_class(std::size_t n, int dim, Boundary boundary = Boundary::Bounded) {
-    Scene s;
-    s.domain.dim = dim;
-    s.domain.boundary = boundary;
-    s.points.count = n;
-    s.classes.push_back(ClassSpec{"all", 1.0, ClassFunction::box(0, 1), TargetSpec::uniform()});
-    s.optimizer.projections = 16;
-    s.optimizer.threads = 2;
-    s.optimizer.step_size = 1.0;
-    return s;
-}
 
 // The analysis module's "how blue" number (ring-mean power over 0 < |k| < 0.5 sqrt(m); white
 // noise ~1) of points [begin, end).
@@ -34,7 +24,7 @@ double low_frequency_power(const PointSet& p, std::size_t begin, std::size_t end
 }  // namespace
 
 TEST_CASE("in 1D, n points converge to the quantiles (i + 0.5) / n") {
-    Scene s = one_class(64, 1);
+    Scene s = uniform_test_scene(64, 1);
     s.optimizer.projections = 4;
     s.optimizer.rule = StepRule::Sgd;
     auto opt = make_cpu_optimizer(s);
@@ -77,7 +67,7 @@ TEST_CASE("a short two-class run makes each half and the union blue") {
 TEST_CASE("points stay inside the domain and finite, in every dimension and boundary") {
     for (int d : {1, 2, 3, 5, 8})
         for (Boundary b : {Boundary::Bounded, Boundary::Toroidal}) {
-            Scene s = one_class(300, d, b);
+            Scene s = uniform_test_scene(300, d, b);
             s.optimizer.axis_probability = 0.3;
             s.optimizer.step_size = 4;
             auto opt = make_cpu_optimizer(s);
@@ -136,7 +126,7 @@ TEST_CASE("zero-weight classes are skipped; scenes with no usable class are refu
 }
 
 TEST_CASE("Adam steps also converge in 1D") {
-    Scene s = one_class(32, 1);
+    Scene s = uniform_test_scene(32, 1);
     s.optimizer.rule = StepRule::Adam;
     s.optimizer.step_size = 0.002;
     auto opt = make_cpu_optimizer(s);

@@ -13,22 +13,12 @@
 #include "core/point_step.h"
 #include "core/presets.h"
 #include "tests/point_checks.h"
+#include "tests/uniform_test_scene.h"
 
 using namespace fsot;
 using namespace fsot::test;
 
 namespace {
-
-Scene one_class(std::size_t n, int dim, Boundary boundary = Boundary::Bounded) {
-    Scene s;
-    s.domain.dim = dim;
-    s.domain.boundary = boundary;
-    s.points.count = n;
-    s.classes.push_back(ClassSpec{"all", 1.0, ClassFunction::box(0, 1), TargetSpec::uniform()});
-    s.optimizer.projections = 16;
-    s.optimizer.threads = 2;
-    return s;
-}
 
 // A W x W greyscale PGM with value v(col, row) in 0..255 (row 0 at the top, at y = 1).
 std::string write_pgm(const std::string& name, int W, const std::function<int(int, int)>& v) {
@@ -41,7 +31,7 @@ std::string write_pgm(const std::string& name, int W, const std::function<int(in
 }
 
 Scene image_scene(const TargetSpec& target, std::size_t n) {
-    Scene s = one_class(n, 2);
+    Scene s = uniform_test_scene(n, 2);
     s.classes[0].target = target;
     s.optimizer.projections = 32;
     s.optimizer.iterations = 128;
@@ -79,7 +69,7 @@ TEST_CASE("bounded rule without momentum is a Newton step: 1D points land on the
     // In 1D every projection is the axis, so the normalised direction is b - x exactly: one step
     // of eta = 1 puts each point on its bin mean, except that the spacing bound lets it move at
     // most 4 / n per iteration from white noise.
-    Scene s = one_class(64, 1);
+    Scene s = uniform_test_scene(64, 1);
     s.optimizer.projections = 4;
     s.optimizer.momentum = 0;
     s.optimizer.anneal = 0;
@@ -91,7 +81,7 @@ TEST_CASE("bounded rule without momentum is a Newton step: 1D points land on the
 }
 
 TEST_CASE("bounded rule: no point moves more than kSpacingBound spacings in one iteration") {
-    Scene s = one_class(1024, 2);
+    Scene s = uniform_test_scene(1024, 2);
     s.optimizer.step_size = kMaxStepSize;
     auto opt = make_cpu_optimizer(s);
     const PointSet before = opt->points();
@@ -197,7 +187,7 @@ TEST_CASE("bounded rule: peaked targets end with the points on the target, not o
 
 TEST_CASE("the sgd rule stays selectable and is the old update: x + eta * mean offset") {
     // Two runs of one iteration, eta = 1 and eta = 0.5: SGD's displacement is linear in eta.
-    Scene s = one_class(256, 2);
+    Scene s = uniform_test_scene(256, 2);
     s.optimizer.rule = StepRule::Sgd;
     auto a = make_cpu_optimizer(s);
     const PointSet start = a->points();

@@ -14,8 +14,10 @@
 #include "core/error.h"
 #include "core/optimizer.h"
 #include "tests/stress_check.h"
+#include "tests/uniform_test_scene.h"
 
 using namespace fsot;
+using fsot::test::uniform_test_scene;
 
 namespace {
 
@@ -31,19 +33,8 @@ std::string write_pgm(const std::string& name, int W, int H, const std::function
     return path;
 }
 
-Scene uniform_scene(std::size_t n, int dim = 2, Boundary boundary = Boundary::Bounded) {
-    Scene s;
-    s.domain.dim = dim;
-    s.domain.boundary = boundary;
-    s.points.count = n;
-    s.classes.push_back(ClassSpec{"all", 1.0, ClassFunction::box(0, 1), TargetSpec::uniform()});
-    s.optimizer.projections = 16;
-    s.optimizer.threads = 2;
-    return s;
-}
-
 Scene image_scene(const std::string& path, std::size_t n) {
-    Scene s = uniform_scene(n);
+    Scene s = uniform_test_scene(n);
     s.classes[0].target = TargetSpec::image(path);
     return s;
 }
@@ -129,22 +120,22 @@ TEST_CASE("stress: point counts from 1 to a million") {
     for (Boundary b : {Boundary::Bounded, Boundary::Toroidal})
         for (std::size_t n : {1, 2, 3}) {
             INFO(to_string(b) << ", n = " << n);
-            CHECK_HEALTHY(run_health(uniform_scene(n, 2, b), 64));
+            CHECK_HEALTHY(run_health(uniform_test_scene(n, 2, b), 64));
         }
-    Scene million = uniform_scene(1 << 20);
+    Scene million = uniform_test_scene(1 << 20);
     million.optimizer.projections = 1;
     CHECK_HEALTHY(run_health(million, 1));
 }
 
 TEST_CASE("stress: 4096 classes, and subclasses of 0 or 1 point") {
-    Scene s = uniform_scene(8192);
+    Scene s = uniform_test_scene(8192);
     s.classes.clear();
     for (int t = 0; t < 4096; ++t)
         s.classes.push_back(ClassSpec{"c" + std::to_string(t), 1.0, ClassFunction::box(t / 4096.0, (t + 1) / 4096.0),
                                       TargetSpec::uniform()});
     CHECK_HEALTHY(run_health(s, 8));
 
-    Scene few = uniform_scene(64);
+    Scene few = uniform_test_scene(64);
     // c_i = (i + 0.5) / 64: [0.001, 0.002) holds no point, [0.5, 0.51) holds one
     few.classes.push_back(ClassSpec{"none", 1.0, ClassFunction::box(0.001, 0.002), TargetSpec::uniform()});
     few.classes.push_back(ClassSpec{"one", 1.0, ClassFunction::box(0.5, 0.51), TargetSpec::uniform()});
@@ -152,14 +143,14 @@ TEST_CASE("stress: 4096 classes, and subclasses of 0 or 1 point") {
 }
 
 TEST_CASE("stress: one projection per iteration, and steps from 1e-6 up") {
-    Scene one = uniform_scene(256);
+    Scene one = uniform_test_scene(256);
     one.optimizer.projections = 1;
     CHECK_HEALTHY(run_health(one, 64));
     // bounded: larger steps in [step-rule] below; toroidal: up to the largest step
     for (auto [b, step] : {std::pair{Boundary::Bounded, 1e-6}, {Boundary::Bounded, 1.0}, {Boundary::Bounded, 3.0},
                            {Boundary::Toroidal, 1e-6}, {Boundary::Toroidal, 1.0}, {Boundary::Toroidal, 10.0},
                            {Boundary::Toroidal, kMaxStepSize}}) {
-        Scene s = uniform_scene(256, 2, b);
+        Scene s = uniform_test_scene(256, 2, b);
         s.optimizer.step_size = step;
         INFO(to_string(b) << ", step " << step);
         CHECK_HEALTHY(run_health(s, 64));
@@ -180,35 +171,35 @@ TEST_CASE("stress: points starting on the boundary, and toroidal wrap at 0 and 1
     for (Boundary b : {Boundary::Bounded, Boundary::Toroidal}) {
         INFO(to_string(b));
         CHECK(!point_set_health(start).healthy());
-        CHECK_HEALTHY(run_health(uniform_scene(256, 2, b), 64, &start));
+        CHECK_HEALTHY(run_health(uniform_test_scene(256, 2, b), 64, &start));
     }
 }
 
 TEST_CASE("stress: dimensions 1 and 8") {
     for (Boundary b : {Boundary::Bounded, Boundary::Toroidal}) {
         INFO(to_string(b));
-        CHECK_HEALTHY(run_health(uniform_scene(256, 1, b), 64));
+        CHECK_HEALTHY(run_health(uniform_test_scene(256, 1, b), 64));
     }
     // bounded 8D: [step-rule] below
-    CHECK_HEALTHY(run_health(uniform_scene(256, 8, Boundary::Toroidal), 16));
+    CHECK_HEALTHY(run_health(uniform_test_scene(256, 8, Boundary::Toroidal), 16));
 }
 
 // --- Cases for the step rule that cannot collapse the set --------------------------------------
 
 TEST_CASE("stress: large steps keep a bounded set spread", "[step-rule]") {
     for (double step : {5.0, 10.0, kMaxStepSize}) {
-        Scene s = uniform_scene(256, 2, Boundary::Bounded);
+        Scene s = uniform_test_scene(256, 2, Boundary::Bounded);
         s.optimizer.step_size = step;
         INFO("step " << step);
         CHECK_HEALTHY(run_health(s, 64));
     }
-    Scene line = uniform_scene(256, 1, Boundary::Bounded);
+    Scene line = uniform_test_scene(256, 1, Boundary::Bounded);
     line.optimizer.step_size = 3;
     CHECK_HEALTHY(run_health(line, 64));
 }
 
 TEST_CASE("stress: a bounded 8D set keeps its points off the faces", "[step-rule]") {
-    CHECK_HEALTHY(run_health(uniform_scene(256, 8, Boundary::Bounded), 16));
+    CHECK_HEALTHY(run_health(uniform_test_scene(256, 8, Boundary::Bounded), 16));
 }
 
 TEST_CASE("stress: two one-pixel dots gather their points, not a corner", "[step-rule]") {
