@@ -16,10 +16,10 @@ endif()
 
 # fsot_render draws stipples (cairo when found; otherwise drawing is refused with a message).
 if(FSOT_HAVE_CAIRO)
-  add_library(fsot_render STATIC render/stipple_drawing.cpp render/placement_drawing.cpp render/stipple_render.cpp)
+  add_library(fsot_render STATIC render/stipple_drawing.cpp render/placement_drawing.cpp render/scene_drawing.cpp render/stipple_render.cpp)
   target_link_libraries(fsot_render PRIVATE PkgConfig::CAIRO)
 else()
-  add_library(fsot_render STATIC render/stipple_drawing.cpp render/placement_drawing.cpp render/stipple_render_none.cpp)
+  add_library(fsot_render STATIC render/stipple_drawing.cpp render/placement_drawing.cpp render/scene_drawing.cpp render/stipple_render_none.cpp)
 endif()
 target_link_libraries(fsot_render PUBLIC fsot_core)
 

@@ -290,3 +290,66 @@ TEST_CASE("fsot stipple writes points with classes, the density stippled, and re
     CHECK_FALSE(std::ifstream(bad).good());
     for (const auto& f : {image, csv, c_file, k_file, scene}) std::remove(f.c_str());
 }
+
+namespace {
+
+// The <g ...> openings of an SVG drawing (one per ink, with its colour and blend), each followed
+// by its circles' count and their radii.
+std::vector<std::string> svg_groups(const std::string& path) {
+    std::ifstream in(path);
+    std::vector<std::string> groups;
+    std::string line;
+    std::size_t circles = 0;
+    std::string radii;
+    auto close = [&] {
+        if (!groups.empty()) groups.back() += " " + std::to_string(circles) + " circles r " + radii;
+        circles = 0;
+        radii.clear();
+    };
+    while (std::getline(in, line)) {
+        if (line.rfind("<g ", 0) == 0) {
+            close();
+            groups.push_back(line);
+        } else if (line.rfind("<circle", 0) == 0) {
+            ++circles;
+            const std::string r = line.substr(line.find(" r=\""));
+            if (radii.find(r) == std::string::npos) radii += r;
+        }
+    }
+    close();
+    return groups;
+}
+
+}  // namespace
+
+TEST_CASE("fsot run draws a stippling scene as fsot stipple does, in its inks; placement options refused") {
+    const std::string image = cyan_and_grey();
+    const std::string scene = temp("run-scene.json"), by_stipple = temp("by-stipple.svg"), by_run = temp("by-run.svg");
+    std::string err;
+    REQUIRE(run_cli("stipple " + image + " --colors cmyk --points 300 --iterations 4 --levels none -q -o " +
+                        by_stipple + " --scene-out " + scene, &err) == 0);
+    REQUIRE(run_cli("run " + scene + " --iterations 4 --threads 2 -q -o " + by_run, &err) == 0);
+    INFO(err);
+    const std::vector<std::string> stippled = svg_groups(by_stipple), ran = svg_groups(by_run);
+    // C and K (M and Y have no ink): their colours, blended as inks, their share of the points, one dot size
+    REQUIRE(stippled.size() == 2);
+    CHECK(stippled[0].find("mix-blend-mode:multiply") != std::string::npos);
+    CHECK(ran == stippled);
+    CHECK(run_cli("run " + scene + " --iterations 1 -q --colour-by coordinate -o " + by_run, &err) != 0);
+    CHECK(err == "fsot: error: --colour-by: a stippling scene is drawn in its inks' colours (the option is for "
+                 "placements)\n");
+
+    // mono: the shipped scene (its image found from the scene's folder), dots of the ink, of one size
+    const std::string mono = temp("mono.svg");
+    REQUIRE(run_cli("run " FSOT_SOURCE_DIR "/assets/scenes/stipple-camera.json --points 200 --iterations 1 -q -o " + mono,
+                    &err) == 0);
+    const std::vector<std::string> black = svg_groups(mono);
+    REQUIRE(black.size() == 1);
+    const auto ink = parse_stipple_colours("mono").channels[0].colour;  // black ink, not a class colour
+    char fill[64];
+    std::snprintf(fill, sizeof fill, "<g fill=\"#%02x%02x%02x\" style=", int(std::lround(ink[0] * 255)),
+                  int(std::lround(ink[1] * 255)), int(std::lround(ink[2] * 255)));
+    CHECK(black[0].rfind(std::string(fill) + "\"mix-blend-mode:normal\"> 200 circles r ", 0) == 0);
+    CHECK(black[0].find(" r=", black[0].find(" r=") + 1) == std::string::npos);  // one radius
+    for (const auto& f : {image, scene, by_stipple, by_run, mono}) std::remove(f.c_str());
+}

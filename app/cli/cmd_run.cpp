@@ -1,13 +1,14 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "app/backend.h"
 #include "app/cli/commands.h"
 #include "app/cli/progress.h"
 #include "app/cli/scene_options.h"
-#include "app/render/placement_drawing.h"
+#include "app/render/scene_drawing.h"
 #include "core/analysis/scene_loss.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -23,7 +24,7 @@ struct RunOptions {
     std::string init;
     std::string log;    // CSV of iteration, optimizer seconds, loss
     int log_every = 0;  // 0: 32 rows over the run
-    std::string colour_by = "class", size_by = "equal";  // drawings (placements)
+    std::string colour_by, size_by;  // drawings of placements; empty: by class, of equal size
     bool quiet = false;
 };
 
@@ -86,9 +87,18 @@ void run(const RunOptions& opt) {
     const std::optional<TileFormat> tile_format = tile_format_from_path(opt.output);
     if (tile_format) check_tile_output(opt.output, scene);
     const bool drawing = !tile_format && is_render_path(opt.output);
-    const PlacementColour colour = parse_flag("--colour-by", opt.colour_by, placement_colour_from_string);
-    const PlacementSize size = parse_flag("--size-by", opt.size_by, placement_size_from_string);
-    if (drawing) check_drawing_output(opt.output, scene);
+    PlacementStyle style;
+    if (!opt.colour_by.empty()) style.colour = parse_flag("--colour-by", opt.colour_by, placement_colour_from_string);
+    if (!opt.size_by.empty()) style.size = parse_flag("--size-by", opt.size_by, placement_size_from_string);
+    std::optional<SceneDrawing> drawer;
+    if (drawing) {
+        check_drawing_output(opt.output, scene);
+        drawer.emplace(scene, style);
+        if (drawer->is_stippling() && style.colour)
+            throw Error("--colour-by: a stippling scene is drawn in its inks' colours (the option is for placements)");
+        if (drawer->is_stippling() && style.size)
+            throw Error("--size-by: a stippling scene's dots are of one size (the option is for placements)");
+    }
     const PointFormat format = tile_format || drawing ? PointFormat::Bin : point_format_from_path(opt.output);
     check_output_path(opt.output, "-o");
     if (!opt.log.empty()) {
@@ -124,7 +134,7 @@ void run(const RunOptions& opt) {
     std::unique_ptr<StagedFile> log_file = log.stage();
     if (drawing) {
         // written atomically by the drawing code (cairo or the SVG writer), then the log
-        render_stipples(opt.output, make_placement_drawing(scene, points, colour, size), points);
+        render_stipples(opt.output, drawer->draw(points), points);
     } else {
         StagedFile points_file(opt.output, [&](std::ostream& out) {
             if (tile_format) write_tile_to(out, *tile_format, points, scene, opt.output);
@@ -147,9 +157,9 @@ void add_run_command(CLI::App& app) {
     opt->scene.add_to(*cmd);
     cmd->add_option("-o,--output", opt->output,
                     "Point file to write (.txt, .csv, .npy, .bin; error tiles also .h, .tile, .exr), or a drawing "
-                    "(.svg; .png, .pdf with cairo)");
-    cmd->add_option("--colour-by", opt->colour_by, "Drawings: colour objects by class (default) or coordinate (c)");
-    cmd->add_option("--size-by", opt->size_by, "Drawings: objects of equal size (default) or sized by coordinate (c)");
+                    "(.svg; .png, .pdf with cairo): a stippling scene as `fsot stipple` draws it, any other as a placement");
+    cmd->add_option("--colour-by", opt->colour_by, "Placement drawings: colour objects by class (default) or coordinate (c)");
+    cmd->add_option("--size-by", opt->size_by, "Placement drawings: objects of equal size (default) or sized by coordinate (c)");
     cmd->add_option("--init", opt->init, "Start from this point file instead of white noise");
     cmd->add_option("--log", opt->log, "Write the loss against iterations and time to this CSV");
     cmd->add_option("--log-every", opt->log_every, "Iterations between loss rows (default: 32 rows)")->check(CLI::PositiveNumber);
