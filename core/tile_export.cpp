@@ -15,6 +15,7 @@
 #include "core/atomic_file.h"
 #include "core/dimension.h"
 #include "core/error.h"
+#include "core/error_tile_scene.h"
 #include "core/image.h"
 
 namespace fsot {
@@ -140,7 +141,7 @@ std::optional<TileFormat> tile_format_from_path(const std::string& path) {
 void check_tile_output(const std::string& path, const Scene& scene) {
     const auto format = tile_format_from_path(path);
     if (!format) throw Error(path + ": not a tile file (known: .h, .hpp, .tile, .exr)");
-    if (scene.points.coordinate != ClassCoordinate::Pixel)
+    if (!is_error_tile(scene))
         throw Error(path + ": only pixel-coordinate scenes (error tiles) can be written as ." +
                     lower_extension(path) + "; use .txt, .csv, .npy or .bin");
     if (*format == TileFormat::Exr && !float_images_supported())

@@ -12,6 +12,7 @@
 #include "core/analysis/scene_loss.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/error_tile_scene.h"
 #include "core/point_io.h"
 #include "core/tile_export.h"
 
@@ -71,7 +72,7 @@ T parse_flag(const char* flag, const std::string& text, T (*parse)(const std::st
 
 // A drawing (.svg always; .png and .pdf with cairo) of an index-coordinate scene in 2D or more.
 void check_drawing_output(const std::string& path, const Scene& scene) {
-    if (scene.points.coordinate != ClassCoordinate::Index)
+    if (is_error_tile(scene))
         throw Error("-o " + path + ": drawings are of index-coordinate scenes (error tiles: .h, .tile, .exr)");
     if (scene.domain.dim < 2) throw Error("-o " + path + ": drawings need a scene of dimension 2 or more");
     std::string ext = path.substr(path.find_last_of('.'));
