@@ -124,8 +124,8 @@ TEST_CASE("error-tile presets: every variant is a valid scene; the assets are th
         CHECK(s.points.count == std::size_t(s.points.tile) * s.points.tile * s.points.spp);
     }
     CHECK_THROWS_WITH(make_preset("error-tile-64-box"),
-                      Catch::Matchers::Contains("box reconstruction at 1 sample per pixel"));
-    CHECK_THROWS_WITH(make_preset("error-tile-96"), Catch::Matchers::Contains("unknown preset 'error-tile-96'"));
+                      contains_text("box reconstruction at 1 sample per pixel"));
+    CHECK_THROWS_WITH(make_preset("error-tile-96"), contains_text("unknown preset 'error-tile-96'"));
     for (const char* name : {"error-tile-64", "error-tile-128"}) {
         INFO(name);
         const Scene asset = load_scene(std::string(FSOT_SOURCE_DIR) + "/assets/scenes/" + name + ".json");
@@ -189,7 +189,7 @@ TEST_CASE("tile exports: .tile and .h hold the points bit for bit, .exr as float
     std::remove(exr.c_str());
 #else
     CHECK_THROWS_WITH(write_tile(temp_path("t.exr"), p, s),
-                      Catch::Matchers::Contains("no OpenImageIO to write EXR"));
+                      contains_text("no OpenImageIO to write EXR"));
 #endif
 }
 

@@ -81,7 +81,7 @@ TEST_CASE("the checker sees what it is for") {
 TEST_CASE("stress: an all-black target is refused, not sampled") {
     const std::string black = write_pgm("black", 8, 8, [](int, int) { return 0.0; });
     CHECK_THROWS_WITH(make_cpu_optimizer(image_scene(black, 64)),
-                      Catch::Matchers::Contains("has zero total density: nothing to sample"));
+                      contains_text("has zero total density: nothing to sample"));
     std::remove(black.c_str());
 }
 
@@ -89,7 +89,7 @@ TEST_CASE("stress: a 16k x 16k target is refused from its header, before any all
     const std::string path = temp_path("huge.pgm");
     std::ofstream(path, std::ios::binary) << "P5 16384 16384 255\n";
     CHECK_THROWS_WITH(make_cpu_optimizer(image_scene(path, 64)),
-                      Catch::Matchers::Contains("is 16384 x 16384 pixels; the limit is 67108864 pixels"));
+                      contains_text("is 16384 x 16384 pixels; the limit is 67108864 pixels"));
     std::remove(path.c_str());
 }
 

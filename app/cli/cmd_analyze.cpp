@@ -173,7 +173,8 @@ void add_analyze_command(CLI::App& app) {
     auto opt = std::make_shared<AnalyzeOptions>();
     auto* cmd = app.add_subcommand(
         "analyze", "Spectra, radial averages and error measures of point sets, per subset (docs/analysis.md)");
-    cmd->add_option("points", opt->point_files, "Point files: realisations of one scene, averaged")->required();
+    // Not "points": newer CLI11 (the GPU machine's) refuses a positional named like --points.
+    cmd->add_option("point-files", opt->point_files, "Point files: realisations of one scene, averaged")->required();
     cmd->add_option("--scene", opt->scene.scene_path, "Scene file (JSON) the points were made for");
     opt->scene.add_to(*cmd, false);
     cmd->add_option("--subclass", opt->subclasses, "Subclass CLASS:Z (index or name, threshold), repeatable");
