@@ -5,8 +5,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/error_tile_scene.h"
 #include "ui/class_palette.h"
+#include "ui/error_tile_section.h"
 #include "ui/line_plot.h"
+#include "ui/spectrum_section_parts.h"
 #include "ui/subclass_sizes.h"
 #include "ui/widgets.h"
 
@@ -16,68 +19,6 @@ namespace {
 std::string class_name(const Scene& scene, int t) {
     return t >= 0 && t < int(scene.classes.size()) ? scene.classes[t].name
                                                    : "class " + std::to_string(t);
-}
-
-// The periodogram with its frequency axes (k_x, k_y in units of sqrt(m), DC at the centre)
-// and a colour bar of the tone map (core/analysis/spectrum_image.h: log10 P from 0.01 to 10,
-// white noise at 2/3 of the way up).
-void spectrum_image(const SpectrumView& view, float side, const std::string& name,
-                    LayoutProbe* probe) {
-    ImDrawList* draw = ImGui::GetWindowDrawList();
-    const float font = ImGui::GetFontSize();
-    const ImU32 dim = theme_u32(ThemeColor::TextDim), grid = theme_u32(ThemeColor::Grid);
-    const float axis_w = ImGui::CalcTextSize("-1.5").x + 4;  // the k_y labels
-    const float bar_w = font * 0.6f, bar_gap = 4, bar_labels = ImGui::CalcTextSize("0.01").x + 3;
-    const float top = font * 1.3f;  // the caption, level with the radial plot's axis name
-    const ImVec2 origin = ImGui::GetCursorScreenPos();
-    const ImVec2 a(origin.x + axis_w, origin.y + top), b(a.x + side, a.y + side);
-    ImGui::Dummy(ImVec2(axis_w + side + bar_gap + bar_w + bar_labels, top + side + font * 1.4f));
-    if (view.image && !view.image->empty()) {
-        draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(view.image->id())),
-                       a, b);
-    } else {
-        draw->AddRectFilled(a, b, theme_u32(ThemeColor::Canvas), 4);
-        const char* wait = view.error.empty() ? "computing..." : "no spectrum";
-        const ImVec2 ts = ImGui::CalcTextSize(wait);
-        draw->AddText(ImVec2(a.x + (side - ts.x) / 2, a.y + (side - ts.y) / 2), dim, wait);
-    }
-    if (probe) probe->record(name + ".image", a, b);
-    // Frequency ticks at whole and half multiples of sqrt(m), as many as fit.
-    if (view.extent > 0) {
-        const double e = view.extent;
-        const double step = e > 2.2 ? 1.0 : 0.5;
-        for (double k = -std::floor(e / step) * step; k <= e + 1e-9; k += step) {
-            const float f = float((k + e) / (2 * e));
-            const float x = a.x + f * side, y = b.y - f * side;
-            char buf[16];
-            std::snprintf(buf, sizeof buf, "%g", k);
-            const ImVec2 ts = ImGui::CalcTextSize(buf);
-            draw->AddLine(ImVec2(x, b.y), ImVec2(x, b.y + 3), grid);
-            draw->AddLine(ImVec2(a.x - 3, y), ImVec2(a.x, y), grid);
-            if (std::abs(k - std::round(k)) > 1e-9 && step < 1) continue;  // label whole ones
-            draw->AddText(ImVec2(x - ts.x / 2, b.y + 3), dim, buf);
-            draw->AddText(ImVec2(a.x - ts.x - 4, y - ts.y / 2), dim, buf);
-        }
-        draw->AddText(ImVec2(a.x, origin.y + 2), dim, "k / sqrt(m)");
-    }
-    // Colour bar: black (P <= 0.01) to white (P >= 10), on the image's log scale.
-    const ImVec2 c0(b.x + bar_gap, a.y), c1(c0.x + bar_w, b.y);
-    draw->AddRectFilledMultiColor(c0, c1, IM_COL32(255, 255, 255, 255), IM_COL32(255, 255, 255, 255),
-                                  IM_COL32(0, 0, 0, 255), IM_COL32(0, 0, 0, 255));
-    draw->AddRect(c0, c1, grid);
-    for (double p : {0.01, 0.1, 1.0, 10.0}) {
-        const float f = float((std::log10(p) + 2) / 3);
-        const float y = c1.y - f * side;
-        char buf[16];
-        std::snprintf(buf, sizeof buf, "%g", p);
-        const ImVec2 ts = ImGui::CalcTextSize(buf);
-        draw->AddLine(ImVec2(c1.x, y), ImVec2(c1.x + 2, y), grid);
-        draw->AddText(ImVec2(c1.x + 3, std::clamp(y - ts.y / 2, a.y - 2, b.y - ts.y + 2)),
-                      p == 1.0 ? theme_u32(ThemeColor::Reference) : dim, buf);
-    }
-    if (probe) probe->record(name + ".colour_bar", c0, c1);
-    if (ImGui::IsMouseHoveringRect(c0, c1))
-        ImGui::SetTooltip("power P on a log scale (0.01 to 10); white noise, P = 1, in orange");
 }
 
 // A class that follows an image: the density stippled (dark = dense, at the image's aspect)
@@ -143,9 +84,13 @@ void distance_body(const SpectrumSection& section, const Scene& scene, const Spe
 
 // `name`: the section's probe name, "spectrum.<position in the panel>" (positions, unlike
 // ids, are the same in every run).
-void section_body(const SpectrumSection& section, const Scene& scene, const SpectrumView& view,
+void section_body(SpectrumSection& section, const Scene& scene, const SpectrumView& view,
                   const std::string& name, bool log_power, FileRequests& files,
                   LayoutProbe* probe) {
+    if (section.error_tile) {
+        error_tile_body(section, scene, view, name, log_power, files, probe);
+        return;
+    }
     if (view.distance) {
         distance_body(section, scene, view, name, probe);
         return;
@@ -201,46 +146,19 @@ void section_body(const SpectrumSection& section, const Scene& scene, const Spec
         ImGui::TextDisabled("waiting for the first result");
     }
     if (!view.radial) return;
-    // The export buttons go to the right of the line, or under it when the line is full.
-    const ImGuiStyle& style = ImGui::GetStyle();
-    const float buttons = ImGui::CalcTextSize("PNG").x + ImGui::CalcTextSize("CSV").x +
-                          4 * style.FramePadding.x + style.ItemSpacing.x;
-    const float right = ImGui::GetWindowContentRegionMax().x - buttons;
-    const float used = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x;
-    if (used + style.ItemSpacing.x <= right)
-        ImGui::SameLine(right);
-    else
-        ImGui::SetCursorPosX(right);
-    const std::string slug = subset_slug(scene, section.subset);
-    const int id = section.id;
-    const bool png = ImGui::SmallButton("PNG");
-    probe_widget(probe, name + ".png");
-    auto ask = [&](const char* what, const char* ext, const char* label) {
-        FileRequest r;
-        r.title = std::string("Export the ") + what + " of '" +
-                  subset_title(scene, section.subset) + "'";
-        r.mode = FileRequest::Mode::Save;
-        r.place = FileRequest::Place::Export;
-        r.name = (scene.name.empty() ? "" : probe_slug(scene.name) + "-") + "spectrum-" + slug +
-                 ext;
-        r.filter_label = label;
-        r.extensions = {ext};
-        r.make = [id](const std::string& p) { return Command(ExportSpectrum{id, p}); };
-        files.ask(r);
-    };
-    if (png) ask("spectrum image", ".png", "PNG, the periodogram on a log scale");
-    ImGui::SameLine();
-    const bool csv = ImGui::SmallButton("CSV");
-    probe_widget(probe, name + ".csv");
-    if (csv) ask("radial average", ".csv", "CSV: frequency, power, anisotropy (dB)");
+    export_buttons(section.id, scene, subset_title(scene, section.subset),
+                   subset_slug(scene, section.subset), name, files, probe);
 }
 
 void add_form(SpectraPanelState& state, const Scene& scene, LayoutProbe* probe) {
     section_title("Add a spectrum");
     ImGui::SetNextItemWidth(ImGui::GetFontSize() * 7);
-    combo("##addkind", &state.add_kind, {"All points", "Class support", "Subclass"}, probe,
-          "spectra.add_kind");
-    if (state.add_kind > 0) {
+    // Error tiles can have their error images back once their section is closed.
+    std::vector<std::string> kinds = {"All points", "Class support", "Subclass"};
+    if (is_error_tile(scene)) kinds.push_back("Error images");
+    if (state.add_kind >= int(kinds.size())) state.add_kind = 0;  // the scene is no tile now
+    combo("##addkind", &state.add_kind, kinds, probe, "spectra.add_kind");
+    if (state.add_kind == 1 || state.add_kind == 2) {
         state.add_class = std::clamp(state.add_class, 0, int(scene.classes.size()) - 1);
         ImGui::SameLine();
         ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
@@ -260,7 +178,8 @@ void add_form(SpectraPanelState& state, const Scene& scene, LayoutProbe* probe) 
     if (add) {
         SpectrumSection s;
         s.id = state.next_id++;
-        if (state.add_kind > 0) {
+        s.error_tile = state.add_kind == 3;
+        if (state.add_kind == 1 || state.add_kind == 2) {
             s.subset.kind = SubsetSpec::Kind::Subclass;
             s.subset.class_index = state.add_class;
             s.subset.threshold = state.add_kind == 2 ? state.add_threshold : 0.0;
@@ -303,11 +222,21 @@ std::string subset_slug(const Scene& scene, const SubsetSpec& s) {
     return out.empty() ? "subset" : out;
 }
 
+std::string section_title_of(const Scene& scene, const SpectrumSection& section) {
+    return section.error_tile ? "Error images" : subset_title(scene, section.subset);
+}
+
+std::string section_slug_of(const Scene& scene, const SpectrumSection& section) {
+    return section.error_tile ? "error_images" : subset_slug(scene, section.subset);
+}
+
 void reset_sections(SpectraPanelState& state, const Scene& scene) {
     state.sections.clear();
     SpectrumSection all;
     all.id = state.next_id++;
+    all.error_tile = is_error_tile(scene);
     state.sections.push_back(all);
+    if (all.error_tile) return;
     if (scene.classes.size() < 2) return;
     for (int t = 0; t < int(scene.classes.size()); ++t) {
         SpectrumSection s;
@@ -338,7 +267,7 @@ void spectra_panel(SpectraPanelState& state, const Scene& scene,
         SpectrumSection& section = state.sections[k];
         const std::string name = "spectrum." + std::to_string(k);
         ImGui::PushID(section.id);
-        std::string header = subset_title(scene, section.subset) + "###section";
+        std::string header = section_title_of(scene, section) + "###section";
         ImGui::SetNextItemOpen(true, ImGuiCond_Once);
         section.expanded = ImGui::CollapsingHeader(header.c_str(), &section.open);
         if (probe) {

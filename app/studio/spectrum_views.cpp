@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/studio/error_image_rgba.h"
+
 namespace fsot::studio {
 
 void SpectrumViews::sync(const SpectrumWorker& worker,
@@ -31,6 +33,7 @@ void SpectrumViews::sync(const SpectrumWorker& worker,
                 e.history_sw2.push_back(float(latest->sw2_sqrt_m));
             }
         } else if (latest->error.empty() && latest->width > 0) {
+            if (latest->error_tile) upload_error_images(e, *latest->error_tile);
             if (!e.texture) e.texture = std::make_unique<ui::TextureImage>();
             // Nearest filtering: each frequency stays a crisp cell when the image is enlarged.
             e.texture->upload_rgba8(latest->width, latest->width, latest->rgba, false);
@@ -42,6 +45,22 @@ void SpectrumViews::sync(const SpectrumWorker& worker,
                          [&](auto& s) { return s.id == it->first; })
                  ? std::next(it)
                  : entries_.erase(it);
+}
+
+void SpectrumViews::upload_error_images(Entry& e, const ErrorTileCheck& check) {
+    const int T = int(std::lround(std::sqrt(double(check.tile.error.size()))));
+    auto upload = [T](std::unique_ptr<ui::TextureImage>& texture, const std::vector<double>& image,
+                      double limit) {
+        if (!texture) texture = std::make_unique<ui::TextureImage>();
+        // Nearest filtering: each pixel of the tile stays a crisp square when enlarged.
+        texture->upload_rgba8(T, T, error_rgba(image, limit), false);
+    };
+    e.error_limit = shared_error_limit(check.tile.error, check.white_noise.error);
+    e.perceived_limit = shared_error_limit(check.tile.perceived, check.white_noise.perceived);
+    upload(e.tile_error, check.tile.error, e.error_limit);
+    upload(e.white_error, check.white_noise.error, e.error_limit);
+    upload(e.tile_perceived, check.tile.perceived, e.perceived_limit);
+    upload(e.white_perceived, check.white_noise.perceived, e.perceived_limit);
 }
 
 ui::SpectrumView SpectrumViews::view(int id) const {
@@ -65,7 +84,26 @@ ui::SpectrumView SpectrumViews::view(int id) const {
         v.radial = &r.radial;
         v.low_frequency_power = r.low_frequency_power;
     }
+    if (r.error.empty() && r.error_tile) error_tile_view(it->second, r, v);
     return v;
+}
+
+void SpectrumViews::error_tile_view(const Entry& e, const SpectrumResult& r, ui::SpectrumView& v) {
+    const ErrorTileCheck& check = *r.error_tile;
+    v.error_tile = true;
+    v.tile = check.quality.tile;
+    v.spp = check.quality.spp;
+    v.extent = (r.width - 1) / 2.0 / check.quality.tile;  // cycles per pixel: 0.5 at the edge
+    v.tile_error = e.tile_error.get();
+    v.white_error = e.white_error.get();
+    v.tile_perceived = e.tile_perceived.get();
+    v.white_perceived = e.white_perceived.get();
+    v.error_limit = e.error_limit;
+    v.perceived_limit = e.perceived_limit;
+    v.tile_perceived_rms = check.tile.perceived_rms;
+    v.white_perceived_rms = check.white_noise.perceived_rms;
+    v.perceived_rms_ratio = check.quality.perceived_rms;
+    v.integrands = 2 * check.integrands;
 }
 
 std::shared_ptr<const SpectrumResult> SpectrumViews::result(int id) const {
@@ -76,7 +114,11 @@ std::shared_ptr<const SpectrumResult> SpectrumViews::result(int id) const {
 std::vector<SpectrumJob> SpectrumViews::jobs(const ui::SpectraPanelState& state) {
     std::vector<SpectrumJob> jobs;
     for (const auto& s : state.sections)
-        if (s.open && s.expanded) jobs.push_back({s.id, s.subset, state.resolution});
+        if (s.open && s.expanded) {
+            SpectrumJob job{s.id, s.subset, state.resolution, std::nullopt};
+            if (s.error_tile) job.error_tile = s.integrand;
+            jobs.push_back(job);
+        }
     return jobs;
 }
 

@@ -28,7 +28,13 @@ class SpectrumViews {
         std::unique_ptr<ui::TextureImage> density;
         std::shared_ptr<const TargetReference> density_of;
         std::vector<float> history_iteration, history_sw2;
+        // Error-tile sections: the error and perceived-error images, with the tile and with
+        // white noise (each pair on one scale).
+        std::unique_ptr<ui::TextureImage> tile_error, white_error, tile_perceived, white_perceived;
+        double error_limit = 0, perceived_limit = 0;
     };
+    static void upload_error_images(Entry& e, const ErrorTileCheck& check);
+    static void error_tile_view(const Entry& e, const SpectrumResult& r, ui::SpectrumView& v);
     std::map<int, Entry> entries_;
 };
 

@@ -6,6 +6,7 @@
 
 #include "app/backend.h"
 #include "app/studio/spectrum_image.h"
+#include "core/analysis/error_tile_files.h"
 #include "core/analysis/scene_loss.h"
 #include "core/error.h"
 
@@ -46,6 +47,23 @@ std::shared_ptr<const TargetReference> target_reference(
     return ref;
 }
 
+// The test integrand rendered with the tile and with the white noise the optimizer starts
+// from (the scene's seed), and the tile's error spectrum over random integrands.
+void error_tile_result(const SpectrumJob& job, const PointSnapshot& snapshot, const Scene& scene,
+                       SpectrumResult& r) {
+    const PointSet white = white_noise(scene.points.count, scene.domain.dim, scene.optimizer.seed);
+    auto check = std::make_shared<ErrorTileCheck>(
+        error_tile_check(scene, snapshot.points, white, *job.error_tile,
+                         studio_error_tile_integrands(scene.points.tile)));
+    const PowerSpectrum spectrum = error_tile_spectrum(check->quality);
+    r.points = snapshot.points.size();
+    r.width = spectrum.width();
+    r.rgba = spectrum_rgba(spectrum);
+    r.radial = radial_average(spectrum);
+    r.low_frequency_power = check->quality.low_frequency_power;
+    r.error_tile = std::move(check);
+}
+
 std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnapshot& snapshot,
                                         const Scene& scene, std::uint64_t revision,
                                         const std::shared_ptr<const TargetReference>& previous) {
@@ -55,6 +73,11 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
     r->iteration = snapshot.iteration;
     const auto start = std::chrono::steady_clock::now();
     try {
+        if (job.error_tile) {
+            error_tile_result(job, snapshot, scene, *r);
+            r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            return r;
+        }
         if (snapshot.points.dim < 2) throw Error("spectra need points of dimension 2 or more");
         PointSet subset = gather(snapshot.points, select_subset(scene, job.subset));
         r->points = subset.size();
@@ -86,6 +109,11 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
 }
 
 }  // namespace
+
+int studio_error_tile_integrands(int tile) {
+    const int pixels = std::max(1, tile * tile);
+    return std::clamp((1 << 18) / pixels, 16, 64);
+}
 
 int distance_class(const Scene& scene, const SubsetSpec& subset) {
     const int n = int(scene.classes.size());
@@ -131,10 +159,10 @@ bool SpectrumWorker::current(const SpectrumJob& job) const {
     if (!points_ || !scene_) return true;  // nothing to compute from yet
     auto it = results_.find(job.id);
     if (it == results_.end()) return false;
-    auto res = last_resolution_.find(job.id);
+    auto last = last_job_.find(job.id);
     return it->second->snapshot_sequence == points_->sequence &&
-           it->second->scene_revision == scene_revision_ && res != last_resolution_.end() &&
-           res->second == job.resolution;
+           it->second->scene_revision == scene_revision_ && last != last_job_.end() &&
+           last->second.resolution == job.resolution && last->second.error_tile == job.error_tile;
 }
 
 std::vector<int> SpectrumWorker::stale_keys() const {
@@ -155,7 +183,7 @@ ThrottledThread::Task SpectrumWorker::prepare(int id) {
         result->scene_revision = revision;
         return [this, job, result] {
             results_[job.id] = result;
-            last_resolution_[job.id] = job.resolution;
+            last_job_[job.id] = job;
         };
     };
 }

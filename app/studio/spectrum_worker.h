@@ -3,12 +3,14 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/studio/point_snapshot.h"
 #include "app/studio/target_underlay.h"
 #include "app/studio/throttled_thread.h"
+#include "core/analysis/error_tile_check.h"
 #include "core/analysis/power_spectrum.h"
 #include "core/analysis/sliced_wasserstein.h"
 #include "core/analysis/subset.h"
@@ -21,7 +23,17 @@ struct SpectrumJob {
     int id = 0;
     SubsetSpec subset;
     double resolution = 1.5;  // |k| up to resolution * sqrt(m)
+    // An error tile's section (core/error_tile_scene.h): the test integrand's error images and
+    // the tile's error spectrum instead of a spectrum of the points.
+    std::optional<TestIntegrand> error_tile;
 };
+
+// Random integrands of each family behind an error tile's spectrum in the studio: as many as
+// make 2^18 pixels of error images, 16 to 64 (`fsot analyze` takes 1024). The work is then
+// about the same for T = 64 and 128 (each integrand's FFT grows as T^2 log T); 64 integrands keep each frequency's mean of a 64 x 64 tile within
+// about 10 per cent, 16 of a 128 x 128 tile within 20, and the radial average and the
+// low-frequency power, means over many frequencies, within a few (docs/studio.md "Error tiles").
+int studio_error_tile_integrands(int tile);
 
 // What a section of a class with a non-uniform target is measured against: the class's
 // target for its m points (made once per scene revision: the target's 2^16 and more samples
@@ -58,6 +70,10 @@ struct SpectrumResult {
     int target_class = -1;
     double sw2_sqrt_m = 0;
     std::shared_ptr<const TargetReference> reference;
+    // An error tile's section: the test integrand rendered with the tile and with the
+    // optimizer's white-noise start; width, rgba, radial and low_frequency_power then hold the
+    // tile's error spectrum (frequencies in cycles per pixel), relative to white noise's.
+    std::shared_ptr<const ErrorTileCheck> error_tile;
 };
 
 // The class whose target a section's points should follow when that target is not uniform
@@ -92,7 +108,7 @@ class SpectrumWorker final : private ThrottledThread::Owner {
     std::shared_ptr<const Scene> scene_;
     std::uint64_t scene_revision_ = 0;
     std::map<int, std::shared_ptr<const SpectrumResult>> results_;
-    std::map<int, double> last_resolution_;
+    std::map<int, SpectrumJob> last_job_;  // what each result was computed for
     mutable ThrottledThread thread_;  // last: its thread ends before the members above go
 };
 

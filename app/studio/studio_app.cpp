@@ -22,6 +22,7 @@
 #include "app/studio/studio_ui.h"
 #include "app/studio/test_layout.h"
 #include "core/error.h"
+#include "core/error_tile_scene.h"
 #include "core/image.h"
 #include "core/presets.h"
 #include "core/scene_json.h"
@@ -201,11 +202,14 @@ void StudioApp::frame() {
     c.snapshot = snapshot;
     c.host_snapshot = c.optimizer.latest_with_host_points();
     const Scene& scene = c.document.scene();
-    // Sections name classes by index: a class added or removed makes a fresh default set.
-    if (scene.classes.size() != c.sections_class_count) {
+    // Sections name classes by index: a class added or removed makes a fresh default set, as
+    // does a scene that became an error tile or stopped being one (an undone New or Open).
+    if (scene.classes.size() != c.sections_class_count ||
+        is_error_tile(scene) != c.sections_error_tile) {
         if (c.sections_class_count != 0 && c.options.spectra.empty())
             ui::reset_sections(c.ui.spectra, scene);
         c.sections_class_count = scene.classes.size();
+        c.sections_error_tile = is_error_tile(scene);
     }
     if (c.document.revision() != c.seen_revision) {
         // Spectra of a class's densest subclass follow its function as it is edited.

@@ -85,6 +85,7 @@ struct StudioContext {
     LossSample last_loss;
     std::uint64_t sent_revision = 0;       // the scene revision the worker has
     std::size_t sections_class_count = 0;  // classes the spectrum sections were made for
+    bool sections_error_tile = false;      // ... and whether for an error tile
     std::uint64_t seen_revision = 0;       // the scene revision the views last followed
     std::size_t seen_count = 0;            // ... and its point count and dimension
     int seen_dim = 0;

@@ -35,8 +35,8 @@ TEST_CASE("the spectrum worker computes what core/analysis computes, only for th
     REQUIRE(worker.wait_current(30));
     CHECK(worker.results_published() == 0);
 
-    SpectrumJob all{1, SubsetSpec{}, 1.0};
-    SpectrumJob red{2, SubsetSpec::subclass(*scene, 0, 0.5), 1.0};
+    SpectrumJob all{1, SubsetSpec{}, 1.0, std::nullopt};
+    SpectrumJob red{2, SubsetSpec::subclass(*scene, 0, 0.5), 1.0, std::nullopt};
     worker.update({all, red}, points, scene, 1);
     REQUIRE(worker.wait_current(30));
     CHECK(worker.results_published() == 2);
@@ -67,7 +67,7 @@ TEST_CASE("the spectrum worker throttles refreshes") {
     auto scene = std::make_shared<const Scene>(make_preset("two-class"));
     SpectrumWorker worker;
     worker.set_interval(10.0);
-    SpectrumJob all{1, SubsetSpec{}, 1.0};
+    SpectrumJob all{1, SubsetSpec{}, 1.0, std::nullopt};
     worker.update({all}, snapshot_of(*scene, 1, 3), scene, 1);
     for (int i = 0; i < 200 && worker.results_published() < 1; ++i)
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -84,7 +84,7 @@ TEST_CASE("a bad subset is an error result, not a crash") {
     none.kind = SubsetSpec::Kind::IndexRange;
     none.begin = 5;
     none.end = 6;
-    worker.update({{7, none, 1.0}}, snapshot_of(*scene, 1, 3), scene, 1);
+    worker.update({{7, none, 1.0, std::nullopt}}, snapshot_of(*scene, 1, 3), scene, 1);
     REQUIRE(worker.wait_current(30));
     REQUIRE(worker.result(7));
     CHECK_FALSE(worker.result(7)->error.empty());
@@ -101,7 +101,7 @@ TEST_CASE("sections of image targets measure SW2 x sqrt(m) to the target, not a 
     CHECK(distance_class(*scene, SubsetSpec{}) == 0);  // the one class holds every point
     CHECK(distance_class(make_preset("two-class"), SubsetSpec{}) == -1);  // uniform targets
     SpectrumWorker worker;
-    worker.update({{1, SubsetSpec{}, 1.0}}, drawn, scene, 1);
+    worker.update({{1, SubsetSpec{}, 1.0, std::nullopt}}, drawn, scene, 1);
     REQUIRE(worker.wait_current(120));
     auto near = worker.result(1);
     REQUIRE(near);
@@ -116,7 +116,7 @@ TEST_CASE("sections of image targets measure SW2 x sqrt(m) to the target, not a 
     REQUIRE(near->reference);
     CHECK(near->reference->width == 512);  // the density at the image's own size
     CHECK(near->reference->height == 512);
-    worker.update({{1, SubsetSpec{}, 1.0}}, noise, scene, 1);
+    worker.update({{1, SubsetSpec{}, 1.0, std::nullopt}}, noise, scene, 1);
     REQUIRE(worker.wait_current(120));
     auto far = worker.result(1);
     REQUIRE(far);
