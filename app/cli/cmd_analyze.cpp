@@ -10,6 +10,7 @@
 #include "core/analysis/scene_loss.h"
 #include "core/analysis/subset_analysis.h"
 #include "core/error.h"
+#include "core/error_tile_scene.h"
 #include "core/point_io.h"
 
 namespace fsot::cli {
@@ -158,7 +159,7 @@ void analyze(const AnalyzeOptions& opt) {
                               std::to_string(realisations.size()) + " realisation(s) of " +
                               std::to_string(scene.points.count) + " points";
     write_summary(opt.output_dir, rows, title, scene_notes(scene, realisations, settings));
-    if (scene.points.coordinate == ClassCoordinate::Pixel)
+    if (is_error_tile(scene))
         analyze_error_tile(opt, scene, realisations, tone, extension);
     if (!opt.no_progressive && subset_target_is_uniform(scene, SubsetSpec::all()))
         write_progressive_csv(opt.output_dir, progressive_error(realisations, settings.integration));
