@@ -162,7 +162,8 @@ bool SpectrumWorker::current(const SpectrumJob& job) const {
     auto last = last_job_.find(job.id);
     return it->second->snapshot_sequence == points_->sequence &&
            it->second->scene_revision == scene_revision_ && last != last_job_.end() &&
-           last->second.resolution == job.resolution && last->second.error_tile == job.error_tile;
+           last->second.error_tile == job.error_tile &&
+           (job.error_tile || last->second.resolution == job.resolution);  // tiles: all of |k|
 }
 
 std::vector<int> SpectrumWorker::stale_keys() const {

@@ -61,7 +61,12 @@ TEST_CASE("an error tile's section: the test integrand with the tile and with th
     CHECK(studio_error_tile_integrands(128) == 16);  // the same work at four times the pixels
     CHECK(studio_error_tile_integrands(16) == 64);
 
-    // the same points and integrand: nothing to redo; another integrand: computed again
+    // the same points and integrand: nothing to redo, whatever the points' spectra's maximum
+    // frequency (an error spectrum has every frequency to the tile's Nyquist); another
+    // integrand: computed again
+    worker.update({job}, snapshot(other, 1), scene, 1);
+    REQUIRE(worker.wait_current(60));
+    job.resolution = 3.0;
     worker.update({job}, snapshot(other, 1), scene, 1);
     REQUIRE(worker.wait_current(60));
     CHECK(worker.results_published() == 1);
