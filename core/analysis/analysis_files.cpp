@@ -30,6 +30,7 @@ struct Column {
 
 constexpr Column kMeasureColumns[] = {
     {"low_frequency_power", &SubsetSummary::low_frequency_power},
+    {"spectral_peak", &SubsetSummary::spectral_peak},
     {"nn_min", &SubsetSummary::nn_min},
     {"nn_mean", &SubsetSummary::nn_mean},
     {"sw2", &SubsetSummary::sw2},
@@ -67,6 +68,8 @@ void write_markdown(std::ostream& out, const std::vector<SubsetSummary>& rows, c
     for (const std::string& line : notes) out << line << '\n';
     out << "\n- low_frequency_power: mean over rings of the averaged P(k), 0 < |k| < 0.5 sqrt(m)"
            " (white noise 1)\n"
+        << "- spectral_peak: max over |k| >= 0.5 sqrt(m), off the axes, of P(k) / mean P of its"
+           " ring (irregular sets about 11 to 16, lattices 25 and more)\n"
         << "- nn_min, nn_mean: nearest-neighbour distance / sqrt(2 / (sqrt(3) m)) (hexagonal"
            " packing 1; toroidal when the scene is)\n"
         << "- sw2: sliced Wasserstein-2 distance to the uniform target, probability measures\n"

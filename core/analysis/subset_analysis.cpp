@@ -6,8 +6,9 @@
 #include <memory>
 
 #include "core/analysis/discrepancy.h"
-#include "core/analysis/scene_loss.h"
 #include "core/analysis/point_measures.h"
+#include "core/analysis/scene_loss.h"
+#include "core/analysis/spectral_peak.h"
 #include "core/error.h"
 
 namespace fsot {
@@ -112,13 +113,14 @@ SubsetAnalysis analyze_subset(const Scene& scene, const std::vector<PointSet>& r
     s.label = subset.label();
     s.points = indices.size();
     s.realisations = realisations.size();
-    s.low_frequency_power = kNotApplicable;
+    s.low_frequency_power = s.spectral_peak = kNotApplicable;
     if (!spectra.empty()) {
         out.spectrum = average_spectra(spectra);
         out.radial = radial_average(out.spectrum);
         s.radius = out.spectrum.radius;
         const double limit = 0.5 * std::sqrt(static_cast<double>(s.points));
         if (s.points >= 5 && limit <= s.radius + 0.5) s.low_frequency_power = low_frequency_power(out.spectrum);
+        if (s.points >= 5 && limit <= s.radius) s.spectral_peak = spectral_peak(out.spectrum);
     }
     s.nn_min = means.nn_min;
     s.nn_mean = means.nn_mean;

@@ -35,7 +35,7 @@ struct SubsetSummary {
     std::size_t points = 0, realisations = 0;
     int radius = 0;
     static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    double low_frequency_power = kNaN, nn_min = kNaN, nn_mean = kNaN, sw2 = kNaN,
+    double low_frequency_power = kNaN, spectral_peak = kNaN, nn_min = kNaN, nn_mean = kNaN, sw2 = kNaN,
            wraparound_l2 = kNaN, centred_l2 = kNaN, gaussian_mse = kNaN, heaviside_mse = kNaN;
 };
 
