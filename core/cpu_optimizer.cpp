@@ -276,6 +276,7 @@ private:
         const bool weights = bounded();
         const bool adam = scene_.optimizer.rule == StepRule::Adam;
         rule.anneal = anneal_factor(iteration_, scene_.optimizer.iterations, scene_.optimizer.anneal);
+        rule.iteration = iteration_;
         std::vector<double> moved2(T, 0.0);
         pool_->run([&](int thread) {
             double sum = 0;
@@ -292,6 +293,7 @@ private:
                     state.back_offs = back_offs_.data() + i;
                     state.weight = mean[d] * inv_k;
                     state.spacing = mean[d + 1] * inv_k;
+                    state.index = i;
                 }
                 sum += step_point(rule, d, mean, points_.coords.data() + i * d, state);
             }

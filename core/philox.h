@@ -64,7 +64,7 @@ struct Philox {
 };
 
 // Streams used by the optimizer; keeping them named avoids accidental reuse.
-enum class Stream : std::uint64_t { Projection = 1, Target = 2, Init = 3, Analysis = 4 };
+enum class Stream : std::uint64_t { Projection = 1, Target = 2, Init = 3, Analysis = 4, Jitter = 5 };
 
 FSOT_HOST_DEVICE inline std::uint64_t stream_id(Stream s, std::uint64_t a) {
     return (static_cast<std::uint64_t>(s) << 56) ^ a;

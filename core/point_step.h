@@ -19,6 +19,14 @@
 //   3. Annealing: over the last `anneal` fraction of the scene's iterations the step shrinks
 //      geometrically to kAnnealFloor of itself, which removes the stochastic jitter that a
 //      constant step leaves.
+//   3b. Thermal jitter (scenes that anneal): every iteration each point also moves by a Gaussian
+//      of kThermalJitter of its spacing h_i, times the annealing factor, and times its full step
+//      d eta (with its back-off) where that is below 1. The rule's own gradient noise fades as
+//      the set converges, and a set that converges far in the bounded square freezes into a
+//      lattice that grows from the faces (rows along every face, square rings), which the
+//      low-frequency power cannot see; a jitter in spacings keeps it irregular whatever eta,
+//      and annealing it with the step removes it at the end (docs/algorithm.md "The bounded
+//      rule and the lattice"). Its draws are Philox keyed by seed, iteration and point.
 //   4. A bound and a back-off: |v| is at most kSpacingBound times the point's spacing h_i, the
 //      weighted mean over its projections of m^(-1/d) (the spacing of m points in the unit
 //      cube), so no step can throw a point across the domain; and when the velocity turns back
@@ -31,6 +39,8 @@
 #include <cstdint>
 
 #include "host_device.h"
+#include "normal_vector.h"
+#include "philox.h"
 #include "scene.h"
 
 namespace fsot {
@@ -39,6 +49,7 @@ inline constexpr double kAnnealFloor = 0.05;   // the step at the end of the ann
 inline constexpr double kSpacingBound = 4.0;   // |displacement| <= kSpacingBound * h_i per iteration
 inline constexpr double kOscillationLimit = 1.0;  // spacings: a wider oscillation backs off
 inline constexpr double kBackOff = 0.5;        // multiplier of a point's step after an oscillation
+inline constexpr double kThermalJitter = 0.05; // spacings: the jitter's deviation at the full step
 
 // The step rule as plain data (point_step_rule() below), so device code can take it by value.
 struct PointStepRule {
@@ -52,6 +63,10 @@ struct PointStepRule {
     double full_step = 2;   // bounded: d, the full step of a normalised direction
     // bounded: the annealing's factor for the iteration being stepped (anneal_factor()).
     double anneal = 1;
+    // bounded: the thermal jitter (on where the scene anneals), drawn from the scene's seed and
+    // the iteration being stepped.
+    bool thermal_jitter = false;
+    std::uint64_t seed = 0, iteration = 0;
 };
 
 // Sets the bias corrections of `rule` for 0-based iteration `iteration` (t = iteration + 1).
@@ -87,6 +102,8 @@ inline PointStepRule point_step_rule(const Scene& scene) {
     r.full_step = scene.domain.dim;
     adam_bias(r, 0);
     r.anneal = anneal_factor(0, o.iterations, o.anneal);
+    r.thermal_jitter = o.anneal > 0;
+    r.seed = o.seed;
     return r;
 }
 
@@ -102,7 +119,19 @@ struct PointState {
     double* back_offs = nullptr; // bounded: how often the point backed off (0 at the start)
     double weight = 0;           // bounded: the weights w of this iteration's offsets, summed, over K
     double spacing = 0;          // bounded: w * kept_spacing(m) of the same projections, summed, over K
+    std::uint64_t index = 0;     // bounded: the point's index (its jitter's Philox counter)
 };
+
+// Adds the bounded rule's thermal jitter to the displacement `delta`: dim Gaussians whose
+// squared lengths sum to sigma^2 on average, drawn for this point and iteration.
+FSOT_HOST_DEVICE inline void add_thermal_jitter(const PointStepRule& rule, int dim, std::uint64_t index,
+                                                double sigma, double* delta) {
+    Philox rng(rule.seed, stream_id(Stream::Jitter, rule.iteration), index);
+    double z[kMaxDimension];
+    normal_vector(rng, dim, z);
+    const double per_coordinate = sigma / sqrt(static_cast<double>(dim));
+    for (int j = 0; j < dim; ++j) delta[j] += per_coordinate * z[j];
+}
 
 // Moves the point x (dim coordinates, changed in place) by D, the mean of its offsets over the K
 // projections (the bounded rule divides it by state.weight, a mean over K as well, so K
@@ -113,8 +142,8 @@ FSOT_HOST_DEVICE inline double step_point(const PointStepRule& rule, int dim, co
     if (rule.rule == StepRule::Bounded) {
         if (!(state.weight > 0)) return 0;  // kept by no projection: no information, no move
         double* v = state.velocity;
-        const double gain =
-            rule.full_step * rule.step_size * rule.anneal * pow(kBackOff, *state.back_offs) / state.weight;
+        const double backed_off = pow(kBackOff, *state.back_offs);
+        const double gain = rule.full_step * rule.step_size * rule.anneal * backed_off / state.weight;
         double norm2 = 0, turn = 0;
         for (int j = 0; j < dim; ++j) {
             const double before = v[j];
@@ -133,6 +162,18 @@ FSOT_HOST_DEVICE inline double step_point(const PointStepRule& rule, int dim, co
             for (int j = 0; j < dim; ++j) v[j] *= cut;
         }
         for (int j = 0; j < dim; ++j) delta[j] = v[j];
+        if (rule.thermal_jitter) {
+            const double full = rule.full_step * rule.step_size * backed_off;
+            add_thermal_jitter(rule, dim, state.index,
+                               kThermalJitter * rule.anneal * (full < 1 ? full : 1.0) * spacing, delta);
+            // the bound holds for the displacement with its jitter as well
+            double jittered2 = 0;
+            for (int j = 0; j < dim; ++j) jittered2 += delta[j] * delta[j];
+            if (jittered2 > bound * bound) {
+                const double cut = bound / sqrt(jittered2);
+                for (int j = 0; j < dim; ++j) delta[j] *= cut;
+            }
+        }
     } else {
         for (int j = 0; j < dim; ++j) {
             if (rule.rule == StepRule::Sgd) {

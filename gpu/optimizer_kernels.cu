@@ -387,6 +387,7 @@ __global__ void __launch_bounds__(kStepThreads) step_kernel(Params p) {
     rule.bias1 = p.state->adam_bias1;
     rule.bias2 = p.state->adam_bias2;
     rule.anneal = p.state->anneal;
+    rule.iteration = p.state->iteration;
     double moved2 = 0;
     for (std::size_t i = blockIdx.x * kStepThreads + threadIdx.x; i < static_cast<std::size_t>(p.n);
          i += static_cast<std::size_t>(gridDim.x) * kStepThreads) {
@@ -401,6 +402,7 @@ __global__ void __launch_bounds__(kStepThreads) step_kernel(Params p) {
             state.back_offs = p.back_offs + i;
             state.weight = fixed_value(p.weights[2 * i]) * inv_k;
             state.spacing = fixed_value(p.weights[2 * i + 1]) * inv_k;
+            state.index = i;
         }
         moved2 += step_point(rule, p.dim, mean, p.x + at, state);
     }

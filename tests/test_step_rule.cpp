@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "core/analysis/power_spectrum.h"
+#include "core/analysis/spectral_peak.h"
 #include "core/optimizer.h"
 #include "core/point_step.h"
 #include "core/presets.h"
@@ -123,6 +124,22 @@ TEST_CASE("bounded rule: step sizes from 1e-6 to the maximum never collapse the 
                 CHECK(moved < 1e-3);
             }
         }
+}
+
+TEST_CASE("bounded rule: the two-class preset stays irregular, with no lattice grown from the faces") {
+    // Without the thermal jitter the preset's union froze into rows along every face and square
+    // rings inside: spectral peak 33 (seeds 21 and 22: 29 and 43), where irregular sets read 11
+    // to 16 (docs/algorithm.md "The bounded rule and the lattice"); with it 19 (15 and 21).
+    Scene s = make_preset("two-class");
+    s.optimizer.threads = 2;
+    auto opt = make_cpu_optimizer(s);
+    opt->step(s.optimizer.iterations);
+    const PointSet p = opt->points();
+    const PowerSpectrum spectrum = power_spectrum(p);
+    const double peak = spectral_peak(spectrum), lfp = low_frequency_power(spectrum);
+    INFO("union: spectral peak " << peak << ", low-frequency power " << lfp);
+    CHECK(peak < 25);
+    CHECK(lfp < 0.004);  // and still blue: 0.0029 (0.0023 as a lattice)
 }
 
 TEST_CASE("bounded rule: peaked targets end with the points on the target, not on corners") {
