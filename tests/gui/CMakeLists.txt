@@ -39,14 +39,17 @@ fsot_gui_test(curve_drag_and_save test_curve_drag.sh)
 fsot_gui_test(bad_files_keep_running test_bad_files.sh)
 
 # Every widget the studio records, clicked on every scene in assets/scenes (the presets' JSON
-# copies among them) and once on a preset opened by name, the app alive after each click
-# (tools/studio-sanitize runs the same walk on a sanitizer build).
+# copies among them) and on a preset opened by name, the app alive after each click
+# (tools/studio-sanitize runs the same walk on a sanitizer build). The preset's walk is the full
+# one; the scenes' walks leave out what is the same on every scene (--scene-specific: dialogs'
+# controls, the Presets menu's items). Each walk has a display of its own (run_click_test.sh),
+# so they run side by side; COST starts these longest tests first.
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(Python3_Interpreter_FOUND)
   set(CLICK_SCENES "--preset three-class")
   file(GLOB FSOT_EXAMPLE_SCENES ${PROJECT_SOURCE_DIR}/assets/scenes/*.json)
   foreach(f ${FSOT_EXAMPLE_SCENES})
-    list(APPEND CLICK_SCENES "--scene ${f}")
+    list(APPEND CLICK_SCENES "--scene-specific --scene ${f}")
   endforeach()
   foreach(s ${CLICK_SCENES})
     string(REGEX REPLACE ".*[ /]" "" name "${s}")
@@ -60,7 +63,7 @@ if(Python3_Interpreter_FOUND)
                      ${CMAKE_CURRENT_SOURCE_DIR}/click_every_widget.py $<TARGET_FILE:fsot-studio>
                      ${GUI_WORK}/click/${name} ${args})
     set_tests_properties("gui: click_every_widget ${name}" PROPERTIES
-                         SKIP_RETURN_CODE 77 RESOURCE_LOCK display TIMEOUT 900)
+                         SKIP_RETURN_CODE 77 TIMEOUT 900 COST 1000)
   endforeach()
 endif()
 

@@ -2,7 +2,7 @@
 """Clicks every widget fsot-studio records in --test-layout mode and checks that the app is
 alive after each click.
 
-    click_every_widget.py STUDIO WORKDIR SCENE_ARGS...
+    click_every_widget.py [--scene-specific] STUDIO WORKDIR SCENE_ARGS...
     e.g. click_every_widget.py build/app/studio/fsot-studio out/click --preset two-class
 
 The studio writes the screen rectangle of every clickable widget (buttons, checkboxes,
@@ -21,6 +21,13 @@ layout file each frame, under stable names ("classes.add_class", "menu.file.open
    A click that quits the app (Quit, Discard in the unsaved-changes prompt) must exit with
    status 0; the app is restarted and the walk goes on.
 
+With --scene-specific the walk leaves out what is the same on every scene, which the full walk
+of the default scene covers: the controls of a dialog (file dialogs and prompts: the dialog is
+opened and cancelled) and the items of the Presets menu (each replaces the scene, whatever it
+was); and of widgets that differ only in an index (a class's row, a curve's handle) it clicks
+the first and the last. Every other widget of the scene's start state, and what it reveals
+elsewhere, is still clicked.
+
 A crash, a sanitizer report (the process ends with a non-zero status) or a hang (no new frame
 within the timeout) fails the test, naming the clicks that led there.
 """
@@ -32,7 +39,7 @@ import subprocess
 import sys
 import time
 
-FRAME_TIMEOUT = float(os.environ.get("CLICK_FRAME_TIMEOUT", "30"))
+FRAME_TIMEOUT = float(os.environ.get("CLICK_FRAME_TIMEOUT", "60"))
 MAX_CHILDREN = 60  # widgets explored under one click (a long file listing is cut)
 MAX_DEPTH = 2      # clicks after the one from the start state
 
@@ -173,6 +180,25 @@ def shape(name):
     return re.sub(r"\.\d+(?=\.|$)", ".#", name)
 
 
+LAST_INDEX = re.compile(r"\.(\d+)(?=(\.[^.\d][^.]*)*$)")
+
+
+def first_and_last_of_each_shape(names):
+    """Of the widgets that differ only in their last index ("classes.row.#.remove",
+    "curve.0.handle.#"), those of the lowest and the highest: the edges where index mistakes
+    show."""
+    groups = {}
+    for n in names:
+        m = LAST_INDEX.search(n)
+        key = (n[:m.start()] + ".#" + n[m.end():]) if m else n
+        groups.setdefault(key, []).append((int(m.group(1)) if m else 0, n))
+    kept = set()
+    for group in groups.values():
+        group.sort()
+        kept.update((group[0][1], group[-1][1]))
+    return [n for n in names if n in kept]
+
+
 def panel_of(layout, name):
     r = layout["rects"][name]
     cx, cy = (r[0] + r[2]) / 2, (r[1] + r[3]) / 2
@@ -184,8 +210,9 @@ def panel_of(layout, name):
 
 
 class Walk:
-    def __init__(self, studio):
+    def __init__(self, studio, scene_specific=False):
         self.s = studio
+        self.scene_specific = scene_specific
         self.base = None
         self.places = {}  # widget -> (panel, notches down from the top)
         self.clicks = 0
@@ -311,11 +338,16 @@ class Walk:
             # Widgets of a kind the walk clicks anyway (another class's row, a new section)
             # are left to it; a popup's entries, a dialog's buttons and new controls are not.
             revealed = [n for n in revealed if shape(n) not in self.base_shapes]
+            if self.scene_specific and not self.depends_on_scene(path):
+                revealed = []
             if len(path) <= MAX_DEPTH:
                 for child in revealed[:MAX_CHILDREN]:
                     self.restore(what)
                     self.explore(path + [child])
             self.restore(what)
+            # A section header folds its section (a view state, no undo): unfold it again.
+            if path[-1].endswith(".header") and self.ensure_visible(path[-1]):
+                self.s.click(path[-1], what="unfolding after " + what)
         except QuitByClick:
             print("  quit by %s" % what, flush=True)
             self.s.start()
@@ -323,7 +355,17 @@ class Walk:
         if button == 1 and kind == "handle":
             self.explore(path, 3)
 
+    def depends_on_scene(self, path):
+        """What a click revealed can depend on the scene, unless it is a dialog's controls or
+        the Presets menu's items (see --scene-specific)."""
+        return path[0] != "menu.presets" and not self.s.layout()["state"]["modal"]
+
     def run(self, names):
+        if self.scene_specific:
+            names = first_and_last_of_each_shape(names)
+        # Closing a view (a spectrum section) is no scene edit, so no undo brings it back: the
+        # closes come last, after the view's other controls were clicked.
+        names = sorted(names, key=lambda n: n.endswith(".close"))
         for name in names:
             if name.startswith(("dialog.", "window.")):
                 continue
@@ -354,10 +396,14 @@ def copy_scene(path, work):
 
 
 def main():
-    if len(sys.argv) < 4:
+    args = sys.argv[1:]
+    scene_specific = bool(args) and args[0] == "--scene-specific"
+    if scene_specific:
+        args = args[1:]
+    if len(args) < 3:
         print(__doc__)
         return 2
-    studio, work, scene_args = sys.argv[1], sys.argv[2], sys.argv[3:]
+    studio, work, scene_args = args[0], args[1], args[2:]
     os.makedirs(work, exist_ok=True)
     scene_args = [copy_scene(a, work) if k > 0 and scene_args[k - 1] == "--scene" else a
                   for k, a in enumerate(scene_args)]
@@ -365,7 +411,7 @@ def main():
     start = time.time()
     try:
         s.start()
-        walk = Walk(s)
+        walk = Walk(s, scene_specific)
         names = walk.discover()
         print("%s: %d widgets in the start state" % (" ".join(scene_args), len(names)),
               flush=True)
