@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <unistd.h>
@@ -118,6 +119,35 @@ TEST_CASE("the scene loss weighs each subclass by its z interval and kept fracti
     // subset at the centre has SW2^2 = 1/12. Loss = (2/3 * 1/2 + 1/3 * 1) / 12 = 1/18.
     CHECK(scene_sliced_loss(scene, centre, targets, {16, false}) == Approx(1.0 / 18).epsilon(1e-12));
     CHECK_THROWS_AS(scene_sliced_loss(scene, PointSet(3, 2), targets), Error);
+}
+
+TEST_CASE("a scene loss made once measures each point set as a fresh one does") {
+    const Scene scene = test::two_halves_scene(1.0 / 3.0);
+    const std::vector<ProjectedTarget> targets = {class_target(scene, 0), class_target(scene, 1)};
+    const SceneLoss loss(scene, targets, {16, false});
+    for (std::uint64_t seed : {1, 2, 3}) {
+        const PointSet points = white_noise(scene.points.count, 2, seed);
+        CHECK(loss(points) == Approx(scene_sliced_loss(scene, points, targets, {16, false})).epsilon(1e-12));
+    }
+    // The centre's loss (1/18, the case above) after the noise: nothing carried over.
+    PointSet centre(scene.points.count, 2);
+    for (double& x : centre.coords) x = 0.5;
+    CHECK(loss(centre) == Approx(1.0 / 18).epsilon(1e-12));
+    CHECK_THROWS_AS(loss(PointSet(3, 2)), Error);
+}
+
+TEST_CASE("a set cancel flag stops a sliced distance between directions") {
+    std::atomic<bool> cancel{true};
+    SlicedWassersteinOptions options;
+    options.cancel = &cancel;
+    CHECK_THROWS_AS(SlicedDistanceReference(ProjectedTarget::uniform(2), 16, options), Cancelled);
+    cancel = false;
+    const SlicedDistanceReference reference(ProjectedTarget::uniform(2), 16, options);
+    const PointSet points = white_noise(16, 2, 1);
+    const double d = reference.squared(points);
+    CHECK(d > 0);
+    cancel = true;
+    CHECK_THROWS_AS(reference.squared(points), Cancelled);
 }
 
 TEST_CASE("SW2 to an image target measures the distance to the image's density") {

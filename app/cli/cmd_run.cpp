@@ -33,19 +33,21 @@ struct RunOptions {
 // run's error can be plotted against its time. Evaluated outside the timed region.
 class LossLog {
 public:
-    LossLog(const Scene& scene, const std::string& path) : scene_(scene), path_(path) {
+    LossLog(const Scene& scene, const std::string& path) : path_(path) {
         if (path.empty()) return;
         if (scene.points.coordinate == ClassCoordinate::Pixel)
             throw Error("--log: the sliced loss is computed for index-coordinate scenes only");
+        std::vector<ProjectedTarget> targets;
         for (std::size_t t = 0; t < scene.classes.size(); ++t)
-            targets_.push_back(class_target(scene, static_cast<int>(t)));
+            targets.push_back(class_target(scene, static_cast<int>(t)));
+        loss_ = std::make_unique<SceneLoss>(scene, targets);
         text_ << "iteration,seconds,loss\n";
     }
     bool enabled() const { return !path_.empty(); }
     void add(std::uint64_t iteration, double seconds, const PointSet& points) {
         char row[96];
         std::snprintf(row, sizeof row, "%llu,%.6f,%.9e\n", static_cast<unsigned long long>(iteration), seconds,
-                      scene_sliced_loss(scene_, points, targets_));
+                      (*loss_)(points));
         text_ << row;
     }
     // Written to a temporary file, renamed into place only when the points are written too.
@@ -55,9 +57,8 @@ public:
     }
 
 private:
-    const Scene& scene_;
     std::string path_;
-    std::vector<ProjectedTarget> targets_;
+    std::unique_ptr<SceneLoss> loss_;  // the targets' side computed once for every row
     std::ostringstream text_;
 };
 

@@ -41,16 +41,19 @@ ThrottledThread::Task LossWorker::prepare(int) {
         LossSample sample{points->iteration, points->optimize_seconds, 0.0};
         std::string error;
         try {
-            if (targets_revision_ != revision || targets_.size() != scene->classes.size()) {
-                targets_.clear();
+            if (!loss_ || loss_revision_ != revision) {
+                loss_.reset();
+                std::vector<ProjectedTarget> targets;
                 for (int t = 0; t < int(scene->classes.size()); ++t)
-                    targets_.push_back(class_target(*scene, t));
-                targets_revision_ = revision;
+                    targets.push_back(class_target(*scene, t));
+                SlicedWassersteinOptions options;
+                options.directions = directions_;
+                options.toroidal = scene->domain.boundary == Boundary::Toroidal;
+                options.cancel = thread_.cancel_flag();
+                loss_ = std::make_unique<SceneLoss>(*scene, targets, options);
+                loss_revision_ = revision;
             }
-            SlicedWassersteinOptions options;
-            options.directions = directions_;
-            options.toroidal = scene->domain.boundary == Boundary::Toroidal;
-            sample.loss = scene_sliced_loss(*scene, points->points, targets_, options);
+            sample.loss = (*loss_)(points->points);
         } catch (const std::exception& e) {
             error = e.what();
         }

@@ -8,6 +8,7 @@
 #include "app/studio/point_snapshot.h"
 #include "app/studio/throttled_thread.h"
 #include "core/analysis/projected_target.h"
+#include "core/analysis/scene_loss.h"
 #include "core/scene.h"
 
 namespace fsot::studio {
@@ -21,7 +22,8 @@ struct LossSample {
 // The error the optimizer minimises, the multi-class sliced loss of paper eq. 7
 // (core/analysis/scene_loss.h), measured on the latest points off the UI thread at most
 // once per `interval` (ThrottledThread). Cheap enough for a live plot with few directions
-// (64 by default); the class targets are rebuilt only when the scene changes. Pixel-coordinate
+// (64 by default); the class targets and their projections (SceneLoss) are rebuilt only when
+// the scene changes, and closing the studio cuts that short (the thread's cancel flag). Pixel-coordinate
 // scenes have no loss (one error message says so).
 class LossWorker final : private ThrottledThread::Owner {
   public:
@@ -49,9 +51,9 @@ class LossWorker final : private ThrottledThread::Owner {
     std::uint64_t failed_revision_ = 0;
     std::vector<LossSample> samples_;
     std::string error_;
-    // Used by the task only (one runs at a time): targets of `targets_revision_`.
-    std::vector<ProjectedTarget> targets_;
-    std::uint64_t targets_revision_ = 0;
+    // Used by the task only (one runs at a time): the loss of scene `loss_revision_`.
+    std::unique_ptr<SceneLoss> loss_;
+    std::uint64_t loss_revision_ = 0;
     mutable ThrottledThread thread_;  // last: its thread ends before the members above go
 };
 

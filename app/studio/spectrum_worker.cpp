@@ -32,7 +32,7 @@ void density_picture(const Scene& scene, int t, TargetReference& out) {
 
 std::shared_ptr<const TargetReference> target_reference(
     const Scene& scene, int t, std::size_t m, std::uint64_t revision,
-    const std::shared_ptr<const TargetReference>& previous) {
+    const std::shared_ptr<const TargetReference>& previous, const std::atomic<bool>* cancel) {
     if (previous && previous->scene_revision == revision && previous->class_index == t &&
         previous->points == m)
         return previous;
@@ -42,7 +42,7 @@ std::shared_ptr<const TargetReference> target_reference(
     ref->points = m;
     const ProjectedTarget target = class_target(scene, t, std::max<std::size_t>(1 << 16, 16 * m));
     ref->distance = std::make_shared<SlicedDistanceReference>(
-        target, m, SlicedWassersteinOptions{kStudioDistanceDirections, false});
+        target, m, SlicedWassersteinOptions{kStudioDistanceDirections, false, cancel});
     density_picture(scene, t, *ref);
     return ref;
 }
@@ -66,7 +66,8 @@ void error_tile_result(const SpectrumJob& job, const PointSnapshot& snapshot, co
 
 std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnapshot& snapshot,
                                         const Scene& scene, std::uint64_t revision,
-                                        const std::shared_ptr<const TargetReference>& previous) {
+                                        const std::shared_ptr<const TargetReference>& previous,
+                                        const std::atomic<bool>* cancel) {
     auto r = std::make_shared<SpectrumResult>();
     r->id = job.id;
     r->snapshot_sequence = snapshot.sequence;
@@ -85,7 +86,7 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
         if (r->target_class >= 0) {  // a distance needs one point, a spectrum two
             if (subset.size() == 0) throw Error("this subset has no points");
             r->distance = true;
-            r->reference = target_reference(scene, r->target_class, subset.size(), revision, previous);
+            r->reference = target_reference(scene, r->target_class, subset.size(), revision, previous, cancel);
             r->sw2_sqrt_m = std::sqrt(r->reference->distance->squared(subset) * double(subset.size()));
             r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             return r;
@@ -180,7 +181,7 @@ ThrottledThread::Task SpectrumWorker::prepare(int id) {
     std::shared_ptr<const TargetReference> previous;
     if (auto it = results_.find(id); it != results_.end()) previous = it->second->reference;
     return [this, job, points = points_, scene = scene_, revision = scene_revision_, previous] {
-        std::shared_ptr<SpectrumResult> result = compute(job, *points, *scene, revision, previous);
+        std::shared_ptr<SpectrumResult> result = compute(job, *points, *scene, revision, previous, thread_.cancel_flag());
         result->scene_revision = revision;
         return [this, job, result] {
             results_[job.id] = result;

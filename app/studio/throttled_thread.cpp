@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "app/studio/thread_priority.h"
+#include "core/error.h"
 
 namespace fsot::studio {
 
@@ -14,6 +15,7 @@ ThrottledThread::~ThrottledThread() {
         std::lock_guard<std::mutex> lock(mutex_);
         stop_ = true;
     }
+    cancel_ = true;
     wake_.notify_all();
     thread_.join();
 }
@@ -77,9 +79,14 @@ void ThrottledThread::run() {
         busy_ = true;
         Task task = owner_.prepare(next);
         lock.unlock();
-        Publish publish = task();
+        Publish publish;
+        try {
+            publish = task();
+        } catch (const Cancelled&) {
+        }
         lock.lock();
         busy_ = false;
+        if (stop_) return;  // a task cut short by the cancel flag: nothing to store
         publish();
         ++published_;
         if (on_publish_) on_publish_();

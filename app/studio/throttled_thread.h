@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -46,6 +47,10 @@ class ThrottledThread {
     // throttle does not hold anything back meanwhile. Returns whether it got there.
     bool wait_current(double timeout_seconds);
     std::uint64_t published() const;  // results stored so far
+    // Set when the thread is told to end: a task passes it to long computations
+    // (SlicedWassersteinOptions::cancel), so that closing the studio never waits for one.
+    // What a task returns after that is dropped.
+    const std::atomic<bool>* cancel_flag() const { return &cancel_; }
 
   private:
     using Clock = std::chrono::steady_clock;
@@ -55,6 +60,7 @@ class ThrottledThread {
     mutable std::mutex mutex_;
     std::condition_variable wake_, done_;
     bool stop_ = false, busy_ = false;
+    std::atomic<bool> cancel_{false};
     double interval_;
     std::map<int, Clock::time_point> last_start_;
     std::uint64_t published_ = 0;

@@ -47,33 +47,46 @@ ProjectedTarget class_target(const Scene& scene, int class_index, std::size_t sa
     return ProjectedTarget::from_distribution(target, samples, scene.optimizer.seed + class_index);
 }
 
-double scene_sliced_loss(const Scene& scene, const PointSet& points,
-                         const std::vector<ProjectedTarget>& class_targets,
-                         const SlicedWassersteinOptions& options) {
+SceneLoss::SceneLoss(const Scene& scene, const std::vector<ProjectedTarget>& class_targets,
+                     const SlicedWassersteinOptions& options)
+    : n_(scene.points.count) {
     if (scene.points.coordinate != ClassCoordinate::Index)
         throw Error("scene loss: only index-coordinate scenes are supported");
     if (class_targets.size() != scene.classes.size())
         throw Error("scene loss: one target per class is needed");
+    double total_weight = 0;
+    for (const ClassSpec& c : scene.classes) total_weight += c.weight;
+    const double n = static_cast<double>(n_);
+    for (std::size_t t = 0; t < scene.classes.size(); ++t) {
+        if (scene.classes[t].weight == 0) continue;
+        for (const Level& level : subclass_levels(scene, scene.classes[t].function)) {
+            const auto spec = SubsetSpec::subclass(scene, static_cast<int>(t), level.z);
+            std::vector<std::size_t> members = select_subset(scene, spec);
+            if (members.empty()) continue;
+            const double weight = scene.classes[t].weight / total_weight * level.weight *
+                                  (static_cast<double>(members.size()) / n);
+            SlicedDistanceReference reference(class_targets[t], members.size(), options);
+            terms_.push_back({std::move(members), weight, std::move(reference)});
+        }
+    }
+}
+
+double SceneLoss::operator()(const PointSet& points) const {
+    if (points.size() != n_)
+        throw Error("scene loss: " + std::to_string(points.size()) + " points, the scene has " +
+                    std::to_string(n_));
+    double loss = 0;
+    for (const Term& term : terms_) loss += term.weight * term.reference.squared(gather(points, term.members));
+    return loss;
+}
+
+double scene_sliced_loss(const Scene& scene, const PointSet& points,
+                         const std::vector<ProjectedTarget>& class_targets,
+                         const SlicedWassersteinOptions& options) {
     if (points.size() != scene.points.count)
         throw Error("scene loss: " + std::to_string(points.size()) + " points, the scene has " +
                     std::to_string(scene.points.count));
-    double total_weight = 0;
-    for (const ClassSpec& c : scene.classes) total_weight += c.weight;
-    const double n = static_cast<double>(points.size());
-    double loss = 0;
-    for (std::size_t t = 0; t < scene.classes.size(); ++t) {
-        if (scene.classes[t].weight == 0) continue;
-        double class_loss = 0;
-        for (const Level& level : subclass_levels(scene, scene.classes[t].function)) {
-            const auto spec = SubsetSpec::subclass(scene, static_cast<int>(t), level.z);
-            const PointSet kept = gather(points, select_subset(scene, spec));
-            if (kept.size() == 0) continue;
-            const double sw2 = sliced_wasserstein_squared(kept, class_targets[t], options);
-            class_loss += level.weight * (static_cast<double>(kept.size()) / n) * sw2;
-        }
-        loss += scene.classes[t].weight / total_weight * class_loss;
-    }
-    return loss;
+    return SceneLoss(scene, class_targets, options)(points);
 }
 
 }  // namespace fsot

@@ -22,4 +22,23 @@ double scene_sliced_loss(const Scene& scene, const PointSet& points,
                          const std::vector<ProjectedTarget>& class_targets,
                          const SlicedWassersteinOptions& options = {});
 
+// The same loss with each subclass's target side computed once: index-coordinate subclasses
+// do not depend on the points, so a loss plot or log (the studio, `fsot run --log`) measures
+// each new point set at the cost of its own projections and sorts only.
+class SceneLoss {
+  public:
+    SceneLoss(const Scene& scene, const std::vector<ProjectedTarget>& class_targets,
+              const SlicedWassersteinOptions& options = {});
+    double operator()(const PointSet& points) const;  // the scene's n points
+
+  private:
+    struct Term {
+        std::vector<std::size_t> members;  // S_{t,z}
+        double weight;                     // kappa_t / sum(kappa) x the z interval x m_z / n
+        SlicedDistanceReference reference;
+    };
+    std::size_t n_;
+    std::vector<Term> terms_;
+};
+
 }  // namespace fsot

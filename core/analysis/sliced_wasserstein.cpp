@@ -70,13 +70,23 @@ std::vector<double> stratified_directions(int dim, int count) {
     return out;
 }
 
+namespace {
+
+void check_cancel(const SlicedWassersteinOptions& options) {
+    if (options.cancel && options.cancel->load(std::memory_order_relaxed)) throw Cancelled();
+}
+
+}  // namespace
+
 SlicedDistanceReference::SlicedDistanceReference(const ProjectedTarget& target, std::size_t m,
                                                  const SlicedWassersteinOptions& options)
     : dim_(target.dim()), m_(m), options_(options), directions_(stratified_directions(target.dim(), options.directions)) {
     if (m == 0) throw Error("sliced Wasserstein: no points");
     bins_.reserve(std::size_t(options.directions));
-    for (int l = 0; l < options.directions; ++l)
+    for (int l = 0; l < options.directions; ++l) {
+        check_cancel(options);
         bins_.push_back(target.project(directions_.data() + static_cast<std::size_t>(l) * dim_, m));
+    }
 }
 
 double SlicedDistanceReference::squared(const PointSet& points) const {
@@ -90,6 +100,7 @@ double SlicedDistanceReference::squared(const PointSet& points) const {
     std::vector<double> projected(points.size()), shift(dim, 0.0);
     double total = 0;
     for (int l = 0; l < options_.directions; ++l) {
+        check_cancel(options_);
         const double* theta = directions_.data() + static_cast<std::size_t>(l) * dim;
         if (options_.toroidal) toroidal_shift(dim, l, shift.data());
         for (std::size_t i = 0; i < points.size(); ++i) {

@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <vector>
 
 #include "core/analysis/projected_target.h"
@@ -12,6 +13,10 @@ struct SlicedWassersteinOptions {
     // Toroidal domains: project frac(x - s) with a fixed shift s per direction, as toroidal
     // optimisation does (the target stays the unit cube).
     bool toroidal = false;
+    // Set by another thread to stop early (between directions): the computation throws
+    // Cancelled. The studio's analysis threads pass theirs, so quitting never waits for a
+    // large target's projections.
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 // A fixed, stratified set of unit directions, `dim` numbers each: in 2D the angles

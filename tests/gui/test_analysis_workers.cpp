@@ -1,10 +1,14 @@
+#include <atomic>
+#include <chrono>
 #include <thread>
 
 #include "app/studio/loss_worker.h"
 #include "app/studio/spectrum_worker.h"
+#include "app/studio/throttled_thread.h"
 #include "core/analysis/power_spectrum.h"
 #include "core/analysis/scene_loss.h"
 #include "core/analysis/subset.h"
+#include "core/error.h"
 #include "core/presets.h"
 #include "core/stipple_scene.h"
 #include "tests/catch.h"
@@ -138,4 +142,34 @@ TEST_CASE("the loss worker measures the sliced loss of new points, off the calle
     worker.update(snapshot_of(*scene, 1, 3), scene, 1);  // same points: no new sample
     REQUIRE(worker.wait_current(60));
     CHECK(worker.take_samples().empty());
+}
+
+TEST_CASE("closing a worker cuts its computation short: the task sees the cancel flag") {
+    // A task that ends only when told to stands for a large target's projections (minutes for
+    // 15 image classes on a loaded machine: quitting the studio waited for them).
+    struct Endless : ThrottledThread::Owner {
+        bool ready = false;  // under the thread's lock
+        const std::atomic<bool>* cancel = nullptr;
+        std::atomic<bool> started{false};
+        std::vector<int> stale_keys() const override { return ready ? std::vector<int>{0} : std::vector<int>{}; }
+        ThrottledThread::Task prepare(int) override {
+            ready = false;
+            return [this]() -> ThrottledThread::Publish {
+                started = true;
+                while (!cancel->load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                throw Cancelled();
+            };
+        }
+    } owner;
+    {
+        ThrottledThread thread(owner, 0);
+        {
+            auto lock = thread.lock();
+            owner.cancel = thread.cancel_flag();
+            owner.ready = true;
+        }
+        thread.notify();
+        while (!owner.started) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }  // returns: without the flag the task, and this test, would never end
+    CHECK(owner.started);
 }
