@@ -2,12 +2,16 @@
 #include <exception>
 
 #include "app/studio/studio_app.h"
+#include "core/analysis/matrix_product.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
     fsot::studio::StudioOptions options;
     if (int status = fsot::studio::parse_studio_options(argc, argv, &options); status >= 0)
         return status;
+    // Spectra are taken on the spectrum worker's own thread, below the UI's priority; a BLAS
+    // pool would run at the UI's and take its cores (core/analysis/matrix_product.h).
+    fsot::set_product_threads(1);
     // Errors inside the app show in its status bar and log; only failing to open a window
     // at all ends up here.
     try {

@@ -165,7 +165,8 @@ bool OptimizerWorker::has_work() const {
 }
 
 void OptimizerWorker::run() {
-    lower_thread_priority();  // the optimizer's own threads start from here and inherit it
+    name_this_thread("fsot-optimizer");
+    lower_thread_priority();  // the optimizer's own threads start from here and inherit both
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
         wake_.wait(lock, [&] { return stop_ || has_work(); });

@@ -352,9 +352,10 @@ void run(StudioContext& c, const ui::Command& command, bool confirmed) {
         command);
 }
 
-// A panel asked for a file: open the dialog where the request starts.
-void answer_file_request(StudioContext& c) {
-    if (!c.ui.files.next) return;
+// A panel asked for a file: open the dialog where the request starts. Returns whether one
+// had asked.
+bool answer_file_request(StudioContext& c) {
+    if (!c.ui.files.next) return false;
     ui::FileRequest request = std::move(*c.ui.files.next);
     c.ui.files.next.reset();
     c.file_dialogs.cancel();
@@ -363,6 +364,7 @@ void answer_file_request(StudioContext& c) {
         request.folder.empty() ? c.start_folder(request.place) : request.folder;
     c.file_dialogs.start(request, folder, c.ui.browser, &notice);
     if (!notice.empty()) c.note(ui::Notice::Level::Warning, notice);
+    return true;
 }
 
 }  // namespace
@@ -390,8 +392,9 @@ void send_scene(StudioContext& c) {
     c.sent_revision = c.document.revision();
 }
 
-void run_commands(StudioContext& c) {
+bool run_commands(StudioContext& c) {
     if (std::optional<ui::Command> chosen = c.file_dialogs.poll()) c.commands.push(*chosen);
+    bool acted = !c.commands.empty();
     for (const ui::Command& command : c.commands.take()) {
         try {
             run(c, command, false);
@@ -399,8 +402,9 @@ void run_commands(StudioContext& c) {
             c.error(e.what());
         }
     }
-    answer_file_request(c);
+    acted |= answer_file_request(c);
     send_scene(c);
+    return acted;
 }
 
 void handle_dropped_file(StudioContext& c, const std::string& path) {

@@ -5,9 +5,10 @@
 
 namespace fsot::studio {
 
-// Carries out the commands the panels pushed this frame. Each runs on its own: one that
-// fails (bad file, refused edit) reports an error notice and the rest still run.
-void run_commands(StudioContext& context);
+// Carries out the commands the panels pushed this frame, and opens the file dialog a panel
+// asked for. Each runs on its own: one that fails (bad file, refused edit) reports an error
+// notice and the rest still run. Returns whether it carried out or opened anything.
+bool run_commands(StudioContext& context);
 
 // What to do with a file dropped on the window: scenes open and images open as a stippling
 // of them (asking first when the scene has unsaved edits), point files (.txt, .csv, .npy,

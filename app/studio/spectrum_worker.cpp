@@ -135,7 +135,7 @@ int distance_class(const Scene& scene, const SubsetSpec& subset) {
     return -1;
 }
 
-SpectrumWorker::SpectrumWorker() : thread_(*this, 0.25) {}
+SpectrumWorker::SpectrumWorker() : thread_(*this, 0.25, "fsot-spectra") {}
 
 void SpectrumWorker::update(std::vector<SpectrumJob> jobs,
                             std::shared_ptr<const PointSnapshot> points,

@@ -21,6 +21,7 @@
 #include "app/studio/shortcuts.h"
 #include "app/studio/studio_ui.h"
 #include "app/studio/test_layout.h"
+#include "app/studio/thread_cpu.h"
 #include "core/error.h"
 #include "core/error_tile_scene.h"
 #include "core/image.h"
@@ -35,6 +36,15 @@ namespace {
 // the longest wait of an idle loop (it then draws one frame: the layout file, the clock).
 constexpr int kBusyFrames = 6;
 constexpr double kIdleWaitSeconds = 0.5;
+
+// The 1-minute load average ("-1" where /proc/loadavg cannot be read): benchmark numbers on
+// a shared machine are read with it.
+double load_average() {
+    std::ifstream in("/proc/loadavg");
+    double one = -1;
+    in >> one;
+    return one;
+}
 
 double clock_seconds() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
@@ -191,6 +201,10 @@ void StudioApp::frame() {
     const std::vector<std::string> dropped = window_->take_dropped_paths();
     const std::vector<Window::KeyPress> presses = window_->take_key_presses();
     if (input_this_frame(!dropped.empty() || !presses.empty())) busy_frames_ = kBusyFrames;
+    for (int b = 0; b < IM_ARRAYSIZE(ImGui::GetIO().MouseDown); ++b) {
+        if (ImGui::GetIO().MouseClicked[b]) mouse_press_frame_ = frame_index_;
+        if (ImGui::GetIO().MouseReleased[b]) mouse_release_frame_ = frame_index_;
+    }
     for (const std::string& path : dropped) handle_dropped_file(c, path);
     for (const WorkerMessage& m : c.optimizer.take_messages())
         c.note(m.error ? ui::Notice::Level::Error : ui::Notice::Level::Info, m.text);
@@ -245,19 +259,33 @@ void StudioApp::frame() {
     }
     if (std::string e = c.loss.take_error(); !e.empty()) c.note(ui::Notice::Level::Warning, e);
 
+    bool shown_running = c.optimizer.running();  // as the UI pass shows it
     draw_ui(c);
-    const bool popup_open =
-        ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
-    const bool typing = ImGui::GetIO().WantTextInput;
-    const ImGuiWindow* modal = ImGui::GetTopMostPopupModal();
-    const std::string modal_open = modal ? modal->Name : "";
     handle_shortcuts(c, presses);
     if (window_->should_close()) {
         // The window's close button asks like Quit does when there are unsaved edits.
         window_->cancel_close();
         if (!c.pending) c.commands.push(ui::Quit{});
     }
-    run_commands(c);
+    const std::uint64_t revision = c.document.revision();
+    if (run_commands(c) && c.document.revision() == revision && !c.quit) {
+        shown_running = c.optimizer.running();
+        // The UI pass ran before the commands its clicks asked for: build it again, so that
+        // this frame shows what a click did (Pause, a checkbox, a menu item, a dialog), not
+        // the next. A scene edit waits for the next frame, whose syncs above (spectrum
+        // sections, colours, the stippling) follow the new scene before any panel draws it.
+        rebuild_ui();
+        run_commands(c);  // what the second pass asked for, if anything; no third pass
+    }
+    if (shown_running != shown_running_) {
+        shown_running_ = shown_running;
+        shown_since_frame_ = frame_index_;
+    }
+    const bool popup_open =
+        ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+    const bool typing = ImGui::GetIO().WantTextInput;
+    const ImGuiWindow* modal = ImGui::GetTopMostPopupModal();
+    const std::string modal_open = modal ? modal->Name : "";
 
     c.spectra.set_interval(c.ui.spectra.refresh_seconds);
     const std::vector<SpectrumJob> jobs = SpectrumViews::jobs(c.ui.spectra);
@@ -284,6 +312,11 @@ void StudioApp::frame() {
             state.undo_depth = c.document.undo_depth();
             state.modified = c.document.modified();
             state.running = c.optimizer.running();
+            state.shown_running = shown_running;
+            state.shown_since_frame = shown_since_frame_;
+            state.mouse_press_frame = mouse_press_frame_;
+            state.mouse_release_frame = mouse_release_frame_;
+            state.frame_start = start;
             state.selected_class = ui::shown_class(c.ui.classes, c.document.scene());
             state.typing = typing;
             state.popup = popup_open;
@@ -305,6 +338,16 @@ void StudioApp::frame() {
         double left = 1.0 / options_.max_fps - work;
         if (left > 0) std::this_thread::sleep_for(std::chrono::duration<double>(left));
     }
+}
+
+void StudioApp::rebuild_ui() {
+    // A new ImGui frame on the same input: presses, releases, typed characters and mouse
+    // motion were consumed by the first pass (ImGui registers them on the frame they change),
+    // so no click acts twice; only what the commands changed is drawn anew.
+    ImGui::EndFrame();
+    ImGui::GetIO().DeltaTime = 1e-6f;  // NewFrame needs time to pass; no timer may fire
+    ImGui::NewFrame();
+    draw_ui(*context_);
 }
 
 double StudioApp::idle_wait() const {
@@ -362,9 +405,12 @@ void StudioApp::run_benchmark() {
     auto first = c.optimizer.latest();
     const std::uint64_t it0 = first ? first->iteration : 0;
     const std::uint64_t spectra0 = c.spectra.results_published();
+    const double load0 = load_average();
+    const ThreadTimesByName threads0 = thread_times();
     const double t0 = clock_seconds();
     for (int i = 0; i < options_.bench_frames && !c.quit; ++i) frame();
     const double seconds = clock_seconds() - t0;
+    const ThreadTimesByName threads = thread_times_between(threads0, thread_times());
     auto last = c.optimizer.latest();
     const std::uint64_t iterations = (last ? last->iteration : 0) - it0;
     const std::size_t panels = SpectrumViews::jobs(c.ui.spectra).size();
@@ -388,6 +434,16 @@ void StudioApp::run_benchmark() {
     j["spectrum_panels"] = panels;
     j["spectrum_refreshes_per_second_per_panel"] =
         panels ? spectra_per_second / double(panels) : 0.0;
+    // CPU per frame by thread: what a frame costs whatever the machine's load; the wait is
+    // time ready to run without a free core (the load's share).
+    j["load_average"] = {load0, load_average()};
+    const double per_frame_ms = s.frames ? 1000.0 / double(s.frames) : 0.0;
+    j["cpu_ms_per_frame"] = nlohmann::json::object();
+    j["cpu_wait_ms_per_frame"] = nlohmann::json::object();
+    for (const auto& [name, t] : threads) {
+        j["cpu_ms_per_frame"][name] = t.run * per_frame_ms;
+        j["cpu_wait_ms_per_frame"][name] = t.wait * per_frame_ms;
+    }
     std::printf("%s\n", j.dump(2).c_str());
     if (!options_.bench_out.empty()) {
         std::ofstream out(options_.bench_out);

@@ -16,6 +16,8 @@ class StudioApp {
 
   private:
     void frame();
+    // Builds the frame's UI again after its commands ran (the frame then shows them).
+    void rebuild_ui();
     void run_headless();
     void run_benchmark();
     void take_screenshot(const std::string& path);
@@ -29,6 +31,10 @@ class StudioApp {
     long frame_index_ = 0;
     int busy_frames_ = 0;  // frames to draw before the loop may idle again
     double last_frame_start_ = 0;
+    // For --test-layout: the latest frames that saw a press and a release, and when the
+    // Play/Pause state the frames show last changed.
+    long mouse_press_frame_ = -1, mouse_release_frame_ = -1, shown_since_frame_ = 0;
+    bool shown_running_ = false;
 };
 
 // The scene the studio starts with: --scene, else --preset, else the default preset, with

@@ -21,7 +21,12 @@ void write_test_layout(const std::string& path, const ui::LayoutProbe& probe,
     j["state"] = {{"scene", state.scene},       {"undo_depth", state.undo_depth},
                   {"modified", state.modified}, {"running", state.running},
                   {"popup", state.popup},       {"modal", state.modal},
-                  {"selected_class", state.selected_class}, {"typing", state.typing}};
+                  {"selected_class", state.selected_class}, {"typing", state.typing},
+                  {"shown_running", state.shown_running},
+                  {"shown_since_frame", state.shown_since_frame},
+                  {"mouse_press_frame", state.mouse_press_frame},
+                  {"mouse_release_frame", state.mouse_release_frame},
+                  {"frame_start", state.frame_start}};
     // Atomic, so that a test polling the file never reads half of it.
     write_file_atomically(path, [&](std::ostream& out) { out << j.dump(1) << "\n"; });
 }

@@ -12,6 +12,11 @@ struct TestLayoutState {
     std::size_t undo_depth = 0;   // edits that Ctrl+Z can take back
     bool modified = false;        // unsaved changes
     bool running = false;         // the optimizer is playing
+    bool shown_running = false;   // what this frame's picture shows (its last UI pass)
+    long shown_since_frame = 0;   // the first frame that showed `shown_running` as it is now
+    long mouse_press_frame = -1;  // the latest frames whose events held a mouse press and
+    long mouse_release_frame = -1;  // a release (ImGui takes a click's two apart)
+    double frame_start = 0;       // when this frame began (steady clock, CLOCK_MONOTONIC s)
     int selected_class = 0;       // the class the editors show
     bool popup = false;           // a menu, combo list or popup is open
     bool typing = false;          // a text field has the keyboard

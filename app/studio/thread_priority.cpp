@@ -1,6 +1,7 @@
 #include "app/studio/thread_priority.h"
 
 #if defined(__linux__)
+#include <pthread.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -14,6 +15,14 @@ void lower_thread_priority() {
     const id_t tid = id_t(syscall(SYS_gettid));
     const int now = getpriority(PRIO_PROCESS, tid);
     setpriority(PRIO_PROCESS, tid, now + 10);  // lowering needs no permission; failure is harmless
+#endif
+}
+
+void name_this_thread(const char* name) {
+#if defined(__linux__)
+    pthread_setname_np(pthread_self(), name);  // a name too long fails, harmlessly
+#else
+    (void)name;
 #endif
 }
 

@@ -8,4 +8,9 @@ namespace fsot::studio {
 // (llvmpipe), the window stays responsive and the workers use what is left.
 void lower_thread_priority();
 
+// Names the calling thread (Linux: 15 characters at most, as top -H and /proc show it; threads
+// it starts inherit the name). The benchmark charges CPU time to threads by name
+// (thread_cpu.h).
+void name_this_thread(const char* name);
+
 }  // namespace fsot::studio

@@ -7,8 +7,10 @@
 
 namespace fsot::studio {
 
-ThrottledThread::ThrottledThread(Owner& owner, double interval_seconds)
-    : owner_(owner), interval_(std::max(0.0, interval_seconds)), thread_([this] { run(); }) {}
+ThrottledThread::ThrottledThread(Owner& owner, double interval_seconds, const char* name)
+    : owner_(owner),
+      interval_(std::max(0.0, interval_seconds)),
+      thread_([this, name] { run(name); }) {}
 
 ThrottledThread::~ThrottledThread() {
     {
@@ -46,7 +48,8 @@ bool ThrottledThread::wait_current(double timeout_seconds) {
     return ok;
 }
 
-void ThrottledThread::run() {
+void ThrottledThread::run(const char* name) {
+    name_this_thread(name);
     lower_thread_priority();
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {

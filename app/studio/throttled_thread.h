@@ -32,7 +32,8 @@ class ThrottledThread {
         virtual Task prepare(int key) = 0;
     };
 
-    ThrottledThread(Owner& owner, double interval_seconds);
+    // `name`: the thread's name (name_this_thread).
+    ThrottledThread(Owner& owner, double interval_seconds, const char* name);
     ~ThrottledThread();
     ThrottledThread(const ThrottledThread&) = delete;
     ThrottledThread& operator=(const ThrottledThread&) = delete;
@@ -54,7 +55,7 @@ class ThrottledThread {
 
   private:
     using Clock = std::chrono::steady_clock;
-    void run();
+    void run(const char* name);
 
     Owner& owner_;
     mutable std::mutex mutex_;

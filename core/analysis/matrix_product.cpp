@@ -60,6 +60,14 @@ void product_accumulate(const double* a, const double* b, double* c, std::size_t
 #endif
 }
 
+void set_product_threads(int threads) {
+#ifdef FSOT_HAVE_BLAS
+    openblas_set_num_threads(threads);
+#else
+    (void)threads;
+#endif
+}
+
 bool product_uses_blas() {
 #ifdef FSOT_HAVE_BLAS
     return true;

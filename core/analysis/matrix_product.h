@@ -17,4 +17,10 @@ void blocked_product_accumulate(const double* a, const double* b, double* c, std
 // True when product_accumulate calls BLAS.
 bool product_uses_blas();
 
+// The threads one product may use (OpenBLAS; the plain product always uses one). OpenBLAS
+// starts its pool when it loads, from the main thread, so the pool runs at the main thread's
+// priority and spins between products: a program that takes spectra on a low-priority
+// worker beside a UI (the studio) asks for 1, and the product runs on the worker itself.
+void set_product_threads(int threads);
+
 }  // namespace fsot
