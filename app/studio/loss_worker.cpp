@@ -6,7 +6,8 @@
 
 namespace fsot::studio {
 
-LossWorker::LossWorker(int directions) : directions_(directions), thread_(*this, 0.5, "fsot-loss") {}
+LossWorker::LossWorker(int directions)
+    : directions_(directions), thread_(*this, 0.5, "fsot-loss") {}
 
 void LossWorker::update(std::shared_ptr<const PointSnapshot> points,
                         std::shared_ptr<const Scene> scene, std::uint64_t scene_revision) {

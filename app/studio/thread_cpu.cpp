@@ -1,12 +1,12 @@
 #include "app/studio/thread_cpu.h"
 
+#include <unistd.h>
+
 #include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include <unistd.h>
 
 namespace fsot::studio {
 namespace {
