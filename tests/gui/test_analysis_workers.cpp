@@ -162,7 +162,7 @@ TEST_CASE("closing a worker cuts its computation short: the task sees the cancel
         }
     } owner;
     {
-        ThrottledThread thread(owner, 0);
+        ThrottledThread thread(owner, 0, "fsot-test");
         {
             auto lock = thread.lock();
             owner.cancel = thread.cancel_flag();
