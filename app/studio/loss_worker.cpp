@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "core/analysis/scene_loss.h"
+#include "core/error.h"
 
 namespace fsot::studio {
 
@@ -45,8 +46,10 @@ ThrottledThread::Task LossWorker::prepare(int) {
             if (!loss_ || loss_revision_ != revision) {
                 loss_.reset();
                 std::vector<ProjectedTarget> targets;
-                for (int t = 0; t < int(scene->classes.size()); ++t)
+                for (int t = 0; t < int(scene->classes.size()); ++t) {
+                    if (thread_.cancel_flag()->load()) throw Cancelled();  // images load slowly
                     targets.push_back(class_target(*scene, t));
+                }
                 SlicedWassersteinOptions options;
                 options.directions = directions_;
                 options.toroidal = scene->domain.boundary == Boundary::Toroidal;
