@@ -328,6 +328,10 @@ class Walk:
     def explore(self, path, button=1):
         what = " > ".join(path)
         kind = None
+        folds = path[-1].endswith(".header")
+        if folds:  # what the section shows while it is unfolded, the header aside
+            prefix = path[-1][:-len("header")]
+            body = {n for n in widgets(self.s.layout()) if n.startswith(prefix)} - {path[-1]}
         try:
             result = self.click(path, button)
             if result is None:
@@ -345,8 +349,11 @@ class Walk:
                     self.restore(what)
                     self.explore(path + [child])
             self.restore(what)
-            # A section header folds its section (a view state, no undo): unfold it again.
-            if path[-1].endswith(".header") and self.ensure_visible(path[-1]):
+            # A section header folds its section (a view state, no undo): unfold it again,
+            # if the click did fold it (a click does not always register; widgets on the
+            # header's line, such as its close button, stay).
+            if folds and body and self.ensure_visible(path[-1]) and \
+                    not body <= set(widgets(self.s.layout())):
                 self.s.click(path[-1], what="unfolding after " + what)
         except QuitByClick:
             print("  quit by %s" % what, flush=True)
