@@ -118,26 +118,9 @@ void error_spectrum(const SpectrumView& view, const std::string& name, bool log_
                           "random Gaussian and Heaviside integrands, relative to a white-noise "
                           "tile's (P = 1); a good tile is dark in the middle");
     ImGui::SameLine();
-    std::vector<float> fx, fy;
-    std::vector<PlotSeries> series;
-    if (view.radial) {
-        fx.assign(view.radial->frequency.begin(), view.radial->frequency.end());
-        fy.assign(view.radial->power.begin(), view.radial->power.end());
-        const Rgb c = theme_color(ThemeColor::Accent);
-        series.push_back({&fx, &fy, ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1)),
-                          "radial"});
-    }
-    PlotAxes axes;
-    axes.x_label = "|k|";  // in cycles per pixel, as the image beside it says
-    axes.y_label = "error power";
-    axes.log_y = log_power;
-    axes.has_reference = true;
-    axes.reference_y = 1.0f;
-    axes.reference_label = "white noise";
-    axes.reference_short = "P = 1";
-    const ImVec2 plot_at = ImGui::GetCursorScreenPos();
-    line_plot("##error_radial", series, axes, ImVec2(-1, font * 1.3f + side + font * 1.4f));
-    if (probe) probe->record(name + ".plot", plot_at, ImGui::GetItemRectMax());
+    // |k| in cycles per pixel, as the image beside it says.
+    radial_plot(view, theme_color(ThemeColor::Accent), "|k|", "error power", log_power, side, name,
+                probe);
 }
 
 }  // namespace

@@ -100,32 +100,11 @@ void section_body(SpectrumSection& section, const Scene& scene, const SpectrumVi
     const float side = std::min(avail * 0.33f, font * 10.0f);
     spectrum_image(view, side, name, probe);
     ImGui::SameLine();
-    std::vector<PlotSeries> series;
-    // The plot takes floats; a radial average is a few hundred values, cheap to convert.
-    std::vector<float> fx, fy;
-    if (view.radial) {
-        fx.assign(view.radial->frequency.begin(), view.radial->frequency.end());
-        fy.assign(view.radial->power.begin(), view.radial->power.end());
-        Rgb c = section.subset.kind == SubsetSpec::Kind::Subclass
-                    ? class_color(class_name(scene, section.subset.class_index),
-                                  section.subset.class_index)
-                    : theme_color(ThemeColor::Accent);
-        series.push_back(
-            {&fx, &fy, ImGui::ColorConvertFloat4ToU32(ImVec4(c.r, c.g, c.b, 1)), "radial"});
-    }
-    PlotAxes axes;
-    axes.x_label = "|k| / sqrt(m)";
-    axes.y_label = "power";
-    axes.log_y = log_power;
-    axes.has_reference = true;
-    axes.reference_y = 1.0f;
-    axes.reference_label = "white noise";
-    axes.reference_short = "P = 1";
-    const ImVec2 plot_at = ImGui::GetCursorScreenPos();
-    line_plot("##radial", series, axes, ImVec2(-1, font * 1.3f + side + font * 1.4f));
-    if (probe)
-        probe->record(name + ".plot", plot_at,
-                      ImGui::GetItemRectMax());
+    const Rgb colour = section.subset.kind == SubsetSpec::Kind::Subclass
+                           ? class_color(class_name(scene, section.subset.class_index),
+                                         section.subset.class_index)
+                           : theme_color(ThemeColor::Accent);
+    radial_plot(view, colour, "|k| / sqrt(m)", "power", log_power, side, name, probe);
 
     if (!view.error.empty()) {
         ImGui::PushTextWrapPos(0);

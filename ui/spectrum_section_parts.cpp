@@ -5,7 +5,10 @@
 #include <cstdint>
 #include <cstdio>
 
+#include <vector>
+
 #include "ui/commands.h"
+#include "ui/line_plot.h"
 #include "ui/widgets.h"
 
 namespace fsot::ui {
@@ -69,6 +72,34 @@ void spectrum_image(const SpectrumView& view, float side, const std::string& nam
     if (probe) probe->record(name + ".colour_bar", c0, c1);
     if (ImGui::IsMouseHoveringRect(c0, c1))
         ImGui::SetTooltip("power P on a log scale (0.01 to 10); white noise, P = 1, in orange");
+}
+
+void radial_plot(const SpectrumView& view, const Rgb& colour, const char* x_label,
+                 const char* y_label, bool log_power, float side, const std::string& name,
+                 LayoutProbe* probe) {
+    // The plot takes floats; a radial average is a few hundred values, cheap to convert.
+    std::vector<float> fx, fy;
+    std::vector<PlotSeries> series;
+    if (view.radial) {
+        fx.assign(view.radial->frequency.begin(), view.radial->frequency.end());
+        fy.assign(view.radial->power.begin(), view.radial->power.end());
+        series.push_back({&fx, &fy,
+                          ImGui::ColorConvertFloat4ToU32(ImVec4(colour.r, colour.g, colour.b, 1)),
+                          "radial"});
+    }
+    PlotAxes axes;
+    axes.x_label = x_label;
+    axes.y_label = y_label;
+    axes.log_y = log_power;
+    axes.has_reference = true;
+    axes.reference_y = 1.0f;
+    axes.reference_label = "white noise";
+    axes.reference_short = "P = 1";
+    const float font = ImGui::GetFontSize();
+    const ImVec2 plot_at = ImGui::GetCursorScreenPos();
+    line_plot(("##" + name + ".plot").c_str(), series, axes,
+              ImVec2(-1, font * 1.3f + side + font * 1.4f));
+    if (probe) probe->record(name + ".plot", plot_at, ImGui::GetItemRectMax());
 }
 
 void export_buttons(int section_id, const Scene& scene, const std::string& what,

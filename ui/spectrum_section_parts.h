@@ -5,6 +5,7 @@
 #include "core/scene.h"
 #include "ui/file_request.h"
 #include "ui/layout_probe.h"
+#include "ui/theme.h"
 #include "ui/spectra_panel.h"
 
 namespace fsot::ui {
@@ -21,6 +22,12 @@ struct FrequencyAxis {
 // Recorded as "<name>.image" and "<name>.colour_bar".
 void spectrum_image(const SpectrumView& view, float side, const std::string& name,
                     LayoutProbe* probe, const FrequencyAxis& axis = {});
+
+// The radial average of `view` (when it has one) in `colour`, against white noise's P = 1,
+// beside a spectrum image of `side`; recorded as "<name>.plot".
+void radial_plot(const SpectrumView& view, const Rgb& colour, const char* x_label,
+                 const char* y_label, bool log_power, float side, const std::string& name,
+                 LayoutProbe* probe);
 
 // PNG (the spectrum image) and CSV (its radial average) buttons at the right of the current
 // line (under it when the line is full), asking for a file named after the scene and `slug`;
