@@ -1,5 +1,5 @@
 # fsot_backend picks the CPU or CUDA optimizer for a scene; the executables and tests share it.
-add_library(fsot_backend STATIC backend.cpp)
+add_library(fsot_backend STATIC backend/backend.cpp)
 target_link_libraries(fsot_backend PUBLIC fsot_core)
 if(FSOT_HAVE_CUDA)
   target_link_libraries(fsot_backend PRIVATE fsot_gpu)
@@ -9,7 +9,7 @@ endif()
 # fsot_egl: a headless OpenGL context (EGL), for the studio's offscreen mode and the interop
 # tests; where EGL and OpenGL's headers are.
 if(TARGET OpenGL::EGL AND TARGET OpenGL::OpenGL)
-  add_library(fsot_egl STATIC egl_context.cpp)
+  add_library(fsot_egl STATIC egl/egl_context.cpp)
   target_include_directories(fsot_egl PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(fsot_egl PUBLIC OpenGL::OpenGL OpenGL::EGL)
 endif()

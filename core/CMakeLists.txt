@@ -1,6 +1,7 @@
 # fsot_core: the scene model, class functions, targets, the CPU optimizer, analysis and
 # point-set I/O. Pure C++: no GL, no CUDA.
 file(GLOB FSOT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+                                              ${CMAKE_CURRENT_SOURCE_DIR}/optimizer/*.cpp
                                               ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
 add_library(fsot_core STATIC ${FSOT_CORE_SOURCES})
 target_include_directories(fsot_core PUBLIC ${PROJECT_SOURCE_DIR})

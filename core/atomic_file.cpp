@@ -1,16 +1,17 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "core/error.h"
 
@@ -59,8 +60,10 @@ void install_signal_cleanup() {
     for (int k = 0; k < 3; ++k) {
         struct sigaction now {};
         ::sigaction(kSignals[k], nullptr, &now);
-        if ((now.sa_flags & SA_SIGINFO) && now.sa_sigaction == remove_temporaries) continue;  // ours already
-        if (!(now.sa_flags & SA_SIGINFO) && now.sa_handler == SIG_IGN) continue;  // ignored (nohup): stays so
+        if ((now.sa_flags & SA_SIGINFO) && now.sa_sigaction == remove_temporaries)
+            continue;  // ours already
+        if (!(now.sa_flags & SA_SIGINFO) && now.sa_handler == SIG_IGN)
+            continue;  // ignored (nohup): stays so
         g_previous[k] = now;
         struct sigaction ours {};
         ours.sa_sigaction = remove_temporaries;
@@ -120,16 +123,19 @@ void check_output_path(const std::string& path, const std::string& option) {
     struct stat info {};
     if (::stat(target.c_str(), &info) == 0) {
         if (S_ISDIR(info.st_mode)) throw Error(where + ": is a folder");
-        if (!S_ISREG(info.st_mode)) throw Error(where + ": is not a regular file (fsot replaces the files it writes)");
+        if (!S_ISREG(info.st_mode))
+            throw Error(where + ": is not a regular file (fsot replaces the files it writes)");
     } else if (errno != ENOENT) {
         throw Error(where + ": " + reason());
     }
     const std::string folder = folder_of(target);
-    if (::stat(folder.c_str(), &info) != 0) throw Error(where + ": cannot write in '" + folder + "': " + reason());
+    if (::stat(folder.c_str(), &info) != 0)
+        throw Error(where + ": cannot write in '" + folder + "': " + reason());
     if (!S_ISDIR(info.st_mode)) throw Error(where + ": '" + folder + "' is not a folder");
     // The one sure test of permissions, read-only file systems, quotas on inodes, ...: make a file.
     static std::atomic<unsigned> probes{0};
-    const std::string probe = folder + "/.fsot-probe-" + std::to_string(::getpid()) + "-" + std::to_string(probes++);
+    const std::string probe =
+        folder + "/.fsot-probe-" + std::to_string(::getpid()) + "-" + std::to_string(probes++);
     const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
     if (fd < 0) throw Error(where + ": cannot write in '" + folder + "': " + reason());
     ::close(fd);
@@ -138,14 +144,18 @@ void check_output_path(const std::string& path, const std::string& option) {
 
 bool same_output_file(const std::string& a, const std::string& b) {
     const std::string ra = resolve_output_path(a), rb = resolve_output_path(b);
-    struct stat sa {}, sb {};
-    if (::stat(ra.c_str(), &sa) == 0 && ::stat(rb.c_str(), &sb) == 0) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+    struct stat sa {
+    }, sb{};
+    if (::stat(ra.c_str(), &sa) == 0 && ::stat(rb.c_str(), &sb) == 0)
+        return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
     std::error_code ea, eb;
-    const auto ca = std::filesystem::weakly_canonical(ra, ea), cb = std::filesystem::weakly_canonical(rb, eb);
+    const auto ca = std::filesystem::weakly_canonical(ra, ea),
+               cb = std::filesystem::weakly_canonical(rb, eb);
     return ea || eb ? ra == rb : ca == cb;
 }
 
-StagedFile::StagedFile(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary)
+StagedFile::StagedFile(const std::string& path, const std::function<void(std::ostream&)>& write,
+                       bool binary)
     : path_(path), target_(resolve_output_path(path)) {
     static std::atomic<unsigned> counter{0};
     temp_ = target_ + ".tmp" + std::to_string(::getpid()) + "." + std::to_string(counter++);
@@ -154,15 +164,19 @@ StagedFile::StagedFile(const std::string& path, const std::function<void(std::os
     if (fd < 0) throw Error("cannot write '" + path_ + "': " + reason());
     slot_ = register_temporary(temp_);
     struct stat info {};
-    if (::stat(target_.c_str(), &info) == 0 && S_ISREG(info.st_mode)) (void)::fchmod(fd, info.st_mode & 07777);
+    if (::stat(target_.c_str(), &info) == 0 && S_ISREG(info.st_mode))
+        (void)::fchmod(fd, info.st_mode & 07777);
     ::close(fd);
     try {
-        std::ofstream out(temp_, binary ? std::ios::binary | std::ios::trunc : std::ios::out | std::ios::trunc);
+        std::ofstream out(
+            temp_, binary ? std::ios::binary | std::ios::trunc : std::ios::out | std::ios::trunc);
         if (!out) throw Error("cannot write '" + path_ + "': " + reason());
         errno = 0;
         write(out);
         out.close();
-        if (!out) throw Error("writing '" + path_ + "' failed" + (errno ? ": " + reason() : std::string()));
+        if (!out)
+            throw Error("writing '" + path_ + "' failed" +
+                        (errno ? ": " + reason() : std::string()));
     } catch (...) {
         ::unlink(temp_.c_str());
         release_temporary(slot_);
@@ -190,7 +204,8 @@ StagedFile::~StagedFile() {
     release_temporary(slot_);
 }
 
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary) {
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
+                           bool binary) {
     StagedFile file(path, write, binary);
     file.commit();
 }

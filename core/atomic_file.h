@@ -23,15 +23,16 @@ bool same_output_file(const std::string& a, const std::string& b);
 // Several staged files committed one after another make a run write all of its outputs or none
 // (short of a failing rename).
 class StagedFile {
-public:
-    StagedFile(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary = false);
+  public:
+    StagedFile(const std::string& path, const std::function<void(std::ostream&)>& write,
+               bool binary = false);
     ~StagedFile();
     StagedFile(const StagedFile&) = delete;
     StagedFile& operator=(const StagedFile&) = delete;
 
     void commit();
 
-private:
+  private:
     std::string path_, target_, temp_;
     int slot_ = -1;  // in the signal handler's list of temporary files
     bool committed_ = false;

@@ -56,10 +56,15 @@ double smooth_value(const std::vector<ControlPoint>& p, double c) {
         return 3 * (h0 + h1) / ((2 * h1 + h0) / d0 + (h1 + 2 * h0) / d1);
     };
     double d = secant(k), m0 = slope(k), m1 = slope(k + 1);
-    if (d == 0) { m0 = m1 = 0; }
-    else {
+    if (d == 0) {
+        m0 = m1 = 0;
+    } else {
         double a = m0 / d, b = m1 / d, s = a * a + b * b;
-        if (s > 9) { double tau = 3 / std::sqrt(s); m0 = tau * a * d; m1 = tau * b * d; }
+        if (s > 9) {
+            double tau = 3 / std::sqrt(s);
+            m0 = tau * a * d;
+            m1 = tau * b * d;
+        }
     }
     double h = p[k + 1].c - p[k].c, t = (c - p[k].c) / h, t2 = t * t, t3 = t2 * t;
     double v = (2 * t3 - 3 * t2 + 1) * p[k].w + (t3 - 2 * t2 + t) * h * m0 +
@@ -78,7 +83,9 @@ double gaussian(double r2, double sigma) { return std::exp(-r2 / (2 * sigma * si
 double perceptual_profile(const ClassFunction& f, int x) {
     const int rp = static_cast<int>(std::ceil(3 * f.perceptual_sigma));
     double s = 0;
-    for (int u = -rp; u <= rp; ++u) s += gaussian(double(u) * u, f.perceptual_sigma) * gaussian(double(x - u) * (x - u), f.sigma);
+    for (int u = -rp; u <= rp; ++u)
+        s += gaussian(double(u) * u, f.perceptual_sigma) *
+             gaussian(double(x - u) * (x - u), f.sigma);
     return s;
 }
 
@@ -124,7 +131,8 @@ int ClassFunction::pixel_radius() const {
     case ClassFunctionKind::PixelBox: return 0;
     case ClassFunctionKind::PixelGaussian: return static_cast<int>(std::ceil(3 * sigma));
     case ClassFunctionKind::PixelGaussianPerceptual:
-        return static_cast<int>(std::ceil(3 * std::sqrt(sigma * sigma + perceptual_sigma * perceptual_sigma)));
+        return static_cast<int>(
+            std::ceil(3 * std::sqrt(sigma * sigma + perceptual_sigma * perceptual_sigma)));
     default: return 0;
     }
 }
@@ -134,7 +142,8 @@ double ClassFunction::pixel_weight(int dx, int dy) const {
     if (std::abs(dx) > r || std::abs(dy) > r) return 0.0;
     switch (kind) {
     case ClassFunctionKind::PixelBox: return 1.0;
-    case ClassFunctionKind::PixelGaussian: return gaussian(double(dx) * dx + double(dy) * dy, sigma);
+    case ClassFunctionKind::PixelGaussian:
+        return gaussian(double(dx) * dx + double(dy) * dy, sigma);
     case ClassFunctionKind::PixelGaussianPerceptual: {
         const double centre = perceptual_profile(*this, 0);
         return (perceptual_profile(*this, dx) / centre) * (perceptual_profile(*this, dy) / centre);
@@ -151,7 +160,8 @@ std::vector<double> ClassFunction::pixel_weights(int r) const {
         const int used = pixel_radius();
         const double centre = perceptual_profile(*this, 0);
         std::vector<double> p(side);
-        for (int x = -r; x <= r; ++x) p[x + r] = std::abs(x) > used ? 0.0 : perceptual_profile(*this, x) / centre;
+        for (int x = -r; x <= r; ++x)
+            p[x + r] = std::abs(x) > used ? 0.0 : perceptual_profile(*this, x) / centre;
         for (int y = -r; y <= r; ++y)
             for (int x = -r; x <= r; ++x) w[(y + r) * side + (x + r)] = p[x + r] * p[y + r];
         return w;
@@ -174,7 +184,8 @@ void ClassFunction::validate(const std::string& where) const {
     case ClassFunctionKind::Smooth: {
         if (points.empty()) fail(".points", "needs at least one control point");
         if (points.size() > kMaxControlPoints)
-            fail(".points", std::to_string(points.size()) + " control points, at most " + std::to_string(kMaxControlPoints));
+            fail(".points", std::to_string(points.size()) + " control points, at most " +
+                                std::to_string(kMaxControlPoints));
         double wmax = 0;
         for (std::size_t k = 0; k < points.size(); ++k) {
             const auto& p = points[k];
@@ -197,7 +208,8 @@ void ClassFunction::validate(const std::string& where) const {
             fail(".perceptual_sigma", "must be in (0, " + sigma_limit() + "] pixels");
         [[fallthrough]];
     case ClassFunctionKind::PixelGaussian:
-        if (!(sigma > 0 && sigma <= kMaxPixelSigma)) fail(".sigma", "must be in (0, " + sigma_limit() + "] pixels");
+        if (!(sigma > 0 && sigma <= kMaxPixelSigma))
+            fail(".sigma", "must be in (0, " + sigma_limit() + "] pixels");
         [[fallthrough]];
     case ClassFunctionKind::PixelBox:
         if (radius < -1 || radius > kMaxPixelRadius)
@@ -219,9 +231,15 @@ static ClassFunction curve(ClassFunctionKind kind, std::vector<ControlPoint> poi
     f.points = std::move(points);
     return f;
 }
-ClassFunction ClassFunction::staircase(std::vector<ControlPoint> p) { return curve(ClassFunctionKind::Staircase, std::move(p)); }
-ClassFunction ClassFunction::linear(std::vector<ControlPoint> p) { return curve(ClassFunctionKind::Linear, std::move(p)); }
-ClassFunction ClassFunction::smooth(std::vector<ControlPoint> p) { return curve(ClassFunctionKind::Smooth, std::move(p)); }
+ClassFunction ClassFunction::staircase(std::vector<ControlPoint> p) {
+    return curve(ClassFunctionKind::Staircase, std::move(p));
+}
+ClassFunction ClassFunction::linear(std::vector<ControlPoint> p) {
+    return curve(ClassFunctionKind::Linear, std::move(p));
+}
+ClassFunction ClassFunction::smooth(std::vector<ControlPoint> p) {
+    return curve(ClassFunctionKind::Smooth, std::move(p));
+}
 ClassFunction ClassFunction::pixel_box(int radius) {
     ClassFunction f;
     f.kind = ClassFunctionKind::PixelBox;
@@ -235,7 +253,8 @@ ClassFunction ClassFunction::pixel_gaussian(double sigma, int radius) {
     f.radius = radius;
     return f;
 }
-ClassFunction ClassFunction::pixel_gaussian_perceptual(double sigma, double perceptual_sigma, int radius) {
+ClassFunction ClassFunction::pixel_gaussian_perceptual(double sigma, double perceptual_sigma,
+                                                       int radius) {
     ClassFunction f = pixel_gaussian(sigma, radius);
     f.kind = ClassFunctionKind::PixelGaussianPerceptual;
     f.perceptual_sigma = perceptual_sigma;

@@ -17,19 +17,19 @@ struct ControlPoint {
 };
 
 enum class ClassFunctionKind {
-    Box,        // w = 1 on [lo, hi), 0 elsewhere
-    Staircase,  // w = w_k on [c_k, c_{k+1}); 0 before the first point, w_last after the last
-    Linear,     // piecewise linear through the points; end values extend outwards
-    Smooth,     // monotone cubic (Fritsch-Carlson) through the points; no overshoot
-    PixelBox,               // pixel coordinates: 1 within `radius` pixels (Chebyshev), else 0
-    PixelGaussian,          // exp(-r^2 / (2 sigma^2)) of the toroidal pixel offset r
-    PixelGaussianPerceptual // Gaussian reconstruction (sigma) convolved with a Gaussian
-                            // perceptual filter (perceptual_sigma), normalised to max 1
+    Box,            // w = 1 on [lo, hi), 0 elsewhere
+    Staircase,      // w = w_k on [c_k, c_{k+1}); 0 before the first point, w_last after the last
+    Linear,         // piecewise linear through the points; end values extend outwards
+    Smooth,         // monotone cubic (Fritsch-Carlson) through the points; no overshoot
+    PixelBox,       // pixel coordinates: 1 within `radius` pixels (Chebyshev), else 0
+    PixelGaussian,  // exp(-r^2 / (2 sigma^2)) of the toroidal pixel offset r
+    PixelGaussianPerceptual  // Gaussian reconstruction (sigma) convolved with a Gaussian
+                             // perceptual filter (perceptual_sigma), normalised to max 1
 };
 
 // Limits of a class function's values (docs/scene-format.md).
-inline constexpr int kMaxPixelRadius = 64;             // radius of pixel kernels
-inline constexpr double kMaxPixelSigma = 64;           // sigma and perceptual_sigma, in pixels
+inline constexpr int kMaxPixelRadius = 64;    // radius of pixel kernels
+inline constexpr double kMaxPixelSigma = 64;  // sigma and perceptual_sigma, in pixels
 inline constexpr std::size_t kMaxControlPoints = 65536;
 
 const char* to_string(ClassFunctionKind kind);
@@ -40,11 +40,11 @@ bool is_pixel_kernel(ClassFunctionKind kind);
 // maximum 1. Thresholding it at z gives the subclass {i : w(c_i) > z}.
 struct ClassFunction {
     ClassFunctionKind kind = ClassFunctionKind::Box;
-    double lo = 0.0, hi = 1.0;          // Box
-    std::vector<ControlPoint> points;   // Staircase, Linear, Smooth (sorted by c)
-    double sigma = 1.0;                 // pixel Gaussian kernels, in pixels
-    double perceptual_sigma = 1.0;      // PixelGaussianPerceptual, in pixels
-    int radius = -1;                    // pixel kernels: neighbourhood radius; -1 = automatic
+    double lo = 0.0, hi = 1.0;         // Box
+    std::vector<ControlPoint> points;  // Staircase, Linear, Smooth (sorted by c)
+    double sigma = 1.0;                // pixel Gaussian kernels, in pixels
+    double perceptual_sigma = 1.0;     // PixelGaussianPerceptual, in pixels
+    int radius = -1;                   // pixel kernels: neighbourhood radius; -1 = automatic
 
     // Index-coordinate functions: w(c) for c in [0,1].
     double operator()(double c) const;

@@ -3,17 +3,19 @@
 #include <algorithm>
 #include <numeric>
 
-#include "core/kept_points.h"
+#include "core/optimizer/kept_points.h"
 
 namespace fsot {
 
-std::size_t ClassMembers::kept_entries(double z) const { return kept_entry_count(weight.data(), weight.size(), z); }
+std::size_t ClassMembers::kept_entries(double z) const {
+    return kept_entry_count(weight.data(), weight.size(), z);
+}
 
 double pixel_offset_factor(const std::vector<double>& weight, int tile, OffsetScale scale) {
     // Over z ~ U[0,1) a pixel's kept set holds k(z) = #{w_j > z} pixels. A point is kept with
     // probability W / T^2 per projection (W = sum w_j); for kept_fraction its scale m / n =
-    // k / T^2 then has mean E[k | kept] / T^2 = int k^2 / (T^2 int k) = sum_j (2 j - 1) w_j / (W T^2)
-    // (j from 1, weights decreasing).
+    // k / T^2 then has mean E[k | kept] / T^2 = int k^2 / (T^2 int k) = sum_j (2 j - 1) w_j / (W
+    // T^2) (j from 1, weights decreasing).
     double W = 0, square = 0;
     for (std::size_t j = 0; j < weight.size(); ++j) {
         W += weight[j];
@@ -31,7 +33,8 @@ ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec) {
     if (is_pixel_kernel(f.kind)) {
         m.pixel = true;
         const int T = scene.points.tile;
-        const int r = std::min(f.pixel_radius(), (T - 1) / 2);  // a kernel wider than the tile wraps onto itself
+        const int r = std::min(f.pixel_radius(),
+                               (T - 1) / 2);  // a kernel wider than the tile wraps onto itself
         m.instances = static_cast<std::uint32_t>(T) * T;
         std::vector<double> w;
         const std::vector<double> table = f.pixel_weights(r);
@@ -46,7 +49,8 @@ ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec) {
             }
         order.resize(w.size());
         std::iota(order.begin(), order.end(), 0);
-        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return w[a] > w[b]; });
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return w[a] > w[b]; });
         std::vector<std::int32_t> dx, dy;
         for (std::size_t k : order) {
             dx.push_back(m.dx[k]);
@@ -64,7 +68,8 @@ ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec) {
         w[i] = f(scene.index_coordinate(i));
         if (w[i] > 0) order.push_back(i);
     }
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return w[a] > w[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return w[a] > w[b]; });
     m.index.reserve(order.size());
     m.weight.reserve(order.size());
     for (std::size_t i : order) {
@@ -74,13 +79,14 @@ ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec) {
     return m;
 }
 
-KeptSet kept_set(const ClassMembers& members, const PointLayout& layout, double z, std::uint32_t pixel,
-                 std::vector<std::uint32_t>& scratch) {
+KeptSet kept_set(const ClassMembers& members, const PointLayout& layout, double z,
+                 std::uint32_t pixel, std::vector<std::uint32_t>& scratch) {
     const std::size_t entries = members.kept_entries(z);
     if (!members.pixel) return {members.index.data(), entries};
     scratch.resize(entries * layout.spp);
     for (std::size_t r = 0; r < scratch.size(); ++r)
-        scratch[r] = pixel_kept_point(members.dx.data(), members.dy.data(), layout.tile, layout.spp, pixel, r);
+        scratch[r] = pixel_kept_point(members.dx.data(), members.dy.data(), layout.tile, layout.spp,
+                                      pixel, r);
     return {scratch.data(), scratch.size()};
 }
 

@@ -14,9 +14,9 @@ namespace fsot {
 // the kept set of pixel p is every sample of the pixels p + (dx, dy) (toroidal) of the prefix.
 struct ClassMembers {
     bool pixel = false;
-    std::vector<std::uint32_t> index;     // Index classes: point indices
-    std::vector<std::int32_t> dx, dy;     // Pixel classes: offsets
-    std::vector<double> weight;           // w, decreasing
+    std::vector<std::uint32_t> index;  // Index classes: point indices
+    std::vector<std::int32_t> dx, dy;  // Pixel classes: offsets
+    std::vector<double> weight;        // w, decreasing
 
     // Number of entries with w > z.
     std::size_t kept_entries(double z) const;
@@ -40,7 +40,7 @@ struct KeptSet {
     const std::uint32_t* index = nullptr;
     std::size_t size = 0;
 };
-KeptSet kept_set(const ClassMembers& members, const PointLayout& layout, double z, std::uint32_t pixel,
-                 std::vector<std::uint32_t>& scratch);
+KeptSet kept_set(const ClassMembers& members, const PointLayout& layout, double z,
+                 std::uint32_t pixel, std::vector<std::uint32_t>& scratch);
 
 }  // namespace fsot

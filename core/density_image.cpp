@@ -6,7 +6,8 @@
 
 namespace fsot {
 
-DensityImage make_density_image(const Image& image, const TargetSpec& spec, const std::string& name) {
+DensityImage make_density_image(const Image& image, const TargetSpec& spec,
+                                const std::string& name) {
     ToneDensity tone = tone_density(image, spec, name);
     DensityImage d;
     d.width = tone.width;
@@ -19,7 +20,8 @@ DensityImage make_density_image(const Image& image, const TargetSpec& spec, cons
         d.cdf[i] = total;
     }
     if (!(total > 0))
-        throw Error("image '" + name + "': channel " + to_string(spec.channel) + (spec.invert ? " (inverted)" : "") +
+        throw Error("image '" + name + "': channel " + to_string(spec.channel) +
+                    (spec.invert ? " (inverted)" : "") +
                     " has zero total density: nothing to sample");
     d.total = total;
     for (double& c : d.cdf) c /= total;

@@ -34,7 +34,8 @@ struct DensityImage {
 // The density of image target `spec` (its path unused): levels, channel, invert, gamma
 // (core/tone.h), integrated into a CDF. Throws an Error naming `name` for NaN values or zero
 // total density.
-DensityImage make_density_image(const Image& image, const TargetSpec& spec, const std::string& name);
+DensityImage make_density_image(const Image& image, const TargetSpec& spec,
+                                const std::string& name);
 DensityImage make_density_image(const Image& image, ImageChannel channel, bool invert, double gamma,
                                 const std::string& name);
 

@@ -40,7 +40,8 @@ std::vector<Variant> all_variants() {
         for (int spp : kSpps)
             for (int dim : kDims)
                 for (const char* kernel : kKernels)
-                    if (!(spp == 1 && std::string(kernel) == "box")) out.push_back({tile, spp, dim, kernel});
+                    if (!(spp == 1 && std::string(kernel) == "box"))
+                        out.push_back({tile, spp, dim, kernel});
     return out;
 }
 
@@ -72,7 +73,8 @@ Scene make_variant(const Variant& v) {
     o.offset_scale = OffsetScale::KeptFraction;
     o.projections = v.tile * v.tile / 2;  // each pixel's class is drawn every other iteration
     o.iterations = 6000;
-    o.rule = StepRule::Sgd;  // the step below was tuned with it (docs/algorithm.md, "Pixel-coordinate scenes")
+    o.rule = StepRule::Sgd;  // the step below was tuned with it (docs/algorithm.md,
+                             // "Pixel-coordinate scenes")
     o.step_size = kStepFraction * v.dim;
     return s;
 }
@@ -80,7 +82,8 @@ Scene make_variant(const Variant& v) {
 }  // namespace
 
 std::vector<Preset> error_tile_presets() {
-    return {{"error-tile-64", "paper Fig. 16: blue-noise error tile, 64 x 64 pixels, 1 spp, 2D (variants: docs)"},
+    return {{"error-tile-64",
+             "paper Fig. 16: blue-noise error tile, 64 x 64 pixels, 1 spp, 2D (variants: docs)"},
             {"error-tile-128", "the same, 128 x 128 pixels (the paper's size)"}};
 }
 
@@ -96,11 +99,13 @@ Scene make_error_tile_preset(const std::string& name) {
     for (const Variant& v : all_variants())
         if (variant_name(v) == name) return make_variant(v);
     if (name.find("-box") != std::string::npos && name.find("spp") == std::string::npos)
-        throw Error("preset '" + name + "': box reconstruction at 1 sample per pixel leaves each pixel's "
+        throw Error("preset '" + name +
+                    "': box reconstruction at 1 sample per pixel leaves each pixel's "
                     "sample alone in its class (use -4spp, or box-perceptual)");
-    throw Error("unknown preset '" + name +
-                "' (error tiles: error-tile-64 or -128, then optionally -4spp, -4d, and -box, -gaussian or "
-                "-gaussian-perceptual)");
+    throw Error(
+        "unknown preset '" + name +
+        "' (error tiles: error-tile-64 or -128, then optionally -4spp, -4d, and -box, -gaussian or "
+        "-gaussian-perceptual)");
 }
 
 }  // namespace fsot

@@ -11,7 +11,9 @@ struct Image {
     int width = 0, height = 0, channels = 0;
     std::vector<float> pixels;
 
-    float at(int x, int y, int c) const { return pixels[(std::size_t(y) * width + x) * channels + c]; }
+    float at(int x, int y, int c) const {
+        return pixels[(std::size_t(y) * width + x) * channels + c];
+    }
 };
 
 // Limits on images read as targets (docs/scene-format.md): the size in a file's header is
@@ -24,9 +26,11 @@ inline constexpr std::uint64_t kMaxImageFileBytes = std::uint64_t(1) << 30;
 // pixels; the limit is ...").
 inline std::string image_size_problem(std::uint64_t width, std::uint64_t height) {
     if (width == 0 || height == 0) return "has no pixels";
-    if (width <= kMaxImageSide && height <= kMaxImageSide && width * height <= kMaxImagePixels) return "";
-    return "is " + std::to_string(width) + " x " + std::to_string(height) + " pixels; the limit is " +
-           std::to_string(kMaxImagePixels) + " pixels (8192 x 8192), " + std::to_string(kMaxImageSide) + " a side";
+    if (width <= kMaxImageSide && height <= kMaxImageSide && width * height <= kMaxImagePixels)
+        return "";
+    return "is " + std::to_string(width) + " x " + std::to_string(height) +
+           " pixels; the limit is " + std::to_string(kMaxImagePixels) + " pixels (8192 x 8192), " +
+           std::to_string(kMaxImageSide) + " a side";
 }
 
 // Reads PNG, JPEG, EXR, ... through OpenImageIO when the build has it; binary PGM/PPM (P5/P6)
@@ -50,7 +54,8 @@ void write_image_8bit(const std::string& path, int width, int height, int channe
 // .exr (32-bit float, channels named by `channel_names` where given) and .png (16-bit, values
 // clamped to [0, 1]) through OpenImageIO.
 void write_image_float(const std::string& path, int width, int height, int channels,
-                       const std::vector<float>& pixels, const std::vector<std::string>& channel_names = {});
+                       const std::vector<float>& pixels,
+                       const std::vector<std::string>& channel_names = {});
 // True when this build writes .exr and .png float images (it has OpenImageIO).
 bool float_images_supported();
 

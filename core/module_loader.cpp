@@ -18,7 +18,8 @@ std::string program_folder() {
 void* load_module(const std::string& file_name, const std::string& built_path, std::string* error) {
     std::string tried;
     const std::string here = program_folder();
-    for (const std::string& candidate : {here + file_name, here + "../lib/fsot/" + file_name, built_path}) {
+    for (const std::string& candidate :
+         {here + file_name, here + "../lib/fsot/" + file_name, built_path}) {
         if (candidate.empty() || candidate == file_name) continue;
         if (void* handle = ::dlopen(candidate.c_str(), RTLD_NOW | RTLD_LOCAL)) return handle;
         const char* why = ::dlerror();
@@ -28,6 +29,8 @@ void* load_module(const std::string& file_name, const std::string& built_path, s
     return nullptr;
 }
 
-void* module_symbol(void* module, const char* symbol) { return module ? ::dlsym(module, symbol) : nullptr; }
+void* module_symbol(void* module, const char* symbol) {
+    return module ? ::dlsym(module, symbol) : nullptr;
+}
 
 }  // namespace fsot

@@ -11,7 +11,7 @@ namespace fsot {
 // The FSOT optimizer (paper section 5), one interface for the CPU and CUDA backends.
 // Data flows one way: a Scene goes in, points come out; callers never see the internals.
 class Optimizer {
-public:
+  public:
     virtual ~Optimizer() = default;
 
     // Live edit: takes a new scene, keeps the current points when the point count and

@@ -19,7 +19,8 @@ struct Philox {
         key[1] = static_cast<std::uint32_t>(seed >> 32);
         ctr[0] = 0;
         ctr[1] = static_cast<std::uint32_t>(stream_lo);
-        ctr[2] = static_cast<std::uint32_t>(stream_lo >> 32) ^ static_cast<std::uint32_t>(stream_hi << 8);
+        ctr[2] = static_cast<std::uint32_t>(stream_lo >> 32) ^
+                 static_cast<std::uint32_t>(stream_hi << 8);
         ctr[3] = static_cast<std::uint32_t>(stream_hi);
         out[0] = out[1] = out[2] = out[3] = 0;
     }
@@ -39,11 +40,17 @@ struct Philox {
             mulhilo(0xD2511F53u, c0, hi0, lo0);
             mulhilo(0xCD9E8D57u, c2, hi1, lo1);
             std::uint32_t n0 = hi1 ^ c1 ^ k0, n1 = lo1, n2 = hi0 ^ c3 ^ k1, n3 = lo0;
-            c0 = n0; c1 = n1; c2 = n2; c3 = n3;
+            c0 = n0;
+            c1 = n1;
+            c2 = n2;
+            c3 = n3;
             k0 += 0x9E3779B9u;
             k1 += 0xBB67AE85u;
         }
-        out[0] = c0; out[1] = c1; out[2] = c2; out[3] = c3;
+        out[0] = c0;
+        out[1] = c1;
+        out[2] = c2;
+        out[3] = c3;
         ++ctr[0];
         used = 0;
     }
@@ -64,7 +71,13 @@ struct Philox {
 };
 
 // Streams used by the optimizer; keeping them named avoids accidental reuse.
-enum class Stream : std::uint64_t { Projection = 1, Target = 2, Init = 3, Analysis = 4, Jitter = 5 };
+enum class Stream : std::uint64_t {
+    Projection = 1,
+    Target = 2,
+    Init = 3,
+    Analysis = 4,
+    Jitter = 5
+};
 
 FSOT_HOST_DEVICE inline std::uint64_t stream_id(Stream s, std::uint64_t a) {
     return (static_cast<std::uint64_t>(s) << 56) ^ a;

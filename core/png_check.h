@@ -13,7 +13,8 @@ struct PngLayout {
     int channels = 0;  // after expansion: grey 1, grey + alpha 2, RGB or palette 3, RGBA 4
     int bit_depth = 0, colour_type = 0;
     bool interlaced = false;
-    std::vector<std::pair<std::size_t, std::size_t>> image_data;  // (offset, length) of each IDAT body
+    std::vector<std::pair<std::size_t, std::size_t>>
+        image_data;  // (offset, length) of each IDAT body
 
     // Bytes of filtered scanlines the image data must inflate to (each row: a filter byte, then
     // its samples; Adam7 passes one after another), and the row lengths in order, filter byte

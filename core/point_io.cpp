@@ -88,15 +88,17 @@ void write_csv(std::ostream& out, const PointSet& p, const Scene& scene) {
         }
         if (classes) {
             const int t = finest[i];
-            out << ',' << (t < 0 ? std::string("\"\"") : csv_cell(class_label(scene, t)));  // "": in no class
+            out << ','
+                << (t < 0 ? std::string("\"\"")
+                          : csv_cell(class_label(scene, t)));  // "": in no class
         }
         out << '\n';
     }
 }
 
 void write_npy(std::ostream& out, const PointSet& p) {
-    std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (" + std::to_string(p.size()) +
-                         ", " + std::to_string(p.dim) + "), }";
+    std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (" +
+                         std::to_string(p.size()) + ", " + std::to_string(p.dim) + "), }";
     // magic (6) + version (2) + header length (2) + header, padded with spaces to 64 bytes, '\n'
     std::size_t total = 10 + header.size() + 1;
     header.append((64 - total % 64) % 64, ' ');
@@ -118,9 +120,12 @@ std::vector<std::string> split(const std::string& line, char sep) {
     for (std::size_t i = 0; i < line.size(); ++i) {
         const char c = line[i];
         if (quoted) {
-            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') cur += '"', ++i;
-            else if (c == '"') quoted = false;
-            else cur += c;
+            if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+                cur += '"', ++i;
+            else if (c == '"')
+                quoted = false;
+            else
+                cur += c;
         } else if (c == '"') {
             quoted = true;
         } else if (c == sep) {
@@ -134,7 +139,9 @@ std::vector<std::string> split(const std::string& line, char sep) {
     return out;
 }
 
-std::string at_line(const std::string& name, std::size_t line) { return name + ":" + std::to_string(line); }
+std::string at_line(const std::string& name, std::size_t line) {
+    return name + ":" + std::to_string(line);
+}
 
 // The whole token must be a number: strtod stops at a NUL byte, which must not end it early.
 double parse_number(const std::string& token, const std::string& name, std::size_t line) {
@@ -155,8 +162,7 @@ void check_dimension(std::uint64_t dim, const std::string& where) {
 }
 
 void check_count(std::size_t n, const std::string& name) {
-    if (n > static_cast<std::size_t>(kMaxPoints))
-        throw Error(name + ": more than 2^31 points");
+    if (n > static_cast<std::size_t>(kMaxPoints)) throw Error(name + ": more than 2^31 points");
 }
 
 PointSet read_text(std::istream& in, const std::string& name) {
@@ -166,7 +172,8 @@ PointSet read_text(std::istream& in, const std::string& name) {
     std::size_t lineno = 0;
     while (std::getline(in, line)) {
         ++lineno;
-        if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
+        if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos)
+            continue;
         std::istringstream s(line);
         std::string tok;
         int count = 0;
@@ -177,10 +184,11 @@ PointSet read_text(std::istream& in, const std::string& name) {
             ++count;
             check_dimension(static_cast<std::uint64_t>(count), at_line(name, lineno));
         }
-        if (p.dim == 0) p.dim = count;
+        if (p.dim == 0)
+            p.dim = count;
         else if (count != p.dim)
-            throw Error(at_line(name, lineno) + ": " + std::to_string(count) + " coordinates, expected " +
-                        std::to_string(p.dim));
+            throw Error(at_line(name, lineno) + ": " + std::to_string(count) +
+                        " coordinates, expected " + std::to_string(p.dim));
         check_count(p.size(), name);
     }
     if (p.dim == 0) throw Error(name + ": no points");
@@ -195,7 +203,8 @@ PointSet read_csv(std::istream& in, const std::string& name) {
     for (std::size_t c = 0; c < header.size(); ++c) {
         std::string h = header[c];
         while (!h.empty() && (h.back() == '\r' || h.back() == ' ')) h.pop_back();
-        if (h == coordinate_name(static_cast<int>(columns.size()))) columns.push_back(static_cast<int>(c));
+        if (h == coordinate_name(static_cast<int>(columns.size())))
+            columns.push_back(static_cast<int>(c));
     }
     if (columns.empty()) throw Error(name + ":1: no coordinate columns (expected x, y, ...)");
     check_dimension(columns.size(), name + ":1");
@@ -207,8 +216,8 @@ PointSet read_csv(std::istream& in, const std::string& name) {
         if (line.empty() || line == "\r") continue;
         auto cells = split(line, ',');
         if (cells.size() != header.size())
-            throw Error(at_line(name, lineno) + ": " + std::to_string(cells.size()) + " cells, the header has " +
-                        std::to_string(header.size()));
+            throw Error(at_line(name, lineno) + ": " + std::to_string(cells.size()) +
+                        " cells, the header has " + std::to_string(header.size()));
         for (int c : columns) {
             double v = parse_number(cells[c], name, lineno);
             check_value(v, name, "line " + std::to_string(lineno));
@@ -229,7 +238,7 @@ struct NpyHeader {
 };
 
 class NpyHeaderParser {
-public:
+  public:
     NpyHeaderParser(const std::string& text, const std::string& name) : t_(text), name_(name) {}
 
     NpyHeader parse() {
@@ -241,7 +250,10 @@ public:
             expect(':');
             skip_space();
             if (key == "descr") {
-                if (peek() == '[') fail("structured dtypes (field lists) are not supported; save a plain (n, d) array");
+                if (peek() == '[')
+                    fail(
+                        "structured dtypes (field lists) are not supported; save a plain (n, d) "
+                        "array");
                 h.descr = quoted();
                 descr = true;
             } else if (key == "fortran_order") {
@@ -254,18 +266,24 @@ public:
                 fail("unknown header key '" + key + "'");
             }
             skip_space();
-            if (peek() == ',') ++i_;
-            else if (peek() != '}') fail("expected ',' or '}' in the header");
+            if (peek() == ',')
+                ++i_;
+            else if (peek() != '}')
+                fail("expected ',' or '}' in the header");
         }
         if (!descr || !order || !shape) fail("the header needs descr, fortran_order and shape");
         return h;
     }
 
-private:
-    [[noreturn]] void fail(const std::string& what) const { throw Error(name_ + ": bad .npy header: " + what); }
+  private:
+    [[noreturn]] void fail(const std::string& what) const {
+        throw Error(name_ + ": bad .npy header: " + what);
+    }
     char peek() const { return i_ < t_.size() ? t_[i_] : '\0'; }
     void skip_space() {
-        while (i_ < t_.size() && (t_[i_] == ' ' || t_[i_] == '\t' || t_[i_] == '\n' || t_[i_] == '\r')) ++i_;
+        while (i_ < t_.size() &&
+               (t_[i_] == ' ' || t_[i_] == '\t' || t_[i_] == '\n' || t_[i_] == '\r'))
+            ++i_;
     }
     void expect(char c) {
         skip_space();
@@ -283,15 +301,22 @@ private:
         return s;
     }
     bool boolean() {
-        if (t_.compare(i_, 4, "True") == 0) { i_ += 4; return true; }
-        if (t_.compare(i_, 5, "False") == 0) { i_ += 5; return false; }
+        if (t_.compare(i_, 4, "True") == 0) {
+            i_ += 4;
+            return true;
+        }
+        if (t_.compare(i_, 5, "False") == 0) {
+            i_ += 5;
+            return false;
+        }
         fail("fortran_order must be True or False");
     }
     std::vector<std::uint64_t> tuple() {
         std::vector<std::uint64_t> v;
         expect('(');
         while (skip_space(), peek() != ')') {
-            if (!std::isdigit(static_cast<unsigned char>(peek()))) fail("the shape must be a tuple of non-negative integers");
+            if (!std::isdigit(static_cast<unsigned char>(peek())))
+                fail("the shape must be a tuple of non-negative integers");
             std::uint64_t x = 0;
             while (std::isdigit(static_cast<unsigned char>(peek()))) {
                 if (x > (std::uint64_t(1) << 40)) fail("a shape dimension is out of range");
@@ -301,8 +326,10 @@ private:
             v.push_back(x);
             if (v.size() > 32) fail("the shape has too many dimensions");
             skip_space();
-            if (peek() == ',') ++i_;
-            else if (peek() != ')') fail("expected ',' or ')' in the shape");
+            if (peek() == ',')
+                ++i_;
+            else if (peek() != ')')
+                fail("expected ',' or ')' in the shape");
         }
         ++i_;
         return v;
@@ -329,8 +356,11 @@ PointSet read_npy(std::istream& in, std::uint64_t size, const std::string& name)
     if (size < 10 || !in.read(magic, 10) || std::memcmp(magic, "\x93NUMPY", 6) != 0)
         throw Error(name + ": not a .npy file");
     const int major = static_cast<unsigned char>(magic[6]);
-    if (major < 1 || major > 3) throw Error(name + ": .npy format version " + std::to_string(major) + " is not supported (1 to 3)");
-    std::uint64_t hlen = static_cast<unsigned char>(magic[8]) | (static_cast<unsigned char>(magic[9]) << 8);
+    if (major < 1 || major > 3)
+        throw Error(name + ": .npy format version " + std::to_string(major) +
+                    " is not supported (1 to 3)");
+    std::uint64_t hlen =
+        static_cast<unsigned char>(magic[8]) | (static_cast<unsigned char>(magic[9]) << 8);
     std::uint64_t start = 10;
     if (major >= 2) {
         char more[2];
@@ -343,25 +373,28 @@ PointSet read_npy(std::istream& in, std::uint64_t size, const std::string& name)
         throw Error(name + ": .npy header of " + std::to_string(hlen) + " bytes; the limit is " +
                     std::to_string(kMaxNpyHeaderBytes));
     if (hlen > size - start)
-        throw Error(name + ": truncated .npy header (" + std::to_string(hlen) + " bytes announced, " +
-                    std::to_string(size - start) + " in the file)");
+        throw Error(name + ": truncated .npy header (" + std::to_string(hlen) +
+                    " bytes announced, " + std::to_string(size - start) + " in the file)");
     std::string text(hlen, ' ');
     read_exactly(in, &text[0], hlen, name);
     const NpyHeader h = NpyHeaderParser(text, name).parse();
     const bool f8 = h.descr == "<f8", f4 = h.descr == "<f4";
     if (!f8 && !f4)
-        throw Error(name + ": dtype '" + printable(h.descr, 41) + "' is not supported (little-endian float64 '<f8' or float32 '<f4')");
+        throw Error(name + ": dtype '" + printable(h.descr, 41) +
+                    "' is not supported (little-endian float64 '<f8' or float32 '<f4')");
     if (h.fortran_order) throw Error(name + ": Fortran-ordered arrays are not supported");
     if (h.shape.size() != 2 || h.shape[0] == 0 || h.shape[1] == 0)
-        throw Error(name + ": shape " + shape_text(h.shape) + ", expected a 2D array (n, d) with n, d >= 1");
+        throw Error(name + ": shape " + shape_text(h.shape) +
+                    ", expected a 2D array (n, d) with n, d >= 1");
     const std::uint64_t n = h.shape[0], d = h.shape[1];
     check_dimension(d, name);
     check_count(n, name);
     // the shape is checked against the file's size before anything is allocated for it
     const std::uint64_t item = f8 ? 8 : 4, data = size - start - hlen, need = n * d * item;
     if (data != need)
-        throw Error(name + ": shape " + shape_text(h.shape) + " needs " + std::to_string(need) + " bytes of " +
-                    (f8 ? "float64" : "float32") + " data, the file has " + std::to_string(data));
+        throw Error(name + ": shape " + shape_text(h.shape) + " needs " + std::to_string(need) +
+                    " bytes of " + (f8 ? "float64" : "float32") + " data, the file has " +
+                    std::to_string(data));
     PointSet p(n, static_cast<int>(d));
     if (f8) {
         read_exactly(in, p.coords.data(), need, name);
@@ -370,7 +403,8 @@ PointSet read_npy(std::istream& in, std::uint64_t size, const std::string& name)
         read_exactly(in, tmp.data(), need, name);
         for (std::size_t i = 0; i < tmp.size(); ++i) p.coords[i] = tmp[i];
     }
-    for (std::size_t i = 0; i < p.coords.size(); ++i) check_value(p.coords[i], name, "point " + std::to_string(i / p.dim));
+    for (std::size_t i = 0; i < p.coords.size(); ++i)
+        check_value(p.coords[i], name, "point " + std::to_string(i / p.dim));
     return p;
 }
 
@@ -378,12 +412,13 @@ PointSet read_bin(std::istream& in, std::uint64_t size, const std::string& name,
     if (dim <= 0) throw Error(name + ": .bin files carry no dimension; give the scene");
     const std::uint64_t row = sizeof(double) * static_cast<std::uint64_t>(dim);
     if (size == 0 || size % row != 0)
-        throw Error(name + ": size " + std::to_string(size) + " is not a multiple of " + std::to_string(row) +
-                    " bytes (" + std::to_string(dim) + " float64 per point)");
+        throw Error(name + ": size " + std::to_string(size) + " is not a multiple of " +
+                    std::to_string(row) + " bytes (" + std::to_string(dim) + " float64 per point)");
     check_count(size / row, name);
     PointSet p(size / row, dim);
     read_exactly(in, p.coords.data(), size, name);
-    for (std::size_t i = 0; i < p.coords.size(); ++i) check_value(p.coords[i], name, "point " + std::to_string(i / dim));
+    for (std::size_t i = 0; i < p.coords.size(); ++i)
+        check_value(p.coords[i], name, "point " + std::to_string(i / dim));
     return p;
 }
 
@@ -395,10 +430,12 @@ PointFormat point_format_from_path(const std::string& path) {
     if (e == "csv") return PointFormat::Csv;
     if (e == "npy") return PointFormat::Npy;
     if (e == "bin") return PointFormat::Bin;
-    throw Error(path + ": unknown point file extension '" + e + "' (known: .txt, .csv, .npy, .bin)");
+    throw Error(path + ": unknown point file extension '" + e +
+                "' (known: .txt, .csv, .npy, .bin)");
 }
 
-void write_points_to(std::ostream& out, PointFormat format, const PointSet& points, const Scene& scene) {
+void write_points_to(std::ostream& out, PointFormat format, const PointSet& points,
+                     const Scene& scene) {
     switch (format) {
     case PointFormat::Text: write_text(out, points); break;
     case PointFormat::Csv: write_csv(out, points, scene); break;
@@ -412,11 +449,13 @@ void write_points_to(std::ostream& out, PointFormat format, const PointSet& poin
 
 void write_points(const std::string& path, const PointSet& points, const Scene& scene) {
     const PointFormat f = point_format_from_path(path);
-    write_file_atomically(path, [&](std::ostream& out) { write_points_to(out, f, points, scene); },
-                          f == PointFormat::Npy || f == PointFormat::Bin);
+    write_file_atomically(
+        path, [&](std::ostream& out) { write_points_to(out, f, points, scene); },
+        f == PointFormat::Npy || f == PointFormat::Bin);
 }
 
-PointSet read_points_from(std::istream& in, std::uint64_t size, PointFormat format, const std::string& name, int dim) {
+PointSet read_points_from(std::istream& in, std::uint64_t size, PointFormat format,
+                          const std::string& name, int dim) {
     PointSet p;
     switch (format) {
     case PointFormat::Text: p = read_text(in, name); break;
@@ -425,7 +464,8 @@ PointSet read_points_from(std::istream& in, std::uint64_t size, PointFormat form
     case PointFormat::Bin: p = read_bin(in, size, name, dim); break;
     }
     if (dim > 0 && p.dim != dim)
-        throw Error(name + ": points have dimension " + std::to_string(p.dim) + ", the scene has " + std::to_string(dim));
+        throw Error(name + ": points have dimension " + std::to_string(p.dim) + ", the scene has " +
+                    std::to_string(dim));
     return p;
 }
 
@@ -433,8 +473,8 @@ PointSet read_points(const std::string& path, int dim) {
     if (extension(path) == "tile") {  // an error tile's raw binary (core/tile_export.h)
         PointSet p = read_tile_binary(path).points;
         if (dim > 0 && p.dim != dim)
-            throw Error(path + ": the tile has dimension " + std::to_string(p.dim) + ", the scene has " +
-                        std::to_string(dim));
+            throw Error(path + ": the tile has dimension " + std::to_string(p.dim) +
+                        ", the scene has " + std::to_string(dim));
         return p;
     }
     const PointFormat format = point_format_from_path(path);

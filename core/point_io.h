@@ -22,7 +22,8 @@ PointFormat point_format_from_path(const std::string& path);  // throws on an un
 // Writes atomically (temporary file + rename). `scene` supplies the class coordinates for CSV.
 void write_points(const std::string& path, const PointSet& points, const Scene& scene);
 // The file's content alone, for callers that stage several outputs (core/atomic_file.h).
-void write_points_to(std::ostream& out, PointFormat format, const PointSet& points, const Scene& scene);
+void write_points_to(std::ostream& out, PointFormat format, const PointSet& points,
+                     const Scene& scene);
 
 // Reads any format; `dim` is required for .bin and checked against the others when > 0.
 // NaN, infinities and coordinates outside [0, 1] are errors naming the file and the line/point.
@@ -32,8 +33,8 @@ void write_points_to(std::ostream& out, PointFormat format, const PointSet& poin
 PointSet read_points(const std::string& path, int dim = 0);
 
 // The same from a stream of `size` bytes; `name` stands for the file in messages.
-PointSet read_points_from(std::istream& in, std::uint64_t size, PointFormat format, const std::string& name,
-                          int dim = 0);
+PointSet read_points_from(std::istream& in, std::uint64_t size, PointFormat format,
+                          const std::string& name, int dim = 0);
 
 inline constexpr std::uint64_t kMaxNpyHeaderBytes = 65536;
 

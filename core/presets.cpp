@@ -3,9 +3,9 @@
 #include <cstdlib>
 
 #include "core/error.h"
-#include "core/stipple_scene.h"
 #include "core/error_tile_presets.h"
 #include "core/sampling_presets.h"
+#include "core/stipple_scene.h"
 
 namespace fsot {
 namespace {
@@ -31,7 +31,8 @@ Scene two_class() {
     s.points.count = 1024;
     s.classes.push_back(uniform_class("red", ClassFunction::staircase({{0, 1}, {0.5, 0.5}})));
     s.classes.push_back(uniform_class("blue", ClassFunction::staircase({{0, 0.5}, {0.5, 1}})));
-    s.optimizer.iterations = 1024;  // the authors' code needs 4096 for its quality; 512 reach it here
+    s.optimizer.iterations =
+        1024;  // the authors' code needs 4096 for its quality; 512 reach it here
     s.optimizer.projections = 256;
     s.optimizer.step_size = 2.0;
     return s;
@@ -46,9 +47,12 @@ Scene three_class() {
     s.name = "three-class";
     s.points.count = 2049;
     const double a = 1.0 / 3.0, b = 2.0 / 3.0, pair = 4.0 / 7.0, rest = 1.0 / 7.0;
-    s.classes.push_back(uniform_class("red", ClassFunction::staircase({{0, 1}, {a, pair}, {b, rest}})));
-    s.classes.push_back(uniform_class("green", ClassFunction::staircase({{0, rest}, {a, 1}, {b, pair}})));
-    s.classes.push_back(uniform_class("blue", ClassFunction::staircase({{0, pair}, {a, rest}, {b, 1}})));
+    s.classes.push_back(
+        uniform_class("red", ClassFunction::staircase({{0, 1}, {a, pair}, {b, rest}})));
+    s.classes.push_back(
+        uniform_class("green", ClassFunction::staircase({{0, rest}, {a, 1}, {b, pair}})));
+    s.classes.push_back(
+        uniform_class("blue", ClassFunction::staircase({{0, pair}, {a, rest}, {b, 1}})));
     s.optimizer.iterations = 2048;
     s.optimizer.projections = 256;
     s.optimizer.step_size = 1.0;
@@ -59,7 +63,8 @@ Scene three_class() {
 // else the source tree's assets/scenes. Presets that read images name them from there
 // (../images/NAME), so the preset's text is also the shipped assets/scenes/PRESET.json.
 std::string asset_scenes() {
-    if (const char* dir = std::getenv("FSOT_ASSETS_DIR"); dir && *dir) return std::string(dir) + "/scenes";
+    if (const char* dir = std::getenv("FSOT_ASSETS_DIR"); dir && *dir)
+        return std::string(dir) + "/scenes";
 #ifdef FSOT_ASSETS_DIR
     return std::string(FSOT_ASSETS_DIR) + "/scenes";
 #else
@@ -68,7 +73,8 @@ std::string asset_scenes() {
 }
 
 // Stippling with the defaults of `fsot stipple` (core/stipple_scene.h, docs/stippling.md).
-Scene stipple_preset(const std::string& image, const std::string& colours, const std::string& name) {
+Scene stipple_preset(const std::string& image, const std::string& colours,
+                     const std::string& name) {
     StippleSettings settings = default_stipple_settings("../images/" + image, colours);
     settings.base_dir = asset_scenes();
     Scene s = make_stipple_scene(settings).scene;
@@ -89,16 +95,24 @@ const std::vector<Entry>& registry() {
         {{"blue-noise", "one uniform class, 4096 points"}, blue_noise},
         {{"two-class", "paper Fig. 2/8: two halves and their union, 1024 points"}, two_class},
         {{"three-class", "paper Fig. 9: three colours, 7 subclasses, 2049 points"}, three_class},
-        {{"stipple", "assets/images/camera.png stippled in black, 4096 points, auto levels and gamma"}, stipple},
-        {{"cmyk-stipple", "paper Fig. 10: assets/images/astronaut.png in CMYK, 15 classes, 4096 points"}, cmyk_stipple},
-        {{"progressive", "paper Fig. 15 (ramp): every prefix of the point order is blue noise, 4096 points"},
+        {{"stipple",
+          "assets/images/camera.png stippled in black, 4096 points, auto levels and gamma"},
+         stipple},
+        {{"cmyk-stipple",
+          "paper Fig. 10: assets/images/astronaut.png in CMYK, 15 classes, 4096 points"},
+         cmyk_stipple},
+        {{"progressive",
+          "paper Fig. 15 (ramp): every prefix of the point order is blue noise, 4096 points"},
          progressive_preset},
         {{"progressive-steps", "paper Fig. 15 (staircase): prefixes of 256, 512, ..., 4096 points"},
          progressive_steps_preset},
-        {{"ramp-split", "paper Fig. 11: two linear ramps, split anywhere into two blue-noise sides, 2048 points"},
+        {{"ramp-split",
+          "paper Fig. 11: two linear ramps, split anywhere into two blue-noise sides, 2048 points"},
          ramp_split_preset},
-        {{"placement", "paper Fig. 1 middle: 7 colours of objects and their union, 4096 points"}, placement_preset},
-        {{"placement-continuous", "paper Fig. 13: ramp-split's set, its class coordinate the objects' colour or size"},
+        {{"placement", "paper Fig. 1 middle: 7 colours of objects and their union, 4096 points"},
+         placement_preset},
+        {{"placement-continuous",
+          "paper Fig. 13: ramp-split's set, its class coordinate the objects' colour or size"},
          placement_continuous_preset},
     };
     return entries;

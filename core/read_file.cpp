@@ -1,18 +1,21 @@
 #include "core/read_file.h"
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 
 #include "core/error.h"
 
 namespace fsot {
 namespace {
 
-std::string quoted(const std::string& what, const std::string& path) { return what + " '" + path + "'"; }
+std::string quoted(const std::string& what, const std::string& path) {
+    return what + " '" + path + "'";
+}
 
 // An open descriptor, closed on every path out.
 struct Descriptor {
@@ -35,7 +38,8 @@ std::uint64_t readable_file_size(const std::string& path, const std::string& wha
     return static_cast<std::uint64_t>(info.st_size);
 }
 
-std::string read_text_file(const std::string& path, const std::string& what, std::uint64_t max_bytes) {
+std::string read_text_file(const std::string& path, const std::string& what,
+                           std::uint64_t max_bytes) {
     const std::uint64_t size = readable_file_size(path, what);
     if (size > max_bytes)
         throw Error(quoted(what, path) + " is " + std::to_string(size) + " bytes; the limit is " +
@@ -54,7 +58,8 @@ std::string read_text_file(const std::string& path, const std::string& what, std
         text.append(buf, static_cast<std::size_t>(got));
         // the file may have grown since stat()
         if (text.size() > max_bytes)
-            throw Error(quoted(what, path) + " is more than " + std::to_string(max_bytes) + " bytes");
+            throw Error(quoted(what, path) + " is more than " + std::to_string(max_bytes) +
+                        " bytes");
     }
     return text;
 }

@@ -10,6 +10,7 @@ namespace fsot {
 std::uint64_t readable_file_size(const std::string& path, const std::string& what);
 
 // The whole file, refused before reading when it is larger than `max_bytes`.
-std::string read_text_file(const std::string& path, const std::string& what, std::uint64_t max_bytes);
+std::string read_text_file(const std::string& path, const std::string& what,
+                           std::uint64_t max_bytes);
 
 }  // namespace fsot

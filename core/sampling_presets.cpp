@@ -113,7 +113,7 @@ Scene placement_preset() {
         s.classes.push_back(uniform_class(names[k], ClassFunction::staircase(steps)));
     }
     s.optimizer.offset_scale = OffsetScale::Unit;
-    s.optimizer.iterations = 768;  // 1024 were bluer by a few per cent at 37 CPU s instead of 26
+    s.optimizer.iterations = 768;   // 1024 were bluer by a few per cent at 37 CPU s instead of 26
     s.optimizer.projections = 256;  // 128 left the colours at 0.027 to 0.030
     s.optimizer.step_size = 2.0;
     return s;

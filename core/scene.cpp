@@ -29,10 +29,11 @@ void validate_target(const TargetSpec& t, const std::string& where, int dim, int
     case TargetKind::Mixture: {
         if (t.components.empty()) throw Error(where + ".components: a mixture needs components");
         if (t.components.size() > kMaxMixtureComponents)
-            throw Error(where + ".components: " + std::to_string(t.components.size()) + " components, at most " +
-                        std::to_string(kMaxMixtureComponents));
+            throw Error(where + ".components: " + std::to_string(t.components.size()) +
+                        " components, at most " + std::to_string(kMaxMixtureComponents));
         if (depth >= kMaxMixtureDepth)
-            throw Error(where + ": mixtures nested deeper than " + std::to_string(kMaxMixtureDepth) + " levels");
+            throw Error(where + ": mixtures nested deeper than " +
+                        std::to_string(kMaxMixtureDepth) + " levels");
         double total = 0;
         for (std::size_t k = 0; k < t.components.size(); ++k) {
             std::string at = where + ".components[" + std::to_string(k) + "]";
@@ -55,7 +56,8 @@ void Scene::validate() const {
     if (points.coordinate == ClassCoordinate::Pixel) {
         if (points.tile < 1 || points.tile > kMaxTile)
             throw Error("points.tile: must be 1 to " + std::to_string(kMaxTile));
-        if (points.spp < 1 || points.spp > kMaxSpp) throw Error("points.spp: must be 1 to " + std::to_string(kMaxSpp));
+        if (points.spp < 1 || points.spp > kMaxSpp)
+            throw Error("points.spp: must be 1 to " + std::to_string(kMaxSpp));
         std::size_t expect = std::size_t(points.tile) * points.tile * points.spp;
         if (points.count != expect)
             throw Error("points.count: pixel coordinates need count = tile * tile * spp = " +
@@ -65,7 +67,8 @@ void Scene::validate() const {
         throw Error("points.count: must be 1 to 2^31");
     if (classes.empty()) throw Error("classes: a scene needs at least one class");
     if (classes.size() > std::size_t(kMaxClasses))
-        throw Error("classes: " + std::to_string(classes.size()) + " classes, at most " + std::to_string(kMaxClasses));
+        throw Error("classes: " + std::to_string(classes.size()) + " classes, at most " +
+                    std::to_string(kMaxClasses));
     double total_weight = 0;
     for (std::size_t t = 0; t < classes.size(); ++t) {
         const ClassSpec& c = classes[t];
@@ -83,19 +86,26 @@ void Scene::validate() const {
     }
     if (!(total_weight > 0)) throw Error("classes: all class weights are zero");
     const OptimizerSettings& o = optimizer;
-    if (o.iterations < 0 || o.iterations > kMaxIterations) throw Error("optimizer.iterations: must be 0 to 2^30");
-    if (o.projections < 1 || o.projections > kMaxProjections) throw Error("optimizer.projections: must be 1 to 2^20");
+    if (o.iterations < 0 || o.iterations > kMaxIterations)
+        throw Error("optimizer.iterations: must be 0 to 2^30");
+    if (o.projections < 1 || o.projections > kMaxProjections)
+        throw Error("optimizer.projections: must be 1 to 2^20");
     if (!(o.step_size > 0 && o.step_size <= kMaxStepSize))
         throw Error("optimizer.step_size: must be in (0, " + number(kMaxStepSize) + "]");
-    if (!(o.momentum >= 0 && o.momentum <= 0.99)) throw Error("optimizer.momentum: must be in [0, 0.99]");
+    if (!(o.momentum >= 0 && o.momentum <= 0.99))
+        throw Error("optimizer.momentum: must be in [0, 0.99]");
     if (!(o.anneal >= 0 && o.anneal <= 1)) throw Error("optimizer.anneal: must be in [0, 1]");
-    if (!(o.adam_beta1 >= 0 && o.adam_beta1 < 1)) throw Error("optimizer.adam_beta1: must be in [0, 1)");
-    if (!(o.adam_beta2 >= 0 && o.adam_beta2 < 1)) throw Error("optimizer.adam_beta2: must be in [0, 1)");
-    if (!(o.adam_epsilon > 0 && o.adam_epsilon <= 1)) throw Error("optimizer.adam_epsilon: must be in (0, 1]");
+    if (!(o.adam_beta1 >= 0 && o.adam_beta1 < 1))
+        throw Error("optimizer.adam_beta1: must be in [0, 1)");
+    if (!(o.adam_beta2 >= 0 && o.adam_beta2 < 1))
+        throw Error("optimizer.adam_beta2: must be in [0, 1)");
+    if (!(o.adam_epsilon > 0 && o.adam_epsilon <= 1))
+        throw Error("optimizer.adam_epsilon: must be in (0, 1]");
     if (!(o.target_oversampling >= 1 && o.target_oversampling <= 64))
         throw Error("optimizer.target_oversampling: must be 1 to 64");
     if (!(o.max_offset_correction >= 1 && o.max_offset_correction <= kMaxOffsetCorrection))
-        throw Error("optimizer.max_offset_correction: must be in [1, " + number(kMaxOffsetCorrection) + "]");
+        throw Error("optimizer.max_offset_correction: must be in [1, " +
+                    number(kMaxOffsetCorrection) + "]");
     if (!(o.axis_probability >= 0 && o.axis_probability <= 1))
         throw Error("optimizer.axis_probability: must be in [0, 1]");
     if (o.seed > std::uint64_t(kMaxSeed)) throw Error("optimizer.seed: must be 0 to 2^62");
@@ -107,7 +117,9 @@ const char* to_string(Boundary b) { return b == Boundary::Bounded ? "bounded" : 
 const char* to_string(StepRule r) {
     return r == StepRule::Bounded ? "bounded" : r == StepRule::Sgd ? "sgd" : "adam";
 }
-const char* to_string(OffsetScale s) { return s == OffsetScale::KeptFraction ? "kept_fraction" : "unit"; }
+const char* to_string(OffsetScale s) {
+    return s == OffsetScale::KeptFraction ? "kept_fraction" : "unit";
+}
 const char* to_string(BackendChoice b) {
     return b == BackendChoice::Auto ? "auto" : b == BackendChoice::Cpu ? "cpu" : "cuda";
 }

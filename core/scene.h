@@ -13,24 +13,25 @@ inline constexpr int kSceneVersion = 1;
 
 // Limits of a scene's values (docs/scene-format.md). The loader refuses values outside them
 // with a message that gives the range; none is clamped.
-inline constexpr long long kMaxPoints = 1ll << 31;       // points.count
-inline constexpr int kMaxTile = 4096;                    // points.tile
-inline constexpr int kMaxSpp = 1 << 16;                  // points.spp
-inline constexpr int kMaxClasses = 4096;                 // classes
-inline constexpr double kMaxClassWeight = 1e6;           // classes[i].weight, mixture weights
-inline constexpr int kMaxIterations = 1 << 30;           // optimizer.iterations
-inline constexpr int kMaxProjections = 1 << 20;          // optimizer.projections
-inline constexpr double kMaxStepSize = 1e6;              // optimizer.step_size (pixel scenes need 1e4 and more)
-inline constexpr double kMaxOffsetCorrection = 1e6;      // optimizer.max_offset_correction
-inline constexpr long long kMaxSeed = 1ll << 62;         // optimizer.seed
-inline constexpr int kMaxThreads = 256;                  // optimizer.threads, --threads
-inline constexpr double kMaxGamma = 1000;                // image targets' gamma
+inline constexpr long long kMaxPoints = 1ll << 31;  // points.count
+inline constexpr int kMaxTile = 4096;               // points.tile
+inline constexpr int kMaxSpp = 1 << 16;             // points.spp
+inline constexpr int kMaxClasses = 4096;            // classes
+inline constexpr double kMaxClassWeight = 1e6;      // classes[i].weight, mixture weights
+inline constexpr int kMaxIterations = 1 << 30;      // optimizer.iterations
+inline constexpr int kMaxProjections = 1 << 20;     // optimizer.projections
+inline constexpr double kMaxStepSize = 1e6;  // optimizer.step_size (pixel scenes need 1e4 and more)
+inline constexpr double kMaxOffsetCorrection = 1e6;  // optimizer.max_offset_correction
+inline constexpr long long kMaxSeed = 1ll << 62;     // optimizer.seed
+inline constexpr int kMaxThreads = 256;              // optimizer.threads, --threads
+inline constexpr double kMaxGamma = 1000;            // image targets' gamma
 inline constexpr std::size_t kMaxMixtureComponents = 256;
-inline constexpr int kMaxMixtureDepth = 8;               // mixtures inside mixtures
+inline constexpr int kMaxMixtureDepth = 8;  // mixtures inside mixtures
 
 enum class Boundary { Bounded, Toroidal };
-// bounded: normalised, momentum, annealed and bounded by the point spacing (core/point_step.h);
-// sgd: step_size times the mean offset (before the bounded rule: selectable for comparison).
+// bounded: normalised, momentum, annealed and bounded by the point spacing
+// (core/optimizer/point_step.h); sgd: step_size times the mean offset (before the bounded rule:
+// selectable for comparison).
 enum class StepRule { Bounded, Sgd, Adam };
 enum class BackendChoice { Auto, Cpu, Cuda };
 // Scale of a projection's offsets (see docs/algorithm.md): `kept_fraction` multiplies by m/n as
@@ -59,20 +60,20 @@ struct ClassSpec {
 
 struct OptimizerSettings {
     int iterations = 1024;
-    int projections = 64;            // K per iteration
-    double step_size = 1.0;          // eta
+    int projections = 64;    // K per iteration
+    double step_size = 1.0;  // eta
     StepRule rule = StepRule::Bounded;
-    double momentum = 0.9;           // bounded: heavy-ball momentum beta
-    double anneal = 0.4;             // bounded: last fraction of the iterations, step shrinking to 1/20
+    double momentum = 0.9;  // bounded: heavy-ball momentum beta
+    double anneal = 0.4;    // bounded: last fraction of the iterations, step shrinking to 1/20
     double adam_beta1 = 0.9, adam_beta2 = 0.99, adam_epsilon = 1e-8;
-    double target_oversampling = 3;  // c: sampled targets draw c * m samples
-    bool stratified_targets = true;  // stratify target samples by mass (else independent draws)
-    bool offset_correction = true;   // gamma of eq. 16
+    double target_oversampling = 3;     // c: sampled targets draw c * m samples
+    bool stratified_targets = true;     // stratify target samples by mass (else independent draws)
+    bool offset_correction = true;      // gamma of eq. 16
     double max_offset_correction = 16;  // bound on gamma (tiny bins)
     OffsetScale offset_scale = OffsetScale::KeptFraction;
-    double axis_probability = 0.0;   // chance that a direction is a coordinate axis
+    double axis_probability = 0.0;  // chance that a direction is a coordinate axis
     std::uint64_t seed = 133742;
-    int threads = 0;                 // 0 = all hardware threads
+    int threads = 0;  // 0 = all hardware threads
     BackendChoice backend = BackendChoice::Auto;
 };
 

@@ -21,9 +21,10 @@ using json = nlohmann::json;
 // Walks one JSON object, remembering its key path for error messages and refusing keys that
 // nobody read (typos must not be silently ignored).
 class Reader {
-public:
+  public:
     Reader(const json& j, std::string path) : j_(j), path_(std::move(path)) {
-        if (!j_.is_object()) fail("", path_.empty() ? "the file must hold a JSON object" : "must be an object");
+        if (!j_.is_object())
+            fail("", path_.empty() ? "the file must hold a JSON object" : "must be an object");
     }
     ~Reader() noexcept(false) {
         if (std::uncaught_exceptions()) return;
@@ -31,11 +32,18 @@ public:
             if (!seen_.count(it.key())) fail(it.key(), "unknown key");
     }
     [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-        throw Error("scene " + (key.empty() ? (path_.empty() ? "(top level)" : path_) : at(key)) + ": " + what);
+        throw Error("scene " + (key.empty() ? (path_.empty() ? "(top level)" : path_) : at(key)) +
+                    ": " + what);
     }
     std::string at(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-    bool has(const std::string& key) { seen_.insert(key); return j_.contains(key); }
-    const json& get(const std::string& key) { seen_.insert(key); return j_.at(key); }
+    bool has(const std::string& key) {
+        seen_.insert(key);
+        return j_.contains(key);
+    }
+    const json& get(const std::string& key) {
+        seen_.insert(key);
+        return j_.at(key);
+    }
 
     double number(const std::string& key, double fallback) {
         if (!has(key)) return fallback;
@@ -81,12 +89,10 @@ public:
         std::string s = string(key, fallback);
         try {
             return parse(s);
-        } catch (const Error& e) {
-            fail(key, e.what());
-        }
+        } catch (const Error& e) { fail(key, e.what()); }
     }
 
-private:
+  private:
     const json& j_;
     std::string path_;
     std::set<std::string> seen_;
@@ -129,7 +135,8 @@ std::vector<ControlPoint> read_control_points(const json& j, const std::string& 
     for (std::size_t k = 0; k < j.size(); ++k) {
         const json& p = j[k];
         if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number())
-            throw Error("scene " + path + "[" + std::to_string(k) + "]: must be a [c, w] pair of numbers");
+            throw Error("scene " + path + "[" + std::to_string(k) +
+                        "]: must be a [c, w] pair of numbers");
         points.push_back({p[0].get<double>(), p[1].get<double>()});
     }
     return points;
@@ -153,11 +160,10 @@ ClassFunction read_function(const json& j, const std::string& path) {
     case ClassFunctionKind::PixelGaussianPerceptual:
         f.perceptual_sigma = r.number("perceptual_sigma", 1.0);
         [[fallthrough]];
-    case ClassFunctionKind::PixelGaussian:
-        f.sigma = r.number("sigma", 1.0);
-        [[fallthrough]];
+    case ClassFunctionKind::PixelGaussian: f.sigma = r.number("sigma", 1.0); [[fallthrough]];
     case ClassFunctionKind::PixelBox:
-        f.radius = static_cast<int>(r.integer("radius", f.kind == ClassFunctionKind::PixelBox ? 0 : -1, -1, kMaxPixelRadius));
+        f.radius = static_cast<int>(r.integer(
+            "radius", f.kind == ClassFunctionKind::PixelBox ? 0 : -1, -1, kMaxPixelRadius));
         break;
     }
     return f;
@@ -185,8 +191,10 @@ TargetSpec read_target(const json& j, const std::string& path) {
         t.path = r.string("path", "");
         t.channel = r.choice("channel", "luminance", image_channel_from_string);
         t.invert = r.boolean("invert", false);
-        if (r.has("gamma") && r.get("gamma") == "auto") t.auto_gamma = true;
-        else t.gamma = r.number("gamma", 1.0);
+        if (r.has("gamma") && r.get("gamma") == "auto")
+            t.auto_gamma = true;
+        else
+            t.gamma = r.number("gamma", 1.0);
         if (r.has("levels")) t.levels = read_levels(r.get("levels"), r.at("levels"));
     } else if (t.kind == TargetKind::Mixture) {
         if (!r.has("components")) r.fail("components", "missing");
@@ -224,14 +232,19 @@ json write_target(const TargetSpec& t) {
 json write_function(const ClassFunction& f) {
     json j = {{"type", to_string(f.kind)}};
     switch (f.kind) {
-    case ClassFunctionKind::Box: j["lo"] = f.lo; j["hi"] = f.hi; break;
+    case ClassFunctionKind::Box:
+        j["lo"] = f.lo;
+        j["hi"] = f.hi;
+        break;
     case ClassFunctionKind::Staircase:
     case ClassFunctionKind::Linear:
     case ClassFunctionKind::Smooth:
         j["points"] = json::array();
         for (const auto& p : f.points) j["points"].push_back({p.c, p.w});
         break;
-    case ClassFunctionKind::PixelGaussianPerceptual: j["perceptual_sigma"] = f.perceptual_sigma; [[fallthrough]];
+    case ClassFunctionKind::PixelGaussianPerceptual:
+        j["perceptual_sigma"] = f.perceptual_sigma;
+        [[fallthrough]];
     case ClassFunctionKind::PixelGaussian: j["sigma"] = f.sigma; [[fallthrough]];
     case ClassFunctionKind::PixelBox: j["radius"] = f.radius; break;
     }
@@ -248,7 +261,8 @@ Scene scene_from_json(const json& j, const std::string& base_dir) {
         if (!r.has("fsot_scene")) r.fail("fsot_scene", "missing (the format version, currently 1)");
         const json& v = r.get("fsot_scene");
         if (!v.is_number_integer() && !v.is_number_unsigned())
-            r.fail("fsot_scene", "must be the integer format version (this build reads " + std::to_string(kSceneVersion) + ")");
+            r.fail("fsot_scene", "must be the integer format version (this build reads " +
+                                     std::to_string(kSceneVersion) + ")");
         const std::string version = v.dump();
         if (version != std::to_string(kSceneVersion))
             r.fail("fsot_scene", "version " + version + " is not supported (this build reads " +
@@ -261,7 +275,8 @@ Scene scene_from_json(const json& j, const std::string& base_dir) {
         }
         if (r.has("points")) {
             Reader p(r.get("points"), "points");
-            long long count = p.integer("count", static_cast<long long>(s.points.count), 1, kMaxPoints);
+            long long count =
+                p.integer("count", static_cast<long long>(s.points.count), 1, kMaxPoints);
             s.points.count = static_cast<std::size_t>(count);
             s.points.coordinate = p.choice("coordinate", "index", parse_coordinate);
             s.points.tile = static_cast<int>(p.integer("tile", 0, 0, kMaxTile));
@@ -276,15 +291,18 @@ Scene scene_from_json(const json& j, const std::string& base_dir) {
             ClassSpec cls;
             cls.name = c.string("name", "class " + std::to_string(t));
             cls.weight = c.number("weight", 1.0);
-            if (c.has("function")) cls.function = read_function(c.get("function"), at + ".function");
+            if (c.has("function"))
+                cls.function = read_function(c.get("function"), at + ".function");
             if (c.has("target")) cls.target = read_target(c.get("target"), at + ".target");
             s.classes.push_back(std::move(cls));
         }
         if (r.has("optimizer")) {
             Reader o(r.get("optimizer"), "optimizer");
             OptimizerSettings& x = s.optimizer;
-            x.iterations = static_cast<int>(o.integer("iterations", x.iterations, 0, kMaxIterations));
-            x.projections = static_cast<int>(o.integer("projections", x.projections, 1, kMaxProjections));
+            x.iterations =
+                static_cast<int>(o.integer("iterations", x.iterations, 0, kMaxIterations));
+            x.projections =
+                static_cast<int>(o.integer("projections", x.projections, 1, kMaxProjections));
             x.step_size = o.number("step_size", x.step_size);
             x.rule = o.choice("rule", to_string(x.rule), parse_rule);
             x.momentum = o.number("momentum", x.momentum);
@@ -296,7 +314,8 @@ Scene scene_from_json(const json& j, const std::string& base_dir) {
             x.stratified_targets = o.boolean("stratified_targets", x.stratified_targets);
             x.offset_correction = o.boolean("offset_correction", x.offset_correction);
             x.max_offset_correction = o.number("max_offset_correction", x.max_offset_correction);
-            x.offset_scale = o.choice("offset_scale", to_string(x.offset_scale), parse_offset_scale);
+            x.offset_scale =
+                o.choice("offset_scale", to_string(x.offset_scale), parse_offset_scale);
             x.axis_probability = o.number("axis_probability", x.axis_probability);
             long long seed = o.integer("seed", static_cast<long long>(x.seed), 0, kMaxSeed);
             x.seed = static_cast<std::uint64_t>(seed);
@@ -306,9 +325,7 @@ Scene scene_from_json(const json& j, const std::string& base_dir) {
     }
     try {
         s.validate();
-    } catch (const Error& e) {
-        throw Error(std::string("scene ") + e.what());
-    }
+    } catch (const Error& e) { throw Error(std::string("scene ") + e.what()); }
     return s;
 }
 
@@ -317,8 +334,9 @@ json scene_to_json(const Scene& s) {
     j["fsot_scene"] = kSceneVersion;
     if (!s.name.empty()) j["name"] = s.name;
     j["domain"] = {{"dimension", s.domain.dim}, {"boundary", to_string(s.domain.boundary)}};
-    j["points"] = {{"count", s.points.count},
-                   {"coordinate", s.points.coordinate == ClassCoordinate::Index ? "index" : "pixel"}};
+    j["points"] = {
+        {"count", s.points.count},
+        {"coordinate", s.points.coordinate == ClassCoordinate::Index ? "index" : "pixel"}};
     if (s.points.coordinate == ClassCoordinate::Pixel) {
         j["points"]["tile"] = s.points.tile;
         j["points"]["spp"] = s.points.spp;
@@ -351,13 +369,12 @@ json scene_to_json(const Scene& s) {
     return j;
 }
 
-Scene scene_from_text(const std::string& text, const std::string& origin, const std::string& base_dir) {
+Scene scene_from_text(const std::string& text, const std::string& origin,
+                      const std::string& base_dir) {
     const json j = parse_strict_json(text, origin);
     try {
         return scene_from_json(j, base_dir);
-    } catch (const Error& e) {
-        throw Error(origin + ": " + e.what());
-    }
+    } catch (const Error& e) { throw Error(origin + ": " + e.what()); }
 }
 
 Scene load_scene(const std::string& path) {
@@ -373,7 +390,9 @@ namespace {
 bool is_flat(const json& j) {  // scalars, or an array of scalars or of arrays of scalars
     if (!j.is_array()) return !j.is_object();
     for (const json& e : j)
-        if (e.is_object() || (e.is_array() && !std::all_of(e.begin(), e.end(), [](const json& x) { return x.is_primitive(); })))
+        if (e.is_object() || (e.is_array() && !std::all_of(e.begin(), e.end(), [](const json& x) {
+                                  return x.is_primitive();
+                              })))
             return false;
     return true;
 }
@@ -424,7 +443,8 @@ std::string scene_text(const Scene& scene) {
 }
 
 void save_scene(const Scene& scene, const std::string& path) {
-    write_file_atomically(path, [&](std::ostream& out) { out << scene_to_json(scene).dump(2) << "\n"; });
+    write_file_atomically(path,
+                          [&](std::ostream& out) { out << scene_to_json(scene).dump(2) << "\n"; });
 }
 
 }  // namespace fsot

@@ -16,7 +16,8 @@ inline constexpr std::size_t kMaxSceneFileBytes = std::size_t(16) << 20;
 
 // Parses a scene file's text: one JSON object (no duplicate keys, nothing after it). Errors
 // start with `origin` (the file name).
-Scene scene_from_text(const std::string& text, const std::string& origin, const std::string& base_dir = ".");
+Scene scene_from_text(const std::string& text, const std::string& origin,
+                      const std::string& base_dir = ".");
 Scene load_scene(const std::string& path);
 void save_scene(const Scene& scene, const std::string& path);  // atomic: temp file + rename
 // The scene as people read it: top-level keys in file order (fsot_scene, name, domain, points,

@@ -1,8 +1,8 @@
 #include "core/stipple_scene.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <sstream>
 
@@ -37,7 +37,9 @@ bool same_target(const TargetSpec& a, const TargetSpec& b) {
            a.gamma == b.gamma && a.auto_gamma == b.auto_gamma && a.levels == b.levels;
 }
 
-bool is_light(ImageChannel c) { return c == ImageChannel::R || c == ImageChannel::G || c == ImageChannel::B; }
+bool is_light(ImageChannel c) {
+    return c == ImageChannel::R || c == ImageChannel::G || c == ImageChannel::B;
+}
 
 std::string union_name(const std::vector<StippleChannel>& channels, unsigned mask) {
     bool letters = true;
@@ -93,15 +95,14 @@ StippleColours parse_stipple_colours(const std::string& spec) {
         StippleChannel c;
         try {
             c = channel_named(name);
-        } catch (const Error& e) {
-            throw Error(std::string(e.what()) + "; or mono, cmyk, rgb");
-        }
+        } catch (const Error& e) { throw Error(std::string(e.what()) + "; or mono, cmyk, rgb"); }
         for (const auto& other : out.channels)
             if (other.channel == c.channel) throw Error("channel '" + name + "' is listed twice");
         lights += is_light(c.channel);
         out.channels.push_back(c);
     }
-    if (out.channels.empty()) throw Error("no channels in '" + spec + "' (mono, cmyk, rgb or a list such as c,m,y,k)");
+    if (out.channels.empty())
+        throw Error("no channels in '" + spec + "' (mono, cmyk, rgb or a list such as c,m,y,k)");
     if (int(out.channels.size()) > kMaxStippleChannels)
         throw Error("at most " + std::to_string(kMaxStippleChannels) + " channels");
     out.paper = lights == int(out.channels.size()) ? Paper::Black : Paper::White;
@@ -134,8 +135,8 @@ StippleScene make_stipple_scene(const StippleSettings& settings, DensityImageCac
     const auto& all = settings.colours.channels;
     if (all.empty()) throw Error("stippling needs at least one channel");
     if (settings.points < all.size()) throw Error("points: need at least one point per channel");
-    const std::string file = settings.image.empty() || settings.image[0] == '/' || settings.base_dir.empty() ||
-                                     settings.base_dir == "."
+    const std::string file = settings.image.empty() || settings.image[0] == '/' ||
+                                     settings.base_dir.empty() || settings.base_dir == "."
                                  ? settings.image
                                  : settings.base_dir + "/" + settings.image;
     const Image image = read_image(file);
@@ -175,8 +176,10 @@ StippleScene make_stipple_scene(const StippleSettings& settings, DensityImageCac
     for (std::size_t k = size.size(); k-- > 0;)
         if (size[k] == 0) {
             char share[160];
-            std::snprintf(share, sizeof share, "channel %s has %.2g of the ink, less than one of %zu points: left out",
-                          channels[k].name.c_str(), out.ink[k] / std::accumulate(out.ink.begin(), out.ink.end(), 0.0), n);
+            std::snprintf(share, sizeof share,
+                          "channel %s has %.2g of the ink, less than one of %zu points: left out",
+                          channels[k].name.c_str(),
+                          out.ink[k] / std::accumulate(out.ink.begin(), out.ink.end(), 0.0), n);
             out.notices.push_back(share);
             channels.erase(channels.begin() + long(k));
             specs.erase(specs.begin() + long(k));
@@ -199,8 +202,9 @@ StippleScene make_stipple_scene(const StippleSettings& settings, DensityImageCac
     s.name = "stipple-" + stem.substr(0, stem.find_last_of('.'));
     s.base_dir = settings.base_dir;
     s.points.count = n;
-    const std::vector<double> weights =
-        settings.order_weights.empty() ? default_order_weights(int(channels.size())) : settings.order_weights;
+    const std::vector<double> weights = settings.order_weights.empty()
+                                            ? default_order_weights(int(channels.size()))
+                                            : settings.order_weights;
     const int k = static_cast<int>(channels.size());
     for (int order = 1; order <= k; ++order)
         for (unsigned mask = 1; mask < (1u << k); ++mask) {
@@ -230,8 +234,10 @@ std::optional<StippleSettings> stipple_settings_of(const Scene& scene) {
     const auto& classes = scene.classes;
     int k = 0;
     while (k < int(classes.size()) && classes[k].target.kind == TargetKind::Image) ++k;
-    if (k == 0 || k > kMaxStippleChannels || classes.size() != (std::size_t(1) << k) - 1) return std::nullopt;
-    if (scene.domain.dim != 2 || scene.points.coordinate != ClassCoordinate::Index) return std::nullopt;
+    if (k == 0 || k > kMaxStippleChannels || classes.size() != (std::size_t(1) << k) - 1)
+        return std::nullopt;
+    if (scene.domain.dim != 2 || scene.points.coordinate != ClassCoordinate::Index)
+        return std::nullopt;
     const TargetSpec& first = classes[0].target;
     std::string list;
     for (int c = 0; c < k; ++c) {
@@ -243,10 +249,9 @@ std::optional<StippleSettings> stipple_settings_of(const Scene& scene) {
     }
     StippleSettings s;
     try {
-        s.colours = parse_stipple_colours(k == 1 && first.channel == ImageChannel::Luminance && first.invert ? "mono" : list);
-    } catch (const Error&) {
-        return std::nullopt;
-    }
+        s.colours = parse_stipple_colours(
+            k == 1 && first.channel == ImageChannel::Luminance && first.invert ? "mono" : list);
+    } catch (const Error&) { return std::nullopt; }
     for (int c = 0; c < k; ++c)
         if (classes[c].target.invert != s.colours.channels[c].invert) return std::nullopt;
     // the unions, in make_stipple_scene's order: by order, then by mask
@@ -256,11 +261,14 @@ std::optional<StippleSettings> stipple_settings_of(const Scene& scene) {
         for (unsigned mask = 1; mask < (1u << k); ++mask) {
             if (__builtin_popcount(mask) != order) continue;
             const TargetSpec& u = classes[t].target;
-            if (u.kind != TargetKind::Mixture || int(u.components.size()) != order) return std::nullopt;
+            if (u.kind != TargetKind::Mixture || int(u.components.size()) != order)
+                return std::nullopt;
             std::size_t j = 0;
             for (int ch = 0; ch < k; ++ch)
-                if (mask >> ch & 1u && !same_target(u.components[j++].target, classes[ch].target)) return std::nullopt;
-            if (__builtin_popcount(mask) == order && weights.size() < std::size_t(order)) weights.push_back(classes[t].weight);
+                if (mask >> ch & 1u && !same_target(u.components[j++].target, classes[ch].target))
+                    return std::nullopt;
+            if (__builtin_popcount(mask) == order && weights.size() < std::size_t(order))
+                weights.push_back(classes[t].weight);
             ++t;
         }
     while (weights.size() > 1 && weights.back() == weights[weights.size() - 2]) weights.pop_back();
@@ -275,7 +283,8 @@ std::optional<StippleSettings> stipple_settings_of(const Scene& scene) {
 
 std::string stipple_colours_spec(const StippleColours& colours) {
     std::string list;
-    for (const auto& c : colours.channels) list += (list.empty() ? "" : ",") + std::string(to_string(c.channel));
+    for (const auto& c : colours.channels)
+        list += (list.empty() ? "" : ",") + std::string(to_string(c.channel));
     if (list == "luminance" && colours.channels[0].invert) return "mono";
     if (list == "c,m,y,k") return "cmyk";
     if (list == "r,g,b") return "rgb";
@@ -289,12 +298,15 @@ PointSet initial_stipple_points(const StippleScene& st) {
         const int channel = st.channel_of_class[t];
         if (channel < 0) continue;
         const std::size_t begin = st.range_begin[channel];
-        const std::size_t end = channel + 1 < int(st.range_begin.size()) ? st.range_begin[channel + 1] : s.points.count;
-        const TargetDistribution target = TargetDistribution::build(
-            s.classes[t].target, s.domain.dim, s.base_dir, "classes[" + std::to_string(t) + "].target");
+        const std::size_t end =
+            channel + 1 < int(st.range_begin.size()) ? st.range_begin[channel + 1] : s.points.count;
+        const TargetDistribution target =
+            TargetDistribution::build(s.classes[t].target, s.domain.dim, s.base_dir,
+                                      "classes[" + std::to_string(t) + "].target");
         const TargetSampler sampler = target.sampler();
         double shift[kMaxDimension];
-        Philox shifts(s.optimizer.seed, stream_id(Stream::Init, 1), (std::uint64_t(t) << 40) | (1ull << 39));
+        Philox shifts(s.optimizer.seed, stream_id(Stream::Init, 1),
+                      (std::uint64_t(t) << 40) | (1ull << 39));
         for (int j = 0; j < s.domain.dim; ++j) shift[j] = shifts.uniform();
         const std::size_t m = end - begin;
         for (std::size_t q = 0; q < m; ++q) {

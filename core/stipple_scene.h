@@ -21,9 +21,10 @@ inline constexpr int kMaxStippleChannels = 8;
 
 // One channel of a stippling: the image channel that is its density and the colour of its dots.
 struct StippleChannel {
-    std::string name;        // class name and CSV class: "C", "M", "Y", "K", "R", "G", "B", or the channel's
+    std::string
+        name;  // class name and CSV class: "C", "M", "Y", "K", "R", "G", "B", or the channel's
     ImageChannel channel;
-    bool invert;             // luminance in mono: dark = dense
+    bool invert;                   // luminance in mono: dark = dense
     std::array<double, 3> colour;  // sRGB of the ink (or light) in [0,1]
 };
 
@@ -59,7 +60,8 @@ struct StippleSettings {
 // What `fsot stipple IMAGE --colors COLOURS` stipples when no other option is given: 4096 points,
 // auto levels, auto gamma for one channel (1 for colour: one gamma per ink would shift the
 // hues), the default weights. The presets and the studio start from these too.
-StippleSettings default_stipple_settings(const std::string& image, const std::string& colours = "mono");
+StippleSettings default_stipple_settings(const std::string& image,
+                                         const std::string& colours = "mono");
 
 // kappa per union order used when StippleSettings::order_weights is empty.
 std::vector<double> default_order_weights(int channels);
@@ -71,11 +73,12 @@ struct StippleScene {
     StippleColours colours;             // the channels kept (those with ink), in index-range order
     std::vector<int> channel_of_class;  // single-channel classes: their channel; unions: -1
     std::vector<double> ink;            // per channel: its total density (before normalisation)
-    std::vector<std::size_t> range_begin;  // per channel: first index of its range (then the next's)
-    int width = 0, height = 0;          // the image
-    std::vector<double> density;        // per pixel (row 0 at the top): the channels' densities summed
-    std::vector<ToneDensity> tones;     // per channel: its density and the tone chosen
-    std::vector<std::string> notices;   // channels dropped for having no ink, the tone chosen
+    std::vector<std::size_t>
+        range_begin;                 // per channel: first index of its range (then the next's)
+    int width = 0, height = 0;       // the image
+    std::vector<double> density;     // per pixel (row 0 at the top): the channels' densities summed
+    std::vector<ToneDensity> tones;  // per channel: its density and the tone chosen
+    std::vector<std::string> notices;  // channels dropped for having no ink, the tone chosen
 };
 
 // Where a stippling starts: each channel's points drawn from its own density, stratified by
@@ -85,7 +88,8 @@ struct StippleScene {
 PointSet initial_stipple_points(const StippleScene& stipple);
 
 // Reads the image once per channel (through `cache` when given) to size the index ranges.
-StippleScene make_stipple_scene(const StippleSettings& settings, DensityImageCache* cache = nullptr);
+StippleScene make_stipple_scene(const StippleSettings& settings,
+                                DensityImageCache* cache = nullptr);
 
 // The settings that make_stipple_scene would turn into `scene`'s classes, when it is a generated
 // stippling scene (its first classes one image target per channel, of one image, with one levels

@@ -33,8 +33,9 @@ std::string shown(const std::string& token) { return printable(token, 24); }
 // Builds the document like nlohmann's own DOM reader, remembering where it is (for messages)
 // and refusing what that reader lets through.
 class StrictBuilder : public nlohmann::json_sax<json> {
-public:
-    StrictBuilder(const std::string& text, const std::string& origin) : text_(text), origin_(origin) {}
+  public:
+    StrictBuilder(const std::string& text, const std::string& origin)
+        : text_(text), origin_(origin) {}
 
     json take() { return std::move(root_); }
 
@@ -61,34 +62,42 @@ public:
                      const nlohmann::detail::exception& ex) override {
         // `position` counts the bytes read, the offending one included.
         if (ex.id == 406) {  // out_of_range.406: a number beyond a double's range
-            const std::size_t start = position >= last_token.size() ? position - last_token.size() : 0;
+            const std::size_t start =
+                position >= last_token.size() ? position - last_token.size() : 0;
             throw Error(origin_ + ": " + where() + ": number " + shown(last_token) +
-                        " is out of range (a double reaches about 1.8e308) (" + place(text_, start) + ")");
+                        " is out of range (a double reaches about 1.8e308) (" +
+                        place(text_, start) + ")");
         }
         const std::size_t at = std::min(position == 0 ? 0 : position - 1, text_.size());
         if (at >= text_.size())
-            throw Error(origin_ + ": not valid JSON: unexpected end of file" + context() + " (" + place(text_, at) + ")");
+            throw Error(origin_ + ": not valid JSON: unexpected end of file" + context() + " (" +
+                        place(text_, at) + ")");
         if (complete_)
-            throw Error(origin_ + ": trailing data after the JSON document (one object per file) (" +
+            throw Error(origin_ +
+                        ": trailing data after the JSON document (one object per file) (" +
                         place(text_, at) + ")");
         if (!last_token.empty() && last_token[0] == '"') {
             std::size_t start = at;
             while (start > 0 && text_[start] != '"') --start;
-            throw Error(origin_ + ": not valid JSON: bad string " + shown(text_.substr(start, at + 1 - start)) +
-                        " (control characters must be escaped, text must be UTF-8)" + context() + " (" +
-                        place(text_, start) + ")");
+            throw Error(origin_ + ": not valid JSON: bad string " +
+                        shown(text_.substr(start, at + 1 - start)) +
+                        " (control characters must be escaped, text must be UTF-8)" + context() +
+                        " (" + place(text_, start) + ")");
         }
         // the word the reader stopped in ("tru}", "12x", "not"), or the single bad character
-        auto word = [&](std::size_t i) { return std::isalnum(static_cast<unsigned char>(text_[i])) || text_[i] == '.' ||
-                                                text_[i] == '-' || text_[i] == '+'; };
+        auto word = [&](std::size_t i) {
+            return std::isalnum(static_cast<unsigned char>(text_[i])) || text_[i] == '.' ||
+                   text_[i] == '-' || text_[i] == '+';
+        };
         std::size_t start = at, end = at + 1;
         while (start > 0 && word(start - 1)) --start;
         while (end < text_.size() && word(end) && word(at)) ++end;
-        throw Error(origin_ + ": not valid JSON: unexpected '" + shown(text_.substr(start, end - start)) + "'" +
-                    context() + " (" + place(text_, start) + ")");
+        throw Error(origin_ + ": not valid JSON: unexpected '" +
+                    shown(text_.substr(start, end - start)) + "'" + context() + " (" +
+                    place(text_, start) + ")");
     }
 
-private:
+  private:
     struct Frame {
         json* value;
         bool array;
@@ -138,13 +147,16 @@ private:
     }
     bool add(json&& v) {
         place_value(std::move(v));
-        if (frames_.empty()) complete_ = true;
-        else if (!frames_.back().array) frames_.back().key.clear();
+        if (frames_.empty())
+            complete_ = true;
+        else if (!frames_.back().array)
+            frames_.back().key.clear();
         return true;
     }
     bool open(json&& container, bool array) {
         if (static_cast<int>(frames_.size()) >= kMaxJsonDepth)
-            throw Error(origin_ + ": " + where() + ": nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
+            throw Error(origin_ + ": " + where() + ": nested deeper than " +
+                        std::to_string(kMaxJsonDepth) + " levels");
         json* v = place_value(std::move(container));
         frames_.push_back({v, array, ""});
         return true;

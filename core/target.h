@@ -37,8 +37,8 @@ struct TargetSpec {
     // Image
     std::string path;  // as written; resolved against the scene file's folder
     ImageChannel channel = ImageChannel::Luminance;
-    bool invert = false;  // density = 1 - value (dark regions dense: stippling)
-    double gamma = 1.0;   // density = value^gamma, applied after invert
+    bool invert = false;      // density = 1 - value (dark regions dense: stippling)
+    double gamma = 1.0;       // density = value^gamma, applied after invert
     bool auto_gamma = false;  // choose gamma from the histogram instead (core/tone.h)
     Levels levels;            // applied first
     // Mixture

@@ -3,10 +3,10 @@
 #include <string>
 #include <vector>
 
+#include "core/optimizer/target_sampler.h"
 #include "density_image.h"
 #include "philox.h"
 #include "target.h"
-#include "target_sampler.h"
 
 namespace fsot {
 
@@ -14,11 +14,11 @@ namespace fsot {
 // live scene edits (a weight, a curve, another class's target) do not re-read and re-integrate
 // every image. Holds the few most recently used.
 class DensityImageCache {
-public:
+  public:
     // The density of `spec` (an image target) read from `file`; throws an Error naming the file.
     std::shared_ptr<const DensityImage> get(const std::string& file, const TargetSpec& spec);
 
-private:
+  private:
     static constexpr std::size_t kCapacity = 8;
     struct Entry {
         std::string key;
@@ -29,7 +29,8 @@ private:
 
 // A TargetSampler view of `image` whose CDF and guide table are at `cdf` and `guide`: the
 // image's own vectors on the CPU, their device copies on the GPU.
-SamplerImage sampler_image(const DensityImage& image, const double* cdf, const std::uint32_t* guide);
+SamplerImage sampler_image(const DensityImage& image, const double* cdf,
+                           const std::uint32_t* guide);
 
 // A scene target made ready for the optimizer: nested mixtures flattened into weighted
 // components, each uniform or an image density (uniform over coordinates beyond the first two).
@@ -45,7 +46,7 @@ inline constexpr int kExactUniformMaxDim = 2;
 int exact_uniform_max_dim();
 
 class TargetDistribution {
-public:
+  public:
     // Loads images relative to base_dir (through `cache` when given); errors name `where` and
     // the file.
     static TargetDistribution build(const TargetSpec& spec, int dim, const std::string& base_dir,
@@ -57,20 +58,20 @@ public:
     bool uniform() const { return uniform_; }  // every component uniform, whatever the dimension
     int dim() const { return dim_; }
 
-    // The sampler over this target's arrays (core/target_sampler.h, shared with the CUDA
+    // The sampler over this target's arrays (core/optimizer/target_sampler.h, shared with the CUDA
     // backend): sample(rng, x) draws one sample, sample_stratified(rng, q, N, shift, x) sample q
     // of a stratified set of N. Valid while this object lives; cheap to make.
     TargetSampler sampler() const;
 
     struct Component {
-        double weight;                               // normalised
-        std::shared_ptr<const DensityImage> image;   // null: uniform
+        double weight;                              // normalised
+        std::shared_ptr<const DensityImage> image;  // null: uniform
     };
     const std::vector<Component>& components() const { return components_; }
     // Cumulative normalised component weights (the last is exactly 1): TargetSampler's array.
     const std::vector<double>& component_cdf() const { return component_cdf_; }
 
-private:
+  private:
     int dim_ = 2;
     bool analytic_ = true;
     bool uniform_ = true;

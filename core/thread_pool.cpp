@@ -13,11 +13,13 @@ ThreadPool::ThreadPool(int threads) {
     } catch (const std::exception& e) {
         // The system refused a thread (process or memory limits): stop the ones already started,
         // which would otherwise end the program from the vector's destructor, and say so.
-        const std::string reason = dynamic_cast<const std::system_error*>(&e) ? e.what() : "out of memory";
+        const std::string reason =
+            dynamic_cast<const std::system_error*>(&e) ? e.what() : "out of memory";
         const std::size_t started = workers_.size() + 1;
         stop_workers();
         throw Error("cannot start " + std::to_string(threads) + " threads (the system allowed " +
-                    std::to_string(started) + ": " + reason + "); ask for fewer with --threads or optimizer.threads");
+                    std::to_string(started) + ": " + reason +
+                    "); ask for fewer with --threads or optimizer.threads");
     }
 }
 
@@ -34,7 +36,10 @@ void ThreadPool::stop_workers() {
 }
 
 void ThreadPool::run(const std::function<void(int)>& job) {
-    if (workers_.empty()) { job(0); return; }
+    if (workers_.empty()) {
+        job(0);
+        return;
+    }
     {
         std::lock_guard<std::mutex> lock(mutex_);
         job_ = &job;
@@ -44,7 +49,9 @@ void ThreadPool::run(const std::function<void(int)>& job) {
     }
     start_.notify_all();
     std::exception_ptr mine;
-    try { job(0); } catch (...) { mine = std::current_exception(); }
+    try {
+        job(0);
+    } catch (...) { mine = std::current_exception(); }
     std::unique_lock<std::mutex> lock(mutex_);
     done_.wait(lock, [this] { return pending_ == 0; });
     job_ = nullptr;
@@ -64,7 +71,9 @@ void ThreadPool::work(int thread) {
             job = job_;
         }
         std::exception_ptr err;
-        try { (*job)(thread); } catch (...) { err = std::current_exception(); }
+        try {
+            (*job)(thread);
+        } catch (...) { err = std::current_exception(); }
         std::lock_guard<std::mutex> lock(mutex_);
         if (err && !error_) error_ = err;
         if (--pending_ == 0) done_.notify_one();

@@ -10,7 +10,7 @@ namespace fsot {
 // A fixed set of worker threads that run one job on every thread and wait for all of them:
 // the optimizer's iterations are short, so workers stay alive between them.
 class ThreadPool {
-public:
+  public:
     // Throws an Error naming the count when the system cannot start that many threads.
     explicit ThreadPool(int threads);
     ~ThreadPool();
@@ -18,11 +18,11 @@ public:
     ThreadPool& operator=(const ThreadPool&) = delete;
 
     int size() const { return static_cast<int>(workers_.size()) + 1; }
-    // Runs job(thread) for thread = 0..size()-1 (0 on the calling thread); returns when all are done.
-    // An exception thrown by a job is rethrown here.
+    // Runs job(thread) for thread = 0..size()-1 (0 on the calling thread); returns when all are
+    // done. An exception thrown by a job is rethrown here.
     void run(const std::function<void(int)>& job);
 
-private:
+  private:
     void work(int thread);
     void stop_workers();
 

@@ -53,15 +53,22 @@ double contrast_of(const Tenths& t, double gamma) {
 
 std::string ToneReport::describe() const {
     char levels[80], buf[240];
-    if (levels_skipped) std::snprintf(levels, sizeof levels, "levels none (auto: the image is too flat)");
-    else if (!auto_levels && black == 0 && white == 1) std::snprintf(levels, sizeof levels, "levels none");
-    else std::snprintf(levels, sizeof levels, "levels %.3f to %.3f%s", black, white, auto_levels ? " (auto)" : "");
+    if (levels_skipped)
+        std::snprintf(levels, sizeof levels, "levels none (auto: the image is too flat)");
+    else if (!auto_levels && black == 0 && white == 1)
+        std::snprintf(levels, sizeof levels, "levels none");
+    else
+        std::snprintf(levels, sizeof levels, "levels %.3f to %.3f%s", black, white,
+                      auto_levels ? " (auto)" : "");
     if (std::isinf(contrast))
-        std::snprintf(buf, sizeof buf, "%s, gamma %.2f%s: the sparsest tenth of the pixels has no density", levels,
+        std::snprintf(buf, sizeof buf,
+                      "%s, gamma %.2f%s: the sparsest tenth of the pixels has no density", levels,
                       gamma, auto_gamma ? " (auto)" : "");
     else
-        std::snprintf(buf, sizeof buf, "%s, gamma %.2f%s: the densest tenth of the pixels is %.1fx as dense as the sparsest",
-                      levels, gamma, auto_gamma ? " (auto)" : "", contrast);
+        std::snprintf(
+            buf, sizeof buf,
+            "%s, gamma %.2f%s: the densest tenth of the pixels is %.1fx as dense as the sparsest",
+            levels, gamma, auto_gamma ? " (auto)" : "", contrast);
     return buf;
 }
 
@@ -74,7 +81,8 @@ ToneReport resolve_levels(const Image& image, const Levels& levels) {
         t.auto_levels = true;
         std::vector<double> lum(std::size_t(image.width) * image.height);
         for (int y = 0; y < image.height; ++y)
-            for (int x = 0; x < image.width; ++x) lum[std::size_t(y) * image.width + x] = luminance(image, x, y);
+            for (int x = 0; x < image.width; ++x)
+                lum[std::size_t(y) * image.width + x] = luminance(image, x, y);
         const double lo = percentile(lum, kAutoLevelsLow), hi = percentile(lum, kAutoLevelsHigh);
         if (hi - lo >= kMinLevelsRange) {
             t.black = std::clamp(lo, 0.0, 1.0);
@@ -105,19 +113,23 @@ double choose_gamma(const std::vector<double>& values) {
 
 namespace {
 
-// Mean of v over a (2r+1)^2 box around every pixel (clipped at the borders), by a summed-area table.
+// Mean of v over a (2r+1)^2 box around every pixel (clipped at the borders), by a summed-area
+// table.
 std::vector<double> box_mean(const std::vector<double>& v, int w, int h, int r) {
     std::vector<double> sat(std::size_t(w + 1) * (h + 1), 0.0);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            sat[std::size_t(y + 1) * (w + 1) + x + 1] = v[std::size_t(y) * w + x] + sat[std::size_t(y) * (w + 1) + x + 1] +
-                                                        sat[std::size_t(y + 1) * (w + 1) + x] - sat[std::size_t(y) * (w + 1) + x];
+            sat[std::size_t(y + 1) * (w + 1) + x + 1] =
+                v[std::size_t(y) * w + x] + sat[std::size_t(y) * (w + 1) + x + 1] +
+                sat[std::size_t(y + 1) * (w + 1) + x] - sat[std::size_t(y) * (w + 1) + x];
     std::vector<double> out(v.size());
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
-            const int x0 = std::max(0, x - r), x1 = std::min(w, x + r + 1), y0 = std::max(0, y - r), y1 = std::min(h, y + r + 1);
-            const double sum = sat[std::size_t(y1) * (w + 1) + x1] - sat[std::size_t(y0) * (w + 1) + x1] -
-                               sat[std::size_t(y1) * (w + 1) + x0] + sat[std::size_t(y0) * (w + 1) + x0];
+            const int x0 = std::max(0, x - r), x1 = std::min(w, x + r + 1), y0 = std::max(0, y - r),
+                      y1 = std::min(h, y + r + 1);
+            const double sum =
+                sat[std::size_t(y1) * (w + 1) + x1] - sat[std::size_t(y0) * (w + 1) + x1] -
+                sat[std::size_t(y1) * (w + 1) + x0] + sat[std::size_t(y0) * (w + 1) + x0];
             out[std::size_t(y) * w + x] = sum / double((x1 - x0) * (y1 - y0));
         }
     return out;
@@ -125,13 +137,16 @@ std::vector<double> box_mean(const std::vector<double>& v, int w, int h, int r) 
 
 }  // namespace
 
-double choose_gamma_for_points(const std::vector<double>& values, int width, int height, std::size_t points) {
+double choose_gamma_for_points(const std::vector<double>& values, int width, int height,
+                               std::size_t points) {
     // the pixels of the densest and the sparsest tenth, by the density itself
     std::vector<std::size_t> order(values.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
     const std::size_t k = std::max<std::size_t>(1, values.size() / 10);
-    const double spacing = std::sqrt(double(width) * height / double(std::max<std::size_t>(points, 1)));
+    const double spacing =
+        std::sqrt(double(width) * height / double(std::max<std::size_t>(points, 1)));
     const int r = static_cast<int>(std::floor(spacing / 2));
     auto contrast = [&](double gamma) {
         std::vector<double> g(values.size());
@@ -157,7 +172,9 @@ double choose_gamma_for_points(const std::vector<double>& values, int width, int
 double channel_value(const Image& img, int x, int y, ImageChannel channel, const ToneReport& levels,
                      const std::string& name) {
     const int nc = img.channels;
-    auto c = [&](int k) { return leveled(static_cast<double>(img.at(x, y, std::min(k, nc - 1))), levels); };
+    auto c = [&](int k) {
+        return leveled(static_cast<double>(img.at(x, y, std::min(k, nc - 1))), levels);
+    };
     const bool rgb = nc >= 3;
     double r = c(0), g = rgb ? c(1) : r, b = rgb ? c(2) : r;
     double k = 1 - std::max({r, g, b});
@@ -188,11 +205,13 @@ ToneDensity tone_density(const Image& image, const TargetSpec& spec, const std::
         for (int x = 0; x < d.width; ++x) {
             double v = channel_value(image, x, y, spec.channel, d.report, name);
             if (std::isnan(v))
-                throw Error("image '" + name + "': NaN at pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")");
+                throw Error("image '" + name + "': NaN at pixel (" + std::to_string(x) + ", " +
+                            std::to_string(y) + ")");
             if (spec.invert) v = 1 - v;
             if (v < 0)
-                throw Error("image '" + name + "': negative density at pixel (" + std::to_string(x) + ", " +
-                            std::to_string(y) + ")" + (spec.invert ? " (inverting a value above 1)" : ""));
+                throw Error("image '" + name + "': negative density at pixel (" +
+                            std::to_string(x) + ", " + std::to_string(y) + ")" +
+                            (spec.invert ? " (inverting a value above 1)" : ""));
             d.values[std::size_t(y) * d.width + x] = v;
         }
     d.report.auto_gamma = spec.auto_gamma;

@@ -27,9 +27,11 @@ inline constexpr double kMaxAutoGamma = 4.0;
 // What was chosen for one image target, for the user and for --density-out.
 struct ToneReport {
     double black = 0, white = 1, gamma = 1;
-    bool auto_levels = false, auto_gamma = false, levels_skipped = false;  // skipped: image too flat
+    bool auto_levels = false, auto_gamma = false,
+         levels_skipped = false;  // skipped: image too flat
     double contrast = 0;  // mean density of the densest tenth over the sparsest (inf when 0)
-    std::string describe() const;  // "levels 0.31 to 0.68 (auto), gamma 1.70 (auto): densest tenth 10.0x the sparsest"
+    std::string describe()
+        const;  // "levels 0.31 to 0.68 (auto), gamma 1.70 (auto): densest tenth 10.0x the sparsest"
 };
 
 // The density of every pixel (row 0 at the top), before normalisation, with what was chosen.
@@ -49,10 +51,11 @@ double choose_gamma(const std::vector<double>& values);
 // follow the density below their own spacing (they spill from dark surroundings into small
 // light areas), so the contrast is measured on the density averaged over a box of the mean dot
 // spacing, sqrt(W H / points) pixels, between the pixels of the densest and the sparsest tenth.
-double choose_gamma_for_points(const std::vector<double>& values, int width, int height, std::size_t points);
+double choose_gamma_for_points(const std::vector<double>& values, int width, int height,
+                               std::size_t points);
 // The channel value of pixel (x, y) after levels (CMYK by the naive conversion).
-double channel_value(const Image& image, int x, int y, ImageChannel channel, const ToneReport& levels,
-                     const std::string& name);
+double channel_value(const Image& image, int x, int y, ImageChannel channel,
+                     const ToneReport& levels, const std::string& name);
 // The density `spec` (an image target) gives `image`; throws an Error naming `name` for NaN
 // or negative values.
 ToneDensity tone_density(const Image& image, const TargetSpec& spec, const std::string& name);

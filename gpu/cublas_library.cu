@@ -1,10 +1,9 @@
-#include "gpu/cublas_library.cuh"
-
 #include <dlfcn.h>
 
 #include <string>
 
 #include "core/error.h"
+#include "gpu/cublas_library.cuh"
 
 namespace fsot::gpu {
 namespace {
@@ -37,7 +36,8 @@ Loaded load() {
     l.destroy = reinterpret_cast<decltype(l.destroy)>(::dlsym(handle, "cublasDestroy_v2"));
     l.set_stream = reinterpret_cast<decltype(l.set_stream)>(::dlsym(handle, "cublasSetStream_v2"));
     l.zgemm = reinterpret_cast<decltype(l.zgemm)>(::dlsym(handle, "cublasZgemm_v2"));
-    if (!l.create || !l.destroy || !l.set_stream || !l.zgemm) out.error = soname + " lacks a needed function";
+    if (!l.create || !l.destroy || !l.set_stream || !l.zgemm)
+        out.error = soname + " lacks a needed function";
     return out;
 }
 

@@ -23,20 +23,20 @@ inline void report_cuda_error(cudaError_t err, const char* what, const char* fil
 }  // namespace fsot::gpu
 
 // Throws an fsot::Error naming the call, file and line when a CUDA runtime call fails.
-#define FSOT_CUDA_CHECK(call)                                                          \
-    do {                                                                               \
-        cudaError_t fsot_err_ = (call);                                                \
-        if (fsot_err_ != cudaSuccess)                                                  \
-            ::fsot::gpu::throw_cuda_error(fsot_err_, #call, __FILE__, __LINE__);       \
+#define FSOT_CUDA_CHECK(call)                                                    \
+    do {                                                                         \
+        cudaError_t fsot_err_ = (call);                                          \
+        if (fsot_err_ != cudaSuccess)                                            \
+            ::fsot::gpu::throw_cuda_error(fsot_err_, #call, __FILE__, __LINE__); \
     } while (0)
 
 // The same after a kernel launch (launch errors only; no synchronisation).
 #define FSOT_CUDA_CHECK_LAUNCH() FSOT_CUDA_CHECK(cudaGetLastError())
 
 // For destructors: prints instead of throwing.
-#define FSOT_CUDA_CHECK_NOTHROW(call)                                                  \
-    do {                                                                               \
-        cudaError_t fsot_err_ = (call);                                                \
-        if (fsot_err_ != cudaSuccess)                                                  \
-            ::fsot::gpu::report_cuda_error(fsot_err_, #call, __FILE__, __LINE__);      \
+#define FSOT_CUDA_CHECK_NOTHROW(call)                                             \
+    do {                                                                          \
+        cudaError_t fsot_err_ = (call);                                           \
+        if (fsot_err_ != cudaSuccess)                                             \
+            ::fsot::gpu::report_cuda_error(fsot_err_, #call, __FILE__, __LINE__); \
     } while (0)

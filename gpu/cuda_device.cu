@@ -11,7 +11,9 @@
 namespace fsot {
 namespace {
 
-std::string capability(int major, int minor) { return std::to_string(major) + "." + std::to_string(minor); }
+std::string capability(int major, int minor) {
+    return std::to_string(major) + "." + std::to_string(minor);
+}
 
 // Asked once per process (a device does not come or go mid-run): live spectrum panels and the
 // interop check call this often, and cudaGetDeviceProperties is not free.
@@ -39,7 +41,8 @@ CudaDeviceCheck query_device() {
 
 const char* cuda_built_architectures() { return FSOT_CUDA_ARCHITECTURES; }
 
-CudaDeviceCheck judge_cuda_device(const std::string& name, int major, int minor, const std::string& probe_error) {
+CudaDeviceCheck judge_cuda_device(const std::string& name, int major, int minor,
+                                  const std::string& probe_error) {
     CudaDeviceCheck c;
     c.name = name;
     if (major < 7) {
@@ -47,8 +50,8 @@ CudaDeviceCheck judge_cuda_device(const std::string& name, int major, int minor,
                     ", the CUDA backend needs 7.0 or newer";
     } else if (!probe_error.empty()) {
         c.problem = "CUDA device " + name + " (compute capability " + capability(major, minor) +
-                    ") cannot load this build's kernels (built for " + cuda_built_architectures() + ": " +
-                    probe_error + "; rebuild with -DCMAKE_CUDA_ARCHITECTURES=native)";
+                    ") cannot load this build's kernels (built for " + cuda_built_architectures() +
+                    ": " + probe_error + "; rebuild with -DCMAKE_CUDA_ARCHITECTURES=native)";
     } else {
         c.usable = true;
     }

@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "core/error.h"
-#include "core/kept_points.h"
 #include "core/optimizer.h"
-#include "core/optimizer_setup.h"
-#include "core/point_step.h"
+#include "core/optimizer/kept_points.h"
+#include "core/optimizer/optimizer_setup.h"
+#include "core/optimizer/point_step.h"
 #include "gpu/cuda_check.cuh"
 #include "gpu/cuda_optimizer.h"
 #include "gpu/cuda_spectrum.cuh"
@@ -40,7 +40,8 @@ void device_step() {
     ++g_steps_taken;
     if (g_fail_at > 0 && g_steps_taken == g_fail_at) {
         g_fail_at = 0;
-        throw Error("cuda backend: injected failure at set_scene step " + std::to_string(g_steps_taken));
+        throw Error("cuda backend: injected failure at set_scene step " +
+                    std::to_string(g_steps_taken));
     }
 }
 
@@ -73,7 +74,7 @@ struct DevicePoints {
     std::size_t n = 0;
     int dim = 0;
     DeviceBuffer<double> x, adam_m, adam_v;
-    DeviceBuffer<double> velocity, back_offs;  // the bounded rule's (core/point_step.h)
+    DeviceBuffer<double> velocity, back_offs;  // the bounded rule's (core/optimizer/point_step.h)
 };
 
 // Everything set_scene builds on the device for one scene besides the points: class tables,
@@ -101,7 +102,7 @@ struct DeviceScene {
 };
 
 class CudaOptimizerImpl final : public CudaOptimizer {
-public:
+  public:
     explicit CudaOptimizerImpl(const Scene& scene) {
         FSOT_CUDA_CHECK(cudaSetDevice(0));
         cudaDeviceProp prop{};
@@ -126,9 +127,12 @@ public:
         if (scene.points.count > (std::size_t(1) << 30))
             throw Error("points.count: the CUDA backend takes at most 2^30 points");
         stream_.sync();  // the current scene's queued iterations run to the end first
-        const bool keep = points_ && points_->n == scene.points.count && points_->dim == scene.domain.dim;
+        const bool keep =
+            points_ && points_->n == scene.points.count && points_->dim == scene.domain.dim;
         std::unique_ptr<DevicePoints> fresh;
-        if (!keep) fresh = make_points(white_noise(scene.points.count, scene.domain.dim, scene.optimizer.seed));
+        if (!keep)
+            fresh = make_points(
+                white_noise(scene.points.count, scene.domain.dim, scene.optimizer.seed));
         DevicePoints& points = keep ? *points_ : *fresh;
         auto next = std::make_unique<DeviceScene>();
         upload_tables(scene, setup, *next);
@@ -199,8 +203,10 @@ public:
 
     void copy_xy_to_device(float* dst, std::size_t stride, int first) const override {
         const int d = points_->dim;
-        if (first < 0 || first >= d) throw Error("copy_xy_to_device: no coordinate " + std::to_string(first));
-        gpu::enqueue_copy_xy(points_->x.data(), static_cast<int>(points_->n), d, first, dst, stride, stream_.get());
+        if (first < 0 || first >= d)
+            throw Error("copy_xy_to_device: no coordinate " + std::to_string(first));
+        gpu::enqueue_copy_xy(points_->x.data(), static_cast<int>(points_->n), d, first, dst, stride,
+                             stream_.get());
         stream_.sync();
     }
 
@@ -217,11 +223,11 @@ public:
         }
         DeviceBuffer<int> d_idx;
         d_idx.upload(idx, stream_.get());
-        return gpu::device_power_spectrum(points_->x.data(), points_->dim, d_idx.data(), idx.size(), options,
-                                          spectrum_workspace_, stream_.get());
+        return gpu::device_power_spectrum(points_->x.data(), points_->dim, d_idx.data(), idx.size(),
+                                          options, spectrum_workspace_, stream_.get());
     }
 
-private:
+  private:
     std::unique_ptr<DevicePoints> make_points(const PointSet& start) {
         auto p = std::make_unique<DevicePoints>();
         p->n = start.size();
@@ -295,7 +301,8 @@ private:
             c.target.component_cdf = b.component_cdf.data();
             c.target.images = b.images.data();
             c.target.set_kronecker();
-            if (a.pool_size >= (std::size_t(1) << 32)) throw Error("cuda backend: target pool too large");
+            if (a.pool_size >= (std::size_t(1) << 32))
+                throw Error("cuda backend: target pool too large");
             allocate(b.pool, a.pool_size * dim);
             c.pool = b.pool.data();
             c.pool_size = static_cast<std::uint32_t>(a.pool_size);
@@ -311,7 +318,8 @@ private:
 
     // Which kernels the scene's projections can need (from each class's fewest and most kept
     // points), their working memory and parameters.
-    void allocate_work(const Scene& scene, const OptimizerSetup& setup, DevicePoints& points, DeviceScene& d) {
+    void allocate_work(const Scene& scene, const OptimizerSetup& setup, DevicePoints& points,
+                       DeviceScene& d) {
         const OptimizerSettings& o = scene.optimizer;
         const int K = o.projections;
         std::size_t max_m = 0, max_n = 0;
@@ -323,7 +331,8 @@ private:
             auto sort_size = [&](std::size_t m) {
                 return sampled ? target_sample_count(o.target_oversampling, m, a.pool_size) : m;
             };
-            const std::size_t size_lo = std::max<std::size_t>(1, sort_size(lo)), size_hi = sort_size(hi);
+            const std::size_t size_lo = std::max<std::size_t>(1, sort_size(lo)),
+                              size_hi = sort_size(hi);
             std::size_t below = 0;
             for (int tier = 0; tier < tiers; ++tier) {
                 const std::size_t cap = gpu::kTierCapacity[tier];
@@ -346,20 +355,22 @@ private:
         cudaStream_t s = stream_.get();
         const std::size_t n = points.n;
         allocate(d.acc, n * points.dim);
-        // The bounded rule's weight sums (core/point_step.h); its velocity and back-off counts
-        // live with the points, kept through live edits as Adam's moments are.
+        // The bounded rule's weight sums (core/optimizer/point_step.h); its velocity and back-off
+        // counts live with the points, kept through live edits as Adam's moments are.
         if (o.rule == StepRule::Bounded) allocate(d.weights, 2 * n);
         allocate(d.plan, K);
         gpu::Params& p = d.params;
         p.tiers = tiers;
-        p.step_blocks = static_cast<int>(std::min<std::size_t>((n + 255) / 256, 1024));  // a thread per point
+        p.step_blocks =
+            static_cast<int>(std::min<std::size_t>((n + 255) / 256, 1024));  // a thread per point
         allocate(d.partial, p.step_blocks);
 
         if (large) {
             p.chunk = std::min(K, kMaxChunk);
             // keep the chunk buffers within ~8 GiB
             const std::size_t per_projection = max_m * 16 + max_n * 32;
-            while (p.chunk > 1 && std::size_t(p.chunk) * per_projection > (std::size_t(8) << 30)) p.chunk /= 2;
+            while (p.chunk > 1 && std::size_t(p.chunk) * per_projection > (std::size_t(8) << 30))
+                p.chunk /= 2;
             if (std::size_t(p.chunk) * std::max(max_m, max_n) >= (std::size_t(1) << 31))
                 throw Error("cuda backend: kept sets too large for one segmented sort");
             const std::size_t padded = (K + p.chunk - 1) / p.chunk * p.chunk;
@@ -373,8 +384,10 @@ private:
             p.large_radix = large_fixed ? 1 : 0;
             while ((1 << p.slot_bits) < p.chunk) ++p.slot_bits;
             for (int b = 0; b < 2; ++b) {
-                if (p.large_radix) allocate(d.keys64[b], p.chunk * max_m);
-                else allocate(d.keys[b], p.chunk * max_m);
+                if (p.large_radix)
+                    allocate(d.keys64[b], p.chunk * max_m);
+                else
+                    allocate(d.keys[b], p.chunk * max_m);
                 allocate(d.vals[b], p.chunk * max_m);
             }
             if (large_sampled) {
@@ -485,7 +498,8 @@ int cuda_testing::set_scene_steps() { return g_steps_taken; }
 std::unique_ptr<Optimizer> make_cuda_optimizer(const Scene& scene) {
     const CudaDeviceCheck& device = cuda_device_check();
     if (!device.usable)
-        throw Error("backend cuda: " + (device.problem.empty() ? "no CUDA device is present" : device.problem) +
+        throw Error("backend cuda: " +
+                    (device.problem.empty() ? "no CUDA device is present" : device.problem) +
                     " (use --backend cpu or auto)");
     return std::make_unique<CudaOptimizerImpl>(scene);
 }

@@ -25,7 +25,8 @@ const CudaDeviceCheck& cuda_device_check();
 bool cuda_device_present(std::string* name);
 // The verdict on a device of compute capability major.minor whose kernel-image probe failed
 // with `probe_error` (empty: it loaded).
-CudaDeviceCheck judge_cuda_device(const std::string& name, int major, int minor, const std::string& probe_error);
+CudaDeviceCheck judge_cuda_device(const std::string& name, int major, int minor,
+                                  const std::string& probe_error);
 // The CUDA architectures this build was compiled for, as CMake was given them ("75-real,...,90").
 const char* cuda_built_architectures();
 
@@ -35,7 +36,7 @@ std::unique_ptr<Optimizer> make_cuda_optimizer(const Scene& scene);
 // What the CUDA optimizer offers beyond Optimizer: the points stay on the device, so a viewer
 // can draw them from there and spectra can be taken without copying them to the host.
 class CudaOptimizer : public Optimizer {
-public:
+  public:
     // The points on the device: size() * dim() doubles, point after point in index order.
     // Valid until the next set_scene, set_points or reset; read it only after finish() or on a
     // stream ordered after the optimizer's work.
@@ -63,7 +64,9 @@ PowerSpectrum cuda_power_spectrum(const PointSet& points, const SpectrumOptions&
 struct SortFloor {
     double segmented_seconds = 0;
     double radix_seconds = 0;
-    double best() const { return segmented_seconds < radix_seconds ? segmented_seconds : radix_seconds; }
+    double best() const {
+        return segmented_seconds < radix_seconds ? segmented_seconds : radix_seconds;
+    }
 };
 SortFloor cuda_sort_floor(std::size_t m, int K, int repeats = 20);
 

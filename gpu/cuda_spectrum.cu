@@ -33,24 +33,26 @@ const char* cublas_status_name(cublasStatus_t s) {
     }
 }
 
-#define FSOT_CUBLAS_CHECK(call)                                                           \
-    do {                                                                                  \
-        cublasStatus_t st_ = (call);                                                      \
-        if (st_ != CUBLAS_STATUS_SUCCESS)                                                 \
-            throw ::fsot::Error(std::string("cuBLAS error at ") + __FILE__ + ":" +       \
-                                std::to_string(__LINE__) + ": " #call ": " +             \
-                                cublas_status_name(st_));                                 \
+#define FSOT_CUBLAS_CHECK(call)                                                    \
+    do {                                                                           \
+        cublasStatus_t st_ = (call);                                               \
+        if (st_ != CUBLAS_STATUS_SUCCESS)                                          \
+            throw ::fsot::Error(std::string("cuBLAS error at ") + __FILE__ + ":" + \
+                                std::to_string(__LINE__) + ": " #call ": " +       \
+                                cublas_status_name(st_));                          \
     } while (0)
 
 class CublasHandle {
-public:
+  public:
     CublasHandle() { FSOT_CUBLAS_CHECK(cublas_library().create(&h_)); }
-    ~CublasHandle() { if (h_) cublas_library().destroy(h_); }
+    ~CublasHandle() {
+        if (h_) cublas_library().destroy(h_);
+    }
     CublasHandle(const CublasHandle&) = delete;
     CublasHandle& operator=(const CublasHandle&) = delete;
     cublasHandle_t get() const { return h_; }
 
-private:
+  private:
     cublasHandle_t h_ = nullptr;
 };
 
@@ -58,9 +60,8 @@ private:
 // exp(-2 pi i kx x_j) for kx = 0..R (R + 1 rows), column j of B exp(-2 pi i ky y_j) for
 // ky = -R..R (W rows); column-major, as cuBLAS wants. The phase kx * x is reduced modulo 1 in
 // double before the sine and cosine so large frequencies keep their accuracy.
-__global__ void phasor_kernel(const double* points, int dim, const int* indices,
-                              std::size_t begin, int count, int radius, cuDoubleComplex* a,
-                              cuDoubleComplex* b) {
+__global__ void phasor_kernel(const double* points, int dim, const int* indices, std::size_t begin,
+                              int count, int radius, cuDoubleComplex* a, cuDoubleComplex* b) {
     const int width = 2 * radius + 1, rows_a = radius + 1;
     const int j = blockIdx.y;
     if (j >= count) return;
@@ -93,7 +94,10 @@ __global__ void power_kernel(const cuDoubleComplex* s, int radius, double inv_m,
     const int idx = blockIdx.x * blockDim.x + threadIdx.x;
     if (idx >= width * width) return;
     int kx = idx % width - radius, ky = idx / width - radius;
-    if (kx < 0) { kx = -kx; ky = -ky; }
+    if (kx < 0) {
+        kx = -kx;
+        ky = -ky;
+    }
     cuDoubleComplex v = s[static_cast<std::size_t>(ky + radius) * (radius + 1) + kx];
     double p = (v.x * v.x + v.y * v.y) * inv_m;
     if (remove_dc && kx == 0 && ky == 0) p = 0;
@@ -128,7 +132,8 @@ PowerSpectrum device_power_spectrum(const double* d_points, int dim, const int* 
     const int width = 2 * radius + 1, rows_a = radius + 1;
 
     // Phasor tables of at most ~256 MiB per chunk.
-    const std::size_t per_point = static_cast<std::size_t>(rows_a + width) * sizeof(cuDoubleComplex);
+    const std::size_t per_point =
+        static_cast<std::size_t>(rows_a + width) * sizeof(cuDoubleComplex);
     const std::size_t chunk = std::max<std::size_t>(
         1, std::min<std::size_t>({m, (std::size_t(256) << 20) / per_point, 65535}));
     SpectrumWorkspace::Buffers& w = workspace.buffers();
@@ -142,12 +147,12 @@ PowerSpectrum device_power_spectrum(const double* d_points, int dim, const int* 
         const int count = static_cast<int>(std::min(chunk, m - begin));
         const int threads = 128;
         dim3 grid(std::min((rows_a + width + threads - 1) / threads, 64), count);
-        phasor_kernel<<<grid, threads, 0, stream>>>(d_points, dim, d_indices, begin, count,
-                                                    radius, w.a.data(), w.b.data());
+        phasor_kernel<<<grid, threads, 0, stream>>>(d_points, dim, d_indices, begin, count, radius,
+                                                    w.a.data(), w.b.data());
         FSOT_CUDA_CHECK_LAUNCH();
-        FSOT_CUBLAS_CHECK(cublas_library().zgemm(w.handle.get(), CUBLAS_OP_N, CUBLAS_OP_T, rows_a, width,
-                                      count, &one, w.a.data(), rows_a, w.b.data(), width,
-                                      begin == 0 ? &zero : &one, w.s.data(), rows_a));
+        FSOT_CUBLAS_CHECK(cublas_library().zgemm(
+            w.handle.get(), CUBLAS_OP_N, CUBLAS_OP_T, rows_a, width, count, &one, w.a.data(),
+            rows_a, w.b.data(), width, begin == 0 ? &zero : &one, w.s.data(), rows_a));
     }
     const int cells = width * width;
     power_kernel<<<(cells + 255) / 256, 256, 0, stream>>>(w.s.data(), radius, 1.0 / double(m),
@@ -167,8 +172,10 @@ PowerSpectrum device_power_spectrum(const double* d_points, int dim, const int* 
 namespace fsot {
 
 PowerSpectrum cuda_power_spectrum(const PointSet& points, const SpectrumOptions& options) {
-    if (!cuda_device_present(nullptr)) throw Error("cuda power spectrum: no CUDA device is present");
-    spectrum_radius(points.dim, points.size(), options);  // refuses what the CPU refuses, before any upload
+    if (!cuda_device_present(nullptr))
+        throw Error("cuda power spectrum: no CUDA device is present");
+    spectrum_radius(points.dim, points.size(),
+                    options);  // refuses what the CPU refuses, before any upload
     // One stream and workspace per calling thread (the studio's spectrum worker, the CLI),
     // reused by every later call on it.
     thread_local gpu::Stream stream;
@@ -176,8 +183,8 @@ PowerSpectrum cuda_power_spectrum(const PointSet& points, const SpectrumOptions&
     gpu::DeviceBuffer<double>& d_points = workspace.buffers().points;
     gpu::grow(d_points, points.coords.size());
     FSOT_CUDA_CHECK(cudaMemcpyAsync(d_points.data(), points.coords.data(),
-                                    points.coords.size() * sizeof(double),
-                                    cudaMemcpyHostToDevice, stream.get()));
+                                    points.coords.size() * sizeof(double), cudaMemcpyHostToDevice,
+                                    stream.get()));
     return gpu::device_power_spectrum(d_points.data(), points.dim, nullptr, points.size(), options,
                                       workspace, stream.get());
 }

@@ -13,7 +13,7 @@ namespace fsot::gpu {
 // calls: allocations only grow, so repeated spectra (live panels) neither allocate nor free.
 // cudaFree waits for the whole device, the optimizer's queued iterations included.
 class SpectrumWorkspace {
-public:
+  public:
     SpectrumWorkspace();
     ~SpectrumWorkspace();
     SpectrumWorkspace(const SpectrumWorkspace&) = delete;
@@ -21,7 +21,7 @@ public:
     struct Buffers;
     Buffers& buffers();  // made on first use: an optimizer that takes no spectra pays nothing
 
-private:
+  private:
     std::unique_ptr<Buffers> buffers_;
 };
 

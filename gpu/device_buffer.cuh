@@ -13,7 +13,7 @@ namespace fsot::gpu {
 
 template <typename T>
 class DeviceBuffer {
-public:
+  public:
     DeviceBuffer() = default;
     explicit DeviceBuffer(std::size_t count) { resize(count); }
     ~DeviceBuffer() { release(); }
@@ -44,8 +44,8 @@ public:
     void upload(const T* host, std::size_t count, cudaStream_t stream = nullptr) {
         resize(count);
         if (count)
-            FSOT_CUDA_CHECK(cudaMemcpyAsync(ptr_, host, count * sizeof(T),
-                                            cudaMemcpyHostToDevice, stream));
+            FSOT_CUDA_CHECK(
+                cudaMemcpyAsync(ptr_, host, count * sizeof(T), cudaMemcpyHostToDevice, stream));
     }
     void upload(const std::vector<T>& host, cudaStream_t stream = nullptr) {
         upload(host.data(), host.size(), stream);
@@ -53,8 +53,8 @@ public:
     // Synchronous on `stream`: returns once the data is on the host.
     void download(T* host, std::size_t count, cudaStream_t stream = nullptr) const {
         if (!count) return;
-        FSOT_CUDA_CHECK(cudaMemcpyAsync(host, ptr_, count * sizeof(T), cudaMemcpyDeviceToHost,
-                                        stream));
+        FSOT_CUDA_CHECK(
+            cudaMemcpyAsync(host, ptr_, count * sizeof(T), cudaMemcpyDeviceToHost, stream));
         FSOT_CUDA_CHECK(cudaStreamSynchronize(stream));
     }
     std::vector<T> download(cudaStream_t stream = nullptr) const {
@@ -72,7 +72,7 @@ public:
     std::size_t bytes() const { return count_ * sizeof(T); }
     bool empty() const { return count_ == 0; }
 
-private:
+  private:
     void release() noexcept {
         if (ptr_) FSOT_CUDA_CHECK_NOTHROW(cudaFree(ptr_));
         ptr_ = nullptr;
@@ -85,21 +85,23 @@ private:
 
 // An owned CUDA stream.
 class Stream {
-public:
+  public:
     Stream() { FSOT_CUDA_CHECK(cudaStreamCreateWithFlags(&s_, cudaStreamNonBlocking)); }
-    ~Stream() { if (s_) FSOT_CUDA_CHECK_NOTHROW(cudaStreamDestroy(s_)); }
+    ~Stream() {
+        if (s_) FSOT_CUDA_CHECK_NOTHROW(cudaStreamDestroy(s_));
+    }
     Stream(const Stream&) = delete;
     Stream& operator=(const Stream&) = delete;
     cudaStream_t get() const { return s_; }
     void sync() const { FSOT_CUDA_CHECK(cudaStreamSynchronize(s_)); }
 
-private:
+  private:
     cudaStream_t s_ = nullptr;
 };
 
 // An instantiated CUDA graph captured from a stream.
 class Graph {
-public:
+  public:
     Graph() = default;
     ~Graph() { reset(); }
     Graph(const Graph&) = delete;
@@ -129,7 +131,7 @@ public:
         graph_ = nullptr;
     }
 
-private:
+  private:
     cudaGraph_t graph_ = nullptr;
     cudaGraphExec_t exec_ = nullptr;
 };

@@ -1,6 +1,6 @@
-#include "gpu/device_memory.h"
-
 #include <cuda_runtime.h>
+
+#include "gpu/device_memory.h"
 
 namespace fsot {
 

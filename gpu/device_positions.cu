@@ -1,9 +1,8 @@
-#include "gpu/device_positions.h"
-
 #include <cuda_runtime.h>
 
 #include "gpu/cuda_check.cuh"
 #include "gpu/cuda_optimizer.h"
+#include "gpu/device_positions.h"
 
 namespace fsot {
 
@@ -15,7 +14,8 @@ DevicePositions::~DevicePositions() {
     if (data_) cudaFree(data_);
 }
 
-std::shared_ptr<const DevicePositions> DevicePositionsPool::copy_from(const CudaOptimizer& optimizer) {
+std::shared_ptr<const DevicePositions> DevicePositionsPool::copy_from(
+    const CudaOptimizer& optimizer) {
     const std::size_t n = optimizer.size();
     std::shared_ptr<DevicePositions> free;
     // use_count() == 1: only the pool holds it. No other thread can take a new reference

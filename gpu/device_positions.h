@@ -11,7 +11,7 @@ namespace fsot {
 class CudaOptimizer;
 
 class DevicePositions {
-public:
+  public:
     explicit DevicePositions(std::size_t count);  // uninitialised device memory
     ~DevicePositions();
     DevicePositions(const DevicePositions&) = delete;
@@ -22,7 +22,7 @@ public:
     float* data() { return data_; }  // device pointer: x0, y0, x1, y1, ...
     const float* data() const { return data_; }
 
-private:
+  private:
     float* data_ = nullptr;
     std::size_t count_ = 0;
 };
@@ -31,11 +31,11 @@ private:
 // more: freeing device memory would wait for the whole device, stalling the optimizer's queue.
 // One owner thread; the holders of earlier buffers may drop them from any thread.
 class DevicePositionsPool {
-public:
+  public:
     // The points of `optimizer` (coordinates 0 and 1; y = 0.5 for a 1D set), complete on return.
     std::shared_ptr<const DevicePositions> copy_from(const CudaOptimizer& optimizer);
 
-private:
+  private:
     std::vector<std::shared_ptr<DevicePositions>> buffers_;
 };
 

@@ -1,10 +1,9 @@
-#include "gpu/gl_interop.h"
-
 #include <cuda_gl_interop.h>
 #include <cuda_runtime.h>
 
 #include "gpu/cuda_check.cuh"
 #include "gpu/cuda_optimizer.h"
+#include "gpu/gl_interop.h"
 
 namespace fsot {
 
@@ -27,10 +26,9 @@ bool gl_context_on_cuda_device(std::string* why_not) {
     return fail("the OpenGL context is on another CUDA device than the optimizer's (device 0)");
 }
 
-GlBufferInterop::GlBufferInterop(unsigned int gl_buffer, std::size_t bytes)
-    : bytes_(bytes) {
-    const cudaError_t err = cudaGraphicsGLRegisterBuffer(&resource_, gl_buffer,
-                                                         cudaGraphicsRegisterFlagsWriteDiscard);
+GlBufferInterop::GlBufferInterop(unsigned int gl_buffer, std::size_t bytes) : bytes_(bytes) {
+    const cudaError_t err =
+        cudaGraphicsGLRegisterBuffer(&resource_, gl_buffer, cudaGraphicsRegisterFlagsWriteDiscard);
     if (err != cudaSuccess) {
         cudaGetLastError();
         throw Error(std::string("CUDA cannot write OpenGL buffer ") + std::to_string(gl_buffer) +

@@ -19,7 +19,7 @@ bool gl_context_on_cuda_device(std::string* why_not = nullptr);
 // The registration covers the storage the buffer has now: after glBufferData re-specifies it,
 // make a new GlBufferInterop. Create, use and destroy it with the buffer's context current.
 class GlBufferInterop {
-public:
+  public:
     // `gl_buffer` must have storage of at least `bytes`. Throws an Error when CUDA cannot
     // register it (e.g. the context is not on a CUDA device).
     GlBufferInterop(unsigned int gl_buffer, std::size_t bytes);
@@ -32,7 +32,7 @@ public:
     // issued afterwards see the new contents.
     void write(const void* device_src, std::size_t bytes);
 
-private:
+  private:
     std::size_t bytes_ = 0;
     cudaGraphicsResource* resource_ = nullptr;
     CUstream_st* stream_ = nullptr;

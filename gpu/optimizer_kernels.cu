@@ -1,25 +1,23 @@
 // The FSOT iteration on the device: one plan kernel draws every projection's class, threshold,
-// pixel, direction and shift (core/projection.h, the CPU's own code and random streams); block
-// kernels sort a projection each in shared memory (cub::BlockRadixSort) when its kept set fits
-// a tier; larger projections go through cub::DeviceSegmentedSort; target bins are the closed
-// form of the projected uniform cube (core/uniform_projection.h) or come from target samples
-// drawn on the device (core/target_sampler.h); offsets are summed in fixed point; one kernel
-// takes the SGD or Adam step.
+// pixel, direction and shift (core/optimizer/projection.h, the CPU's own code and random streams);
+// block kernels sort a projection each in shared memory (cub::BlockRadixSort) when its kept set
+// fits a tier; larger projections go through cub::DeviceSegmentedSort; target bins are the closed
+// form of the projected uniform cube (core/optimizer/uniform_projection.h) or come from target
+// samples drawn on the device (core/optimizer/target_sampler.h); offsets are summed in fixed point;
+// one kernel takes the SGD or Adam step.
+#include <cmath>
 #include <cub/block/block_radix_sort.cuh>
 #include <cub/block/block_reduce.cuh>
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_segmented_sort.cuh>
-
-#include <cmath>
 #include <string>
 
 #include "core/dimension.h"
 #include "core/error.h"
-
-#include "core/kept_points.h"
-#include "core/sampled_bin.h"
-#include "core/uniform_bin_at.h"
-#include "core/uniform_projection.h"
+#include "core/optimizer/kept_points.h"
+#include "core/optimizer/sampled_bin.h"
+#include "core/optimizer/uniform_bin_at.h"
+#include "core/optimizer/uniform_projection.h"
 #include "gpu/cuda_check.cuh"
 #include "gpu/optimizer_kernels.cuh"
 
@@ -43,8 +41,8 @@ __device__ __forceinline__ std::uint32_t kept_point(const DeviceClass& c, const 
 
 __device__ __forceinline__ double point_projection(const Params& p, const Plan& plan,
                                                    std::uint32_t i) {
-    return project(p.x + static_cast<std::size_t>(i) * p.dim, plan.choice.theta,
-                   plan.choice.shift, p.dim, p.toroidal);
+    return project(p.x + static_cast<std::size_t>(i) * p.dim, plan.choice.theta, plan.choice.shift,
+                   p.dim, p.toroidal);
 }
 
 // Target sample q of the N a projection uses: every (P / N)-th sample of the class's pool of P
@@ -59,7 +57,8 @@ __device__ __forceinline__ void add_fixed(unsigned long long* a, double value) {
     atomicAdd(a, static_cast<unsigned long long>(__double2ll_rn(value * kAccumulatorScale)));
 }
 
-// Adds the offset of point i's bin (and, for the bounded rule, its weight; core/point_step.h).
+// Adds the offset of point i's bin (and, for the bounded rule, its weight;
+// core/optimizer/point_step.h).
 __device__ __forceinline__ void accumulate(const Params& p, const Plan& plan, std::uint32_t i,
                                            const TargetBin& bin, double scale) {
     const double delta = rank_offset(bin, point_projection(p, plan, i), scale);
@@ -73,8 +72,10 @@ __device__ __forceinline__ void accumulate(const Params& p, const Plan& plan, st
     }
 }
 
-__device__ __forceinline__ double offset_scale(const Params& p, const DeviceClass& c, std::uint32_t m) {
-    return projection_offset_scale(p.unit_scale != 0, m, static_cast<std::size_t>(p.n), c.offset_factor);
+__device__ __forceinline__ double offset_scale(const Params& p, const DeviceClass& c,
+                                               std::uint32_t m) {
+    return projection_offset_scale(p.unit_scale != 0, m, static_cast<std::size_t>(p.n),
+                                   c.offset_factor);
 }
 
 __device__ __forceinline__ int tier_of(std::uint32_t size, int tiers) {
@@ -104,12 +105,14 @@ __global__ void plan_kernel(Params p) {
                                     p.toroidal != 0, p.axis_probability, k, p.K);
     const DeviceClass& c = p.cls[plan.choice.class_index];
     p.picked[plan.choice.class_index] = 1;  // its target pool is drawn this iteration
-    const std::uint32_t entries = static_cast<std::uint32_t>(kept_entry_count(c.weight, c.entries, plan.choice.z));
+    const std::uint32_t entries =
+        static_cast<std::uint32_t>(kept_entry_count(c.weight, c.entries, plan.choice.z));
     plan.entries = entries;
     plan.m = c.pixel ? entries * static_cast<std::uint32_t>(p.spp) : entries;
     plan.spacing = plan.m ? kept_spacing(double(plan.m), p.dim) : 0.0;
     if (c.sampled && plan.m)
-        plan.samples = static_cast<std::uint32_t>(target_sample_count(p.oversampling, plan.m, c.pool_size));
+        plan.samples =
+            static_cast<std::uint32_t>(target_sample_count(p.oversampling, plan.m, c.pool_size));
     double key_lo = 0, span = 0;
     for (int j = 0; j < p.dim; ++j) {
         const double t = plan.choice.theta[j];
@@ -212,8 +215,9 @@ __global__ void __launch_bounds__(THREADS, 1) block_tier_kernel(Params p, int ti
     for (int i = 0; i < ITEMS; ++i) {
         const std::uint32_t r = r0 + i;
         vals[i] = r;
-        keys[i] = r < m ? key_bits(plan, point_projection(p, plan, kept_point(c, plan, r, p.tile, p.spp)))
-                        : kPadKey;
+        keys[i] =
+            r < m ? key_bits(plan, point_projection(p, plan, kept_point(c, plan, r, p.tile, p.spp)))
+                  : kPadKey;
     }
     Sort(temp).Sort(keys, vals);
 
@@ -225,7 +229,8 @@ __global__ void __launch_bounds__(THREADS, 1) block_tier_kernel(Params p, int ti
         for (int i = 0; i < ITEMS; ++i) {
             const std::uint32_t r = r0 + i;
             if (r < m) {
-                TargetBin bin = uniform_bin_at(cube, static_cast<int>(m), static_cast<int>(r), p.max_gamma);
+                TargetBin bin =
+                    uniform_bin_at(cube, static_cast<int>(m), static_cast<int>(r), p.max_gamma);
                 if (!p.offset_correction) bin.gamma = 1.0;
                 const std::uint32_t idx = kept_point(c, plan, vals[i], p.tile, p.spp);
                 accumulate(p, plan, idx, bin, scale);
@@ -287,7 +292,8 @@ __global__ void __launch_bounds__(kLargeThreads) large_keys_kernel(Params p, int
     const std::size_t base = static_cast<std::size_t>(k - k0) * p.stride;
     for (std::uint32_t r = blockIdx.x * kLargeThreads + threadIdx.x; r < plan.m;
          r += gridDim.x * kLargeThreads) {
-        p.keys[0][base + r] = key_bits(plan, point_projection(p, plan, kept_point(c, plan, r, p.tile, p.spp)));
+        p.keys[0][base + r] =
+            key_bits(plan, point_projection(p, plan, kept_point(c, plan, r, p.tile, p.spp)));
         p.vals[0][base + r] = r;
     }
 }
@@ -304,7 +310,8 @@ __global__ void __launch_bounds__(kLargeThreads) large_keys64_kernel(Params p, i
     for (std::uint32_t r = blockIdx.x * kLargeThreads + threadIdx.x; r < p.stride;
          r += gridDim.x * kLargeThreads) {
         const std::uint32_t key =
-            r < m ? key_bits(plan, point_projection(p, plan, kept_point(c, plan, r, p.tile, p.spp))) : kPadKey;
+            r < m ? key_bits(plan, point_projection(p, plan, kept_point(c, plan, r, p.tile, p.spp)))
+                  : kPadKey;
         p.keys64[0][base + r] = slot | key;
         p.vals[0][base + r] = r;
     }
@@ -352,7 +359,8 @@ __global__ void __launch_bounds__(kLargeThreads) large_offsets_kernel(Params p, 
             const ProjectedUniformCube cube(plan.choice.theta, p.dim);
             for (int i = 0; i < kLargeItems && r0 + i < m; ++i) {
                 const std::uint32_t r = r0 + i;
-                TargetBin bin = uniform_bin_at(cube, static_cast<int>(m), static_cast<int>(r), p.max_gamma);
+                TargetBin bin =
+                    uniform_bin_at(cube, static_cast<int>(m), static_cast<int>(r), p.max_gamma);
                 if (!p.offset_correction) bin.gamma = 1.0;
                 const std::uint32_t idx = kept_point(c, plan, p.vals[1][base + r], p.tile, p.spp);
                 accumulate(p, plan, idx, bin, scale);
@@ -371,8 +379,8 @@ __global__ void __launch_bounds__(kLargeThreads) large_offsets_kernel(Params p, 
 }
 
 // ---------------------------------------------------------------------------------------------
-// The step: mean offset over K, then step_point() (core/point_step.h, the CPU's own rule) per
-// point; squared displacement per block.
+// The step: mean offset over K, then step_point() (core/optimizer/point_step.h, the CPU's own rule)
+// per point; squared displacement per block.
 constexpr int kStepThreads = 256;
 
 __device__ __forceinline__ double fixed_value(unsigned long long a) {
@@ -428,8 +436,9 @@ __global__ void copy_xy_kernel(const double* x, int n, int dim, int first, float
     const int i = blockIdx.x * blockDim.x + threadIdx.x;
     if (i >= n) return;
     dst[i * stride] = static_cast<float>(x[static_cast<std::size_t>(i) * dim + first]);
-    dst[i * stride + 1] =
-        first + 1 < dim ? static_cast<float>(x[static_cast<std::size_t>(i) * dim + first + 1]) : 0.5f;
+    dst[i * stride + 1] = first + 1 < dim
+                              ? static_cast<float>(x[static_cast<std::size_t>(i) * dim + first + 1])
+                              : 0.5f;
 }
 
 cudaError_t segmented_sort(const Params& p, int k0, void* temp, std::size_t& temp_bytes,
@@ -457,7 +466,8 @@ cudaError_t probe_kernel_image() {
 TierLimits configure_kernels(int shared_limit) {
     int device = 0, optin = 0;
     FSOT_CUDA_CHECK(cudaGetDevice(&device));
-    FSOT_CUDA_CHECK(cudaDeviceGetAttribute(&optin, cudaDevAttrMaxSharedMemoryPerBlockOptin, device));
+    FSOT_CUDA_CHECK(
+        cudaDeviceGetAttribute(&optin, cudaDevAttrMaxSharedMemoryPerBlockOptin, device));
     if (shared_limit > 0 && shared_limit < optin) optin = shared_limit;
     TierLimits fit;
 #define FSOT_CONFIGURE(i, T, I) configure_tier<T, I>(i, optin, fit);
@@ -466,10 +476,12 @@ TierLimits configure_kernels(int shared_limit) {
     return fit;
 }
 
-static cudaError_t radix_sort(const Params& p, int slots, void* temp, std::size_t& temp_bytes, cudaStream_t stream) {
-    return cub::DeviceRadixSort::SortPairs(temp, temp_bytes, p.keys64[0], p.keys64[1], p.vals[0], p.vals[1],
-                                           static_cast<std::int64_t>(slots) * static_cast<std::int64_t>(p.stride),
-                                           0, 32 + p.slot_bits, stream);
+static cudaError_t radix_sort(const Params& p, int slots, void* temp, std::size_t& temp_bytes,
+                              cudaStream_t stream) {
+    return cub::DeviceRadixSort::SortPairs(
+        temp, temp_bytes, p.keys64[0], p.keys64[1], p.vals[0], p.vals[1],
+        static_cast<std::int64_t>(slots) * static_cast<std::int64_t>(p.stride), 0, 32 + p.slot_bits,
+        stream);
 }
 
 std::size_t segmented_sort_temp_bytes(const Params& p) {
@@ -493,7 +505,8 @@ void enqueue_iteration(const Params& p, const LaunchShape& shape, void* sort_tem
     FSOT_CUDA_CHECK_LAUNCH();
     FSOT_CUDA_CHECK(cudaMemsetAsync(p.acc, 0, sizeof(unsigned long long) * p.n * p.dim, stream));
     if (p.weights)
-        FSOT_CUDA_CHECK(cudaMemsetAsync(p.weights, 0, sizeof(unsigned long long) * p.n * 2, stream));
+        FSOT_CUDA_CHECK(
+            cudaMemsetAsync(p.weights, 0, sizeof(unsigned long long) * p.n * 2, stream));
     for (const auto& pool : shape.pools) {
         pool_kernel<<<(pool.second + 255) / 256, 256, 0, stream>>>(p, pool.first);
         FSOT_CUDA_CHECK_LAUNCH();
@@ -507,7 +520,8 @@ void enqueue_iteration(const Params& p, const LaunchShape& shape, void* sort_tem
     if (shape.large) {
         for (int k0 = 0; k0 < p.K; k0 += p.chunk) {
             const int ks = p.K - k0 < p.chunk ? p.K - k0 : p.chunk;
-            const dim3 grid(static_cast<unsigned>((p.stride + kLargeThreads - 1) / kLargeThreads), ks);
+            const dim3 grid(static_cast<unsigned>((p.stride + kLargeThreads - 1) / kLargeThreads),
+                            ks);
             std::size_t bytes = sort_temp_bytes;
             if (p.large_radix) {
                 large_keys64_kernel<<<grid, kLargeThreads, 0, stream>>>(p, k0);
@@ -520,7 +534,8 @@ void enqueue_iteration(const Params& p, const LaunchShape& shape, void* sort_tem
             }
             if (shape.large_sampled) {
                 const dim3 tgrid(
-                    static_cast<unsigned>((p.target_stride + kLargeThreads - 1) / kLargeThreads), ks);
+                    static_cast<unsigned>((p.target_stride + kLargeThreads - 1) / kLargeThreads),
+                    ks);
                 large_target_kernel<<<tgrid, kLargeThreads, 0, stream>>>(p, k0);
                 FSOT_CUDA_CHECK_LAUNCH();
                 bytes = sort_temp_bytes;

@@ -9,25 +9,25 @@
 #include <utility>
 #include <vector>
 
-#include "core/point_step.h"
-#include "core/projection.h"
-#include "core/target_sampler.h"
+#include "core/optimizer/point_step.h"
+#include "core/optimizer/projection.h"
+#include "core/optimizer/target_sampler.h"
 
 namespace fsot::gpu {
 
 // One class as the kernels see it (class_members.h on the device).
 struct DeviceClass {
     int pixel = 0;
-    int sampled = 0;                        // target is not analytic: draw samples
-    std::uint32_t entries = 0;              // entries with w > 0
-    const double* weight = nullptr;         // decreasing
-    const std::uint32_t* index = nullptr;   // index classes: point indices
-    const std::int32_t* dx = nullptr;       // pixel classes: offsets
+    int sampled = 0;                       // target is not analytic: draw samples
+    std::uint32_t entries = 0;             // entries with w > 0
+    const double* weight = nullptr;        // decreasing
+    const std::uint32_t* index = nullptr;  // index classes: point indices
+    const std::int32_t* dx = nullptr;      // pixel classes: offsets
     const std::int32_t* dy = nullptr;
-    TargetSampler target;                   // sampled targets
-    double* pool = nullptr;                 // this iteration's target samples, pool_size x dim
-    std::uint32_t pool_size = 0;            // c times the largest kept set (as the CPU's pool)
-    double offset_factor = 1;               // ClassMembers::offset_factor
+    TargetSampler target;         // sampled targets
+    double* pool = nullptr;       // this iteration's target samples, pool_size x dim
+    std::uint32_t pool_size = 0;  // c times the largest kept set (as the CPU's pool)
+    double offset_factor = 1;     // ClassMembers::offset_factor
 };
 
 // Which kernel sorts a projection: the block tiers by capacity, then the segmented device sort.
@@ -48,15 +48,16 @@ struct Plan {
     // would resolve only 6e-8 near 1, so ties and swaps stay far below the spacing of even 1M
     // projected points (about 1.4e-6).
     double key_lo = 0, key_scale = 0;
-    double spacing = 0;  // kept_spacing(m) (core/point_step.h), for the bounded rule's bound
+    double spacing =
+        0;  // kept_spacing(m) (core/optimizer/point_step.h), for the bounded rule's bound
 };
 
 // State the kernels keep between iterations.
 struct IterationState {
     unsigned long long iteration;  // the one being computed
     double adam_bias1, adam_bias2;
-    double anneal;                 // the bounded rule's anneal_factor() for this iteration
-    double displacement;           // RMS displacement of the last step
+    double anneal;        // the bounded rule's anneal_factor() for this iteration
+    double displacement;  // RMS displacement of the last step
 };
 
 // Fixed-point offset accumulators: sums of integers do not depend on the order of the atomic
@@ -64,18 +65,18 @@ struct IterationState {
 inline constexpr double kAccumulatorScale = 68719476736.0;  // 2^36
 
 struct Params {
-    double* x = nullptr;             // n x dim points
+    double* x = nullptr;                // n x dim points
     unsigned long long* acc = nullptr;  // n x dim offset sums (fixed point, two's complement)
     // The bounded rule (else null): n x 2 sums of the offsets' weights w and of w * spacing
     // (fixed point, as acc), and each point's velocity (n x dim) and back-off count (n).
     unsigned long long* weights = nullptr;
     double* velocity = nullptr;
     double* back_offs = nullptr;
-    int iterations = 0;             // the scene's, for the annealing
+    int iterations = 0;  // the scene's, for the annealing
     double anneal_fraction = 0;
     double* adam_m = nullptr;
     double* adam_v = nullptr;
-    double* partial = nullptr;       // per-block squared displacements
+    double* partial = nullptr;  // per-block squared displacements
     int n = 0, dim = 2, K = 1;
     int toroidal = 0;
     int tile = 0, spp = 1;
@@ -106,7 +107,7 @@ struct Params {
     // chunk's keys in one device-wide radix sort of 64-bit keys (slot << 32 | key), faster than
     // the segmented sort; kept sets of varying size use the segmented sort.
     int large_radix = 0;
-    int slot_bits = 0;                  // bits of the slot index (chunk - 1)
+    int slot_bits = 0;  // bits of the slot index (chunk - 1)
     unsigned long long* keys64[2] = {nullptr, nullptr};
     std::uint32_t* keys[2] = {nullptr, nullptr};
     std::uint32_t* vals[2] = {nullptr, nullptr};
@@ -121,7 +122,7 @@ struct Params {
 // What a scene needs of the kernels: which tiers can occur, whether the large path can.
 struct LaunchShape {
     bool tier_used[kTierCount] = {};
-    bool sampled = false;        // some class has a sampled target
+    bool sampled = false;  // some class has a sampled target
     bool large = false;
     bool large_sampled = false;
     std::vector<std::pair<int, std::uint32_t>> pools;  // (class, pool size) per sampled class

@@ -1,9 +1,8 @@
 // The floor of an FSOT iteration's work: CUB sorting K segments of m (key, value) pairs, timed
 // on the device with events, for `fsot bench-gpu`.
+#include <algorithm>
 #include <cub/device/device_radix_sort.cuh>
 #include <cub/device/device_segmented_sort.cuh>
-
-#include <algorithm>
 #include <vector>
 
 #include "gpu/cuda_check.cuh"
@@ -18,7 +17,11 @@ __global__ void random_keys_kernel(std::uint32_t* keys, std::uint32_t* vals, int
     const std::size_t i = blockIdx.x * static_cast<std::size_t>(blockDim.x) + threadIdx.x;
     if (i < total) {
         std::uint32_t h = static_cast<std::uint32_t>(i) * 0x9E3779B1u ^ salt;
-        h ^= h >> 16; h *= 0x85EBCA6Bu; h ^= h >> 13; h *= 0xC2B2AE35u; h ^= h >> 16;
+        h ^= h >> 16;
+        h *= 0x85EBCA6Bu;
+        h ^= h >> 13;
+        h *= 0xC2B2AE35u;
+        h ^= h >> 16;
         keys[i] = h;
         vals[i] = static_cast<std::uint32_t>(i % m);
     }
@@ -83,14 +86,15 @@ SortFloor cuda_sort_floor(std::size_t m, int K, int repeats) {
     });
     // One device-wide radix sort of all K m pairs (a lower bound on sorting that many keys).
     std::size_t radix_bytes = 0;
-    FSOT_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, radix_bytes, keys.data(), keys_out.data(),
-                                                    vals.data(), vals_out.data(), total, 0, 32, s));
+    FSOT_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, radix_bytes, keys.data(),
+                                                    keys_out.data(), vals.data(), vals_out.data(),
+                                                    total, 0, 32, s));
     gpu::DeviceBuffer<unsigned char> radix_temp(radix_bytes);
     out.radix_seconds = median_seconds(s, repeats, [&] {
         std::size_t bytes = radix_bytes;
         FSOT_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(radix_temp.data(), bytes, keys.data(),
-                                                        keys_out.data(), vals.data(), vals_out.data(),
-                                                        total, 0, 32, s));
+                                                        keys_out.data(), vals.data(),
+                                                        vals_out.data(), total, 0, 32, s));
     });
     return out;
 }

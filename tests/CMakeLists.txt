@@ -40,3 +40,7 @@ endif()
 if(TARGET fsot_gpu_gl AND TARGET fsot_egl)
   add_subdirectory(gpu_gl)
 endif()
+
+# Every source as .clang-format writes it (skipped, saying so, without Debian 12's clang-format).
+add_test(NAME "format: clang-format" COMMAND ${PROJECT_SOURCE_DIR}/tools/check-format)
+set_tests_properties("format: clang-format" PROPERTIES SKIP_RETURN_CODE 77)

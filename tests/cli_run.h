@@ -1,12 +1,13 @@
 #pragma once
 // Runs the fsot CLI built with the tests (FSOT_CLI) and returns its exit status and stderr.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace fsot::test {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "app/backend.h"
+#include "app/backend/backend.h"
 #include "core/point_set.h"
 #include "core/scene.h"
 #include "tests/catch.h"
@@ -30,10 +30,10 @@ inline bool gpu_present() {
 // the line gpu_present() prints makes CTest report it skipped (SKIP_REGULAR_EXPRESSION in
 // tests/CMakeLists.txt); run outside CTest, Catch2 2 shows the warning.
 #ifdef SKIP
-#define FSOT_REQUIRE_GPU_OR_SKIP()                                                     \
-    do {                                                                               \
-        if (!::fsot::test::gpu_present())                                              \
-            SKIP("no CUDA device present or this build has no CUDA backend");          \
+#define FSOT_REQUIRE_GPU_OR_SKIP()                                            \
+    do {                                                                      \
+        if (!::fsot::test::gpu_present())                                     \
+            SKIP("no CUDA device present or this build has no CUDA backend"); \
     } while (0)
 #else
 #define FSOT_REQUIRE_GPU_OR_SKIP()                                                     \

@@ -1,7 +1,7 @@
 #pragma once
-// What every run must leave (the stress suite, tests/test_stress.cpp): coordinates finite and inside the unit
-// cube, and no pile-up of points on corners, faces or one spot. point_health() counts the
-// offences; points_are_healthy() is the verdict tests check.
+// What every run must leave (the stress suite, tests/test_stress.cpp): coordinates finite and
+// inside the unit cube, and no pile-up of points on corners, faces or one spot. point_health()
+// counts the offences; points_are_healthy() is the verdict tests check.
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -42,11 +42,15 @@ inline PointHealth point_health(const PointSet& p) {
     std::vector<std::size_t> order(p.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     auto less = [&](std::size_t a, std::size_t b) {
-        return std::lexicographical_compare(p.point(a), p.point(a) + p.dim, p.point(b), p.point(b) + p.dim);
+        return std::lexicographical_compare(p.point(a), p.point(a) + p.dim, p.point(b),
+                                            p.point(b) + p.dim);
     };
     std::sort(order.begin(), order.end(), less);
     for (std::size_t i = 0, run = 0; i < order.size(); ++i) {
-        run = i > 0 && std::equal(p.point(order[i]), p.point(order[i]) + p.dim, p.point(order[i - 1])) ? run + 1 : 1;
+        run =
+            i > 0 && std::equal(p.point(order[i]), p.point(order[i]) + p.dim, p.point(order[i - 1]))
+                ? run + 1
+                : 1;
         h.largest_stack = std::max(h.largest_stack, run);
     }
     return h;
@@ -62,8 +66,9 @@ inline bool points_are_healthy(const PointHealth& h, double face_fraction = 0.01
 
 // For INFO(): "1024 points: 0 non-finite, 0 outside, 3 on a face, 0 on a corner, largest stack 1".
 inline std::ostream& operator<<(std::ostream& os, const PointHealth& h) {
-    return os << h.points << " points: " << h.non_finite << " non-finite, " << h.outside << " outside, "
-              << h.on_face << " on a face, " << h.on_corner << " on a corner, largest stack " << h.largest_stack;
+    return os << h.points << " points: " << h.non_finite << " non-finite, " << h.outside
+              << " outside, " << h.on_face << " on a face, " << h.on_corner
+              << " on a corner, largest stack " << h.largest_stack;
 }
 
 }  // namespace fsot::test

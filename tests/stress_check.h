@@ -29,12 +29,14 @@ struct PointSetHealth {
     // a position (two may meet by chance on a peaked target's single pixel, a pile may not).
     std::size_t max_on_faces() const { return std::max<std::size_t>(1, points / 100); }
     bool healthy() const {
-        return non_finite == 0 && outside == 0 && on_faces <= max_on_faces() && at_corners == 0 && largest_pile <= 2;
+        return non_finite == 0 && outside == 0 && on_faces <= max_on_faces() && at_corners == 0 &&
+               largest_pile <= 2;
     }
     std::string describe() const {
         return std::to_string(points) + " points: " + std::to_string(non_finite) + " non-finite, " +
-               std::to_string(outside) + " outside [0, 1], " + std::to_string(on_faces) + " on faces (at most " +
-               std::to_string(max_on_faces()) + "), " + std::to_string(at_corners) + " at corners, largest pile " +
+               std::to_string(outside) + " outside [0, 1], " + std::to_string(on_faces) +
+               " on faces (at most " + std::to_string(max_on_faces()) + "), " +
+               std::to_string(at_corners) + " at corners, largest pile " +
                std::to_string(largest_pile);
     }
 };
@@ -60,12 +62,16 @@ inline PointSetHealth point_set_health(const PointSet& p) {
     std::vector<std::size_t> order(p.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     auto less = [&](std::size_t a, std::size_t b) {
-        return std::lexicographical_compare(p.point(a), p.point(a) + p.dim, p.point(b), p.point(b) + p.dim);
+        return std::lexicographical_compare(p.point(a), p.point(a) + p.dim, p.point(b),
+                                            p.point(b) + p.dim);
     };
     std::sort(order.begin(), order.end(), less);
     std::size_t run = 0;
     for (std::size_t i = 0; i < order.size(); ++i) {
-        run = i > 0 && std::equal(p.point(order[i]), p.point(order[i]) + p.dim, p.point(order[i - 1])) ? run + 1 : 1;
+        run =
+            i > 0 && std::equal(p.point(order[i]), p.point(order[i]) + p.dim, p.point(order[i - 1]))
+                ? run + 1
+                : 1;
         h.largest_pile = std::max(h.largest_pile, run);
     }
     return h;

@@ -1,13 +1,14 @@
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "core/analysis/spectrum_image.h"
 #include "core/point_io.h"
@@ -65,9 +66,10 @@ TEST_CASE("fsot analyze of a regular grid reports its known measures") {
     CHECK(std::stod(rows[0].at("nn_min")) == Approx(std::sqrt(std::sqrt(3.0) / 2)).epsilon(1e-5));
     // The radial average peaks at the grid frequency, 1.0 in units of sqrt(m).
     const auto radial = read_csv(out + "/all_radial.csv");
-    const auto peak = std::max_element(radial.begin(), radial.end(), [](const auto& a, const auto& b) {
-        return std::stod(a.at("power")) < std::stod(b.at("power"));
-    });
+    const auto peak =
+        std::max_element(radial.begin(), radial.end(), [](const auto& a, const auto& b) {
+            return std::stod(a.at("power")) < std::stod(b.at("power"));
+        });
     CHECK(std::stod(peak->at("frequency")) == Approx(1.0));
     // Raw floats: (2R+1)^2 of them, R = 4 sqrt(1024) = 128.
     CHECK(std::filesystem::file_size(out + "/all_spectrum.f32") == 257u * 257u * 4u);
@@ -85,8 +87,9 @@ TEST_CASE("fsot analyze writes one row per requested subset of a scene") {
     TempDir dir;
     const std::string points = dir.path + "/p.txt", out = dir.path + "/out";
     write_points(points, white_noise(1024, 2, 3), Scene{});
-    const CliResult r = run_cli("analyze " + points + " " + points + " --preset two-class --subclass red:0.75 " +
-                                 "--prefix 100 --range 10:20 --image none -o " + out + " -q");
+    const CliResult r =
+        run_cli("analyze " + points + " " + points + " --preset two-class --subclass red:0.75 " +
+                "--prefix 100 --range 10:20 --image none -o " + out + " -q");
     INFO(r.err);
     REQUIRE(r.status == 0);
     const auto rows = read_csv(out + "/summary.csv");
@@ -109,11 +112,14 @@ TEST_CASE("fsot analyze reports bad input in one line and writes nothing") {
         std::string args, message;
     } cases[] = {
         {points + " --preset two-class -o " + out,
-         "fsot: error: " + points + ": 100 points, the scene has 1024 (--points changes a preset's count)\n"},
+         "fsot: error: " + points +
+             ": 100 points, the scene has 1024 (--points changes a preset's count)\n"},
         {points + " --preset two-class --points 100 --subclass green:0 -o " + out,
          "fsot: error: --subclass 'green:0': no class named 'green' (classes: red, blue)\n"},
-        {points + " --prefix 101 -o " + out, "fsot: error: subset prefix_101: prefix size must be 1 to 100\n"},
-        {points + " --tone lin -o " + out, "fsot: error: --tone: unknown tone map 'lin' (known: log, sqrt)\n"},
+        {points + " --prefix 101 -o " + out,
+         "fsot: error: subset prefix_101: prefix size must be 1 to 100\n"},
+        {points + " --tone lin -o " + out,
+         "fsot: error: --tone: unknown tone map 'lin' (known: log, sqrt)\n"},
         {points + " --device gpu -o " + out,
          "fsot: error: --device: unknown device 'gpu' (known: auto, cpu, cuda)\n"},
     };
@@ -137,12 +143,14 @@ TEST_CASE("fsot analyze takes spectra on the device asked for, with the same res
     if (cuda.status != 0) {
         // No GPU (CI): a clear refusal, and nothing written.
         CHECK(cuda.err ==
-              "fsot: error: --device cuda: no CUDA device is present or this build has no CUDA backend\n");
+              "fsot: error: --device cuda: no CUDA device is present or this build has no CUDA "
+              "backend\n");
         CHECK(!std::filesystem::exists(dir.path + "/cuda/summary.csv"));
         return;
     }
     CHECK(cuda.err.find("(spectra on the GPU)") != std::string::npos);
-    const auto a = read_csv(dir.path + "/cpu/summary.csv"), b = read_csv(dir.path + "/cuda/summary.csv");
+    const auto a = read_csv(dir.path + "/cpu/summary.csv"),
+               b = read_csv(dir.path + "/cuda/summary.csv");
     REQUIRE(a.size() == b.size());
     for (std::size_t i = 0; i < a.size(); ++i)
         CHECK(std::stod(a[i].at("low_frequency_power")) ==

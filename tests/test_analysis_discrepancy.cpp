@@ -11,7 +11,9 @@ using namespace fsot;
 namespace {
 
 // Fraction of the points inside the wrapped interval from lo to hi (lo > hi wraps round 1).
-bool in_wrapped(double x, double lo, double hi) { return lo <= hi ? (x >= lo && x < hi) : (x >= lo || x < hi); }
+bool in_wrapped(double x, double lo, double hi) {
+    return lo <= hi ? (x >= lo && x < hi) : (x >= lo || x < hi);
+}
 double wrapped_length(double lo, double hi) { return lo <= hi ? hi - lo : 1 - lo + hi; }
 
 // The box from a to the cube corner nearest to it, per coordinate.
@@ -36,7 +38,8 @@ double brute_wraparound_squared(const PointSet& p) {
             in_xy += a && b;
         }
         const double m = p.size(), lx = wrapped_length(x0, x1), ly = wrapped_length(y0, y1);
-        sum += std::pow(in_x / m - lx, 2) + std::pow(in_y / m - ly, 2) + std::pow(in_xy / m - lx * ly, 2);
+        sum += std::pow(in_x / m - lx, 2) + std::pow(in_y / m - ly, 2) +
+               std::pow(in_xy / m - lx * ly, 2);
     }
     return sum / samples;
 }
@@ -54,7 +57,8 @@ double brute_centred_squared(const PointSet& p) {
             count_x += in_centred(p.at(k, 0), a);
             count_y += in_centred(p.at(k, 1), a);
         }
-        one_d += std::pow(count_x / m - centred_length(a), 2) + std::pow(count_y / m - centred_length(a), 2);
+        one_d += std::pow(count_x / m - centred_length(a), 2) +
+                 std::pow(count_y / m - centred_length(a), 2);
         for (int j = 0; j < steps; ++j) {
             const double b = (j + 0.5) / steps;
             double count = 0;
@@ -78,14 +82,16 @@ TEST_CASE("a single point has the textbook discrepancies") {
 TEST_CASE("discrepancies agree with their definitions on small sets") {
     const PointSet p = white_noise(6, 2, 31);
     CHECK(std::pow(centred_l2_discrepancy(p), 2) == Approx(brute_centred_squared(p)).epsilon(0.01));
-    CHECK(std::pow(wraparound_l2_discrepancy(p), 2) == Approx(brute_wraparound_squared(p)).epsilon(0.01));
+    CHECK(std::pow(wraparound_l2_discrepancy(p), 2) ==
+          Approx(brute_wraparound_squared(p)).epsilon(0.01));
 }
 
 TEST_CASE("wrap-around discrepancy is invariant under toroidal translation, centred is not") {
     const PointSet p = white_noise(40, 2, 8);
     PointSet shifted = p;
     for (double& x : shifted.coords) x = std::fmod(x + 0.37, 1.0);
-    CHECK(wraparound_l2_discrepancy(shifted) == Approx(wraparound_l2_discrepancy(p)).epsilon(1e-12));
+    CHECK(wraparound_l2_discrepancy(shifted) ==
+          Approx(wraparound_l2_discrepancy(p)).epsilon(1e-12));
     CHECK(std::abs(centred_l2_discrepancy(shifted) - centred_l2_discrepancy(p)) > 1e-4);
 }
 
@@ -101,6 +107,7 @@ TEST_CASE("in 1D the centred discrepancy equals the W2 distance to the uniform m
     for (unsigned seed : {1u, 2u, 3u}) {
         const PointSet p = white_noise(50 * seed, 1, seed);
         CHECK(centred_l2_discrepancy(p) ==
-              Approx(std::sqrt(sliced_wasserstein_squared(p, ProjectedTarget::uniform(1)))).epsilon(1e-9));
+              Approx(std::sqrt(sliced_wasserstein_squared(p, ProjectedTarget::uniform(1))))
+                  .epsilon(1e-9));
     }
 }

@@ -58,8 +58,10 @@ TEST_CASE("nearest-neighbour distance agrees with the brute-force search") {
 
 TEST_CASE("toroidal distance sees neighbours across the border") {
     PointSet p(2, 2);
-    p.at(0, 0) = 0.01; p.at(0, 1) = 0.5;
-    p.at(1, 0) = 0.99; p.at(1, 1) = 0.5;
+    p.at(0, 0) = 0.01;
+    p.at(0, 1) = 0.5;
+    p.at(1, 0) = 0.99;
+    p.at(1, 1) = 0.5;
     const double unit = nearest_neighbour_unit(2, 2);
     CHECK(nearest_neighbour_distance(p, true).min == Approx(0.02 / unit));
     CHECK(nearest_neighbour_distance(p, false).min == Approx(0.98 / unit));

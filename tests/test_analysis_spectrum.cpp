@@ -40,7 +40,8 @@ TEST_CASE("power spectrum matches the term-by-term sum at every frequency, both 
     REQUIRE(s.width() == 13);
     REQUIRE(s.points == 37);
     for (int ky = -6; ky <= 6; ++ky)
-        for (int kx = -6; kx <= 6; ++kx) CHECK(s.at(kx, ky) == Approx(direct_power(p, kx, ky)).margin(1e-9));
+        for (int kx = -6; kx <= 6; ++kx)
+            CHECK(s.at(kx, ky) == Approx(direct_power(p, kx, ky)).margin(1e-9));
     CHECK(s.at(0, 0) == Approx(37.0));  // DC kept: |sum 1|^2 / m = m
 }
 
@@ -59,12 +60,15 @@ TEST_CASE("a regular grid has its peaks exactly at the lattice frequencies") {
     for (int ky = -40; ky <= 40; ++ky)
         for (int kx = -40; kx <= 40; ++kx) {
             const bool lattice = kx % n == 0 && ky % n == 0 && (kx || ky);
-            if (lattice) CHECK(s.at(kx, ky) == Approx(m).epsilon(1e-9));
-            else CHECK(s.at(kx, ky) < 1e-9);
+            if (lattice)
+                CHECK(s.at(kx, ky) == Approx(m).epsilon(1e-9));
+            else
+                CHECK(s.at(kx, ky) < 1e-9);
         }
     // ... so its radial average peaks at ring n, which is frequency 1.0 in units of sqrt(m).
     const RadialAverage radial = radial_average(s);
-    const auto peak = std::max_element(radial.power.begin(), radial.power.end()) - radial.power.begin();
+    const auto peak =
+        std::max_element(radial.power.begin(), radial.power.end()) - radial.power.begin();
     CHECK(radial.frequency[peak] == Approx(1.0));
     CHECK(low_frequency_power(s) < 1e-12);
 }
@@ -96,7 +100,8 @@ TEST_CASE("the power spectrum is invariant under toroidal translation") {
         shifted.at(i, 1) = std::fmod(p.at(i, 1) + 0.77, 1.0);
     }
     const PowerSpectrum a = power_spectrum(p, {30, true}), b = power_spectrum(shifted, {30, true});
-    for (std::size_t k = 0; k < a.power.size(); ++k) CHECK(b.power[k] == Approx(a.power[k]).margin(1e-9));
+    for (std::size_t k = 0; k < a.power.size(); ++k)
+        CHECK(b.power[k] == Approx(a.power[k]).margin(1e-9));
 }
 
 TEST_CASE("low-frequency power separates white, jittered and regular sets") {
@@ -129,7 +134,8 @@ TEST_CASE("the BLAS and blocked matrix products agree") {
     const std::size_t depth = 300, rows = 37, cols = 70;
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-1, 1);
-    std::vector<double> a(depth * rows), b(depth * cols), fast(rows * cols, 1.0), slow(rows * cols, 1.0);
+    std::vector<double> a(depth * rows), b(depth * cols), fast(rows * cols, 1.0),
+        slow(rows * cols, 1.0);
     for (double& v : a) v = u(rng);
     for (double& v : b) v = u(rng);
     product_accumulate(a.data(), b.data(), fast.data(), depth, rows, cols);
@@ -144,16 +150,20 @@ TEST_CASE("the BLAS and blocked matrix products agree") {
 }
 
 // Hidden (run by hand, see docs/analysis.md): a timing on a shared machine is no CI check.
-TEST_CASE("a spectrum of 4096 points on 257 x 257 frequencies takes well under 100 ms", "[.][timing]") {
+TEST_CASE("a spectrum of 4096 points on 257 x 257 frequencies takes well under 100 ms",
+          "[.][timing]") {
     const PointSet p = white_noise(4096, 2, 1);
     std::vector<double> ms;
     for (int rep = 0; rep < 7; ++rep) {
         const auto start = std::chrono::steady_clock::now();
         const PowerSpectrum s = power_spectrum(p, {128, true});
-        ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count());
         REQUIRE(s.width() == 257);
     }
     std::sort(ms.begin(), ms.end());
-    WARN("median " << ms[3] << " ms, best " << ms[0] << " ms (" << (product_uses_blas() ? "OpenBLAS" : "blocked loops") << ")");
+    WARN("median " << ms[3] << " ms, best " << ms[0] << " ms ("
+                   << (product_uses_blas() ? "OpenBLAS" : "blocked loops") << ")");
     CHECK(ms[3] < 100);
 }

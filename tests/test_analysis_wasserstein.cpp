@@ -1,8 +1,9 @@
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
-#include <unistd.h>
 
 #include "core/analysis/scene_loss.h"
 #include "core/analysis/sliced_wasserstein.h"
@@ -37,7 +38,8 @@ double trapezoid_quantile(double a, double b, double u) {
 // W2^2 between the sorted projections and theta . U[0,1]^2 by the midpoint rule over u.
 double reference_w2_squared(const PointSet& p, const double* theta) {
     std::vector<double> proj;
-    for (std::size_t i = 0; i < p.size(); ++i) proj.push_back(theta[0] * p.at(i, 0) + theta[1] * p.at(i, 1));
+    for (std::size_t i = 0; i < p.size(); ++i)
+        proj.push_back(theta[0] * p.at(i, 0) + theta[1] * p.at(i, 1));
     std::sort(proj.begin(), proj.end());
     const double offset = std::min(theta[0], 0.0) + std::min(theta[1], 0.0);
     const std::size_t m = proj.size(), per_bin = 400, steps = m * per_bin;
@@ -72,8 +74,9 @@ TEST_CASE("SW2 of points all at the centre is the variance of the projected cube
         PointSet p(50, dim);
         for (double& x : p.coords) x = 0.5;
         for (int directions : {1, 7, 64})
-            CHECK(sliced_wasserstein_squared(p, ProjectedTarget::uniform(dim), {directions, false}) ==
-                  Approx(1.0 / 12).epsilon(1e-9));
+            CHECK(
+                sliced_wasserstein_squared(p, ProjectedTarget::uniform(dim), {directions, false}) ==
+                Approx(1.0 / 12).epsilon(1e-9));
     }
 }
 
@@ -82,7 +85,8 @@ TEST_CASE("SW2 matches a numerical W2 on each stratified direction") {
     const int count = 3;
     const std::vector<double> theta = stratified_directions(2, count);
     double reference = 0;
-    for (int l = 0; l < count; ++l) reference += reference_w2_squared(p, theta.data() + 2 * l) / count;
+    for (int l = 0; l < count; ++l)
+        reference += reference_w2_squared(p, theta.data() + 2 * l) / count;
     CHECK(sliced_wasserstein_squared(p, ProjectedTarget::uniform(2), {count, false}) ==
           Approx(reference).epsilon(1e-4));
 }
@@ -90,12 +94,12 @@ TEST_CASE("SW2 matches a numerical W2 on each stratified direction") {
 TEST_CASE("SW2 to dense samples of the square approaches the exact distance") {
     const PointSet p = test::jittered_grid(16, 4);
     const double exact = sliced_wasserstein_squared(p, ProjectedTarget::uniform(2), {32, false});
-    const double sampled =
-        sliced_wasserstein_squared(p, ProjectedTarget::from_samples(test::jittered_grid(400, 9)), {32, false});
+    const double sampled = sliced_wasserstein_squared(
+        p, ProjectedTarget::from_samples(test::jittered_grid(400, 9)), {32, false});
     CHECK(sampled == Approx(exact).epsilon(0.02));
     // Stratification lowers the distance: white noise is far from the target.
-    CHECK(sliced_wasserstein_squared(white_noise(256, 2, 4), ProjectedTarget::uniform(2), {32, false}) >
-          3 * exact);
+    CHECK(sliced_wasserstein_squared(white_noise(256, 2, 4), ProjectedTarget::uniform(2),
+                                     {32, false}) > 3 * exact);
 }
 
 TEST_CASE("stratified directions are unit vectors over a half space") {
@@ -107,7 +111,8 @@ TEST_CASE("stratified directions are unit vectors over a half space") {
             CHECK(norm == Approx(1.0));
         }
     }
-    CHECK_THROWS_AS(sliced_wasserstein_squared(white_noise(5, 3, 1), ProjectedTarget::uniform(2)), Error);
+    CHECK_THROWS_AS(sliced_wasserstein_squared(white_noise(5, 3, 1), ProjectedTarget::uniform(2)),
+                    Error);
 }
 
 TEST_CASE("the scene loss weighs each subclass by its z interval and kept fraction") {
@@ -117,7 +122,8 @@ TEST_CASE("the scene loss weighs each subclass by its z interval and kept fracti
     const std::vector<ProjectedTarget> targets = {class_target(scene, 0), class_target(scene, 1)};
     // Each class: its own half for z in [1/3, 1) (mass 1/2), all points for z in [0, 1/3); every
     // subset at the centre has SW2^2 = 1/12. Loss = (2/3 * 1/2 + 1/3 * 1) / 12 = 1/18.
-    CHECK(scene_sliced_loss(scene, centre, targets, {16, false}) == Approx(1.0 / 18).epsilon(1e-12));
+    CHECK(scene_sliced_loss(scene, centre, targets, {16, false}) ==
+          Approx(1.0 / 18).epsilon(1e-12));
     CHECK_THROWS_AS(scene_sliced_loss(scene, PointSet(3, 2), targets), Error);
 }
 
@@ -127,7 +133,8 @@ TEST_CASE("a scene loss made once measures each point set as a fresh one does") 
     const SceneLoss loss(scene, targets, {16, false});
     for (std::uint64_t seed : {1, 2, 3}) {
         const PointSet points = white_noise(scene.points.count, 2, seed);
-        CHECK(loss(points) == Approx(scene_sliced_loss(scene, points, targets, {16, false})).epsilon(1e-12));
+        CHECK(loss(points) ==
+              Approx(scene_sliced_loss(scene, points, targets, {16, false})).epsilon(1e-12));
     }
     // The centre's loss (1/18, the case above) after the noise: nothing carried over.
     PointSet centre(scene.points.count, 2);

@@ -1,7 +1,5 @@
 // `fsot bench --quick`: the outputs are well formed and say what they should. The
 // times of a quick run mean nothing; only the files and the runs' progress are checked.
-#include "tests/catch.h"
-
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,13 +11,16 @@
 #include <sstream>
 #include <vector>
 
+#include "tests/catch.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 int run_cli(const std::string& args, std::string* err = nullptr) {
     const std::string err_path = "/tmp/fsot_bench_test_err_" + std::to_string(::getpid());
-    const int raw = std::system((std::string(FSOT_CLI) + " " + args + " 2>" + err_path + " >/dev/null").c_str());
+    const int raw = std::system(
+        (std::string(FSOT_CLI) + " " + args + " 2>" + err_path + " >/dev/null").c_str());
     if (err) {
         std::ifstream in(err_path);
         std::stringstream ss;
@@ -38,7 +39,8 @@ std::string read_text(const fs::path& p) {
 }
 
 // A CSV file as rows of column -> text.
-std::vector<std::map<std::string, std::string>> read_csv(const fs::path& p, std::vector<std::string>* header) {
+std::vector<std::map<std::string, std::string>> read_csv(const fs::path& p,
+                                                         std::vector<std::string>* header) {
     std::ifstream in(p);
     std::string line;
     std::getline(in, line);
@@ -63,7 +65,9 @@ std::vector<std::map<std::string, std::string>> read_csv(const fs::path& p, std:
 
 double number(const std::string& s) { return std::stod(s); }
 
-bool has_matplotlib() { return std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0; }
+bool has_matplotlib() {
+    return std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") == 0;
+}
 
 }  // namespace
 
@@ -124,7 +128,8 @@ TEST_CASE("fsot bench --quick writes well-formed CSV and a summary without speed
     CHECK(md.find("# fsot bench") != std::string::npos);
     CHECK(md.find("Load average") != std::string::npos);
     CHECK(md.find("Mode: quick") != std::string::npos);
-    for (const char* word : {"faster", "speed-up", "Backends side by side", "Against quoted figures"})
+    for (const char* word :
+         {"faster", "speed-up", "Backends side by side", "Against quoted figures"})
         CHECK(md.find(word) == std::string::npos);
 
     CHECK(md.find("No plots (--no-plots)") != std::string::npos);
@@ -139,8 +144,11 @@ TEST_CASE("fsot bench draws its plots where python3-matplotlib is") {
     const fs::path dir = "/tmp/fsot_bench_test_plots_" + std::to_string(::getpid());
     fs::remove_all(dir);
     // `fsot bench` finds tools/plot_bench.py in the source tree it was built from.
-    REQUIRE(run_cli("bench --quick --backend cpu --case two-class-1024 --sweep n --assets " FSOT_SOURCE_DIR
-                    "/assets -o " + dir.string()) == 0);
+    REQUIRE(
+        run_cli(
+            "bench --quick --backend cpu --case two-class-1024 --sweep n --assets " FSOT_SOURCE_DIR
+            "/assets -o " +
+            dir.string()) == 0);
     const std::string md = read_text(dir / "summary.md");
     for (const char* png : {"case_two-class-1024.png", "sweep_n.png"}) {
         INFO(png);

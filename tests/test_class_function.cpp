@@ -1,10 +1,9 @@
-#include "tests/catch.h"
-
 #include <cmath>
 
 #include "core/class_members.h"
 #include "core/error.h"
 #include "core/presets.h"
+#include "tests/catch.h"
 
 using namespace fsot;
 
@@ -31,9 +30,12 @@ TEST_CASE("two-class staircases select the union with weight 1/2 and each half w
     for (int k = 0; k < 3000; ++k) {
         double z = (k + 0.5) / 3000;
         std::size_t m = red.kept_entries(z);
-        if (m == 1024) ++all;
-        else if (m == 512) ++half;
-        else FAIL("unexpected kept size " << m);
+        if (m == 1024)
+            ++all;
+        else if (m == 512)
+            ++half;
+        else
+            FAIL("unexpected kept size " << m);
     }
     CHECK(all == 1500);
     CHECK(half == 1500);
@@ -44,7 +46,8 @@ TEST_CASE("a piecewise-linear ramp keeps exactly the points above the threshold"
     ClassMembers m = build_class_members(s, s.classes[0]);
     for (double z : {0.0, 0.1, 0.25, 0.5, 0.9, 0.999}) {
         std::size_t expect = 0;
-        for (std::size_t i = 0; i < 1000; ++i) expect += s.classes[0].function(s.index_coordinate(i)) > z;
+        for (std::size_t i = 0; i < 1000; ++i)
+            expect += s.classes[0].function(s.index_coordinate(i)) > z;
         CHECK(m.kept_entries(z) == expect);
         // and they are the lowest indices
         for (std::size_t r = 0; r < m.kept_entries(z); ++r) CHECK(m.index[r] < expect);
@@ -117,7 +120,8 @@ TEST_CASE("the perceptual kernel's separable form is the 2D discrete convolution
         double s = 0;
         for (int v = -rp; v <= rp; ++v)
             for (int u = -rp; u <= rp; ++u)
-                s += g(double(u) * u + double(v) * v, 2.2) * g(double(x - u) * (x - u) + double(y - v) * (y - v), 1.3);
+                s += g(double(u) * u + double(v) * v, 2.2) *
+                     g(double(x - u) * (x - u) + double(y - v) * (y - v), 1.3);
         return s;
     };
     const int r = p.pixel_radius();
@@ -126,9 +130,11 @@ TEST_CASE("the perceptual kernel's separable form is the 2D discrete convolution
     for (int y = -r - 2; y <= r + 2; ++y)
         for (int x = -r - 2; x <= r + 2; ++x) {
             INFO(x << ", " << y);
-            const double expect = std::abs(x) > r || std::abs(y) > r ? 0.0 : conv(x, y) / conv(0, 0);
+            const double expect =
+                std::abs(x) > r || std::abs(y) > r ? 0.0 : conv(x, y) / conv(0, 0);
             CHECK(p.pixel_weight(x, y) == Approx(expect).margin(1e-14).epsilon(1e-12));
-            CHECK(table[(y + r + 2) * side + (x + r + 2)] == p.pixel_weight(x, y));  // one value, two paths
+            CHECK(table[(y + r + 2) * side + (x + r + 2)] ==
+                  p.pixel_weight(x, y));  // one value, two paths
         }
     // the other kernels' tables are their weights too
     ClassFunction q = ClassFunction::pixel_gaussian(1.5, 3);
@@ -141,14 +147,16 @@ TEST_CASE("class function validation names the offending field") {
     auto message = [](const ClassFunction& f) {
         try {
             f.validate("classes[0].function");
-        } catch (const Error& e) {
-            return std::string(e.what());
-        }
+        } catch (const Error& e) { return std::string(e.what()); }
         return std::string("no error");
     };
-    CHECK(message(ClassFunction::staircase({{0, 0.5}})) .find("classes[0].function.points: maximum value is 0.5") == 0);
-    CHECK(message(ClassFunction::linear({{0.5, 1}, {0.2, 0}})) == "classes[0].function.points[1].c: control points must have strictly increasing c");
-    CHECK(message(ClassFunction::linear({{0, 1.5}})) == "classes[0].function.points[0].w: must be in [0, 1]");
+    CHECK(message(ClassFunction::staircase({{0, 0.5}}))
+              .find("classes[0].function.points: maximum value is 0.5") == 0);
+    CHECK(message(ClassFunction::linear({{0.5, 1}, {0.2, 0}})) ==
+          "classes[0].function.points[1].c: control points must have strictly increasing c");
+    CHECK(message(ClassFunction::linear({{0, 1.5}})) ==
+          "classes[0].function.points[0].w: must be in [0, 1]");
     CHECK(message(ClassFunction::box(0.6, 0.2)).find("classes[0].function.lo") == 0);
-    CHECK(message(ClassFunction::pixel_gaussian(-1)) == "classes[0].function.sigma: must be in (0, 64] pixels");
+    CHECK(message(ClassFunction::pixel_gaussian(-1)) ==
+          "classes[0].function.sigma: must be in (0, 64] pixels");
 }

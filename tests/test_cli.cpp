@@ -1,14 +1,14 @@
-#include "tests/catch.h"
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
 #include "core/point_io.h"
+#include "tests/catch.h"
 #include "tests/cli_run.h"
 
 namespace {
@@ -37,12 +37,21 @@ TEST_CASE("fsot reports bad input in one line with a non-zero exit and writes no
     struct Case {
         std::string args, message;
     } cases[] = {
-        {"run " + scene + " -o " + out, "fsot: error: " + scene + ": scene classes[0].weight: must be in [0, 1e+06]\n"},
-        {"run --preset nope -o " + out, "fsot: error: unknown preset 'nope' (known: blue-noise, two-class, three-class, stipple, cmyk-stipple, progressive, progressive-steps, ramp-split, placement, placement-continuous, error-tile-64, error-tile-128)\n"},
-        {"run --preset two-class --iterations -3 -o " + out, "fsot: error: --iterations: -3 is out of range (0 to 1073741824)\n"},
-        {"run --preset two-class --backend gpu -o " + out, "fsot: error: --backend: unknown backend 'gpu' (known: auto, cpu, cuda)\n"},
-        {"run --preset two-class -o " + out + ".xyz", "fsot: error: " + out + ".xyz: unknown point file extension 'xyz' (known: .txt, .csv, .npy, .bin)\n"},
-        {"run /nonexistent.json -o " + out, "fsot: error: cannot read scene file '/nonexistent.json': No such file or directory\n"},
+        {"run " + scene + " -o " + out,
+         "fsot: error: " + scene + ": scene classes[0].weight: must be in [0, 1e+06]\n"},
+        {"run --preset nope -o " + out,
+         "fsot: error: unknown preset 'nope' (known: blue-noise, two-class, three-class, stipple, "
+         "cmyk-stipple, progressive, progressive-steps, ramp-split, placement, "
+         "placement-continuous, error-tile-64, error-tile-128)\n"},
+        {"run --preset two-class --iterations -3 -o " + out,
+         "fsot: error: --iterations: -3 is out of range (0 to 1073741824)\n"},
+        {"run --preset two-class --backend gpu -o " + out,
+         "fsot: error: --backend: unknown backend 'gpu' (known: auto, cpu, cuda)\n"},
+        {"run --preset two-class -o " + out + ".xyz",
+         "fsot: error: " + out +
+             ".xyz: unknown point file extension 'xyz' (known: .txt, .csv, .npy, .bin)\n"},
+        {"run /nonexistent.json -o " + out,
+         "fsot: error: cannot read scene file '/nonexistent.json': No such file or directory\n"},
     };
     for (const auto& c : cases) {
         Result r = run_cli(c.args);
@@ -61,8 +70,9 @@ TEST_CASE("fsot presets lists the built-in scenes") {
 
 TEST_CASE("fsot run --log writes a decreasing loss against time") {
     std::string out = "/tmp/fsot_cli_log_" + std::to_string(::getpid());
-    Result r = run_cli("run --preset two-class --iterations 64 --projections 64 --log-every 16 --log " + out +
-                       ".csv -o " + out + ".txt");
+    Result r =
+        run_cli("run --preset two-class --iterations 64 --projections 64 --log-every 16 --log " +
+                out + ".csv -o " + out + ".txt");
     REQUIRE(r.status == 0);
     std::ifstream in(out + ".csv");
     std::string header, line;
@@ -76,11 +86,14 @@ TEST_CASE("fsot run --log writes a decreasing loss against time") {
     std::remove((out + ".txt").c_str());
 }
 
-TEST_CASE("fsot run writes error tiles for renderers; analyze measures them; other scenes are refused") {
+TEST_CASE(
+    "fsot run writes error tiles for renderers; analyze measures them; other scenes are refused") {
     const std::string base = "/tmp/fsot_cli_tile_" + std::to_string(::getpid());
-    Result r = run_cli("run --preset error-tile-64 --iterations 4 --projections 64 -o " + base + ".tile");
+    Result r =
+        run_cli("run --preset error-tile-64 --iterations 4 --projections 64 -o " + base + ".tile");
     REQUIRE(r.status == 0);
-    r = run_cli("analyze " + base + ".tile --preset error-tile-64 --integrands 16 --no-progressive --image none -o " +
+    r = run_cli("analyze " + base +
+                ".tile --preset error-tile-64 --integrands 16 --no-progressive --image none -o " +
                 base + "_an");
     REQUIRE(r.status == 0);
     CHECK(r.err.find("error tile: low-frequency error power") != std::string::npos);
@@ -88,7 +101,9 @@ TEST_CASE("fsot run writes error tiles for renderers; analyze measures them; oth
     CHECK(exists(base + "_an/error_radial.csv"));
     r = run_cli("run --preset two-class --iterations 1 -o " + base + ".h");
     CHECK(r.status == 1);
-    CHECK(r.err == "fsot: error: " + base + ".h: only pixel-coordinate scenes (error tiles) can be written as .h; use .txt, .csv, .npy or .bin\n");
+    CHECK(r.err == "fsot: error: " + base +
+                       ".h: only pixel-coordinate scenes (error tiles) can be written as .h; use "
+                       ".txt, .csv, .npy or .bin\n");
     CHECK(!exists(base + ".h"));
     std::system(("rm -rf " + base + ".tile " + base + "_an").c_str());
 }

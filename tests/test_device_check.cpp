@@ -8,7 +8,8 @@
 
 using namespace fsot;
 
-TEST_CASE("the device check refuses old cards and cards this build has no kernel image for, saying why") {
+TEST_CASE(
+    "the device check refuses old cards and cards this build has no kernel image for, saying why") {
     const CudaDeviceCheck ok = judge_cuda_device("NVIDIA H100", 9, 0, "");
     CHECK(ok.usable);
     CHECK(ok.problem.empty());
@@ -20,7 +21,8 @@ TEST_CASE("the device check refuses old cards and cards this build has no kernel
     CHECK(old.problem.find("6.0") != std::string::npos);
     CHECK(old.problem.find("7.0") != std::string::npos);
 
-    const CudaDeviceCheck no_image = judge_cuda_device("NVIDIA A100", 8, 0, "no kernel image is available");
+    const CudaDeviceCheck no_image =
+        judge_cuda_device("NVIDIA A100", 8, 0, "no kernel image is available");
     CHECK(!no_image.usable);
     CHECK(no_image.problem.find("8.0") != std::string::npos);
     CHECK(no_image.problem.find("no kernel image") != std::string::npos);

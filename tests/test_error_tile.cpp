@@ -1,5 +1,5 @@
 // Error tiles: the error-image measure, the presets, and the exports renderers take.
-#include "tests/catch.h"
+#include <unistd.h>
 
 #include <cmath>
 #include <complex>
@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 #include "core/analysis/error_tile.h"
 #include "core/analysis/image_spectrum.h"
@@ -21,6 +20,7 @@
 #include "core/presets.h"
 #include "core/scene_json.h"
 #include "core/tile_export.h"
+#include "tests/catch.h"
 
 using namespace fsot;
 
@@ -46,7 +46,9 @@ PointSet optimise(const Scene& s, int iterations) {
     return opt->points();
 }
 
-std::string temp_path(const std::string& name) { return "/tmp/fsot_tile_" + std::to_string(::getpid()) + "_" + name; }
+std::string temp_path(const std::string& name) {
+    return "/tmp/fsot_tile_" + std::to_string(::getpid()) + "_" + name;
+}
 
 }  // namespace
 
@@ -60,7 +62,8 @@ TEST_CASE("image periodogram: FFT and direct DFT agree with the definition") {
                 std::complex<double> sum = 0;
                 for (int y = 0; y < T; ++y)
                     for (int x = 0; x < T; ++x)
-                        sum += image[y * T + x] * std::polar(1.0, -2 * kPi * double(kx * x + ky * y) / T);
+                        sum += image[y * T + x] *
+                               std::polar(1.0, -2 * kPi * double(kx * x + ky * y) / T);
                 INFO("T " << T << " k " << kx << "," << ky);
                 CHECK(p[ky * T + kx] == Approx(std::norm(sum) / (T * T)).margin(1e-12));
             }
@@ -72,7 +75,9 @@ TEST_CASE("error tile: a white-noise tile measures 1, an optimised one far less"
     ErrorTileOptions o;
     o.integrands = 64;
     double white = 0;
-    for (unsigned seed : {1u, 2u, 3u}) white += error_tile_quality(s, white_noise(s.points.count, 2, seed), o).low_frequency_power / 3;
+    for (unsigned seed : {1u, 2u, 3u})
+        white +=
+            error_tile_quality(s, white_noise(s.points.count, 2, seed), o).low_frequency_power / 3;
     CHECK(white == Approx(1.0).margin(0.2));
     const ErrorTileQuality q = error_tile_quality(s, optimise(s, 300), o);
     CHECK(q.low_frequency_power < 0.25);
@@ -80,7 +85,8 @@ TEST_CASE("error tile: a white-noise tile measures 1, an optimised one far less"
     CHECK(q.spectrum.size() == 32u * 32u);
 }
 
-TEST_CASE("error tile: a toroidal sample domain does worse on the cube's integrands (the 0.24 plateau)") {
+TEST_CASE(
+    "error tile: a toroidal sample domain does worse on the cube's integrands (the 0.24 plateau)") {
     ErrorTileOptions o;
     o.integrands = 64;
     Scene bounded = small_tile(32, Boundary::Bounded), torus = small_tile(32, Boundary::Toroidal);
@@ -90,15 +96,18 @@ TEST_CASE("error tile: a toroidal sample domain does worse on the cube's integra
     CHECK(t > 1.5 * b);
 }
 
-TEST_CASE("error tile: the perceived error of white noise matches its closed form for every kernel") {
-    for (const char* name : {"error-tile-64-4spp-box", "error-tile-64-gaussian", "error-tile-64-gaussian-perceptual"}) {
+TEST_CASE(
+    "error tile: the perceived error of white noise matches its closed form for every kernel") {
+    for (const char* name : {"error-tile-64-4spp-box", "error-tile-64-gaussian",
+                             "error-tile-64-gaussian-perceptual"}) {
         Scene s = make_preset(name);
         s.points.tile = 16;
         s.points.count = std::size_t(16) * 16 * s.points.spp;
         ErrorTileOptions o;
         o.integrands = 64;
         double rms = 0;
-        for (unsigned seed : {1u, 2u, 3u, 4u}) rms += error_tile_quality(s, white_noise(s.points.count, 2, seed), o).perceived_rms / 4;
+        for (unsigned seed : {1u, 2u, 3u, 4u})
+            rms += error_tile_quality(s, white_noise(s.points.count, 2, seed), o).perceived_rms / 4;
         INFO(name);
         CHECK(rms == Approx(1.0).margin(0.15));
     }
@@ -106,14 +115,16 @@ TEST_CASE("error tile: the perceived error of white noise matches its closed for
 
 TEST_CASE("error tile: refuses scenes without pixel coordinates and mismatched points") {
     Scene s = make_preset("two-class");
-    CHECK_THROWS_WITH(error_tile_quality(s, white_noise(s.points.count, 2, 1)),
-                      "error tile: the scene has no pixel coordinates (points.coordinate \"pixel\")");
+    CHECK_THROWS_WITH(
+        error_tile_quality(s, white_noise(s.points.count, 2, 1)),
+        "error tile: the scene has no pixel coordinates (points.coordinate \"pixel\")");
     Scene t = make_preset("error-tile-64");
     CHECK_THROWS_WITH(error_tile_quality(t, white_noise(10, 2, 1)),
                       "error tile: 10 points of dimension 2, the scene has 4096 of dimension 2");
 }
 
-TEST_CASE("error-tile presets: every variant is a valid scene; the assets are the built-in presets") {
+TEST_CASE(
+    "error-tile presets: every variant is a valid scene; the assets are the built-in presets") {
     const std::vector<std::string> names = error_tile_variants();
     CHECK(names.size() == 2 * 2 * 2 * 4 - 4);  // no box kernel at 1 spp
     for (const std::string& name : names) {
@@ -125,10 +136,12 @@ TEST_CASE("error-tile presets: every variant is a valid scene; the assets are th
     }
     CHECK_THROWS_WITH(make_preset("error-tile-64-box"),
                       contains_text("box reconstruction at 1 sample per pixel"));
-    CHECK_THROWS_WITH(make_preset("error-tile-96"), contains_text("unknown preset 'error-tile-96'"));
+    CHECK_THROWS_WITH(make_preset("error-tile-96"),
+                      contains_text("unknown preset 'error-tile-96'"));
     for (const char* name : {"error-tile-64", "error-tile-128"}) {
         INFO(name);
-        const Scene asset = load_scene(std::string(FSOT_SOURCE_DIR) + "/assets/scenes/" + name + ".json");
+        const Scene asset =
+            load_scene(std::string(FSOT_SOURCE_DIR) + "/assets/scenes/" + name + ".json");
         CHECK(scene_to_json(asset) == scene_to_json(make_preset(name)));
     }
 }
@@ -138,10 +151,12 @@ TEST_CASE("pixel classes: the offset factor is the closed form of the kernel") {
     // probability 9 / T^2 and then has m / n = 9 / T^2.
     const std::vector<double> box(9, 1.0);
     CHECK(pixel_offset_factor(box, 64, OffsetScale::Unit) == Approx(64.0 * 64 / 9));
-    CHECK(pixel_offset_factor(box, 64, OffsetScale::KeptFraction) == Approx(std::pow(64.0, 4) / 81));
+    CHECK(pixel_offset_factor(box, 64, OffsetScale::KeptFraction) ==
+          Approx(std::pow(64.0, 4) / 81));
     // Weights 1 and 0.5: k = 1 on (0.5, 1), 2 on (0, 0.5); E[k | kept] = (1 * 0.5 + 4 * 0.5) / 1.5.
     const std::vector<double> two = {1.0, 0.5};
-    CHECK(pixel_offset_factor(two, 8, OffsetScale::KeptFraction) == Approx(std::pow(8.0, 4) / (1.5 * (2.5 / 1.5))));
+    CHECK(pixel_offset_factor(two, 8, OffsetScale::KeptFraction) ==
+          Approx(std::pow(8.0, 4) / (1.5 * (2.5 / 1.5))));
 }
 
 TEST_CASE("tile exports: .tile and .h hold the points bit for bit, .exr as float32") {
@@ -171,7 +186,10 @@ TEST_CASE("tile exports: .tile and .h hold the points bit for bit, .exr as float
     for (const char* c = h.c_str() + open + 1; *c != '}';) {
         char* end = nullptr;
         const double v = std::strtod(c, &end);
-        if (end == c) { ++c; continue; }
+        if (end == c) {
+            ++c;
+            continue;
+        }
         values.push_back(v);
         c = end;
     }
@@ -185,7 +203,8 @@ TEST_CASE("tile exports: .tile and .h hold the points bit for bit, .exr as float
     REQUIRE(img.width == 8 * 4);
     REQUIRE(img.height == 8);
     REQUIRE(img.channels == 3);
-    for (std::size_t k = 0; k < p.coords.size(); ++k) CHECK(img.pixels[k] == static_cast<float>(p.coords[k]));
+    for (std::size_t k = 0; k < p.coords.size(); ++k)
+        CHECK(img.pixels[k] == static_cast<float>(p.coords[k]));
     std::remove(exr.c_str());
 #else
     CHECK_THROWS_WITH(write_tile(temp_path("t.exr"), p, s),
@@ -196,7 +215,8 @@ TEST_CASE("tile exports: .tile and .h hold the points bit for bit, .exr as float
 TEST_CASE("tile exports: bad files and scenes are refused with one line") {
     const Scene two = make_preset("two-class");
     CHECK_THROWS_WITH(check_tile_output("x.h", two),
-                      "x.h: only pixel-coordinate scenes (error tiles) can be written as .h; use .txt, .csv, .npy or .bin");
+                      "x.h: only pixel-coordinate scenes (error tiles) can be written as .h; use "
+                      ".txt, .csv, .npy or .bin");
     const std::string bad = temp_path("bad.tile");
     std::ofstream(bad) << "FSOTTILE";
     CHECK_THROWS_WITH(read_tile_binary(bad), bad + ": truncated tile header (needs 24 bytes)");

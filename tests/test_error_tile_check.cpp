@@ -1,7 +1,5 @@
 // The error-tile check (core/analysis/error_tile_check.h): the test integrands rendered with a
 // tile and with white noise, as core/analysis/error_tile.h measures them, on a short real run.
-#include "tests/catch.h"
-
 #include <cmath>
 
 #include "core/analysis/error_tile.h"
@@ -9,6 +7,7 @@
 #include "core/analysis/integrands.h"
 #include "core/optimizer.h"
 #include "core/presets.h"
+#include "tests/catch.h"
 
 using namespace fsot;
 
@@ -33,13 +32,15 @@ double rms(const std::vector<double>& v) {
 
 }  // namespace
 
-TEST_CASE("error-tile check: the edge at 1 spp errs by +-1/2 per pixel; the images are error_tile.h's") {
+TEST_CASE(
+    "error-tile check: the edge at 1 spp errs by +-1/2 per pixel; the images are error_tile.h's") {
     const Scene s = small_tile();
     const PointSet white = white_noise(s.points.count, 2, s.optimizer.seed);
     const PointSet tile = white_noise(s.points.count, 2, 99);
     const ErrorTileCheck c = error_tile_check(s, tile, white, TestIntegrand::Edge, 16);
     REQUIRE(c.tile.error.size() == 32u * 32u);
-    // a line through the centre halves the square: each pixel's one sample is in (1/2) or out (-1/2)
+    // a line through the centre halves the square: each pixel's one sample is in (1/2) or out
+    // (-1/2)
     for (double e : c.tile.error) CHECK(std::abs(std::abs(e) - 0.5) < 1e-12);
     CHECK(c.tile.perceived == perceived_error_image(s, c.tile.error));
     CHECK(c.tile.perceived_rms == Approx(rms(c.tile.perceived)));
@@ -62,7 +63,9 @@ TEST_CASE("error-tile check: the edge at 1 spp errs by +-1/2 per pixel; the imag
     CHECK(g.tile.error[5 * 32 + 3] == Approx(std::exp(-r2 / (2 * 0.25 * 0.25)) - bump.integral()));
 }
 
-TEST_CASE("error-tile check: an optimised tile's error is blue and its perceived error far below white noise's") {
+TEST_CASE(
+    "error-tile check: an optimised tile's error is blue and its perceived error far below white "
+    "noise's") {
     Scene s = small_tile();
     const PointSet white = white_noise(s.points.count, 2, s.optimizer.seed);
     auto opt = make_cpu_optimizer(s);  // starts from the same white noise
@@ -84,8 +87,9 @@ TEST_CASE("error-tile check: an optimised tile's error is blue and its perceived
 TEST_CASE("error-tile check: refuses scenes that are no error tile and points that do not fit") {
     const Scene s = make_preset("two-class");
     const PointSet p = white_noise(s.points.count, 2, 1);
-    CHECK_THROWS_WITH(error_tile_check(s, p, p, TestIntegrand::Edge, 8),
-                      "error tile: the scene has no pixel coordinates (points.coordinate \"pixel\")");
+    CHECK_THROWS_WITH(
+        error_tile_check(s, p, p, TestIntegrand::Edge, 8),
+        "error tile: the scene has no pixel coordinates (points.coordinate \"pixel\")");
     const Scene t = small_tile();
     CHECK_THROWS_WITH(error_tile_check(t, white_noise(10, 2, 1), white_noise(t.points.count, 2, 1),
                                        TestIntegrand::Edge, 8),

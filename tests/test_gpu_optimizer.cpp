@@ -1,13 +1,14 @@
 // The CUDA backend against the CPU backend. Where no CUDA device is present (CI) each test
 // passes with a message saying it was skipped; on the GPU machine they run in full.
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <string>
-#include <unistd.h>
 
-#include "app/backend.h"
+#include "app/backend/backend.h"
 #include "core/analysis/power_spectrum.h"
 #include "core/analysis/sliced_wasserstein.h"
 #include "core/analysis/subset.h"
@@ -48,7 +49,8 @@ std::string ramp_image() {
     const int w = 16, h = 12;
     std::vector<unsigned char> px(w * h);
     for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) px[y * w + x] = static_cast<unsigned char>(x == 5 ? 3 : 20 + 14 * x + 3 * y);
+        for (int x = 0; x < w; ++x)
+            px[y * w + x] = static_cast<unsigned char>(x == 5 ? 3 : 20 + 14 * x + 3 * y);
     write_image_8bit(path, w, h, 1, px);
     return path;
 }
@@ -101,7 +103,8 @@ std::vector<Case> comparison_scenes() {
     {
         Scene s = one_class(2000, 2);
         s.classes[0].function = ClassFunction::smooth({{0, 1}, {0.6, 0.4}, {1, 0.05}});
-        s.classes.push_back(ClassSpec{"lin", 2.0, ClassFunction::linear({{0, 0}, {1, 1}}), TargetSpec::uniform()});
+        s.classes.push_back(
+            ClassSpec{"lin", 2.0, ClassFunction::linear({{0, 0}, {1, 1}}), TargetSpec::uniform()});
         s.optimizer.offset_scale = OffsetScale::Unit;
         cases.push_back({"smooth and linear classes, unit scale", s});
     }
@@ -117,7 +120,8 @@ std::vector<Case> comparison_scenes() {
         s.points.tile = 8;
         s.points.spp = 2;
         s.points.count = 8 * 8 * 2;
-        s.classes.push_back(ClassSpec{"pixels", 1.0, ClassFunction::pixel_gaussian(1.0), TargetSpec::uniform()});
+        s.classes.push_back(
+            ClassSpec{"pixels", 1.0, ClassFunction::pixel_gaussian(1.0), TargetSpec::uniform()});
         s.optimizer.projections = 64;
         cases.push_back({"pixel Gaussian classes", s});
     }
@@ -203,8 +207,10 @@ static void check_first_iterations(const Case& c) {
         CHECK(f3 <= 1e-3);
         CHECK(d3 < 1e-3);
         CHECK(gpu->iteration() == 3);
-        std::printf("gpu vs cpu, %-46s max difference after 1 iteration %.2e (%.4f%% > %.0e), after 3 %.2e (%.4f%%)\n",
-                    c.name.c_str(), d1, 100 * f1, tol, d3, 100 * f3);
+        std::printf(
+            "gpu vs cpu, %-46s max difference after 1 iteration %.2e (%.4f%% > %.0e), after 3 %.2e "
+            "(%.4f%%)\n",
+            c.name.c_str(), d1, 100 * f1, tol, d3, 100 * f3);
     }
 }
 
@@ -216,13 +222,15 @@ TEST_CASE("gpu: the first iterations match the CPU optimizer on every kind of sc
 #ifdef FSOT_HAVE_CUDA
 // Cards with less shared memory per block than a Hopper card use fewer block tiers; their larger
 // projections take the large path (an A100 has 163 KiB, a Turing card 64 KiB).
-TEST_CASE("gpu: with the shared memory of smaller cards the first iterations still match the CPU", "[gpu]") {
+TEST_CASE("gpu: with the shared memory of smaller cards the first iterations still match the CPU",
+          "[gpu]") {
     FSOT_REQUIRE_GPU_OR_SKIP();
     for (int bytes : {166912, 65536, 16384}) {
         INFO("shared memory limit " << bytes << " bytes");
         cuda_testing::set_shared_memory_limit(bytes);
         for (const Case& c : comparison_scenes())
-            if (c.name.find("tier") != std::string::npos || c.name.find("image") != std::string::npos ||
+            if (c.name.find("tier") != std::string::npos ||
+                c.name.find("image") != std::string::npos ||
                 c.name.find("three-class") != std::string::npos)
                 check_first_iterations(c);
     }
@@ -246,7 +254,8 @@ TEST_CASE("gpu: the same scene and seed give bit-identical points", "[gpu]") {
     }
 }
 
-TEST_CASE("gpu: points stay inside the domain and finite, in every dimension and boundary", "[gpu]") {
+TEST_CASE("gpu: points stay inside the domain and finite, in every dimension and boundary",
+          "[gpu]") {
     FSOT_REQUIRE_GPU_OR_SKIP();
     for (int d : {1, 2, 3, 5, 8})
         for (Boundary b : {Boundary::Bounded, Boundary::Toroidal}) {
@@ -256,14 +265,16 @@ TEST_CASE("gpu: points stay inside the domain and finite, in every dimension and
             auto opt = make_optimizer(s);
             opt->step(30);
             bool inside = true;
-            for (double x : opt->points().coords) inside = inside && std::isfinite(x) && x >= 0 && x <= 1;
+            for (double x : opt->points().coords)
+                inside = inside && std::isfinite(x) && x >= 0 && x <= 1;
             INFO("d = " << d << ", " << to_string(b));
             CHECK(inside);
             CHECK(opt->last_displacement() > 0);
         }
 }
 
-TEST_CASE("gpu: in 1D, n points converge to the quantiles (i + 0.5) / n (bounded, SGD and Adam)", "[gpu]") {
+TEST_CASE("gpu: in 1D, n points converge to the quantiles (i + 0.5) / n (bounded, SGD and Adam)",
+          "[gpu]") {
     FSOT_REQUIRE_GPU_OR_SKIP();
     {
         // the bounded rule without momentum is a Newton step (test_step_rule.cpp)
@@ -274,7 +285,8 @@ TEST_CASE("gpu: in 1D, n points converge to the quantiles (i + 0.5) / n (bounded
         opt->step(20);
         std::vector<double> x = opt->points().coords;
         std::sort(x.begin(), x.end());
-        for (std::size_t i = 0; i < x.size(); ++i) CHECK(x[i] == Approx((i + 0.5) / 64).margin(1e-9));
+        for (std::size_t i = 0; i < x.size(); ++i)
+            CHECK(x[i] == Approx((i + 0.5) / 64).margin(1e-9));
     }
     {
         Scene s = with_backend(one_class(64, 1, Boundary::Bounded, 4), BackendChoice::Cuda);
@@ -283,7 +295,8 @@ TEST_CASE("gpu: in 1D, n points converge to the quantiles (i + 0.5) / n (bounded
         opt->step(200);
         std::vector<double> x = opt->points().coords;
         std::sort(x.begin(), x.end());
-        for (std::size_t i = 0; i < x.size(); ++i) CHECK(x[i] == Approx((i + 0.5) / 64).margin(1e-9));
+        for (std::size_t i = 0; i < x.size(); ++i)
+            CHECK(x[i] == Approx((i + 0.5) / 64).margin(1e-9));
     }
     {
         Scene s = with_backend(one_class(32, 1), BackendChoice::Cuda);
@@ -293,7 +306,8 @@ TEST_CASE("gpu: in 1D, n points converge to the quantiles (i + 0.5) / n (bounded
         opt->step(1500);
         std::vector<double> x = opt->points().coords;
         std::sort(x.begin(), x.end());
-        for (std::size_t i = 0; i < x.size(); ++i) CHECK(x[i] == Approx((i + 0.5) / 32).margin(2e-3));
+        for (std::size_t i = 0; i < x.size(); ++i)
+            CHECK(x[i] == Approx((i + 0.5) / 32).margin(2e-3));
     }
 }
 
@@ -323,7 +337,8 @@ TEST_CASE("gpu: live scene edits keep the points unless the count changes", "[gp
 // backends (three seeds each) reach the same per-subset low-frequency power and SW2. Tolerance:
 // the means agree within 25% (the seed-to-seed spread of either backend is about 10% here;
 // measured agreement on an H100 was within 3%).
-TEST_CASE("gpu: CPU and GPU runs reach the same per-class quality (low-frequency power, SW2)", "[gpu]") {
+TEST_CASE("gpu: CPU and GPU runs reach the same per-class quality (low-frequency power, SW2)",
+          "[gpu]") {
     FSOT_REQUIRE_GPU_OR_SKIP();
     for (const char* preset : {"two-class", "three-class"}) {
         Scene s = make_preset(preset);
@@ -351,10 +366,12 @@ TEST_CASE("gpu: CPU and GPU runs reach the same per-class quality (low-frequency
             }
         }
         for (std::size_t q = 0; q < subsets.size(); ++q) {
-            INFO(preset << " subset " << q << " (" << subsets[q].size() << " points): low-frequency power cpu "
-                        << lfp[0][q] << " gpu " << lfp[1][q] << ", SW2 cpu " << sw[0][q] << " gpu " << sw[1][q]);
-            std::printf("%s subset %zu (%zu points): LFP cpu %.5f gpu %.5f, SW2 cpu %.3e gpu %.3e\n", preset, q,
-                        subsets[q].size(), lfp[0][q], lfp[1][q], sw[0][q], sw[1][q]);
+            INFO(preset << " subset " << q << " (" << subsets[q].size()
+                        << " points): low-frequency power cpu " << lfp[0][q] << " gpu " << lfp[1][q]
+                        << ", SW2 cpu " << sw[0][q] << " gpu " << sw[1][q]);
+            std::printf(
+                "%s subset %zu (%zu points): LFP cpu %.5f gpu %.5f, SW2 cpu %.3e gpu %.3e\n",
+                preset, q, subsets[q].size(), lfp[0][q], lfp[1][q], sw[0][q], sw[1][q]);
             CHECK(lfp[1][q] == Approx(lfp[0][q]).epsilon(0.25));
             CHECK(sw[1][q] == Approx(sw[0][q]).epsilon(0.25));
         }
@@ -364,7 +381,8 @@ TEST_CASE("gpu: CPU and GPU runs reach the same per-class quality (low-frequency
 // The bounded rule on the device (test_step_rule.cpp has the CPU's version): two one-pixel dots
 // end with the points on the dots at the default and the largest step, and two-class at the
 // largest step stays healthy.
-TEST_CASE("gpu: the bounded rule puts peaked targets' points on the target and never collapses", "[gpu]") {
+TEST_CASE("gpu: the bounded rule puts peaked targets' points on the target and never collapses",
+          "[gpu]") {
     FSOT_REQUIRE_GPU_OR_SKIP();
     const int W = 128;
     const std::string path = "/tmp/fsot_gpu_test_dots_" + std::to_string(::getpid()) + ".pgm";
@@ -381,8 +399,10 @@ TEST_CASE("gpu: the bounded rule puts peaked targets' points on the target and n
         const PointSet p = opt->points();
         std::size_t near = 0;
         for (std::size_t i = 0; i < p.size(); ++i) {
-            const int c = std::min(W - 1, int(p.at(i, 0) * W)), r = std::min(W - 1, int((1 - p.at(i, 1)) * W));
-            near += std::min(std::max(std::abs(c - 32), std::abs(r - 32)), std::max(std::abs(c - 96), std::abs(r - 96))) <= 2;
+            const int c = std::min(W - 1, int(p.at(i, 0) * W)),
+                      r = std::min(W - 1, int((1 - p.at(i, 1)) * W));
+            near += std::min(std::max(std::abs(c - 32), std::abs(r - 32)),
+                             std::max(std::abs(c - 96), std::abs(r - 96))) <= 2;
         }
         const PointHealth h = point_health(p);
         INFO("step " << eta << ": " << near << " of 512 within 2 pixels of a dot; " << h);
@@ -407,7 +427,9 @@ TEST_CASE("gpu: the bounded rule puts peaked targets' points on the target and n
 // so a timing without finish() reads the enqueue time (microseconds), not the work. The run is
 // long enough (262144 points, 192 iterations: about 0.3 s on an H100) that start-up costs stay
 // far below the 10% tolerance.
-TEST_CASE("gpu: fsot run reports the time of finished work (within 10% of a synchronised measurement)", "[gpu]") {
+TEST_CASE(
+    "gpu: fsot run reports the time of finished work (within 10% of a synchronised measurement)",
+    "[gpu]") {
     FSOT_REQUIRE_GPU_OR_SKIP();
     const std::size_t n = 262144;
     const int iterations = 192;
@@ -424,29 +446,32 @@ TEST_CASE("gpu: fsot run reports the time of finished work (within 10% of a sync
             const auto start = std::chrono::steady_clock::now();
             opt->step(iterations);
             opt->finish();
-            t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+            t.push_back(
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
         }
         std::sort(t.begin(), t.end());
         synchronised = t[1];
     }
     const std::string out = "/tmp/fsot_gpu_timing_" + std::to_string(::getpid()) + ".bin";
-    const CliResult r = run_cli("run --preset blue-noise --backend cuda --points " + std::to_string(n) +
-                                " --iterations " + std::to_string(iterations) + " -o " + out);
+    const CliResult r =
+        run_cli("run --preset blue-noise --backend cuda --points " + std::to_string(n) +
+                " --iterations " + std::to_string(iterations) + " -o " + out);
     std::remove(out.c_str());
     INFO(r.err);
     REQUIRE(r.status == 0);
     const std::size_t at = r.err.find(" projections in ");
     REQUIRE(at != std::string::npos);
     const double reported = std::stod(r.err.substr(at + std::strlen(" projections in ")));
-    std::printf("fsot run --backend cuda: reported %.4f s, synchronised measurement %.4f s\n", reported,
-                synchronised);
+    std::printf("fsot run --backend cuda: reported %.4f s, synchronised measurement %.4f s\n",
+                reported, synchronised);
     CHECK(reported == Approx(synchronised).epsilon(0.10));
 }
 
 #ifdef FSOT_HAVE_CUDA
 // set_scene is transactional: an edit that fails at any of its device steps (allocation, upload,
 // graph capture) leaves the previous scene, points and graphs in place, bit for bit.
-TEST_CASE("gpu: a set_scene that fails at any device step keeps the previous scene and points", "[gpu]") {
+TEST_CASE("gpu: a set_scene that fails at any device step keeps the previous scene and points",
+          "[gpu]") {
     FSOT_REQUIRE_GPU_OR_SKIP();
     Scene a = with_backend(make_preset("two-class"), BackendChoice::Cuda);
     a.optimizer.projections = 16;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <complex>
 
-#include "app/backend.h"
+#include "app/backend/backend.h"
 #include "core/error.h"
 #include "core/numbers.h"
 #include "core/presets.h"
@@ -78,7 +78,8 @@ TEST_CASE("gpu: live spectra of device points equal spectra of the host copy", "
     o.radius = 24;
     PowerSpectrum live = cuda->spectrum(half, o), copy = cuda_power_spectrum(sub, o);
     REQUIRE(live.power.size() == copy.power.size());
-    for (std::size_t k = 0; k < live.power.size(); ++k) CHECK(live.power[k] == Approx(copy.power[k]).margin(1e-9));
+    for (std::size_t k = 0; k < live.power.size(); ++k)
+        CHECK(live.power[k] == Approx(copy.power[k]).margin(1e-9));
     PowerSpectrum all = cuda->spectrum({}, o);
     CHECK(all.points == 1024);
 #endif
@@ -97,7 +98,8 @@ TEST_CASE("power spectra on the best device equal the CPU's", "[gpu]") {
     CHECK(used == (cuda_available() ? "cuda" : "cpu"));
     REQUIRE(a.power.size() == b.power.size());
     double worst = 0;
-    for (std::size_t k = 0; k < a.power.size(); ++k) worst = std::max(worst, std::fabs(a.power[k] - b.power[k]));
+    for (std::size_t k = 0; k < a.power.size(); ++k)
+        worst = std::max(worst, std::fabs(a.power[k] - b.power[k]));
     CHECK(worst < 1e-9);
     std::printf("spectrum on %s: largest difference from the CPU's %.2e\n", used.c_str(), worst);
 }

@@ -1,32 +1,34 @@
 // Image files that are corrupt, truncated, huge or hold values a density cannot use: refused in
 // one line naming the file, before any allocation sized by the header.
-#include "tests/catch.h"
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <sys/stat.h>
-#include <unistd.h>
 
-#include "core/target_distribution.h"
 #include "core/error.h"
 #include "core/image.h"
+#include "core/target_distribution.h"
+#include "tests/catch.h"
 
 using namespace fsot;
 
 namespace {
 
-std::string temp_path(const std::string& name) { return "/tmp/fsot_img_" + std::to_string(::getpid()) + "_" + name; }
+std::string temp_path(const std::string& name) {
+    return "/tmp/fsot_img_" + std::to_string(::getpid()) + "_" + name;
+}
 
-void write_bytes(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+void write_bytes(const std::string& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+}
 
 std::string error_of(const std::string& path) {
     try {
         read_image(path);
-    } catch (const Error& e) {
-        return e.what();
-    }
+    } catch (const Error& e) { return e.what(); }
     return "no error";
 }
 
@@ -67,7 +69,8 @@ std::string zlib_stored(const std::string& raw) {
 // An 8-bit grey PNG of width x height from `raw` filtered scanlines.
 std::string grey_png(std::uint32_t width, std::uint32_t height, const std::string& idat) {
     std::string ihdr = be32(width) + be32(height) + std::string("\x08\x00\x00\x00\x00", 5);
-    return std::string("\x89PNG\r\n\x1a\n", 8) + png_chunk("IHDR", ihdr) + png_chunk("IDAT", idat) + png_chunk("IEND", "");
+    return std::string("\x89PNG\r\n\x1a\n", 8) + png_chunk("IHDR", ihdr) + png_chunk("IDAT", idat) +
+           png_chunk("IEND", "");
 }
 
 std::string gradient_rows(int w, int h) {
@@ -89,11 +92,13 @@ TEST_CASE("Netpbm headers are validated before the pixels are allocated") {
         // maxval 0 used to divide every pixel by zero (926 of 1024 points landed in one pixel)
         {"P5 2 2 0\n\x01\x02\x03\x04", ": bad header: maximum value 0 is not 1 to 65535"},
         {"P5 2 2 70000\n", ": bad header: maximum value 70000 is not 1 to 65535"},
-        {"P5 16384 16384 255\n", " is 16384 x 16384 pixels; the limit is 67108864 pixels (8192 x 8192), 1048576 a side"},
+        {"P5 16384 16384 255\n",
+         " is 16384 x 16384 pixels; the limit is 67108864 pixels (8192 x 8192), 1048576 a side"},
         {"P5 99999999999 1 255\n", ": bad header: width is out of range"},
         {"P5 0 4 255\n", ": bad header: the size is 0"},
         {"P5 2 2 255\n\x01\x02", ": truncated (4 bytes of pixels expected, 2 present)"},
-        {"P5 2 2 100\n\x01\x02\x03\xff", ": pixel (1, 1) has value 255, above the maximum value 100"},
+        {"P5 2 2 100\n\x01\x02\x03\xff",
+         ": pixel (1, 1) has value 255, above the maximum value 100"},
         {"P5 2 # a comment\n 2 255 \x01\x02\x03\x04", "no error"},
         {"P5 2 2 255", ": bad header: no white space before the pixels"},
         {"P5 2 x 255\n", ": bad header: expected the height"},
@@ -102,7 +107,8 @@ TEST_CASE("Netpbm headers are validated before the pixels are allocated") {
     for (const Case& c : cases) {
         write_bytes(path, c.file);
         INFO(c.file);
-        CHECK(error_of(path) == (c.message == "no error" ? c.message : "image '" + path + "'" + c.message));
+        CHECK(error_of(path) ==
+              (c.message == "no error" ? c.message : "image '" + path + "'" + c.message));
     }
     std::remove(path.c_str());
 }
@@ -137,8 +143,10 @@ TEST_CASE("PFM: non-finite pixels are refused and both byte orders are read") {
 TEST_CASE("an all-black target is refused: there is nothing to sample") {
     const std::string path = temp_path("black.pgm");
     write_bytes(path, std::string("P5 2 2 255\n", 11) + std::string(4, '\0'));
-    CHECK_THROWS_WITH(TargetDistribution::build(TargetSpec::image(path), 2, "", "classes[0].target"),
-                      "classes[0].target.path: image '" + path + "': channel luminance has zero total density: nothing to sample");
+    CHECK_THROWS_WITH(
+        TargetDistribution::build(TargetSpec::image(path), 2, "", "classes[0].target"),
+        "classes[0].target.path: image '" + path +
+            "': channel luminance has zero total density: nothing to sample");
     std::remove(path.c_str());
 }
 
@@ -147,7 +155,8 @@ TEST_CASE("image files that are folders or missing say so with the system's reas
     ::mkdir(folder.c_str(), 0700);
     CHECK(error_of(folder) == "image '" + folder + "' is a folder, not a file");
     ::rmdir(folder.c_str());
-    CHECK(error_of("/nonexistent/x.png") == "cannot read image '/nonexistent/x.png': No such file or directory");
+    CHECK(error_of("/nonexistent/x.png") ==
+          "cannot read image '/nonexistent/x.png': No such file or directory");
 }
 
 #ifdef FSOT_HAVE_OIIO
@@ -163,24 +172,31 @@ TEST_CASE("PNG files are checked before decoding: size, structure, CRCs and data
     // a 74-byte file claiming 100000 x 100000 used to end in bad_alloc
     write_bytes(path, grey_png(100000, 100000, zlib_stored(std::string(10, '\0'))));
     CHECK(error_of(path) == "image '" + path +
-                                "' is 100000 x 100000 pixels; the limit is 67108864 pixels (8192 x 8192), 1048576 a side");
+                                "' is 100000 x 100000 pixels; the limit is 67108864 pixels (8192 x "
+                                "8192), 1048576 a side");
     std::string flipped = good;
     flipped[45] ^= 0x40;  // inside IDAT
     write_bytes(path, flipped);
     CHECK(error_of(path) == "image '" + path + "': corrupt PNG: chunk IDAT has a bad CRC");
     write_bytes(path, good.substr(0, 50));
-    CHECK(error_of(path) == "image '" + path + "': corrupt PNG: chunk IDAT runs past the end of the file (truncated)");
+    CHECK(error_of(path) ==
+          "image '" + path +
+              "': corrupt PNG: chunk IDAT runs past the end of the file (truncated)");
     write_bytes(path, good.substr(0, good.size() - 12));
-    CHECK(error_of(path) == "image '" + path + "': corrupt PNG: the file ends before the end chunk (truncated)");
+    CHECK(error_of(path) ==
+          "image '" + path + "': corrupt PNG: the file ends before the end chunk (truncated)");
     // valid CRCs around bad data: libpng would print its own lines; ours is one
     write_bytes(path, grey_png(4, 3, zlib_stored(gradient_rows(4, 2))));
-    CHECK(error_of(path) == "cannot read image '" + path + "': corrupt PNG: not enough image data (truncated or corrupt)");
+    CHECK(error_of(path) == "cannot read image '" + path +
+                                "': corrupt PNG: not enough image data (truncated or corrupt)");
     std::string bad_filter = gradient_rows(4, 3);
     bad_filter[5] = 9;  // row 1's filter type
     write_bytes(path, grey_png(4, 3, zlib_stored(bad_filter)));
-    CHECK(error_of(path) == "cannot read image '" + path + "': corrupt PNG: unknown filter type 9 in row 1");
+    CHECK(error_of(path) ==
+          "cannot read image '" + path + "': corrupt PNG: unknown filter type 9 in row 1");
     write_bytes(path, grey_png(4, 3, "\x78\x01garbage!"));
-    CHECK(error_of(path).find("cannot read image '" + path + "': corrupt PNG: bad compressed data") == 0);
+    CHECK(error_of(path).find("cannot read image '" + path +
+                              "': corrupt PNG: bad compressed data") == 0);
     for (const std::string& e : {error_of(path)}) CHECK(e.find('\n') == std::string::npos);
     std::remove(path.c_str());
 }

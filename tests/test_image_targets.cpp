@@ -1,19 +1,19 @@
-#include "tests/catch.h"
+#include <unistd.h>
+#include <utime.h>
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
+#include <fstream>
 #include <utility>
 #include <vector>
-#include <fstream>
-#include <unistd.h>
-#include <utime.h>
-#include <ctime>
 
 #include "core/density_image.h"
 #include "core/error.h"
 #include "core/optimizer.h"
 #include "core/scene_json.h"
 #include "core/target_distribution.h"
+#include "tests/catch.h"
 
 using namespace fsot;
 
@@ -25,7 +25,8 @@ std::string write_pgm(const std::string& name, int W, int H, double (*f)(double,
     std::ofstream out(path, std::ios::binary);
     out << "P5\n" << W << " " << H << "\n255\n";
     for (int r = 0; r < H; ++r)
-        for (int c = 0; c < W; ++c) out.put(static_cast<char>(std::lround(255 * f((c + 0.5) / W, (r + 0.5) / H))));
+        for (int c = 0; c < W; ++c)
+            out.put(static_cast<char>(std::lround(255 * f((c + 0.5) / W, (r + 0.5) / H))));
     return path;
 }
 
@@ -43,7 +44,8 @@ Scene image_scene(const std::string& path, std::size_t n) {
 
 TEST_CASE("zero-density regions: offsets stay finite and points leave the empty half") {
     // right half white (density 1), left half black (density 0)
-    std::string path = write_pgm("half", 32, 32, [](double x, double) { return x < 0.5 ? 0.0 : 1.0; });
+    std::string path =
+        write_pgm("half", 32, 32, [](double x, double) { return x < 0.5 ? 0.0 : 1.0; });
     auto opt = make_cpu_optimizer(image_scene(path, 400));
     opt->step(150);
     PointSet p = opt->points();
@@ -78,10 +80,13 @@ TEST_CASE("a linear ramp density puts points in proportion to it") {
 TEST_CASE("image target errors name the file and the problem") {
     std::string black = write_pgm("black", 4, 4, [](double, double) { return 0.0; });
     Scene s = image_scene(black, 10);
-    CHECK_THROWS_WITH(make_cpu_optimizer(s), "classes[0].target.path: image '" + black +
-                                                 "': channel luminance has zero total density: nothing to sample");
+    CHECK_THROWS_WITH(make_cpu_optimizer(s),
+                      "classes[0].target.path: image '" + black +
+                          "': channel luminance has zero total density: nothing to sample");
     s.classes[0].target.path = "/nonexistent/image.png";
-    CHECK_THROWS_WITH(make_cpu_optimizer(s), Catch::Matchers::StartsWith("classes[0].target.path: cannot read image '/nonexistent/image.png'"));
+    CHECK_THROWS_WITH(make_cpu_optimizer(s),
+                      Catch::Matchers::StartsWith(
+                          "classes[0].target.path: cannot read image '/nonexistent/image.png'"));
     std::remove(black.c_str());
 }
 
@@ -143,7 +148,8 @@ TEST_CASE("stress: a single bright pixel and huge steps keep every coordinate fi
                 // and the points gather on the dot
                 std::size_t near = 0;
                 for (std::size_t i = 0; i < p.size(); ++i)
-                    near += std::fabs(p.at(i, 0) - 0.5) < 0.05 && std::fabs(p.at(i, 1) - 0.5) < 0.05;
+                    near +=
+                        std::fabs(p.at(i, 0) - 0.5) < 0.05 && std::fabs(p.at(i, 1) - 0.5) < 0.05;
                 CHECK(near > 270);
             }
         }
@@ -163,7 +169,9 @@ TEST_CASE("live edits reuse loaded images until the file or its settings change"
     spec.invert = false;
     // a rewritten file (later modification time) is read again
     write_pgm("cached", 8, 8, [](double, double y) { return y; });
-    struct utimbuf later {0, ::time(nullptr) + 10};
+    struct utimbuf later {
+        0, ::time(nullptr) + 10
+    };
     REQUIRE(::utime(path.c_str(), &later) == 0);
     auto reread = TargetDistribution::build(spec, 2, "", "t", &cache).components()[0].image;
     CHECK(reread != first);
@@ -171,7 +179,8 @@ TEST_CASE("live edits reuse loaded images until the file or its settings change"
     std::remove(path.c_str());
 }
 
-TEST_CASE("image targets keep their aspect ratio: stipples fill the image's rectangle, isotropically") {
+TEST_CASE(
+    "image targets keep their aspect ratio: stipples fill the image's rectangle, isotropically") {
     // a uniform 64 x 32 image covers [0,1] x [0,1/2]; a 16 x 48 one [0,1/3] x [0,1]
     struct Case {
         int w, h;

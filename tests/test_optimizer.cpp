@@ -1,12 +1,11 @@
-#include "tests/catch.h"
-#include "tests/uniform_test_scene.h"
-
 #include <cmath>
 
 #include "core/analysis/power_spectrum.h"
 #include "core/error.h"
 #include "core/optimizer.h"
 #include "core/presets.h"
+#include "tests/catch.h"
+#include "tests/uniform_test_scene.h"
 
 using namespace fsot;
 using fsot::test::uniform_test_scene;
@@ -57,10 +56,11 @@ TEST_CASE("a short two-class run makes each half and the union blue") {
     opt->step(200);
     PointSet end = opt->points();
     for (auto [lo, hi] : {std::pair<std::size_t, std::size_t>{0, 512}, {512, 1024}, {0, 1024}}) {
-        double before = low_frequency_power(start, lo, hi), after = low_frequency_power(end, lo, hi);
+        double before = low_frequency_power(start, lo, hi),
+               after = low_frequency_power(end, lo, hi);
         INFO("points " << lo << ".." << hi << ": " << before << " -> " << after);
-        CHECK(before > 0.3);   // white noise: about 1
-        CHECK(after < 0.05);   // blue: an order of magnitude and more below
+        CHECK(before > 0.3);  // white noise: about 1
+        CHECK(after < 0.05);  // blue: an order of magnitude and more below
     }
 }
 
@@ -121,7 +121,8 @@ TEST_CASE("zero-weight classes are skipped; scenes with no usable class are refu
     s.classes[1].target = TargetSpec::image("does-not-exist.png");  // never loaded
     auto opt = make_cpu_optimizer(s);
     opt->step(2);
-    s.classes[0].function = ClassFunction::box(0.0006, 0.0009);  // between c_0 and c_1: no point of 1024
+    s.classes[0].function =
+        ClassFunction::box(0.0006, 0.0009);  // between c_0 and c_1: no point of 1024
     CHECK_THROWS_AS(make_cpu_optimizer(s), Error);
 }
 

@@ -1,6 +1,8 @@
 // Output files: checked before the work, written through links, all or nothing, and never a
 // temporary file left behind, not even when a signal ends the process.
-#include "tests/catch.h"
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
@@ -9,13 +11,11 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/point_io.h"
+#include "tests/catch.h"
 
 namespace fs = std::filesystem;
 using namespace fsot;
@@ -30,7 +30,8 @@ struct Result {
 
 Result run_cli(const std::string& args, const std::string& prefix = "") {
     std::string err_path = "/tmp/fsot_out_err_" + std::to_string(::getpid());
-    std::string cmd = prefix + std::string(FSOT_CLI) + " " + args + " 2>" + err_path + " >/dev/null";
+    std::string cmd =
+        prefix + std::string(FSOT_CLI) + " " + args + " 2>" + err_path + " >/dev/null";
     auto t0 = std::chrono::steady_clock::now();
     int raw = std::system(cmd.c_str());
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -45,7 +46,8 @@ Result run_cli(const std::string& args, const std::string& prefix = "") {
 struct Folder {
     fs::path path;
     explicit Folder(const std::string& name)
-        : path(fs::temp_directory_path() / ("fsot_out_" + std::to_string(::getpid()) + "_" + name)) {
+        : path(fs::temp_directory_path() /
+               ("fsot_out_" + std::to_string(::getpid()) + "_" + name)) {
         fs::remove_all(path);
         fs::create_directories(path);
     }
@@ -53,7 +55,8 @@ struct Folder {
     std::string operator/(const std::string& name) const { return (path / name).string(); }
     std::vector<std::string> names() const {
         std::vector<std::string> v;
-        for (const auto& e : fs::directory_iterator(path)) v.push_back(e.path().filename().string());
+        for (const auto& e : fs::directory_iterator(path))
+            v.push_back(e.path().filename().string());
         std::sort(v.begin(), v.end());
         return v;
     }
@@ -75,7 +78,9 @@ TEST_CASE("output paths are checked before the work, with the system's reason") 
     Folder dir("checks");
     Result r = run_cli(std::string(kLongRun) + " -o /nonexistent-folder/x.txt");
     CHECK(r.status == 1);
-    CHECK(r.err == "fsot: error: -o /nonexistent-folder/x.txt: cannot write in '/nonexistent-folder': No such file or directory\n");
+    CHECK(r.err ==
+          "fsot: error: -o /nonexistent-folder/x.txt: cannot write in '/nonexistent-folder': No "
+          "such file or directory\n");
     CHECK(r.seconds < 30);  // the million iterations were not run first
 
     fs::create_directory(dir / "folder.txt");
@@ -87,8 +92,11 @@ TEST_CASE("output paths are checked before the work, with the system's reason") 
     CHECK(r.status == 1);
     CHECK(r.err.find("fsot: error: -o /sys/fsot_points.txt: cannot write in '/sys': ") == 0);
 
-    r = run_cli(std::string(kLongRun) + " -o " + (dir / "p.txt") + " --log /nonexistent-folder/log.csv");
-    CHECK(r.err == "fsot: error: --log /nonexistent-folder/log.csv: cannot write in '/nonexistent-folder': No such file or directory\n");
+    r = run_cli(std::string(kLongRun) + " -o " + (dir / "p.txt") +
+                " --log /nonexistent-folder/log.csv");
+    CHECK(r.err ==
+          "fsot: error: --log /nonexistent-folder/log.csv: cannot write in '/nonexistent-folder': "
+          "No such file or directory\n");
     CHECK(!fs::exists(dir / "p.txt"));  // an unwritable --log leaves no points behind
 }
 
@@ -96,12 +104,15 @@ TEST_CASE("output: -o and --log naming one file are refused, however they are sp
     Folder dir("same");
     std::ofstream(dir / "a.csv") << "keep me\n";
     ::symlink((dir / "a.csv").c_str(), (dir / "alias.csv").c_str());
-    for (const std::string& log : {dir / "a.csv", dir.path.string() + "/../" + dir.path.filename().string() + "/a.csv",
-                                   dir / "alias.csv"}) {
-        Result r = run_cli("run --preset two-class --iterations 4 -q -o " + (dir / "a.csv") + " --log " + log);
+    for (const std::string& log :
+         {dir / "a.csv", dir.path.string() + "/../" + dir.path.filename().string() + "/a.csv",
+          dir / "alias.csv"}) {
+        Result r = run_cli("run --preset two-class --iterations 4 -q -o " + (dir / "a.csv") +
+                           " --log " + log);
         INFO(log);
         CHECK(r.status == 1);
-        CHECK(r.err == "fsot: error: -o " + (dir / "a.csv") + " and --log " + log + " name the same file\n");
+        CHECK(r.err ==
+              "fsot: error: -o " + (dir / "a.csv") + " and --log " + log + " name the same file\n");
         CHECK(read_all(dir / "a.csv") == "keep me\n");
     }
     CHECK(!same_output_file(dir / "a.csv", dir / "b.csv"));
@@ -110,7 +121,8 @@ TEST_CASE("output: -o and --log naming one file are refused, however they are sp
 TEST_CASE("output: -o through a symbolic link writes the link's target and keeps the link") {
     Folder dir("link");
     ::symlink("target.txt", (dir / "link.txt").c_str());  // dangling: the target is made
-    Result r = run_cli("run --preset two-class --iterations 2 --projections 4 -q -o " + (dir / "link.txt"));
+    Result r = run_cli("run --preset two-class --iterations 2 --projections 4 -q -o " +
+                       (dir / "link.txt"));
     REQUIRE(r.status == 0);
     struct stat info {};
     REQUIRE(::lstat((dir / "link.txt").c_str(), &info) == 0);
@@ -118,7 +130,8 @@ TEST_CASE("output: -o through a symbolic link writes the link's target and keeps
     CHECK(read_points(dir / "target.txt").size() == 1024);
     // an existing target keeps its permissions
     ::chmod((dir / "target.txt").c_str(), 0640);
-    r = run_cli("run --preset two-class --iterations 2 --projections 4 --points 100 -q -o " + (dir / "link.txt"));
+    r = run_cli("run --preset two-class --iterations 2 --projections 4 --points 100 -q -o " +
+                (dir / "link.txt"));
     REQUIRE(r.status == 0);
     REQUIRE(::stat((dir / "target.txt").c_str(), &info) == 0);
     CHECK((info.st_mode & 0777) == 0640);
@@ -131,14 +144,16 @@ TEST_CASE("staged files: one failing output leaves the others' targets untouched
     std::ofstream(dir / "points.txt") << "old\n";
     {
         StagedFile points(dir / "points.txt", [](std::ostream& out) { out << "new\n"; });
-        CHECK_THROWS_WITH(StagedFile(dir / "log.csv", [](std::ostream&) { throw Error("the log failed"); }),
-                          "the log failed");
+        CHECK_THROWS_WITH(
+            StagedFile(dir / "log.csv", [](std::ostream&) { throw Error("the log failed"); }),
+            "the log failed");
         // not committed: destroyed here
     }
     CHECK(read_all(dir / "points.txt") == "old\n");
     CHECK(dir.names() == std::vector<std::string>{"points.txt"});
-    CHECK_THROWS_WITH(write_file_atomically("/nonexistent-folder/x.txt", [](std::ostream& out) { out << 1; }),
-                      "cannot write '/nonexistent-folder/x.txt': No such file or directory");
+    CHECK_THROWS_WITH(
+        write_file_atomically("/nonexistent-folder/x.txt", [](std::ostream& out) { out << 1; }),
+        "cannot write '/nonexistent-folder/x.txt': No such file or directory");
 }
 
 TEST_CASE("a signal during a write removes the temporary file and keeps the old one") {
@@ -170,12 +185,15 @@ TEST_CASE("a signal during a write removes the temporary file and keeps the old 
 }
 
 TEST_CASE("threads the system cannot start are an error naming the count, not a hang or an abort") {
-    Result r = run_cli("run --preset two-class --iterations 4 -q --threads 257 -o /tmp/fsot_never.txt");
+    Result r =
+        run_cli("run --preset two-class --iterations 4 -q --threads 257 -o /tmp/fsot_never.txt");
     CHECK(r.err == "fsot: error: --threads: 257 is out of range (0 to 256)\n");
     // 256 threads need 2 GiB of stacks: more than 1 GiB of address space allows
-    r = run_cli("run --preset two-class --iterations 4 -q --threads 256 -o /tmp/fsot_never.txt", "ulimit -v 1000000; ");
+    r = run_cli("run --preset two-class --iterations 4 -q --threads 256 -o /tmp/fsot_never.txt",
+                "ulimit -v 1000000; ");
     CHECK(r.status == 1);
     CHECK(r.err.find("fsot: error: cannot start 256 threads (the system allowed ") == 0);
-    CHECK(r.err.find("); ask for fewer with --threads or optimizer.threads\n") != std::string::npos);
+    CHECK(r.err.find("); ask for fewer with --threads or optimizer.threads\n") !=
+          std::string::npos);
     CHECK(!std::ifstream("/tmp/fsot_never.txt").good());
 }

@@ -1,9 +1,8 @@
-#include "tests/catch.h"
-
 #include <set>
 
 #include "core/analysis/integration_error.h"
 #include "core/analysis/owen_sobol.h"
+#include "tests/catch.h"
 
 using namespace fsot;
 
@@ -15,7 +14,8 @@ TEST_CASE("Owen-scrambled Sobol: every 2^m prefix is a (0, m, 2)-net, every dime
         for (int a = 0; a <= m; ++a) {
             std::set<std::size_t> boxes;
             for (std::size_t i = 0; i < n; ++i)
-                boxes.insert(std::size_t(p.at(i, 0) * (1 << a)) * n + std::size_t(p.at(i, 1) * (1 << (m - a))));
+                boxes.insert(std::size_t(p.at(i, 0) * (1 << a)) * n +
+                             std::size_t(p.at(i, 1) * (1 << (m - a))));
             INFO("m " << m << " a " << a);
             CHECK(boxes.size() == n);
         }
@@ -34,7 +34,8 @@ TEST_CASE("Owen-scrambled Sobol: seeds differ, and it integrates better than whi
     for (double v : a.coords) REQUIRE((v >= 0 && v < 1));
     IntegrationOptions o;
     o.integrands = 64;
-    const IntegrationError sobol = integration_error(a, o), white = integration_error(white_noise(1024, 2, 3), o);
+    const IntegrationError sobol = integration_error(a, o),
+                           white = integration_error(white_noise(1024, 2, 3), o);
     CHECK(sobol.gaussian_mse < 0.05 * white.gaussian_mse);
     CHECK(sobol.heaviside_mse < 0.2 * white.heaviside_mse);
 }

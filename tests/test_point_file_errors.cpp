@@ -1,20 +1,22 @@
 // Point files that are malformed or hostile: refused in one line naming the file, before any
 // allocation sized by the file's own header.
-#include "tests/catch.h"
-
-#include <cstdio>
-#include <fstream>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdio>
+#include <fstream>
+
 #include "core/error.h"
 #include "core/point_io.h"
+#include "tests/catch.h"
 
 using namespace fsot;
 
 namespace {
 
-std::string temp_path(const std::string& name) { return "/tmp/fsot_pf_" + std::to_string(::getpid()) + "_" + name; }
+std::string temp_path(const std::string& name) {
+    return "/tmp/fsot_pf_" + std::to_string(::getpid()) + "_" + name;
+}
 
 void write_bytes(const std::string& path, const std::string& bytes) {
     std::ofstream(path, std::ios::binary) << bytes;
@@ -23,9 +25,7 @@ void write_bytes(const std::string& path, const std::string& bytes) {
 std::string error_of(const std::string& path, int dim = 0) {
     try {
         read_points(path, dim);
-    } catch (const Error& e) {
-        return e.what();
-    }
+    } catch (const Error& e) { return e.what(); }
     return "no error";
 }
 
@@ -58,7 +58,9 @@ std::string doubles(std::initializer_list<double> v) {
 
 TEST_CASE("text point files: a NUL byte inside a number is an error, not a shorter number") {
     const std::string path = temp_path("nul.txt");
-    write_bytes(path, std::string("0.5 0.25\n0.5\0" "7 0.25\n", 23));
+    write_bytes(path, std::string("0.5 0.25\n0.5\0"
+                                  "7 0.25\n",
+                                  23));
     CHECK(error_of(path) == path + ":2: '0.5\\x007' is not a number");
     write_bytes(path, "0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9\n");
     CHECK(error_of(path) == path + ":1: 9 coordinates per point, at most 8");
@@ -78,7 +80,8 @@ TEST_CASE(".npy headers are parsed, not searched: shapes, dtypes and sizes are v
     CHECK(ok.dim == 2);
     CHECK(ok.coords[3] == 1.0);
     // version 2 (4-byte header length) and double quotes read the same
-    write_bytes(path, npy("{\"descr\": \"<f8\", \"fortran_order\": False, \"shape\": (2, 2)}", two, 2));
+    write_bytes(path,
+                npy("{\"descr\": \"<f8\", \"fortran_order\": False, \"shape\": (2, 2)}", two, 2));
     CHECK(read_points(path).coords == ok.coords);
 
     struct Case {
@@ -87,11 +90,14 @@ TEST_CASE(".npy headers are parsed, not searched: shapes, dtypes and sizes are v
         // (1024, 2^32 + 2) used to be read as 2D points of dimension 2
         {npy("{'descr': '<f8', 'fortran_order': False, 'shape': (1024, 4294967298), }", two),
          ": 4294967298 coordinates per point, at most 8"},
-        {npy("{'descr': [('x', '<f8'), ('y', '<f8')], 'fortran_order': False, 'shape': (2,), }", two),
-         ": bad .npy header: structured dtypes (field lists) are not supported; save a plain (n, d) array"},
+        {npy("{'descr': [('x', '<f8'), ('y', '<f8')], 'fortran_order': False, 'shape': (2,), }",
+             two),
+         ": bad .npy header: structured dtypes (field lists) are not supported; save a plain (n, "
+         "d) array"},
         {npy("{'descr': '<f8', 'fortran_order': False, 'shape': (-1, 2), }", two),
          ": bad .npy header: the shape must be a tuple of non-negative integers"},
-        {npy("{'descr': '<f8', 'fortran_order': False, 'shape': (99999999999999999999999, 2), }", two),
+        {npy("{'descr': '<f8', 'fortran_order': False, 'shape': (99999999999999999999999, 2), }",
+             two),
          ": bad .npy header: a shape dimension is out of range"},
         // a header announcing 2^31 x 8 float64 (128 GiB) in a tiny file: refused before allocating
         {npy("{'descr': '<f8', 'fortran_order': False, 'shape': (2147483648, 8), }", two),
@@ -112,14 +118,19 @@ TEST_CASE(".npy headers are parsed, not searched: shapes, dtypes and sizes are v
          ": dtype '|O' is not supported (little-endian float64 '<f8' or float32 '<f4')"},
         {npy("{'descr': '<f8', 'fortran_order': True, 'shape': (2, 2), }", two),
          ": Fortran-ordered arrays are not supported"},
-        {npy("{'descr': '<f8', 'shape': (2, 2), }", two), ": bad .npy header: the header needs descr, fortran_order and shape"},
+        {npy("{'descr': '<f8', 'shape': (2, 2), }", two),
+         ": bad .npy header: the header needs descr, fortran_order and shape"},
         {npy("{'descr': '<f8', 'fortran_order': False, 'shape': (2, 2), 'x': 1}", two),
          ": bad .npy header: unknown header key 'x'"},
-        {npy("{'descr': '<f8', 'fortran_order': False, 'shape': (2, 2)", two), ": bad .npy header: expected ',' or '}' in the header"},
+        {npy("{'descr': '<f8', 'fortran_order': False, 'shape': (2, 2)", two),
+         ": bad .npy header: expected ',' or '}' in the header"},
         {npy("{'descr': '<f8", two), ": bad .npy header: unterminated string"},
-        {std::string("\x93NUMPY\x01\x00\xff\xff", 10) + "{}", ": truncated .npy header (65535 bytes announced, 2 in the file)"},
-        {std::string("\x93NUMPY\x02\x00\x00\x00\x00\x01", 12) + "{}", ": .npy header of 16777216 bytes; the limit is 65536"},
-        {std::string("\x93NUMPY\x07\x00\x10\x00", 10) + "{}", ": .npy format version 7 is not supported (1 to 3)"},
+        {std::string("\x93NUMPY\x01\x00\xff\xff", 10) + "{}",
+         ": truncated .npy header (65535 bytes announced, 2 in the file)"},
+        {std::string("\x93NUMPY\x02\x00\x00\x00\x00\x01", 12) + "{}",
+         ": .npy header of 16777216 bytes; the limit is 65536"},
+        {std::string("\x93NUMPY\x07\x00\x10\x00", 10) + "{}",
+         ": .npy format version 7 is not supported (1 to 3)"},
         {"PK\x03\x04 not numpy", ": not a .npy file"},
     };
     for (const Case& c : cases) {
@@ -144,14 +155,16 @@ TEST_CASE("point files that are folders, unreadable or of too many dimensions ar
     ::mkdir(folder.c_str(), 0700);
     CHECK(error_of(folder) == "point file '" + folder + "' is a folder, not a file");
     ::rmdir(folder.c_str());
-    CHECK(error_of("/nonexistent/p.csv") == "cannot read point file '/nonexistent/p.csv': No such file or directory");
+    CHECK(error_of("/nonexistent/p.csv") ==
+          "cannot read point file '/nonexistent/p.csv': No such file or directory");
     const std::string csv = temp_path("wide.csv");
     write_bytes(csv, "x,y,z,w,x4,x5,x6,x7,x8\n");
     CHECK(error_of(csv) == csv + ":1: 9 coordinates per point, at most 8");
     std::remove(csv.c_str());
     const std::string bin = temp_path("p.bin");
     write_bytes(bin, doubles({0.5, 0.5, 0.5}));
-    CHECK(error_of(bin, 2) == bin + ": size 24 is not a multiple of 16 bytes (2 float64 per point)");
+    CHECK(error_of(bin, 2) ==
+          bin + ": size 24 is not a multiple of 16 bytes (2 float64 per point)");
     write_bytes(bin, "");
     CHECK(error_of(bin, 2) == bin + ": size 0 is not a multiple of 16 bytes (2 float64 per point)");
     std::remove(bin.c_str());

@@ -1,17 +1,19 @@
-#include "tests/catch.h"
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
-#include <unistd.h>
 
 #include "core/error.h"
 #include "core/point_io.h"
 #include "core/presets.h"
+#include "tests/catch.h"
 
 using namespace fsot;
 
 namespace {
-std::string temp_path(const std::string& name) { return "/tmp/fsot_test_" + std::to_string(::getpid()) + "_" + name; }
+std::string temp_path(const std::string& name) {
+    return "/tmp/fsot_test_" + std::to_string(::getpid()) + "_" + name;
+}
 bool exists(const std::string& p) { return std::ifstream(p).good(); }
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 }  // namespace
@@ -53,12 +55,11 @@ TEST_CASE("bad point files give one-line errors naming the file and place") {
     auto message = [](const std::string& path, int dim = 0) {
         try {
             read_points(path, dim);
-        } catch (const Error& e) {
-            return std::string(e.what());
-        }
+        } catch (const Error& e) { return std::string(e.what()); }
         return std::string("no error");
     };
-    std::string nan = temp_path("nan.txt"), outside = temp_path("out.txt"), ragged = temp_path("ragged.txt");
+    std::string nan = temp_path("nan.txt"), outside = temp_path("out.txt"),
+                ragged = temp_path("ragged.txt");
     write_text(nan, "0.1 0.2\n0.3 nan\n");
     write_text(outside, "0.1 0.2\n1.5 0.2\n");
     write_text(ragged, "0.1 0.2\n0.3\n");
@@ -66,7 +67,8 @@ TEST_CASE("bad point files give one-line errors naming the file and place") {
     CHECK(message(outside) == outside + ": line 2: coordinate outside [0, 1]");
     CHECK(message(ragged) == ragged + ":2: 1 coordinates, expected 2");
     CHECK(message(nan, 3) == nan + ": line 2: NaN coordinate");
-    CHECK(message("/nonexistent/p.txt") == "cannot read point file '/nonexistent/p.txt': No such file or directory");
+    CHECK(message("/nonexistent/p.txt") ==
+          "cannot read point file '/nonexistent/p.txt': No such file or directory");
     CHECK(message("points.xyz").find("unknown point file extension 'xyz'") != std::string::npos);
     std::string bin = temp_path("short.bin");
     write_text(bin, "12345");

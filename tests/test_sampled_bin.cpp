@@ -1,12 +1,12 @@
-// sampled_bin() (core/sampled_bin.h, the bins of a point-sampled target, paper appendix B) on
-// samples whose bins are known: one sample a bin, evenly spaced samples (gamma 1), samples with
-// twice the average density (gamma 2), a gap (one long bin, small gamma), repeated samples
+// sampled_bin() (core/optimizer/sampled_bin.h, the bins of a point-sampled target, paper appendix
+// B) on samples whose bins are known: one sample a bin, evenly spaced samples (gamma 1), samples
+// with twice the average density (gamma 2), a gap (one long bin, small gamma), repeated samples
 // (max_gamma, nothing divided by zero).
 #include <cmath>
 #include <cstddef>
 #include <vector>
 
-#include "core/sampled_bin.h"
+#include "core/optimizer/sampled_bin.h"
 #include "tests/catch.h"
 
 using namespace fsot;
@@ -44,7 +44,8 @@ TEST_CASE("sampled_bin: evenly spaced samples give equal-count bins at their mea
     }
 }
 
-TEST_CASE("sampled_bin: a gap makes the bins beside it long (small gamma), dense parts read gamma 2") {
+TEST_CASE(
+    "sampled_bin: a gap makes the bins beside it long (small gamma), dense parts read gamma 2") {
     // half the samples evenly in [0, 0.25], half in [0.75, 1]: twice the average density
     const std::size_t m = 64, N = 256;
     std::vector<double> y(N);
@@ -55,8 +56,10 @@ TEST_CASE("sampled_bin: a gap makes the bins beside it long (small gamma), dense
     const std::vector<TargetBin> bins = all_bins(y, m, 16.0);
     for (std::size_t j = 0; j < m; ++j) {
         INFO("bin " << j);
-        if (j == m / 2 - 1 || j == m / 2) CHECK(bins[j].gamma < 0.5);  // the bins that meet in the gap
-        if ((j >= 6 && j + 6 < m / 2) || (j >= m / 2 + 6 && j + 6 < m)) CHECK(bins[j].gamma == Approx(2).epsilon(0.03));
+        if (j == m / 2 - 1 || j == m / 2)
+            CHECK(bins[j].gamma < 0.5);  // the bins that meet in the gap
+        if ((j >= 6 && j + 6 < m / 2) || (j >= m / 2 + 6 && j + 6 < m))
+            CHECK(bins[j].gamma == Approx(2).epsilon(0.03));
         CHECK(bins[j].mean >= y[j * N / m]);
         CHECK(bins[j].mean <= y[(j + 1) * N / m - 1]);
     }
@@ -64,7 +67,8 @@ TEST_CASE("sampled_bin: a gap makes the bins beside it long (small gamma), dense
     for (const TargetBin& b : all_bins(y, m, 1.5)) CHECK(b.gamma <= 1.5);
 }
 
-TEST_CASE("sampled_bin: repeated samples give bins of zero length, gamma max_gamma and finite means") {
+TEST_CASE(
+    "sampled_bin: repeated samples give bins of zero length, gamma max_gamma and finite means") {
     for (std::size_t N : {std::size_t(7), std::size_t(96)}) {
         const std::vector<double> y(N, 0.375);
         for (std::size_t m : {std::size_t(1), std::size_t(7)}) {

@@ -2,21 +2,21 @@
 // points and the subsets each preset is for bluer than a bound, and the placement exports
 // (drawings through `fsot run -o .svg`, the CSV's class and coordinate columns). Their full
 // runs are measured in docs/algorithm.md "Application presets".
-#include "tests/catch.h"
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 #include <utility>
 
 #include "core/analysis/power_spectrum.h"
 #include "core/analysis/subset.h"
 #include "core/optimizer.h"
 #include "core/presets.h"
-#include "core/scene_json.h"
 #include "core/sampling_presets.h"
+#include "core/scene_json.h"
+#include "tests/catch.h"
 #include "tests/cli_run.h"
 #include "tests/point_checks.h"
 
@@ -72,7 +72,8 @@ TEST_CASE("log2 staircase: levels at n / 2^k, drawn in proportion to m^power") {
 
 TEST_CASE("progressive presets: every prefix the preset is for is blue on a reduced run") {
     // white noise: 1; 128 x 64 iterations reach 0.10 to 0.20 (ramp) and 0.014 to 0.09 (steps)
-    const std::pair<const char*, double> presets[] = {{"progressive", 0.3}, {"progressive-steps", 0.15}};
+    const std::pair<const char*, double> presets[] = {{"progressive", 0.3},
+                                                      {"progressive-steps", 0.15}};
     for (const auto& [name, bound] : presets) {
         INFO(name);
         const PointSet p = reduced_run(name);
@@ -125,15 +126,17 @@ TEST_CASE("placement exports: drawings by class or coordinate, the CSV's class a
     REQUIRE(run_cli(run + base + ".svg").status == 0);
     const std::string svg = read_text(base + ".svg");
     CHECK(count_of(svg, "<circle") == 350);
-    CHECK(count_of(svg, "<g ") == 7);                         // one group per colour
-    CHECK(count_of(svg, "mix-blend-mode:normal") == 7);       // objects cover, inks would blend
+    CHECK(count_of(svg, "<g ") == 7);                    // one group per colour
+    CHECK(count_of(svg, "mix-blend-mode:normal") == 7);  // objects cover, inks would blend
 
     REQUIRE(run_cli(run + base + "-c.svg --colour-by coordinate --size-by coordinate").status == 0);
     const std::string ramp = read_text(base + "-c.svg");
     CHECK(count_of(ramp, "<circle") == 350);
     CHECK(count_of(ramp, "<g ") == 32);  // kPlacementRampSteps
     // sized by c: the first point's object is the smallest, the last's the largest
-    const auto radius = [&](std::size_t at) { return std::stod(ramp.substr(ramp.find(" r=\"", at) + 4)); };
+    const auto radius = [&](std::size_t at) {
+        return std::stod(ramp.substr(ramp.find(" r=\"", at) + 4));
+    };
     CHECK(radius(ramp.find("<circle")) < radius(ramp.rfind("<circle")));
 
     REQUIRE(run_cli(run + base + ".csv").status == 0);
@@ -144,9 +147,11 @@ TEST_CASE("placement exports: drawings by class or coordinate, the CSV's class a
 
     const CliResult bad = run_cli(run + base + "-bad.svg --colour-by hue");
     CHECK(bad.status != 0);
-    CHECK(bad.err.find("--colour-by: 'hue' is not a colouring (class or coordinate)") != std::string::npos);
+    CHECK(bad.err.find("--colour-by: 'hue' is not a colouring (class or coordinate)") !=
+          std::string::npos);
     CHECK_FALSE(std::ifstream(base + "-bad.svg").good());
-    const CliResult tile = run_cli("run --preset error-tile-64 --iterations 1 -q -o " + base + "-tile.svg");
+    const CliResult tile =
+        run_cli("run --preset error-tile-64 --iterations 1 -q -o " + base + "-tile.svg");
     CHECK(tile.status != 0);
     CHECK(tile.err.find("drawings are of index-coordinate scenes") != std::string::npos);
     for (const char* suffix : {".svg", "-c.svg", ".csv"}) std::remove((base + suffix).c_str());

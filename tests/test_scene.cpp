@@ -2,10 +2,11 @@
 // reader falls back to, comes back from the file as it went in. The comparison is field by
 // field on the Scene (not on the writer's output), so a reader that drops or misreads a key
 // fails here.
+#include <unistd.h>
+
 #include <cstdio>
 #include <set>
 #include <string>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -36,11 +37,15 @@ void compare(const ClassFunction& a, const ClassFunction& b, const std::string& 
         break;
     case ClassFunctionKind::Staircase:
     case ClassFunctionKind::Linear:
-    case ClassFunctionKind::Smooth: f.push_back({at + ".points", same_points(a.points, b.points)}); break;
+    case ClassFunctionKind::Smooth:
+        f.push_back({at + ".points", same_points(a.points, b.points)});
+        break;
     case ClassFunctionKind::PixelGaussianPerceptual:
         f.push_back({at + ".perceptual_sigma", a.perceptual_sigma == b.perceptual_sigma});
         [[fallthrough]];
-    case ClassFunctionKind::PixelGaussian: f.push_back({at + ".sigma", a.sigma == b.sigma}); [[fallthrough]];
+    case ClassFunctionKind::PixelGaussian:
+        f.push_back({at + ".sigma", a.sigma == b.sigma});
+        [[fallthrough]];
     case ClassFunctionKind::PixelBox: f.push_back({at + ".radius", a.radius == b.radius}); break;
     }
 }
@@ -97,7 +102,8 @@ Fields compare(const Scene& a, const Scene& b) {
     f.push_back({"optimizer.target_oversampling", x.target_oversampling == y.target_oversampling});
     f.push_back({"optimizer.stratified_targets", x.stratified_targets == y.stratified_targets});
     f.push_back({"optimizer.offset_correction", x.offset_correction == y.offset_correction});
-    f.push_back({"optimizer.max_offset_correction", x.max_offset_correction == y.max_offset_correction});
+    f.push_back(
+        {"optimizer.max_offset_correction", x.max_offset_correction == y.max_offset_correction});
     f.push_back({"optimizer.offset_scale", x.offset_scale == y.offset_scale});
     f.push_back({"optimizer.axis_probability", x.axis_probability == y.axis_probability});
     f.push_back({"optimizer.seed", x.seed == y.seed});
@@ -153,7 +159,8 @@ OptimizerSettings unusual_optimizer() {
     return o;
 }
 
-TargetSpec image_target(std::string path, ImageChannel channel, bool invert, double gamma, Levels levels) {
+TargetSpec image_target(std::string path, ImageChannel channel, bool invert, double gamma,
+                        Levels levels) {
     TargetSpec t = TargetSpec::image(std::move(path), channel, invert, gamma);
     t.levels = levels;
     return t;
@@ -171,13 +178,16 @@ Scene unusual_index_scene() {
     TargetSpec inner, mixture;
     inner.kind = mixture.kind = TargetKind::Mixture;
     inner.components = {{2.0, TargetSpec::image("d.pgm")}};
-    mixture.components = {{0.5, TargetSpec::image("c.pgm", ImageChannel::Alpha)}, {4.0, TargetSpec::uniform()}, {1.5, inner}};
+    mixture.components = {{0.5, TargetSpec::image("c.pgm", ImageChannel::Alpha)},
+                          {4.0, TargetSpec::uniform()},
+                          {1.5, inner}};
     s.classes = {
         {"box", 0.25, ClassFunction::box(0.125, 0.75),
          image_target("a.png", ImageChannel::G, true, 2.5, Levels::fixed(0.125, 0.875))},
         {"stairs", 2.0, ClassFunction::staircase({{0, 0.5}, {0.5, 1}}), auto_image},
         {"ramp", 3.0, ClassFunction::linear({{0.25, 1}, {0.75, 0.25}}), mixture},
-        {"smooth", 0.5, ClassFunction::smooth({{0, 0.25}, {0.5, 1}, {1, 0.5}}), TargetSpec::uniform()},
+        {"smooth", 0.5, ClassFunction::smooth({{0, 0.25}, {0.5, 1}, {1, 0.5}}),
+         TargetSpec::uniform()},
     };
     s.optimizer = unusual_optimizer();
     return s;
@@ -204,11 +214,14 @@ Scene unusual_pixel_scene() {
 std::string field_of(const std::string& key) {
     std::string plain;
     for (std::size_t i = 0; i < key.size(); ++i) {
-        if (key[i] == '[') i = key.find(']', i);
-        else plain += key[i];
+        if (key[i] == '[')
+            i = key.find(']', i);
+        else
+            plain += key[i];
     }
     const std::size_t last = plain.rfind('.');
-    const std::size_t before = last == std::string::npos ? std::string::npos : plain.rfind('.', last - 1);
+    const std::size_t before =
+        last == std::string::npos ? std::string::npos : plain.rfind('.', last - 1);
     return before == std::string::npos ? plain : plain.substr(before + 1);
 }
 
@@ -223,8 +236,8 @@ TEST_CASE("the round-trip scenes set every field to a value a reader would not f
         s.validate();
         for (const auto& [key, same] : compare(s, reader_defaults(s))) {
             const std::string field = field_of(key);
-            if (field.find(".type") != std::string::npos || field.find("(count)") != std::string::npos ||
-                field == "points.coordinate")
+            if (field.find(".type") != std::string::npos ||
+                field.find("(count)") != std::string::npos || field == "points.coordinate")
                 continue;
             fields.insert(field);
             if (!same) set_somewhere.insert(field);
@@ -258,6 +271,7 @@ TEST_CASE("presets come back from their scene text field for field") {
 #endif
         INFO("preset " << p.name);
         const Scene s = make_preset(p.name);
-        CHECK(differing(compare(s, scene_from_text(scene_text(s), p.name))) == std::vector<std::string>{});
+        CHECK(differing(compare(s, scene_from_text(scene_text(s), p.name))) ==
+              std::vector<std::string>{});
     }
 }

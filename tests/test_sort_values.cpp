@@ -1,15 +1,14 @@
 // The CPU optimizer's distribution sorts on raw arrays with caller-given scratch
-// (core/projection_sort.h): sort_projected gives a sorted permutation of (key, index) pairs,
-// sort_values sorted values (against std::sort), for spread, clustered, tied, all-equal,
+// (core/optimizer/projection_sort.h): sort_projected gives a sorted permutation of (key, index)
+// pairs, sort_values sorted values (against std::sort), for spread, clustered, tied, all-equal,
 // reversed, outlying, crowded and tiny inputs.
-#include "tests/catch.h"
-
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
 
-#include "core/projection_sort.h"
+#include "core/optimizer/projection_sort.h"
+#include "tests/catch.h"
 
 namespace {
 
@@ -22,27 +21,34 @@ void check_sorts(std::vector<ProjectedPoint> v) {
     fsot::sort_projected(v.data(), v.size(), buffer.data(), counts);
     // the keys in std::sort's order
     std::vector<ProjectedPoint> by_std = expected;
-    std::sort(by_std.begin(), by_std.end(), [](const ProjectedPoint& a, const ProjectedPoint& b) { return a.p < b.p; });
+    std::sort(by_std.begin(), by_std.end(),
+              [](const ProjectedPoint& a, const ProjectedPoint& b) { return a.p < b.p; });
     std::size_t in_order = 0;
     for (std::size_t i = 0; i < v.size(); ++i) in_order += v[i].p == by_std[i].p;
     CHECK(in_order == v.size());
     // the same (p, index) pairs: a permutation
-    auto by_index = [](const ProjectedPoint& a, const ProjectedPoint& b) { return a.index < b.index; };
+    auto by_index = [](const ProjectedPoint& a, const ProjectedPoint& b) {
+        return a.index < b.index;
+    };
     std::sort(v.begin(), v.end(), by_index);
     std::sort(expected.begin(), expected.end(), by_index);
     std::size_t same = 0;
-    for (std::size_t i = 0; i < v.size(); ++i) same += v[i].index == expected[i].index && v[i].p == expected[i].p;
+    for (std::size_t i = 0; i < v.size(); ++i)
+        same += v[i].index == expected[i].index && v[i].p == expected[i].p;
     CHECK(same == v.size());
 }
 
 }  // namespace
 
-TEST_CASE("sort_projected and sort_values sort spread, clustered, tied, equal, reversed, outlying and tiny inputs") {
+TEST_CASE(
+    "sort_projected and sort_values sort spread, clustered, tied, equal, reversed, outlying and "
+    "tiny inputs") {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(-0.7, 0.7);
     for (std::size_t n : {0, 1, 2, 31, 32, 33, 1000, 65536}) {
         INFO("n = " << n);
-        std::vector<ProjectedPoint> spread(n), clustered(n), tied(n), equal(n), reversed(n), outliers(n), crowded(n);
+        std::vector<ProjectedPoint> spread(n), clustered(n), tied(n), equal(n), reversed(n),
+            outliers(n), crowded(n);
         for (std::size_t i = 0; i < n; ++i) {
             const auto index = static_cast<std::uint32_t>(i);
             spread[i] = {u(rng), index};

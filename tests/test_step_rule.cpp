@@ -1,18 +1,18 @@
-// The bounded step rule (core/point_step.h): what it computes, that it never collapses the set
-// whatever the step size, and that peaked targets end with the points on the target.
-#include "tests/catch.h"
+// The bounded step rule (core/optimizer/point_step.h): what it computes, that it never collapses
+// the set whatever the step size, and that peaked targets end with the points on the target.
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
-#include <unistd.h>
 
 #include "core/analysis/power_spectrum.h"
 #include "core/analysis/spectral_peak.h"
 #include "core/optimizer.h"
-#include "core/point_step.h"
+#include "core/optimizer/point_step.h"
 #include "core/presets.h"
+#include "tests/catch.h"
 #include "tests/point_checks.h"
 #include "tests/uniform_test_scene.h"
 
@@ -91,7 +91,8 @@ TEST_CASE("bounded rule: no point moves more than kSpacingBound spacings in one 
     const double bound = kSpacingBound / std::sqrt(1024.0);  // every projection keeps all n points
     double largest = 0;
     for (std::size_t i = 0; i < before.size(); ++i)
-        largest = std::max(largest, std::hypot(after.at(i, 0) - before.at(i, 0), after.at(i, 1) - before.at(i, 1)));
+        largest = std::max(largest, std::hypot(after.at(i, 0) - before.at(i, 0),
+                                               after.at(i, 1) - before.at(i, 1)));
     CHECK(largest <= bound * (1 + 1e-12));
     CHECK(largest > 0.5 * bound);  // the bound was reached: a step of 100 asks for far more
 }
@@ -126,7 +127,8 @@ TEST_CASE("bounded rule: step sizes from 1e-6 to the maximum never collapse the 
         }
 }
 
-TEST_CASE("bounded rule: the two-class preset stays irregular, with no lattice grown from the faces") {
+TEST_CASE(
+    "bounded rule: the two-class preset stays irregular, with no lattice grown from the faces") {
     // Without the thermal jitter the preset's union froze into rows along every face and square
     // rings inside: spectral peak 33 (seeds 21 and 22: 29 and 43), where irregular sets read 11
     // to 16 (docs/algorithm.md "The bounded rule and the lattice"); with it 19 (15 and 21).
@@ -146,7 +148,8 @@ TEST_CASE("bounded rule: peaked targets end with the points on the target, not o
     const int W = 128;
     SECTION("two one-pixel dots") {
         auto dot = [](int c, int r) { return (c == 32 && r == 32) || (c == 96 && r == 96); };
-        const std::string path = write_pgm("dots", W, [&](int c, int r) { return dot(c, r) ? 255 : 0; });
+        const std::string path =
+            write_pgm("dots", W, [&](int c, int r) { return dot(c, r) ? 255 : 0; });
         for (double eta : {1.0, kMaxStepSize}) {
             Scene s = image_scene(TargetSpec::image(path), 512);
             s.optimizer.step_size = eta;
@@ -156,7 +159,8 @@ TEST_CASE("bounded rule: peaked targets end with the points on the target, not o
             std::size_t near = 0;
             for (std::size_t i = 0; i < p.size(); ++i) {
                 auto [c, r] = pixel_of(p.point(i), W);
-                near += std::min(std::max(std::abs(c - 32), std::abs(r - 32)), std::max(std::abs(c - 96), std::abs(r - 96))) <= 2;
+                near += std::min(std::max(std::abs(c - 32), std::abs(r - 32)),
+                                 std::max(std::abs(c - 96), std::abs(r - 96))) <= 2;
             }
             const PointHealth h = point_health(p);
             INFO("step " << eta << ": " << near << " of 512 within 2 pixels of a dot; " << h);
@@ -167,7 +171,8 @@ TEST_CASE("bounded rule: peaked targets end with the points on the target, not o
         std::remove(path.c_str());
     }
     SECTION("one pixel") {
-        const std::string path = write_pgm("pixel", W, [](int c, int r) { return c == 50 && r == 77 ? 255 : 0; });
+        const std::string path =
+            write_pgm("pixel", W, [](int c, int r) { return c == 50 && r == 77 ? 255 : 0; });
         auto opt = make_cpu_optimizer(image_scene(TargetSpec::image(path), 256));
         opt->step(128);
         const PointSet p = opt->points();
@@ -184,9 +189,11 @@ TEST_CASE("bounded rule: peaked targets end with the points on the target, not o
     SECTION("gamma 200: the mass sits in the brightest pixels of a smooth image") {
         // v = 255 - 2 * Chebyshev distance from (40, 90): v^200 keeps almost all mass within a
         // few pixels of the peak ((245/255)^200 = 3e-4 of the peak's density).
-        const std::string path =
-            write_pgm("peak", W, [](int c, int r) { return std::max(0, 255 - 2 * std::max(std::abs(c - 40), std::abs(r - 90))); });
-        auto opt = make_cpu_optimizer(image_scene(TargetSpec::image(path, ImageChannel::Luminance, false, 200), 1024));
+        const std::string path = write_pgm("peak", W, [](int c, int r) {
+            return std::max(0, 255 - 2 * std::max(std::abs(c - 40), std::abs(r - 90)));
+        });
+        auto opt = make_cpu_optimizer(
+            image_scene(TargetSpec::image(path, ImageChannel::Luminance, false, 200), 1024));
         opt->step(128);
         const PointSet p = opt->points();
         std::size_t bright = 0;

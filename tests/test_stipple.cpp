@@ -1,12 +1,13 @@
 // Generated stippling scenes (core/stipple_scene.h), the CSV class column, and drawings
 // (app/render/stipple_drawing.h).
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 #include "app/render/stipple_drawing.h"
@@ -21,7 +22,9 @@ using namespace fsot;
 
 namespace {
 
-std::string temp(const std::string& name) { return "/tmp/fsot_stipple_" + std::to_string(::getpid()) + "_" + name; }
+std::string temp(const std::string& name) {
+    return "/tmp/fsot_stipple_" + std::to_string(::getpid()) + "_" + name;
+}
 
 // A 40 x 20 RGB image: left half pure cyan (C = 1), right half 50% grey (K = 0.5).
 std::string cyan_and_grey() {
@@ -59,10 +62,12 @@ TEST_CASE("channel lists: mono, cmyk, rgb and lists of distinct channels") {
     CHECK(parse_stipple_colours("k,c").channels[1].channel == ImageChannel::C);
     CHECK_THROWS_WITH(parse_stipple_colours("c,c"), "channel 'c' is listed twice");
     CHECK_THROWS_WITH(parse_stipple_colours("cmy"),
-                      "unknown image channel 'cmy' (known: luminance, r, g, b, alpha, c, m, y, k); or mono, cmyk, rgb");
+                      "unknown image channel 'cmy' (known: luminance, r, g, b, alpha, c, m, y, k); "
+                      "or mono, cmyk, rgb");
 }
 
-TEST_CASE("a CMYK stippling: ranges sized by ink, 15 classes, unions follow the ink-weighted mixture") {
+TEST_CASE(
+    "a CMYK stippling: ranges sized by ink, 15 classes, unions follow the ink-weighted mixture") {
     const std::string image = cyan_and_grey();
     // C = 1 on the left half; K = 0.5 on the right half; M = Y = 0 everywhere: dropped
     StippleScene st = make_stipple_scene(settings(image, "cmyk", 3000));
@@ -107,7 +112,8 @@ TEST_CASE("eight channels make 255 classes; weights per union order") {
     return;
 #endif
     // four RGBA pixels in which every channel has some ink
-    const std::vector<unsigned char> px = {51, 153, 230, 255, 230, 25, 128, 128, 128, 178, 51, 200, 77, 77, 77, 30};
+    const std::vector<unsigned char> px = {51,  153, 230, 255, 230, 25, 128, 128,
+                                           128, 178, 51,  200, 77,  77, 77,  30};
     const std::string image = temp("rgba.png");
     write_image_8bit(image, 4, 1, 4, px);
     StippleSettings s = settings(image, "luminance,alpha,c,m,y,k,r,g", 2000);
@@ -142,7 +148,8 @@ TEST_CASE("a stippling scene gives back the settings that make it; other scenes 
         // the same classes again: the channels kept (cmyk: C and K), in the same order
         const Scene again = make_stipple_scene(*back).scene;
         REQUIRE(again.classes.size() == scene.classes.size());
-        for (std::size_t t = 0; t < scene.classes.size(); ++t) CHECK(again.classes[t].name == scene.classes[t].name);
+        for (std::size_t t = 0; t < scene.classes.size(); ++t)
+            CHECK(again.classes[t].name == scene.classes[t].name);
     }
     CHECK(stipple_colours_spec(parse_stipple_colours("mono")) == "mono");
     CHECK(stipple_colours_spec(parse_stipple_colours("c,m,y,k")) == "cmyk");
@@ -186,7 +193,8 @@ TEST_CASE("CSV files name each point's finest class; readers skip the column") {
 TEST_CASE("the adaptive dot: 0.8 of the hexagonal spacing where the points are densest") {
     // uniform density: n points over the unit square have spacing sqrt(2 / (sqrt(3) n))
     const std::vector<double> flat(100 * 100, 0.5);
-    CHECK(adaptive_dot_diameter(flat, 100, 100, 1000) == Approx(0.8 * std::sqrt(2 / (std::sqrt(3.0) * 1000))));
+    CHECK(adaptive_dot_diameter(flat, 100, 100, 1000) ==
+          Approx(0.8 * std::sqrt(2 / (std::sqrt(3.0) * 1000))));
     // a landscape image holds its points in half the area: the spacing shrinks by sqrt(2)
     const std::vector<double> wide(100 * 50, 0.5);
     CHECK(adaptive_dot_diameter(wide, 100, 50, 1000) ==
@@ -205,7 +213,8 @@ TEST_CASE("drawings: dots in ink colours at the image's aspect ratio, multiplied
     st.colours.channels.push_back(parse_stipple_colours("y").channels[0]);
     st.range_begin = {0, 2};
     PointSet p(4, 2);
-    p.coords = {0.25, 0.25, 0.5, 0.25, 0.5, 0.25, 0.75, 0.25};  // cyan and yellow overlap at (0.5, 0.25)
+    p.coords = {0.25, 0.25, 0.5,  0.25,
+                0.5,  0.25, 0.75, 0.25};  // cyan and yellow overlap at (0.5, 0.25)
     StippleDrawing d = make_stipple_drawing(st, p, 1.0);
     d.dot_diameter = 0.1;
     const std::string png = temp("dots.png"), svg = temp("dots.svg"), pdf = temp("dots.pdf");
@@ -220,14 +229,14 @@ TEST_CASE("drawings: dots in ink colours at the image's aspect ratio, multiplied
         const int col = int(x * 200), row = int(100 - y * 200);
         return std::vector<float>{out.at(col, row, 0), out.at(col, row, 1), out.at(col, row, 2)};
     };
-    CHECK(rgb(0.1, 0.4)[0] == 1.0f);            // paper
-    CHECK(rgb(0.25, 0.25)[0] < 0.1f);          // cyan: no red
-    CHECK(rgb(0.25, 0.25)[2] > 0.8f);          // ... but blue
-    const auto green = rgb(0.5, 0.25);         // cyan x yellow = green
+    CHECK(rgb(0.1, 0.4)[0] == 1.0f);    // paper
+    CHECK(rgb(0.25, 0.25)[0] < 0.1f);   // cyan: no red
+    CHECK(rgb(0.25, 0.25)[2] > 0.8f);   // ... but blue
+    const auto green = rgb(0.5, 0.25);  // cyan x yellow = green
     CHECK(green[0] < 0.1f);
     CHECK(green[1] > 0.6f);
     CHECK(green[2] < 0.1f);
-    CHECK(rgb(0.75, 0.25)[2] < 0.1f);          // yellow: no blue
+    CHECK(rgb(0.75, 0.25)[2] < 0.1f);  // yellow: no blue
 #endif
     std::ifstream s(svg), f(pdf);
     std::string a, b;
@@ -237,10 +246,12 @@ TEST_CASE("drawings: dots in ink colours at the image's aspect ratio, multiplied
     std::stringstream all;
     all << s.rdbuf();
     const std::string text = all.str();
-    CHECK(text.find("mix-blend-mode:multiply") != std::string::npos);  // vector dots, blended as inks
+    CHECK(text.find("mix-blend-mode:multiply") !=
+          std::string::npos);  // vector dots, blended as inks
     CHECK(text.find("<image") == std::string::npos);
     std::size_t circles = 0;
-    for (auto at = text.find("<circle"); at != std::string::npos; at = text.find("<circle", at + 1)) ++circles;
+    for (auto at = text.find("<circle"); at != std::string::npos; at = text.find("<circle", at + 1))
+        ++circles;
     CHECK(circles == 4);
     CHECK(b.rfind("%PDF", 0) == 0);
     for (const auto& x : {png, svg, pdf, image}) std::remove(x.c_str());
@@ -250,7 +261,8 @@ namespace {
 
 int run_cli(const std::string& args, std::string* err = nullptr) {
     const std::string err_path = temp("cli_err");
-    const int raw = std::system((std::string(FSOT_CLI) + " " + args + " 2>" + err_path + " >/dev/null").c_str());
+    const int raw = std::system(
+        (std::string(FSOT_CLI) + " " + args + " 2>" + err_path + " >/dev/null").c_str());
     std::ifstream in(err_path);
     std::stringstream ss;
     ss << in.rdbuf();
@@ -261,11 +273,14 @@ int run_cli(const std::string& args, std::string* err = nullptr) {
 
 }  // namespace
 
-TEST_CASE("fsot stipple writes points with classes, the density stippled, and refuses bad outputs first") {
+TEST_CASE(
+    "fsot stipple writes points with classes, the density stippled, and refuses bad outputs "
+    "first") {
     const std::string image = cyan_and_grey();
     const std::string csv = temp("out.csv"), pfm = temp("density.pfm"), scene = temp("scene.json");
     std::string err;
-    REQUIRE(run_cli("stipple " + image + " --colors cmyk --points 300 --iterations 8 --levels none -o " + csv +
+    REQUIRE(run_cli("stipple " + image +
+                        " --colors cmyk --points 300 --iterations 8 --levels none -o " + csv +
                         " --density-out " + pfm + " --scene-out " + scene,
                     &err) == 0);
     INFO(err);
@@ -322,32 +337,46 @@ std::vector<std::string> svg_groups(const std::string& path) {
 
 }  // namespace
 
-TEST_CASE("fsot run draws a stippling scene as fsot stipple does, in its inks; placement options refused") {
+TEST_CASE(
+    "fsot run draws a stippling scene as fsot stipple does, in its inks; placement options "
+    "refused") {
     const std::string image = cyan_and_grey();
-    const std::string scene = temp("run-scene.json"), by_stipple = temp("by-stipple.svg"), by_run = temp("by-run.svg");
+    const std::string scene = temp("run-scene.json"), by_stipple = temp("by-stipple.svg"),
+                      by_run = temp("by-run.svg");
     std::string err;
-    REQUIRE(run_cli("stipple " + image + " --colors cmyk --points 300 --iterations 4 --levels none -q -o " +
-                        by_stipple + " --scene-out " + scene, &err) == 0);
+    REQUIRE(run_cli("stipple " + image +
+                        " --colors cmyk --points 300 --iterations 4 --levels none -q -o " +
+                        by_stipple + " --scene-out " + scene,
+                    &err) == 0);
     REQUIRE(run_cli("run " + scene + " --iterations 4 --threads 2 -q -o " + by_run, &err) == 0);
     INFO(err);
     const std::vector<std::string> stippled = svg_groups(by_stipple), ran = svg_groups(by_run);
-    // C and K (M and Y have no ink): their colours, blended as inks, their share of the points, one dot size
+    // C and K (M and Y have no ink): their colours, blended as inks, their share of the points, one
+    // dot size
     REQUIRE(stippled.size() == 2);
     CHECK(stippled[0].find("mix-blend-mode:multiply") != std::string::npos);
     CHECK(ran == stippled);
-    CHECK(run_cli("run " + scene + " --iterations 1 -q --colour-by coordinate -o " + by_run, &err) != 0);
-    CHECK(err == "fsot: error: --colour-by: a stippling scene is drawn in its inks' colours (the option is for "
-                 "placements)\n");
+    CHECK(run_cli("run " + scene + " --iterations 1 -q --colour-by coordinate -o " + by_run,
+                  &err) != 0);
+    CHECK(err ==
+          "fsot: error: --colour-by: a stippling scene is drawn in its inks' colours (the option "
+          "is for "
+          "placements)\n");
 
-    // mono: the shipped scene (its image found from the scene's folder), dots of the ink, of one size
+    // mono: the shipped scene (its image found from the scene's folder), dots of the ink, of one
+    // size
     const std::string mono = temp("mono.svg");
-    REQUIRE(run_cli("run " FSOT_SOURCE_DIR "/assets/scenes/stipple-camera.json --points 200 --iterations 1 -q -o " + mono,
+    REQUIRE(run_cli("run " FSOT_SOURCE_DIR
+                    "/assets/scenes/stipple-camera.json --points 200 --iterations 1 -q -o " +
+                        mono,
                     &err) == 0);
     const std::vector<std::string> black = svg_groups(mono);
     REQUIRE(black.size() == 1);
-    const auto ink = parse_stipple_colours("mono").channels[0].colour;  // black ink, not a class colour
+    const auto ink =
+        parse_stipple_colours("mono").channels[0].colour;  // black ink, not a class colour
     char fill[64];
-    std::snprintf(fill, sizeof fill, "<g fill=\"#%02x%02x%02x\" style=", int(std::lround(ink[0] * 255)),
+    std::snprintf(fill, sizeof fill,
+                  "<g fill=\"#%02x%02x%02x\" style=", int(std::lround(ink[0] * 255)),
                   int(std::lround(ink[1] * 255)), int(std::lround(ink[2] * 255)));
     CHECK(black[0].rfind(std::string(fill) + "\"mix-blend-mode:normal\"> 200 circles r ", 0) == 0);
     CHECK(black[0].find(" r=", black[0].find(" r=") + 1) == std::string::npos);  // one radius

@@ -1,18 +1,18 @@
 // The stress suite: extreme targets, counts, classes, steps, boundaries and dimensions.
 // After every run each coordinate is finite and inside the domain and nothing piles up on the
 // domain's corners or faces (tests/stress_check.h). Cases that need the step rule which cannot
-// collapse the set (the bounded rule, core/point_step.h) are tagged [step-rule].
-#include "tests/catch.h"
+// collapse the set (the bounded rule, core/optimizer/point_step.h) are tagged [step-rule].
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <functional>
-#include <unistd.h>
 #include <utility>
 
 #include "core/error.h"
 #include "core/optimizer.h"
+#include "tests/catch.h"
 #include "tests/stress_check.h"
 #include "tests/uniform_test_scene.h"
 
@@ -21,10 +21,13 @@ using fsot::test::uniform_test_scene;
 
 namespace {
 
-std::string temp_path(const std::string& name) { return "/tmp/fsot_stress_" + std::to_string(::getpid()) + "_" + name; }
+std::string temp_path(const std::string& name) {
+    return "/tmp/fsot_stress_" + std::to_string(::getpid()) + "_" + name;
+}
 
 // A W x H grey PGM with value f(col, row) in [0, 1].
-std::string write_pgm(const std::string& name, int W, int H, const std::function<double(int, int)>& f) {
+std::string write_pgm(const std::string& name, int W, int H,
+                      const std::function<double(int, int)>& f) {
     const std::string path = temp_path(name + ".pgm");
     std::ofstream out(path, std::ios::binary);
     out << "P5\n" << W << " " << H << "\n255\n";
@@ -47,11 +50,11 @@ PointSetHealth run_health(const Scene& scene, int iterations, const PointSet* in
     return point_set_health(opt->points());
 }
 
-#define CHECK_HEALTHY(health)          \
-    do {                               \
+#define CHECK_HEALTHY(health)               \
+    do {                                    \
         const PointSetHealth h_ = (health); \
-        INFO(h_.describe());           \
-        CHECK(h_.healthy());           \
+        INFO(h_.describe());                \
+        CHECK(h_.healthy());                \
     } while (0)
 
 }  // namespace
@@ -95,7 +98,8 @@ TEST_CASE("stress: a 16k x 16k target is refused from its header, before any all
 
 TEST_CASE("stress: small and empty-celled image targets") {
     SECTION("one bright pixel") {
-        const std::string path = write_pgm("pixel", 64, 64, [](int c, int r) { return c == 40 && r == 20 ? 1.0 : 0.0; });
+        const std::string path =
+            write_pgm("pixel", 64, 64, [](int c, int r) { return c == 40 && r == 20 ? 1.0 : 0.0; });
         CHECK_HEALTHY(run_health(image_scene(path, 256), 64));
         std::remove(path.c_str());
     }
@@ -105,12 +109,14 @@ TEST_CASE("stress: small and empty-celled image targets") {
         std::remove(path.c_str());
     }
     SECTION("a checkerboard with empty cells") {
-        const std::string path = write_pgm("checker", 8, 8, [](int c, int r) { return (c + r) % 2 ? 1.0 : 0.0; });
+        const std::string path =
+            write_pgm("checker", 8, 8, [](int c, int r) { return (c + r) % 2 ? 1.0 : 0.0; });
         CHECK_HEALTHY(run_health(image_scene(path, 512), 64));
         std::remove(path.c_str());
     }
     SECTION("far more points than pixels") {
-        const std::string path = write_pgm("tiny", 4, 4, [](int c, int r) { return (c + r) % 2 ? 1.0 : 0.25; });
+        const std::string path =
+            write_pgm("tiny", 4, 4, [](int c, int r) { return (c + r) % 2 ? 1.0 : 0.25; });
         CHECK_HEALTHY(run_health(image_scene(path, 4096), 16));
         std::remove(path.c_str());
     }
@@ -131,14 +137,17 @@ TEST_CASE("stress: 4096 classes, and subclasses of 0 or 1 point") {
     Scene s = uniform_test_scene(8192);
     s.classes.clear();
     for (int t = 0; t < 4096; ++t)
-        s.classes.push_back(ClassSpec{"c" + std::to_string(t), 1.0, ClassFunction::box(t / 4096.0, (t + 1) / 4096.0),
+        s.classes.push_back(ClassSpec{"c" + std::to_string(t), 1.0,
+                                      ClassFunction::box(t / 4096.0, (t + 1) / 4096.0),
                                       TargetSpec::uniform()});
     CHECK_HEALTHY(run_health(s, 8));
 
     Scene few = uniform_test_scene(64);
     // c_i = (i + 0.5) / 64: [0.001, 0.002) holds no point, [0.5, 0.51) holds one
-    few.classes.push_back(ClassSpec{"none", 1.0, ClassFunction::box(0.001, 0.002), TargetSpec::uniform()});
-    few.classes.push_back(ClassSpec{"one", 1.0, ClassFunction::box(0.5, 0.51), TargetSpec::uniform()});
+    few.classes.push_back(
+        ClassSpec{"none", 1.0, ClassFunction::box(0.001, 0.002), TargetSpec::uniform()});
+    few.classes.push_back(
+        ClassSpec{"one", 1.0, ClassFunction::box(0.5, 0.51), TargetSpec::uniform()});
     CHECK_HEALTHY(run_health(few, 64));
 }
 
@@ -147,8 +156,12 @@ TEST_CASE("stress: one projection per iteration, and steps from 1e-6 up") {
     one.optimizer.projections = 1;
     CHECK_HEALTHY(run_health(one, 64));
     // bounded: larger steps in [step-rule] below; toroidal: up to the largest step
-    for (auto [b, step] : {std::pair{Boundary::Bounded, 1e-6}, {Boundary::Bounded, 1.0}, {Boundary::Bounded, 3.0},
-                           {Boundary::Toroidal, 1e-6}, {Boundary::Toroidal, 1.0}, {Boundary::Toroidal, 10.0},
+    for (auto [b, step] : {std::pair{Boundary::Bounded, 1e-6},
+                           {Boundary::Bounded, 1.0},
+                           {Boundary::Bounded, 3.0},
+                           {Boundary::Toroidal, 1e-6},
+                           {Boundary::Toroidal, 1.0},
+                           {Boundary::Toroidal, 10.0},
                            {Boundary::Toroidal, kMaxStepSize}}) {
         Scene s = uniform_test_scene(256, 2, b);
         s.optimizer.step_size = step;
@@ -203,14 +216,16 @@ TEST_CASE("stress: a bounded 8D set keeps its points off the faces", "[step-rule
 }
 
 TEST_CASE("stress: two one-pixel dots gather their points, not a corner", "[step-rule]") {
-    const std::string path =
-        write_pgm("dots", 64, 64, [](int c, int r) { return (c == 16 && r == 16) || (c == 48 && r == 40) ? 1.0 : 0.0; });
+    const std::string path = write_pgm("dots", 64, 64, [](int c, int r) {
+        return (c == 16 && r == 16) || (c == 48 && r == 40) ? 1.0 : 0.0;
+    });
     CHECK_HEALTHY(run_health(image_scene(path, 1024), 128));
     std::remove(path.c_str());
 }
 
 TEST_CASE("stress: gamma 200 on a smooth image keeps points off the corners", "[step-rule]") {
-    const std::string path = write_pgm("ramp", 64, 64, [](int c, int r) { return (c + r) / 126.0; });
+    const std::string path =
+        write_pgm("ramp", 64, 64, [](int c, int r) { return (c + r) / 126.0; });
     Scene s = image_scene(path, 1024);
     s.classes[0].target.gamma = 200;
     CHECK_HEALTHY(run_health(s, 128));

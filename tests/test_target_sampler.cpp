@@ -1,16 +1,17 @@
-// TargetSampler (core/target_sampler.h) from TargetDistribution::sampler(): image samples lie
-// in the image's rectangle and fill it.
+// TargetSampler (core/optimizer/target_sampler.h) from TargetDistribution::sampler(): image samples
+// lie in the image's rectangle and fill it.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <string>
 #include <utility>
-#include <unistd.h>
 #include <vector>
 
 #include "core/image.h"
+#include "core/optimizer/target_sampler.h"
 #include "core/philox.h"
 #include "core/target_distribution.h"
-#include "core/target_sampler.h"
 #include "tests/catch.h"
 
 using namespace fsot;

@@ -43,7 +43,7 @@ TEST_CASE("exceptions thrown in thread pool workers reach the caller, and the po
     }
     // several throwers: one of their exceptions arrives
     CHECK_THROWS_AS(pool.run([](int t) {
-                        if (t % 2) throw std::runtime_error("odd");
-                    }),
+        if (t % 2) throw std::runtime_error("odd");
+    }),
                     std::runtime_error);
 }

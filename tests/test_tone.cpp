@@ -37,9 +37,9 @@ TEST_CASE("fixed levels map the black point to 0 and the white point to 1, clamp
     Image img = ramp(100, 1, 0.0, 1.0);
     ToneDensity d = tone_density(img, stipple_spec(Levels::fixed(0.25, 0.75), false), "ramp");
     // density = 1 - clamp((v - 0.25) / 0.5)
-    CHECK(d.values[10] == Approx(1.0));                      // v = 0.105: below black
+    CHECK(d.values[10] == Approx(1.0));                       // v = 0.105: below black
     CHECK(d.values[50] == Approx(1 - (0.505 - 0.25) / 0.5));  // mid
-    CHECK(d.values[90] == Approx(0.0));                      // v = 0.905: above white
+    CHECK(d.values[90] == Approx(0.0));                       // v = 0.905: above white
 }
 
 TEST_CASE("auto levels take the 1st and 99th luminance percentiles; flat images are left alone") {
@@ -60,7 +60,8 @@ TEST_CASE("auto levels take the 1st and 99th luminance percentiles; flat images 
     for (int x = 0; x < 200; ++x)
         for (float v : {0.2f + 0.002f * x, 0.4f, 0.5f}) rgb.pixels.push_back(v);
     ToneReport c = resolve_levels(rgb, Levels::automatic());
-    CHECK(c.black == Approx(0.2126 * 0.2 + 0.7152 * 0.4 + 0.0722 * 0.5 + 0.2126 * 0.002 * 2).margin(1e-4));
+    CHECK(c.black ==
+          Approx(0.2126 * 0.2 + 0.7152 * 0.4 + 0.0722 * 0.5 + 0.2126 * 0.002 * 2).margin(1e-4));
 }
 
 TEST_CASE("auto gamma reaches the tenth contrast on flat images and leaves contrasty ones alone") {
@@ -77,14 +78,16 @@ TEST_CASE("auto gamma reaches the tenth contrast on flat images and leaves contr
     CHECK(leveled.report.gamma == 1.0);
     CHECK(leveled.report.contrast >= kAutoGammaContrast);
     // a nearly uniform field cannot reach it: gamma stops at its bound
-    ToneDensity grey = tone_density(ramp(100, 2, 0.49, 0.51), stipple_spec(Levels::none(), true), "grey");
+    ToneDensity grey =
+        tone_density(ramp(100, 2, 0.49, 0.51), stipple_spec(Levels::none(), true), "grey");
     CHECK(grey.report.gamma == kMaxAutoGamma);
     // an explicit gamma is kept
     CHECK(tone_density(flat, stipple_spec(Levels::none(), false, 2.5), "flat").report.gamma == 2.5);
 }
 
 TEST_CASE("levels and auto gamma round-trip through scene files and are validated") {
-    const char* text = R"({"fsot_scene": 1, "classes": [{"target": {"type": "image", "path": "a.png",
+    const char* text =
+        R"({"fsot_scene": 1, "classes": [{"target": {"type": "image", "path": "a.png",
         "invert": true, "levels": [0.1, 0.8], "gamma": "auto"}}, {"target": {"type": "image",
         "path": "a.png", "levels": "auto"}}]})";
     Scene s = scene_from_json(nlohmann::json::parse(text), "");
@@ -97,14 +100,19 @@ TEST_CASE("levels and auto gamma round-trip through scene files and are validate
     CHECK(back.classes[0].target.auto_gamma);
     CHECK(back.classes[1].target.levels == Levels::automatic());
     s.classes[0].target.levels = Levels::fixed(0.8, 0.1);
-    CHECK_THROWS_WITH(s.validate(), "classes[0].target.levels: black and white points need 0 <= black < white <= 1");
+    CHECK_THROWS_WITH(
+        s.validate(),
+        "classes[0].target.levels: black and white points need 0 <= black < white <= 1");
     auto bad = nlohmann::json::parse(text);
     bad["classes"][0]["target"]["levels"] = "some";
-    CHECK_THROWS_WITH(scene_from_json(bad, ""),
-                      "scene classes[0].target.levels: must be \"none\", \"auto\" or [black, white]");
+    CHECK_THROWS_WITH(
+        scene_from_json(bad, ""),
+        "scene classes[0].target.levels: must be \"none\", \"auto\" or [black, white]");
 }
 
-TEST_CASE("tone reading: point density of the darkest tenth over the lightest, in the image's rectangle") {
+TEST_CASE(
+    "tone reading: point density of the darkest tenth over the lightest, in the image's "
+    "rectangle") {
     Image img = ramp(20, 10, 0.0, 1.0);  // landscape: the image covers [0,1] x [0,0.5]
     PointSet p(0, 2);
     auto add = [&](double x, double y) { p.coords.insert(p.coords.end(), {x, y}); };
@@ -125,12 +133,13 @@ TEST_CASE("auto gamma for a point count: small light details need more gamma tha
     ToneDensity d = tone_density(flat, stipple_spec(Levels::none(), false), "flat");
     const double pixels = choose_gamma(d.values);
     CHECK(choose_gamma_for_points(d.values, 200, 100, 4096) == Approx(pixels).epsilon(0.05));
-    // light 3 x 3 specks every 6 pixels in a dark field: 400 dots (6 px apart) cannot leave them empty
+    // light 3 x 3 specks every 6 pixels in a dark field: 400 dots (6 px apart) cannot leave them
+    // empty
     std::vector<double> specks(120 * 120, 0.9);
     for (int y = 0; y < 120; ++y)
         for (int x = 0; x < 120; ++x)
             if (y % 6 < 3 && x % 6 < 3) specks[std::size_t(y) * 120 + x] = 0.05;
     CHECK(choose_gamma(specks) == 1.0);  // the pixels alone: 18x already
     CHECK(choose_gamma_for_points(specks, 120, 120, 400) == kMaxAutoGamma);  // nothing reaches 10x
-    CHECK(choose_gamma_for_points(specks, 120, 120, 1 << 20) == 1.0);         // a dot per pixel does
+    CHECK(choose_gamma_for_points(specks, 120, 120, 1 << 20) == 1.0);        // a dot per pixel does
 }

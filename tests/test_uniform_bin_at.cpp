@@ -2,8 +2,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/optimizer/uniform_bin_at.h"
 #include "core/philox.h"
-#include "core/uniform_bin_at.h"
 #include "tests/catch.h"
 
 using namespace fsot;
@@ -19,7 +19,10 @@ TEST_CASE("uniform_bin_at reproduces uniform_bins bin for bin") {
             if (trial % 7 == 0 && j == 1) theta[j] = 0;  // axis-like directions
             norm += theta[j] * theta[j];
         }
-        if (norm == 0) { theta[0] = 1; norm = 1; }
+        if (norm == 0) {
+            theta[0] = 1;
+            norm = 1;
+        }
         for (int j = 0; j < d; ++j) theta[j] /= std::sqrt(norm);
         const int m = 1 + static_cast<int>(rng.uniform() * (trial % 3 == 0 ? 20 : 3000));
         const double max_gamma = trial % 2 ? 16.0 : 1.0;

@@ -1,11 +1,10 @@
-#include "tests/catch.h"
-
 #include <cmath>
 #include <vector>
 
+#include "core/optimizer/projection.h"
+#include "core/optimizer/uniform_projection.h"
 #include "core/philox.h"
-#include "core/projection.h"
-#include "core/uniform_projection.h"
+#include "tests/catch.h"
 
 using namespace fsot;
 
@@ -19,7 +18,10 @@ struct NumericalProjection {
 
     NumericalProjection(const std::vector<double>& theta, int cells = 1 << 15) {
         double offset = 0, length = 0;
-        for (double t : theta) { offset += std::min(t, 0.0); length += std::fabs(t); }
+        for (double t : theta) {
+            offset += std::min(t, 0.0);
+            length += std::fabs(t);
+        }
         lo = offset;
         step = length / cells;
         std::vector<double> density(cells + 1, 0.0);
@@ -30,7 +32,8 @@ struct NumericalProjection {
             if (w == 0) continue;
             std::vector<double> next(cells + 1, 0.0), prefix(cells + 2, 0.0);
             for (int i = 0; i <= cells; ++i) prefix[i + 1] = prefix[i] + density[i];
-            for (int i = 0; i <= cells; ++i) next[i] = (prefix[i + 1] - prefix[std::max(0, i - w + 1)]) / w;
+            for (int i = 0; i <= cells; ++i)
+                next[i] = (prefix[i + 1] - prefix[std::max(0, i - w + 1)]) / w;
             density = next;
         }
         double total = 0;
@@ -140,7 +143,8 @@ TEST_CASE("2D fast bins equal the general formula") {
 }
 
 TEST_CASE("axis-aligned and nearly axis-aligned directions stay finite") {
-    double axis[2] = {1, 0}, near[2] = {1, 1e-14}, diag[3] = {0.57735026918962573, -0.57735026918962573, 0.57735026918962573};
+    double axis[2] = {1, 0}, near[2] = {1, 1e-14},
+           diag[3] = {0.57735026918962573, -0.57735026918962573, 0.57735026918962573};
     for (double* t : {axis, near}) {
         ProjectedUniformCube cube(t, 2);
         std::vector<TargetBin> bins(100);

@@ -5,8 +5,8 @@
 #include "core/scene.h"
 #include "ui/commands.h"
 #include "ui/curve_editor.h"
-#include "ui/layout_probe.h"
 #include "ui/file_request.h"
+#include "ui/layout_probe.h"
 #include "ui/subclass_sizes.h"
 
 namespace fsot::ui {

@@ -79,10 +79,9 @@ struct LoadPoints {
     std::string path;  // a point file (.txt, .csv, .npy, .bin): the optimizer goes on from it
 };
 
-using Command =
-    std::variant<Transport, SetStepBudget, EditScene, Undo, Redo, NewScene, LoadPreset, OpenScene,
-                 Quit, SaveScene, ResolveUnsaved, ClearRecent, ExportPoints, ExportSpectrum,
-                 SaveScreenshot, SetTargetImage, Restipple, LoadPoints>;
+using Command = std::variant<Transport, SetStepBudget, EditScene, Undo, Redo, NewScene, LoadPreset,
+                             OpenScene, Quit, SaveScene, ResolveUnsaved, ClearRecent, ExportPoints,
+                             ExportSpectrum, SaveScreenshot, SetTargetImage, Restipple, LoadPoints>;
 
 class CommandQueue {
   public:

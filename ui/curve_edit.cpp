@@ -96,16 +96,11 @@ void normalise_function(ClassFunction& f) {
 
 const char* to_string(CurvePreset preset) {
     switch (preset) {
-        case CurvePreset::Constant:
-            return "Constant (box)";
-        case CurvePreset::RampUp:
-            return "Ramp up";
-        case CurvePreset::RampDown:
-            return "Ramp down (progressive)";
-        case CurvePreset::StaircaseEqual:
-            return "Staircase, equal steps";
-        case CurvePreset::StaircasePowerOf2:
-            return "Staircase, powers of 2";
+    case CurvePreset::Constant: return "Constant (box)";
+    case CurvePreset::RampUp: return "Ramp up";
+    case CurvePreset::RampDown: return "Ramp down (progressive)";
+    case CurvePreset::StaircaseEqual: return "Staircase, equal steps";
+    case CurvePreset::StaircasePowerOf2: return "Staircase, powers of 2";
     }
     return "?";
 }
@@ -113,28 +108,24 @@ const char* to_string(CurvePreset preset) {
 ClassFunction make_curve_preset(CurvePreset preset, int steps) {
     steps = std::max(1, steps);
     switch (preset) {
-        case CurvePreset::Constant:
-            return ClassFunction::box(0, 1);
-        case CurvePreset::RampUp:
-            return ClassFunction::linear({{0, 0}, {1, 1}});
-        case CurvePreset::RampDown:
-            return ClassFunction::linear({{0, 1}, {1, 0}});
-        case CurvePreset::StaircaseEqual: {
-            std::vector<ControlPoint> p;
-            for (int j = 0; j < steps; ++j)
-                p.push_back({double(j) / steps, double(steps - j) / steps});
-            return ClassFunction::staircase(p);
+    case CurvePreset::Constant: return ClassFunction::box(0, 1);
+    case CurvePreset::RampUp: return ClassFunction::linear({{0, 0}, {1, 1}});
+    case CurvePreset::RampDown: return ClassFunction::linear({{0, 1}, {1, 0}});
+    case CurvePreset::StaircaseEqual: {
+        std::vector<ControlPoint> p;
+        for (int j = 0; j < steps; ++j) p.push_back({double(j) / steps, double(steps - j) / steps});
+        return ClassFunction::staircase(p);
+    }
+    case CurvePreset::StaircasePowerOf2: {
+        // Step j >= 1 starts at c = 2^(j - steps), step 0 at 0: the subclass just below step
+        // j's value is the first 2^(j + 1 - steps) of the points.
+        std::vector<ControlPoint> p;
+        for (int j = 0; j < steps; ++j) {
+            double c = j == 0 ? 0.0 : std::ldexp(1.0, j - steps);
+            p.push_back({c, double(steps - j) / steps});
         }
-        case CurvePreset::StaircasePowerOf2: {
-            // Step j >= 1 starts at c = 2^(j - steps), step 0 at 0: the subclass just below step
-            // j's value is the first 2^(j + 1 - steps) of the points.
-            std::vector<ControlPoint> p;
-            for (int j = 0; j < steps; ++j) {
-                double c = j == 0 ? 0.0 : std::ldexp(1.0, j - steps);
-                p.push_back({c, double(steps - j) / steps});
-            }
-            return ClassFunction::staircase(p);
-        }
+        return ClassFunction::staircase(p);
+    }
     }
     return ClassFunction::box(0, 1);
 }

@@ -31,27 +31,27 @@ std::vector<ImVec2> outline(const ClassFunction& f, const CurveFrame& fr) {
         pts.push_back(ImVec2(fr.x(c), fr.y(w)));
     };
     switch (f.kind) {
-        case ClassFunctionKind::Box:
-            pts.push_back(ImVec2(fr.x(0), fr.y(0)));
-            step_to(f.lo, 1);
-            step_to(f.hi, 0);
-            pts.push_back(ImVec2(fr.x(1), fr.y(0)));
-            break;
-        case ClassFunctionKind::Staircase:
-            pts.push_back(ImVec2(fr.x(0), fr.y(0)));
-            for (const auto& p : f.points) step_to(p.c, p.w);
-            pts.push_back(ImVec2(fr.x(1), pts.back().y));
-            break;
-        case ClassFunctionKind::Linear:
-            pts.push_back(ImVec2(fr.x(0), fr.y(f(0.0))));
-            for (const auto& p : f.points) pts.push_back(ImVec2(fr.x(p.c), fr.y(p.w)));
-            pts.push_back(ImVec2(fr.x(1), fr.y(f(1.0))));
-            break;
-        default:
-            for (int k = 0; k <= kSmoothSamples; ++k) {
-                double c = double(k) / kSmoothSamples;
-                pts.push_back(ImVec2(fr.x(c), fr.y(f(std::min(c, 1.0 - 1e-12)))));
-            }
+    case ClassFunctionKind::Box:
+        pts.push_back(ImVec2(fr.x(0), fr.y(0)));
+        step_to(f.lo, 1);
+        step_to(f.hi, 0);
+        pts.push_back(ImVec2(fr.x(1), fr.y(0)));
+        break;
+    case ClassFunctionKind::Staircase:
+        pts.push_back(ImVec2(fr.x(0), fr.y(0)));
+        for (const auto& p : f.points) step_to(p.c, p.w);
+        pts.push_back(ImVec2(fr.x(1), pts.back().y));
+        break;
+    case ClassFunctionKind::Linear:
+        pts.push_back(ImVec2(fr.x(0), fr.y(f(0.0))));
+        for (const auto& p : f.points) pts.push_back(ImVec2(fr.x(p.c), fr.y(p.w)));
+        pts.push_back(ImVec2(fr.x(1), fr.y(f(1.0))));
+        break;
+    default:
+        for (int k = 0; k <= kSmoothSamples; ++k) {
+            double c = double(k) / kSmoothSamples;
+            pts.push_back(ImVec2(fr.x(c), fr.y(f(std::min(c, 1.0 - 1e-12)))));
+        }
     }
     return pts;
 }

@@ -24,9 +24,10 @@ void controls(SpectrumSection& section, const std::string& name, LayoutProbe* pr
     if (combo("##integrand", &which, {"Edge", "Gaussian"}, probe, name + ".integrand"))
         section.integrand = which == 0 ? TestIntegrand::Edge : TestIntegrand::Gaussian;
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("the integrand every pixel estimates: an edge (1 on one side of a line "
-                          "through the centre, 0 on the other: an object's or a shadow's boundary) "
-                          "or a smooth Gaussian bump");
+        ImGui::SetTooltip(
+            "the integrand every pixel estimates: an edge (1 on one side of a line "
+            "through the centre, 0 on the other: an object's or a shadow's boundary) "
+            "or a smooth Gaussian bump");
 }
 
 // One error image, `side` square, with a caption above it; a grey box until there is one.
@@ -57,8 +58,8 @@ void picture_row(const TextureImage* tile, const TextureImage* white, const char
                  LayoutProbe* probe) {
     const float font = ImGui::GetFontSize();
     const float gap = font;
-    const float side = std::max(font * 4, std::min((ImGui::GetContentRegionAvail().x - gap) / 2,
-                                                   font * 11));
+    const float side =
+        std::max(font * 4, std::min((ImGui::GetContentRegionAvail().x - gap) / 2, font * 11));
     char caption[64], text[400];
     std::snprintf(text, sizeof text, tip, limit);
     std::snprintf(caption, sizeof caption, "%s, tile (%d spp)", what, spp);
@@ -68,8 +69,10 @@ void picture_row(const TextureImage* tile, const TextureImage* white, const char
     std::snprintf(caption, sizeof caption, "%s, white noise", what);
     error_picture(white, side, caption, name + "_white", probe);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s\n\nwhite noise: the points the optimizer starts from (the "
-                          "scene's seed)", text);
+        ImGui::SetTooltip(
+            "%s\n\nwhite noise: the points the optimizer starts from (the "
+            "scene's seed)",
+            text);
 }
 
 // The error images (top) and the perceived error images (below), the tile's beside white
@@ -99,8 +102,9 @@ void error_pictures(const SpectrumView& view, const std::string& name, LayoutPro
                            "(%.3fx)", ratio);
     }
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("the RMS of this integrand's perceived error with the tile, with white "
-                          "noise, and their ratio: lower is better");
+        ImGui::SetTooltip(
+            "the RMS of this integrand's perceived error with the tile, with white "
+            "noise, and their ratio: lower is better");
 }
 
 // The tile's error spectrum over random integrands and its radial average.
@@ -114,9 +118,10 @@ void error_spectrum(const SpectrumView& view, const std::string& name, bool log_
     axis.label_step = 0.5;
     spectrum_image(view, side, name, probe, axis);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("the tile's error spectrum: the periodogram of its error images over "
-                          "random Gaussian and Heaviside integrands, relative to a white-noise "
-                          "tile's (P = 1); a good tile is dark in the middle");
+        ImGui::SetTooltip(
+            "the tile's error spectrum: the periodogram of its error images over "
+            "random Gaussian and Heaviside integrands, relative to a white-noise "
+            "tile's (P = 1); a good tile is dark in the middle");
     ImGui::SameLine();
     // |k| in cycles per pixel, as the image beside it says.
     radial_plot(view, theme_color(ThemeColor::Accent), "|k|", "error power", log_power, side, name,
@@ -151,17 +156,19 @@ void error_tile_body(SpectrumSection& section, const Scene& scene, const Spectru
     ImGui::SameLine();
     ImGui::Text("%.3f", view.low_frequency_power);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("the tile's error power below 1/8 cycle per pixel over a white-noise "
-                          "tile's (`fsot analyze`'s measure, here over %d random integrands); "
-                          "points of iteration %" PRIu64 ", computed in %.0f ms",
-                          view.integrands, view.iteration, view.compute_ms);
+        ImGui::SetTooltip(
+            "the tile's error power below 1/8 cycle per pixel over a white-noise "
+            "tile's (`fsot analyze`'s measure, here over %d random integrands); "
+            "points of iteration %" PRIu64 ", computed in %.0f ms",
+            view.integrands, view.iteration, view.compute_ms);
     ImGui::SameLine();
     ImGui::TextColored(theme_vec4(ThemeColor::TextDim), " perceived RMS");
     ImGui::SameLine();
     ImGui::Text("%.3f", view.perceived_rms_ratio);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("the RMS of the perceived error over the random integrands, relative "
-                          "to a white-noise tile's (1: no better than white noise)");
+        ImGui::SetTooltip(
+            "the RMS of the perceived error over the random integrands, relative "
+            "to a white-noise tile's (1: no better than white noise)");
     export_buttons(section.id, scene, section_title_of(scene, section),
                    section_slug_of(scene, section), name, files, probe);
 }

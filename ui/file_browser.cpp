@@ -49,8 +49,8 @@ int complete(ImGuiInputTextCallbackData* data) {
     if (data->EventFlag != ImGuiInputTextFlags_CallbackCompletion) return 0;
     auto* s = static_cast<FileBrowserState*>(data->UserData);
     const std::string typed(data->Buf, std::size_t(data->BufTextLen));
-    const std::string done = complete_path(resolve_in_folder(s->folder, typed),
-                                           s->request.extensions);
+    const std::string done =
+        complete_path(resolve_in_folder(s->folder, typed), s->request.extensions);
     if (done != typed) {
         data->DeleteChars(0, data->BufTextLen);
         data->InsertChars(0, done.c_str());
@@ -75,8 +75,8 @@ bool confirm(FileBrowserState& s) {
         if (!s.problem.empty()) return false;
         if (is_file(path) && s.replace_armed != path) {
             s.replace_armed = path;
-            s.problem = "'" + fs::path(path).filename().string() +
-                        "' exists: Save again to replace it";
+            s.problem =
+                "'" + fs::path(path).filename().string() + "' exists: Save again to replace it";
             return false;
         }
     }
@@ -169,11 +169,10 @@ void file_browser(FileBrowserState& s, CommandQueue& commands, LayoutProbe* prob
 
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     ImGui::SetNextItemWidth(-1);
-    const bool enter =
-        ImGui::InputText("##path", &s.path,
-                         ImGuiInputTextFlags_EnterReturnsTrue |
-                             ImGuiInputTextFlags_CallbackCompletion,
-                         complete, &s);
+    const bool enter = ImGui::InputText(
+        "##path", &s.path,
+        ImGuiInputTextFlags_EnterReturnsTrue | ImGuiInputTextFlags_CallbackCompletion, complete,
+        &s);
     probe_widget(probe, "dialog.path");
     if (ImGui::IsItemEdited()) {
         s.problem.clear();

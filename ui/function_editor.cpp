@@ -14,16 +14,11 @@ constexpr ClassFunctionKind kIndexKinds[] = {ClassFunctionKind::Box, ClassFuncti
                                              ClassFunctionKind::Linear, ClassFunctionKind::Smooth};
 const char* kind_label(ClassFunctionKind k) {
     switch (k) {
-        case ClassFunctionKind::Box:
-            return "Box";
-        case ClassFunctionKind::Staircase:
-            return "Staircase";
-        case ClassFunctionKind::Linear:
-            return "Linear";
-        case ClassFunctionKind::Smooth:
-            return "Smooth (monotone cubic)";
-        default:
-            return to_string(k);
+    case ClassFunctionKind::Box: return "Box";
+    case ClassFunctionKind::Staircase: return "Staircase";
+    case ClassFunctionKind::Linear: return "Linear";
+    case ClassFunctionKind::Smooth: return "Smooth (monotone cubic)";
+    default: return to_string(k);
     }
 }
 

@@ -7,20 +7,15 @@ namespace fsot::ui {
 
 const char* to_string(WidgetKind kind) {
     switch (kind) {
-        case WidgetKind::Menu:
-            return "menu";
-        case WidgetKind::MenuItem:
-            return "menu_item";
-        case WidgetKind::Handle:
-            return "handle";
-        default:
-            return "widget";
+    case WidgetKind::Menu: return "menu";
+    case WidgetKind::MenuItem: return "menu_item";
+    case WidgetKind::Handle: return "handle";
+    default: return "widget";
     }
 }
 
 void LayoutProbe::record(const std::string& name, ImVec2 min, ImVec2 max) {
-    if (!rects_.emplace(name, Rect{min.x, min.y, max.x, max.y}).second)
-        duplicates_.push_back(name);
+    if (!rects_.emplace(name, Rect{min.x, min.y, max.x, max.y}).second) duplicates_.push_back(name);
 }
 
 void LayoutProbe::record_widget(const std::string& name, WidgetKind kind) {

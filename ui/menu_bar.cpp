@@ -125,7 +125,8 @@ void view_menu(MenuBarState& state, const MenuBarInfo& info, PointsViewState& vi
     }
     if (item("Reset panel sizes", nullptr, "menu.view.reset_layout", probe)) layout = {};
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("drag the seams between panels to resize them; double-click one to reset it");
+        ImGui::SetTooltip(
+            "drag the seams between panels to resize them; double-click one to reset it");
     ImGui::EndMenu();
 }
 

@@ -34,8 +34,8 @@ float splitter(const char* id, ImVec2 pos, ImVec2 size, bool vertical, bool* res
         const bool hot = ImGui::IsItemHovered() || ImGui::IsItemActive();
         if (hot)
             ImGui::SetMouseCursor(vertical ? ImGuiMouseCursor_ResizeEW : ImGuiMouseCursor_ResizeNS);
-        if (ImGui::IsItemActive()) drag = vertical ? ImGui::GetIO().MouseDelta.x
-                                                   : ImGui::GetIO().MouseDelta.y;
+        if (ImGui::IsItemActive())
+            drag = vertical ? ImGui::GetIO().MouseDelta.x : ImGui::GetIO().MouseDelta.y;
         if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left))
             *reset = true;
         if (hot) {

@@ -38,7 +38,7 @@ class PointBuffer {
     GlBuffer positions_, colors_;
     std::size_t count_ = 0;
     std::uint64_t position_storage_ = 0;  // counts glBufferData calls on the positions
-    std::vector<float> staging_;  // reused between uploads
+    std::vector<float> staging_;          // reused between uploads
 };
 
 }  // namespace fsot::ui

@@ -75,7 +75,7 @@ void PointRenderer::clear_backgrounds(const GlViewport& viewport, const GlViewpo
                                       const ViewMapping& mapping, bool tiled,
                                       const PaperStyle& paper) {
     const Rgb canvas = theme_color(ThemeColor::Canvas);
-    const Rgb domain = !paper.on ? theme_color(ThemeColor::Domain)
+    const Rgb domain = !paper.on     ? theme_color(ThemeColor::Domain)
                        : paper.white ? Rgb{1.0f, 1.0f, 1.0f}
                                      : Rgb{0.0f, 0.0f, 0.0f};
     glEnable(GL_SCISSOR_TEST);
@@ -83,8 +83,13 @@ void PointRenderer::clear_backgrounds(const GlViewport& viewport, const GlViewpo
     glClearColor(canvas.r, canvas.g, canvas.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     // The domain square (and its tiles) as a lighter rectangle; on paper, the image's rectangle.
-    const double lo = tiled ? -1 : 0, hi_x = paper.on ? paper.extent_x : tiled ? 2 : 1,
-                 hi_y = paper.on ? paper.extent_y : tiled ? 2 : 1;
+    const double lo = tiled ? -1 : 0,
+                 hi_x = paper.on ? paper.extent_x
+                        : tiled  ? 2
+                                 : 1,
+                 hi_y = paper.on ? paper.extent_y
+                        : tiled  ? 2
+                                 : 1;
     // Mapping pixels are y-down within the viewport; GL's are y-up from its bottom.
     double x0 = viewport.x + mapping.to_pixel_x(lo), x1 = viewport.x + mapping.to_pixel_x(hi_x);
     double y0 = viewport.y + viewport.height - mapping.to_pixel_y(lo);
@@ -125,8 +130,8 @@ void PointRenderer::draw_points(const GlViewport& viewport, const ViewMapping& m
     // opacity carries its coverage, so dense sets read as density instead of a solid blob.
     constexpr float kMinRadius = 0.75f;
     const float radius = std::max(style.radius_px, kMinRadius);
-    const float density_alpha = std::min(1.0f, (style.radius_px / kMinRadius) *
-                                                   (style.radius_px / kMinRadius));
+    const float density_alpha =
+        std::min(1.0f, (style.radius_px / kMinRadius) * (style.radius_px / kMinRadius));
     const float size = 2 * radius + 1;  // + the antialiased edge
     // Point sprites are dropped whole when their centre leaves the viewport: draw into a
     // viewport wider by half a sprite (the scissor still keeps them in the view), so that

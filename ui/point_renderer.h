@@ -12,7 +12,7 @@ namespace fsot::ui {
 // green) or added up as lights on black.
 struct PaperStyle {
     bool on = false;
-    bool white = true;  // inks on white; else lights on black
+    bool white = true;                 // inks on white; else lights on black
     float extent_x = 1, extent_y = 1;  // the paper: [0, extent_x] x [0, extent_y]
 };
 

@@ -48,10 +48,9 @@ void toolbar(PointsViewState& state, const Scene& scene, const PointsViewInfo& i
     row.next(button_width("Fit"));
     if (ImGui::Button("Fit")) state.camera = PointViewCamera{};
     probe_widget(probe, "points.fit");
-    const std::string count = info.shown == info.total
-                                  ? std::to_string(info.total) + " points"
-                                  : std::to_string(info.shown) + " of " +
-                                        std::to_string(info.total) + " points";
+    const std::string count = info.shown == info.total ? std::to_string(info.total) + " points"
+                                                       : std::to_string(info.shown) + " of " +
+                                                             std::to_string(info.total) + " points";
     const float tw = ImGui::CalcTextSize(count.c_str()).x;
     row.next(tw);
     ImGui::SetCursorPosX(

@@ -40,7 +40,8 @@ void progress_rows(RunPanelState& state, const RunStatus& s, LayoutProbe* probe)
     // Iteration i / N as a bar; past N (running on) the bar stays full.
     char text[64];
     if (s.target_iterations > 0)
-        std::snprintf(text, sizeof text, "%" PRIu64 " / %" PRIu64, s.iteration, s.target_iterations);
+        std::snprintf(text, sizeof text, "%" PRIu64 " / %" PRIu64, s.iteration,
+                      s.target_iterations);
     else
         std::snprintf(text, sizeof text, "%" PRIu64, s.iteration);
     row_label("Iteration", label_w);
@@ -55,8 +56,9 @@ void progress_rows(RunPanelState& state, const RunStatus& s, LayoutProbe* probe)
     if (combo("##when_done", &mode, {stop, "Run on"}, probe, "optimizer.when_done"))
         state.stop_at_target = mode == 0;
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("pause when the run reaches the scene's iteration count, or run on "
-                          "past it (Play after a pause always runs on)");
+        ImGui::SetTooltip(
+            "pause when the run reaches the scene's iteration count, or run on "
+            "past it (Play after a pause always runs on)");
 }
 
 void stats_table(const RunStatus& s) {
@@ -141,7 +143,8 @@ void settings(RunPanelState& state, const Scene& scene, CommandQueue& commands,
     probe_widget(probe, "optimizer.step_size");
     row_label("Update rule", label_w);
     int rule = static_cast<int>(o.rule);  // StepRule order: bounded, sgd, adam
-    if (choose("##rule", &rule, {"Bounded", "SGD", "Adam"}, "rule")) o.rule = static_cast<StepRule>(rule);
+    if (choose("##rule", &rule, {"Bounded", "SGD", "Adam"}, "rule"))
+        o.rule = static_cast<StepRule>(rule);
     row_label("Boundary", label_w);
     int boundary = edited.domain.boundary == Boundary::Bounded ? 0 : 1;
     if (choose("##boundary", &boundary, {"Bounded (unit square)", "Toroidal (wraps)"}, "boundary"))
@@ -185,9 +188,8 @@ const char* convergence_rule_text() {
 std::string convergence_text(const RunStatus& s) {
     if (!s.convergence_known) return "not yet judged";
     char buf[96];
-    std::snprintf(buf, sizeof buf, "%s (%s %+.1f%% in %" PRIu64 " it)",
-                  s.converged ? "yes" : "no", s.error_name, -100 * s.improvement,
-                  s.convergence_window);
+    std::snprintf(buf, sizeof buf, "%s (%s %+.1f%% in %" PRIu64 " it)", s.converged ? "yes" : "no",
+                  s.error_name, -100 * s.improvement, s.convergence_window);
     return buf;
 }
 

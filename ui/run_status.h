@@ -16,7 +16,7 @@ struct RunStatus {
     double seconds_left = -1;             // to N at the current rate; < 0 unknown or past N
     // The convergence rule (app/studio/convergence_rule.h) on the error shown.
     bool convergence_known = false, converged = false;
-    double improvement = 0;          // relative, over the window
+    double improvement = 0;  // relative, over the window
     std::uint64_t convergence_window = 0;
     const char* error_name = "sliced loss";
     double iterations_per_second = 0;

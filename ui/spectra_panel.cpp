@@ -32,14 +32,16 @@ void distance_body(const SpectrumSection& section, const Scene& scene, const Spe
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImGui::Dummy(ImVec2(side, top + side + font * 1.4f));
-    draw->AddText(ImVec2(origin.x, origin.y + 2), theme_u32(ThemeColor::TextDim), "density stippled");
+    draw->AddText(ImVec2(origin.x, origin.y + 2), theme_u32(ThemeColor::TextDim),
+                  "density stippled");
     if (view.density && !view.density->empty()) {
         // the image's aspect within a side x side box, centred
         const float aspect = float(view.density->width()) / float(view.density->height());
         const float w = aspect >= 1 ? side : side * aspect, h = aspect >= 1 ? side / aspect : side;
         const ImVec2 a(origin.x + (side - w) / 2, origin.y + top + (side - h) / 2);
         const ImVec2 b(a.x + w, a.y + h);
-        draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(view.density->id())), a, b);
+        draw->AddImage(
+            reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(view.density->id())), a, b);
         draw->AddRect(a, b, theme_u32(ThemeColor::Grid));
         if (probe) probe->record(name + ".density", a, b);
         if (ImGui::IsMouseHoveringRect(a, b))
@@ -75,11 +77,12 @@ void distance_body(const SpectrumSection& section, const Scene& scene, const Spe
     ImGui::TextColored(theme_vec4(met ? ThemeColor::Success : ThemeColor::Warning), "%.4f",
                        view.sw2_sqrt_m);
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("sliced Wasserstein distance of these points to their class's target "
-                          "(64 directions, 2^16 or more draws of the target), times sqrt(m): the "
-                          "goal is at most 0.08; independent draws from the density give about "
-                          "0.4. Points of iteration %" PRIu64 "; computed in %.0f ms",
-                          view.iteration, view.compute_ms);
+        ImGui::SetTooltip(
+            "sliced Wasserstein distance of these points to their class's target "
+            "(64 directions, 2^16 or more draws of the target), times sqrt(m): the "
+            "goal is at most 0.08; independent draws from the density give about "
+            "0.4. Points of iteration %" PRIu64 "; computed in %.0f ms",
+            view.iteration, view.compute_ms);
 }
 
 // `name`: the section's probe name, "spectrum.<position in the panel>" (positions, unlike
@@ -100,10 +103,10 @@ void section_body(SpectrumSection& section, const Scene& scene, const SpectrumVi
     const float side = std::min(avail * 0.33f, font * 10.0f);
     spectrum_image(view, side, name, probe);
     ImGui::SameLine();
-    const Rgb colour = section.subset.kind == SubsetSpec::Kind::Subclass
-                           ? class_color(class_name(scene, section.subset.class_index),
-                                         section.subset.class_index)
-                           : theme_color(ThemeColor::Accent);
+    const Rgb colour =
+        section.subset.kind == SubsetSpec::Kind::Subclass
+            ? class_color(class_name(scene, section.subset.class_index), section.subset.class_index)
+            : theme_color(ThemeColor::Accent);
     radial_plot(view, colour, "|k| / sqrt(m)", "power", log_power, side, name, probe);
 
     if (!view.error.empty()) {
@@ -172,19 +175,18 @@ void add_form(SpectraPanelState& state, const Scene& scene, LayoutProbe* probe) 
 std::string subset_title(const Scene& scene, const SubsetSpec& s) {
     char buf[128];
     switch (s.kind) {
-        case SubsetSpec::Kind::All:
-            return "All points";
-        case SubsetSpec::Kind::Subclass:
-            if (s.threshold <= 0) return class_name(scene, s.class_index);
-            std::snprintf(buf, sizeof buf, "%s, w > %.3g", class_name(scene, s.class_index).c_str(),
-                          s.threshold);
-            return buf;
-        case SubsetSpec::Kind::IndexRange:
-            std::snprintf(buf, sizeof buf, "points %zu to %zu", s.begin, s.end);
-            return buf;
-        case SubsetSpec::Kind::Prefix:
-            std::snprintf(buf, sizeof buf, "first %zu points", s.end);
-            return buf;
+    case SubsetSpec::Kind::All: return "All points";
+    case SubsetSpec::Kind::Subclass:
+        if (s.threshold <= 0) return class_name(scene, s.class_index);
+        std::snprintf(buf, sizeof buf, "%s, w > %.3g", class_name(scene, s.class_index).c_str(),
+                      s.threshold);
+        return buf;
+    case SubsetSpec::Kind::IndexRange:
+        std::snprintf(buf, sizeof buf, "points %zu to %zu", s.begin, s.end);
+        return buf;
+    case SubsetSpec::Kind::Prefix:
+        std::snprintf(buf, sizeof buf, "first %zu points", s.end);
+        return buf;
     }
     return "?";
 }
@@ -261,8 +263,7 @@ void spectra_panel(SpectraPanelState& state, const Scene& scene,
                                  ImVec2(close_x + font, max.y), WidgetKind::Widget);
         }
         if (section.expanded && section.open)
-            section_body(section, scene, view_of(section.id), name, state.log_power, files,
-                         probe);
+            section_body(section, scene, view_of(section.id), name, state.log_power, files, probe);
         ImGui::PopID();
     }
     state.sections.erase(std::remove_if(state.sections.begin(), state.sections.end(),

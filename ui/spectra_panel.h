@@ -9,8 +9,8 @@
 #include "core/analysis/subset.h"
 #include "core/scene.h"
 #include "ui/commands.h"
-#include "ui/layout_probe.h"
 #include "ui/file_request.h"
+#include "ui/layout_probe.h"
 #include "ui/texture_image.h"
 
 namespace fsot::ui {

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-
 #include <vector>
 
 #include "ui/commands.h"
@@ -56,8 +55,9 @@ void spectrum_image(const SpectrumView& view, float side, const std::string& nam
     }
     // Colour bar: black (P <= 0.01) to white (P >= 10), on the image's log scale.
     const ImVec2 c0(b.x + bar_gap, a.y), c1(c0.x + bar_w, b.y);
-    draw->AddRectFilledMultiColor(c0, c1, IM_COL32(255, 255, 255, 255), IM_COL32(255, 255, 255, 255),
-                                  IM_COL32(0, 0, 0, 255), IM_COL32(0, 0, 0, 255));
+    draw->AddRectFilledMultiColor(c0, c1, IM_COL32(255, 255, 255, 255),
+                                  IM_COL32(255, 255, 255, 255), IM_COL32(0, 0, 0, 255),
+                                  IM_COL32(0, 0, 0, 255));
     draw->AddRect(c0, c1, grid);
     for (double p : {0.01, 0.1, 1.0, 10.0}) {
         const float f = float((std::log10(p) + 2) / 3);
@@ -121,8 +121,8 @@ void export_buttons(int section_id, const Scene& scene, const std::string& what,
         r.title = std::string("Export the ") + file_what + " of '" + what + "'";
         r.mode = FileRequest::Mode::Save;
         r.place = FileRequest::Place::Export;
-        r.name = (scene.name.empty() ? "" : probe_slug(scene.name) + "-") + "spectrum-" + slug +
-                 ext;
+        r.name =
+            (scene.name.empty() ? "" : probe_slug(scene.name) + "-") + "spectrum-" + slug + ext;
         r.filter_label = label;
         r.extensions = {ext};
         r.make = [section_id](const std::string& p) {

@@ -5,8 +5,8 @@
 #include "core/scene.h"
 #include "ui/file_request.h"
 #include "ui/layout_probe.h"
-#include "ui/theme.h"
 #include "ui/spectra_panel.h"
+#include "ui/theme.h"
 
 namespace fsot::ui {
 

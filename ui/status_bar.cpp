@@ -15,12 +15,9 @@ namespace {
 
 ImVec4 level_color(Notice::Level level) {
     switch (level) {
-        case Notice::Level::Error:
-            return theme_vec4(ThemeColor::Error);
-        case Notice::Level::Warning:
-            return theme_vec4(ThemeColor::Warning);
-        default:
-            return theme_vec4(ThemeColor::TextDim);
+    case Notice::Level::Error: return theme_vec4(ThemeColor::Error);
+    case Notice::Level::Warning: return theme_vec4(ThemeColor::Warning);
+    default: return theme_vec4(ThemeColor::TextDim);
     }
 }
 
@@ -37,10 +34,11 @@ void status_bar(StatusBarState& state, const NoticeLog& notices, const RunStatus
                       run.target_iterations);
     else
         std::snprintf(iterations, sizeof iterations, "it %" PRIu64, run.iteration);
-    std::string left = run.seconds_left >= 0 ? "   " + format_duration(run.seconds_left) + " left"
-                                             : "";
-    const char* converged = !run.convergence_known ? "" : run.converged ? "   converged"
-                                                                        : "   converging";
+    std::string left =
+        run.seconds_left >= 0 ? "   " + format_duration(run.seconds_left) + " left" : "";
+    const char* converged = !run.convergence_known ? ""
+                            : run.converged        ? "   converged"
+                                                   : "   converging";
     char right[256];
     std::snprintf(right, sizeof right, "%s   %s   %.0f it/s%s   %s%s   %.0f fps (%.1f ms)",
                   run.running ? "running" : "paused", iterations,

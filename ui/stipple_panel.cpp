@@ -24,7 +24,8 @@ void colours_row(const StipplePanelInfo& info, CommandQueue& commands, float lab
                  LayoutProbe* probe) {
     const std::string spec = stipple_colours_spec(info.settings.colours);
     std::vector<std::string> labels = kColourLabels;
-    int index = int(std::find(kColourSpecs.begin(), kColourSpecs.end(), spec) - kColourSpecs.begin());
+    int index =
+        int(std::find(kColourSpecs.begin(), kColourSpecs.end(), spec) - kColourSpecs.begin());
     if (index == int(kColourSpecs.size())) labels.push_back("Channels " + spec);
     row_label("Colours", label_w);
     if (combo("##colours", &index, labels, probe, "stipple.colours") &&
@@ -38,8 +39,9 @@ void colours_row(const StipplePanelInfo& info, CommandQueue& commands, float lab
         push(commands, s, "stippling colours");
     }
     if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("mono: the image's darkness in black ink; CMYK: four inks and all their "
-                          "unions (15 classes); RGB: three lights on black");
+        ImGui::SetTooltip(
+            "mono: the image's darkness in black ink; CMYK: four inks and all their "
+            "unions (15 classes); RGB: three lights on black");
 }
 
 // Auto (the luminance's 1st and 99th percentiles), none, or black and white points.
@@ -48,15 +50,17 @@ void levels_rows(StipplePanelState& state, const StipplePanelInfo& info, Command
     const Levels& levels = info.settings.levels;
     int mode = levels.mode == Levels::Mode::Auto ? 0 : levels.mode == Levels::Mode::None ? 1 : 2;
     row_label("Levels", label_w);
-    if (combo("##levels", &mode, {"Auto (1st to 99th percentile)", "None", "Black and white points"},
-              probe, "stipple.levels")) {
+    if (combo("##levels", &mode,
+              {"Auto (1st to 99th percentile)", "None", "Black and white points"}, probe,
+              "stipple.levels")) {
         StippleSettings s = info.settings;
         if (mode == 0) s.levels = Levels::automatic();
         if (mode == 1) s.levels = Levels::none();
         if (mode == 2) {
             // start from what auto chose, so that switching changes nothing yet
             const ToneReport* t = info.tones.empty() ? nullptr : &info.tones[0];
-            s.levels = t && t->white > t->black ? Levels::fixed(t->black, t->white) : Levels::fixed(0, 1);
+            s.levels =
+                t && t->white > t->black ? Levels::fixed(t->black, t->white) : Levels::fixed(0, 1);
         }
         push(commands, s, "stippling levels");
     }
@@ -100,7 +104,8 @@ void gamma_row(StipplePanelState& state, const StipplePanelInfo& info, CommandQu
     }
     if (ImGui::IsItemActivated()) ++state.gesture;
     probe_widget(probe, "stipple.gamma");
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("density = value ^ gamma: above 1 the darks gain");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("density = value ^ gamma: above 1 the darks gain");
     ImGui::SameLine();
     ImGui::BeginDisabled(!mono);
     if (ImGui::Button("Auto")) {
@@ -111,9 +116,10 @@ void gamma_row(StipplePanelState& state, const StipplePanelInfo& info, CommandQu
     ImGui::EndDisabled();
     probe_widget(probe, "stipple.auto_gamma");
     if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-        ImGui::SetTooltip(mono ? "the smallest gamma at which the densest tenth of the image is 10x "
-                                 "as dense as the sparsest, as the dots can show it"
-                               : "one gamma per ink would shift the hues: colour keeps a number");
+        ImGui::SetTooltip(mono
+                              ? "the smallest gamma at which the densest tenth of the image is 10x "
+                                "as dense as the sparsest, as the dots can show it"
+                              : "one gamma per ink would shift the hues: colour keeps a number");
 }
 
 }  // namespace
@@ -138,13 +144,15 @@ void stipple_panel(StipplePanelState& state, const StipplePanelInfo& info, Comma
             std::snprintf(line, sizeof line, "%s: %.0f%% of the dots; levels none (too flat)",
                           info.channel_names[k].c_str(), 100 * info.ink_share[k]);
         else if (std::isinf(t.contrast))
-            std::snprintf(line, sizeof line, "%s: %.0f%% of the dots; levels %.3f to %.3f, gamma %.2f; "
-                                             "its sparsest tenth has no ink",
+            std::snprintf(line, sizeof line,
+                          "%s: %.0f%% of the dots; levels %.3f to %.3f, gamma %.2f; "
+                          "its sparsest tenth has no ink",
                           info.channel_names[k].c_str(), 100 * info.ink_share[k], t.black, t.white,
                           t.gamma);
         else
-            std::snprintf(line, sizeof line, "%s: %.0f%% of the dots; levels %.3f to %.3f, gamma %.2f; "
-                                             "densest tenth %.1fx the sparsest",
+            std::snprintf(line, sizeof line,
+                          "%s: %.0f%% of the dots; levels %.3f to %.3f, gamma %.2f; "
+                          "densest tenth %.1fx the sparsest",
                           info.channel_names[k].c_str(), 100 * info.ink_share[k], t.black, t.white,
                           t.gamma, t.contrast);
         ImGui::TextColored(theme_vec4(ThemeColor::TextDim), "%s", line);

@@ -81,26 +81,16 @@ void set_colors(ImGuiStyle& style) {
 
 Rgb theme_color(ThemeColor color) {
     switch (color) {
-        case ThemeColor::Canvas:
-            return {0.062f, 0.066f, 0.076f};
-        case ThemeColor::Domain:
-            return {0.098f, 0.104f, 0.120f};
-        case ThemeColor::Underlay:
-            return {0.78f, 0.74f, 0.66f};
-        case ThemeColor::Accent:
-            return {0.33f, 0.62f, 0.96f};
-        case ThemeColor::TextDim:
-            return {0.60f, 0.62f, 0.66f};
-        case ThemeColor::Grid:
-            return {0.30f, 0.31f, 0.35f};
-        case ThemeColor::Reference:
-            return {0.95f, 0.72f, 0.30f};
-        case ThemeColor::Error:
-            return {1.00f, 0.42f, 0.40f};
-        case ThemeColor::Warning:
-            return {0.98f, 0.78f, 0.35f};
-        case ThemeColor::Success:
-            return {0.45f, 0.84f, 0.52f};
+    case ThemeColor::Canvas: return {0.062f, 0.066f, 0.076f};
+    case ThemeColor::Domain: return {0.098f, 0.104f, 0.120f};
+    case ThemeColor::Underlay: return {0.78f, 0.74f, 0.66f};
+    case ThemeColor::Accent: return {0.33f, 0.62f, 0.96f};
+    case ThemeColor::TextDim: return {0.60f, 0.62f, 0.66f};
+    case ThemeColor::Grid: return {0.30f, 0.31f, 0.35f};
+    case ThemeColor::Reference: return {0.95f, 0.72f, 0.30f};
+    case ThemeColor::Error: return {1.00f, 0.42f, 0.40f};
+    case ThemeColor::Warning: return {0.98f, 0.78f, 0.35f};
+    case ThemeColor::Success: return {0.45f, 0.84f, 0.52f};
     }
     return {1, 1, 1};
 }

@@ -22,16 +22,16 @@ void unsaved_prompt(UnsavedPromptState& state, CommandQueue& commands, LayoutPro
     }
     ImGui::SetNextWindowPos(ImGui::GetMainViewport()->GetCenter(), ImGuiCond_Appearing,
                             ImVec2(0.5f, 0.5f));
-    if (!ImGui::BeginPopupModal(kPopup, nullptr,
-                                ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings))
+    if (!ImGui::BeginPopupModal(
+            kPopup, nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings))
         return;
     ImGui::Text("Save the changes to %s before %s?", state.scene.c_str(), state.action.c_str());
     ImGui::TextDisabled("Your edits are lost if you don't save them.");
     ImGui::Spacing();
     const float w = ImGui::GetFontSize() * 7;
     auto choose = [&](const char* label, UnsavedChoice choice, const char* name, bool accent) {
-        const bool pressed = accent ? accent_button(label, ImVec2(w, 0))
-                                    : ImGui::Button(label, ImVec2(w, 0));
+        const bool pressed =
+            accent ? accent_button(label, ImVec2(w, 0)) : ImGui::Button(label, ImVec2(w, 0));
         probe_widget(probe, name);
         if (!pressed) return;
         commands.push(ResolveUnsaved{choice});

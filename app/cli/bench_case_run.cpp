@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <iomanip>
 
-#include "app/backend.h"
+#include "app/backend/backend.h"
 #include "app/cli/bench_cases.h"
 #include "app/cli/bench_gpu_support.h"
 #include "app/cli/bench_machine.h"
@@ -18,12 +18,14 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // Peak resident and device memory over the optimizer's phases only: the peak is reset before
 // each phase (after the quality measures have given their memory back) and read after it.
 class MemoryWatch {
-public:
+  public:
     explicit MemoryWatch(bool device) : device_(device) {}
     void start_phase() {
         release_free_memory();
@@ -37,16 +39,18 @@ public:
     std::size_t peak() const { return peak_; }
     std::size_t device_peak() const { return device_peak_; }
 
-private:
+  private:
     bool device_;  // watch device memory too (CUDA runs only: CPU runs must not start CUDA)
     std::size_t peak_ = 0, device_peak_ = 0;
 };
 
-void write_curve(std::ostream& out, std::uint64_t iteration, double seconds, const std::vector<SubsetMeasure>& q) {
+void write_curve(std::ostream& out, std::uint64_t iteration, double seconds,
+                 const std::vector<SubsetMeasure>& q) {
     char buf[256];
     for (const SubsetMeasure& m : q) {
-        std::snprintf(buf, sizeof buf, "curve,%llu,%.6f,%s,%zu,%s,%.9g\n", static_cast<unsigned long long>(iteration),
-                      seconds, m.subset.c_str(), m.points, m.measure.c_str(), m.value);
+        std::snprintf(buf, sizeof buf, "curve,%llu,%.6f,%s,%zu,%s,%.9g\n",
+                      static_cast<unsigned long long>(iteration), seconds, m.subset.c_str(),
+                      m.points, m.measure.c_str(), m.value);
         out << buf;
     }
     out.flush();
@@ -83,7 +87,8 @@ void run_case(const CaseRunOptions& opt, std::ostream& out) {
     const bool cuda = opt.backend == "cuda";
     MemoryWatch memory(cuda);
     std::size_t device_before = 0;
-    const bool gpu_memory = cuda && device_memory_in_use(&device_before);  // creates the context first
+    const bool gpu_memory =
+        cuda && device_memory_in_use(&device_before);  // creates the context first
     release_free_memory();
     const std::size_t rss_before = resident_bytes();
 
@@ -113,7 +118,8 @@ void run_case(const CaseRunOptions& opt, std::ostream& out) {
         cpu_seconds += process_cpu_seconds() - c0;
         memory.end_phase();
         done = mark;
-        write_curve(out, static_cast<std::uint64_t>(done), seconds, quality.measure(optimizer->points()));
+        write_curve(out, static_cast<std::uint64_t>(done), seconds,
+                    quality.measure(optimizer->points()));
         if (done < total && seconds >= opt.budget_seconds) {
             stopped = "budget";
             break;
@@ -135,7 +141,9 @@ void run_case(const CaseRunOptions& opt, std::ostream& out) {
     write_run(out, "headline", quality.headline());
     write_run(out, "rss_before_bytes", rss_before);
     write_run(out, "peak_rss_bytes", memory.peak());
-    if (gpu_memory) write_run(out, "device_bytes", memory.device_peak() - std::min(memory.device_peak(), device_before));
+    if (gpu_memory)
+        write_run(out, "device_bytes",
+                  memory.device_peak() - std::min(memory.device_peak(), device_before));
 
     if (runs_on_gpu(*optimizer) && done > 0) {
         // The same iterations again in one segment: the time without the checkpoints' pauses.

@@ -11,8 +11,8 @@ namespace fsot::cli {
 
 struct CaseRunOptions {
     std::string case_name;
-    std::string backend;     // "cpu" or "cuda"
-    std::string assets_dir;  // where assets/scenes lives
+    std::string backend;          // "cpu" or "cuda"
+    std::string assets_dir;       // where assets/scenes lives
     double budget_seconds = 120;  // stop after the segment that passes this much optimizer time
     int threads = 0;
     bool quick = false;

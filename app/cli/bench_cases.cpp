@@ -14,8 +14,11 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Sources of the quoted figures (the project's notes; /work/shared/notes in the studio's
 // sessions, summarised in docs/bench.md).
-const char* kNotes = "reference-implementation.md: run on this project's 2-core development machine, Release, 2 threads";
-const char* kTileNotes = "measurements.md: the paper's BNED code on this project's 2-core development machine";
+const char* kNotes =
+    "reference-implementation.md: run on this project's 2-core development machine, Release, 2 "
+    "threads";
+const char* kTileNotes =
+    "measurements.md: the paper's BNED code on this project's 2-core development machine";
 const char* kPaper = "paper section 7.3: NVIDIA Quadro RTX 8000; quality not given";
 
 // clang-format off
@@ -55,7 +58,8 @@ const std::vector<BenchCase> kCases = {
 Scene builtin_scene(const std::string& name) {
     if (name == "linear-ramp") {
         // Fully progressive: w(c) = 1 - c, so every threshold keeps a prefix of the order. The
-        // best hand-tuned settings of docs/algorithm.md's table (offset scale unit, step 3, 2048 x 256).
+        // best hand-tuned settings of docs/algorithm.md's table (offset scale unit, step 3, 2048 x
+        // 256).
         Scene s;
         s.name = "linear-ramp";
         s.points.count = 4096;
@@ -112,7 +116,8 @@ const BenchCase& bench_case(const std::string& name) {
     throw Error("--case: unknown case '" + name + "' (known: " + known + ")");
 }
 
-Scene resolve_case(const BenchCase& c, const std::string& assets_dir, bool quick, std::string* source) {
+Scene resolve_case(const BenchCase& c, const std::string& assets_dir, bool quick,
+                   std::string* source) {
     Scene s;
     std::string tried;
     bool found = false;
@@ -124,7 +129,8 @@ Scene resolve_case(const BenchCase& c, const std::string& assets_dir, bool quick
         }
         tried += (tried.empty() ? "" : ", ") + src;
     }
-    if (!found) throw Error("case " + c.name + ": none of its sources is available (" + tried + ")");
+    if (!found)
+        throw Error("case " + c.name + ": none of its sources is available (" + tried + ")");
     const bool pixel = s.points.coordinate == ClassCoordinate::Pixel;
     if (c.points && !pixel) s.points.count = c.points;
     if (c.iterations) s.optimizer.iterations = c.iterations;

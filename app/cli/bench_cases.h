@@ -1,6 +1,6 @@
 #pragma once
-// The scenes `fsot bench` runs (docs/bench.md), one line each in bench_cases.cpp, and the figures of
-// other programs quoted beside them.
+// The scenes `fsot bench` runs (docs/bench.md), one line each in bench_cases.cpp, and the figures
+// of other programs quoted beside them.
 #include <cmath>
 #include <limits>
 #include <string>
@@ -47,6 +47,7 @@ const BenchCase& bench_case(const std::string& name);  // throws an Error listin
 // The case's scene, with its overrides, from its first available source; `source` receives
 // which one. `quick` shrinks it to seconds (at most 1024 points and 16 iterations). Throws an
 // Error when no source is available (the message lists what was tried).
-Scene resolve_case(const BenchCase& c, const std::string& assets_dir, bool quick, std::string* source);
+Scene resolve_case(const BenchCase& c, const std::string& assets_dir, bool quick,
+                   std::string* source);
 
 }  // namespace fsot::cli

@@ -8,9 +8,9 @@
 namespace fsot::cli {
 
 struct ChildResult {
-    int exit_code = -1;          // -1: killed by a signal or not started
-    std::string output;          // what the child wrote to its --child-out file
-    std::string last_error;      // the last line the child wrote to stderr
+    int exit_code = -1;             // -1: killed by a signal or not started
+    std::string output;             // what the child wrote to its --child-out file
+    std::string last_error;         // the last line the child wrote to stderr
     std::size_t max_rss_bytes = 0;  // the child's peak resident memory (getrusage)
 };
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <thread>
 
-#include "app/backend.h"
+#include "app/backend/backend.h"
 
 namespace fsot::cli {
 namespace {
@@ -55,7 +55,8 @@ Machine describe_machine() {
 double process_cpu_seconds() {
     struct rusage u {};
     getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 std::size_t resident_bytes() { return status_kb("VmRSS"); }

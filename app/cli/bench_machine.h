@@ -6,11 +6,11 @@
 namespace fsot::cli {
 
 struct Machine {
-    std::string cpu;          // model name from /proc/cpuinfo
+    std::string cpu;  // model name from /proc/cpuinfo
     int hardware_threads = 0;
-    std::string gpu;          // "" when no CUDA device is usable (or the build has no CUDA)
-    std::string load_average; // the 1, 5 and 15 minute load averages, "2.41 2.10 1.90"
-    std::string date;         // UTC, ISO 8601
+    std::string gpu;           // "" when no CUDA device is usable (or the build has no CUDA)
+    std::string load_average;  // the 1, 5 and 15 minute load averages, "2.41 2.10 1.90"
+    std::string date;          // UTC, ISO 8601
 };
 Machine describe_machine();
 std::string load_average();

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "app/backend.h"
+#include "app/backend/backend.h"
 #include "core/analysis/point_measures.h"
 #include "core/analysis/power_spectrum.h"
 #include "core/analysis/scene_loss.h"
@@ -24,7 +24,8 @@ std::vector<SubsetSpec> subset_specs(const Scene& scene, const std::string& kind
     if (kind != "prefixes") return default_subsets(scene);
     std::vector<SubsetSpec> out;
     for (std::size_t div : {16, 8, 4, 2, 1})
-        if (scene.points.count / div >= 2) out.push_back(SubsetSpec::prefix(scene.points.count / div));
+        if (scene.points.count / div >= 2)
+            out.push_back(SubsetSpec::prefix(scene.points.count / div));
     return out;
 }
 
@@ -37,7 +38,8 @@ SpectrumOptions lfp_options(std::size_t m) {
 
 }  // namespace
 
-CaseQuality::CaseQuality(const Scene& scene, const std::string& subsets, bool quick, bool gpu_spectra)
+CaseQuality::CaseQuality(const Scene& scene, const std::string& subsets, bool quick,
+                         bool gpu_spectra)
     : scene_(scene), quick_(quick), gpu_spectra_(gpu_spectra) {
     bool images = false;
     for (const SubsetSpec& spec : subset_specs(scene, subsets)) {
@@ -45,10 +47,12 @@ CaseQuality::CaseQuality(const Scene& scene, const std::string& subsets, bool qu
         s.label = spec.label();
         s.index = select_subset(scene, spec);
         // A subclass (or the union of a one-class scene) of an image target: sliced W2 to it.
-        const bool one_class_union = spec.kind == SubsetSpec::Kind::All && scene.classes.size() == 1;
+        const bool one_class_union =
+            spec.kind == SubsetSpec::Kind::All && scene.classes.size() == 1;
         if (!subset_target_is_uniform(scene, spec) &&
             (spec.kind == SubsetSpec::Kind::Subclass || one_class_union)) {
-            const std::size_t samples = quick ? 8192 : std::max<std::size_t>(1 << 16, 16 * s.index.size());
+            const std::size_t samples =
+                quick ? 8192 : std::max<std::size_t>(1 << 16, 16 * s.index.size());
             s.image_target = std::make_unique<ProjectedTarget>(
                 class_target(scene, one_class_union ? 0 : spec.class_index, samples));
             images = true;
@@ -91,7 +95,8 @@ std::vector<SubsetMeasure> CaseQuality::measure(const PointSet& points) const {
             add("sw2_sqrt_m", sw2 * std::sqrt(double(m)));
         } else if (kept.dim >= 2 && m >= 2) {
             const SpectrumOptions so = lfp_options(m);
-            add("lfp", low_frequency_power(gpu_spectra_ ? power_spectrum_on_best_device(kept, so) : power_spectrum(kept, so)));
+            add("lfp", low_frequency_power(gpu_spectra_ ? power_spectrum_on_best_device(kept, so)
+                                                        : power_spectrum(kept, so)));
         }
         if (m >= 2 && kept.dim >= 1) {
             const NearestNeighbour nn = nearest_neighbour_distance(kept, torus);
@@ -105,7 +110,8 @@ std::vector<SubsetMeasure> CaseQuality::measure(const PointSet& points) const {
 double CaseQuality::worst(const std::vector<SubsetMeasure>& values, const std::string& measure) {
     double w = std::numeric_limits<double>::quiet_NaN();
     for (const SubsetMeasure& v : values)
-        if (v.measure == measure && std::isfinite(v.value) && (std::isnan(w) || v.value > w)) w = v.value;
+        if (v.measure == measure && std::isfinite(v.value) && (std::isnan(w) || v.value > w))
+            w = v.value;
     return w;
 }
 

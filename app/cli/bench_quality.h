@@ -20,7 +20,7 @@ struct SubsetMeasure {
 };
 
 class CaseQuality {
-public:
+  public:
     // `subsets`: "default" or "prefixes" (see BenchCase). `quick` takes fewer target samples and
     // directions for sliced W2. `gpu_spectra`: large sets' spectra on the GPU where one is (CUDA
     // runs only: a CPU run must not start CUDA, whose memory would count as the run's).
@@ -35,7 +35,7 @@ public:
     // The largest value of `measure` in `values` (NaN when none).
     static double worst(const std::vector<SubsetMeasure>& values, const std::string& measure);
 
-private:
+  private:
     struct Subset {
         std::string label;
         std::vector<std::size_t> index;

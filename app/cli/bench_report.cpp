@@ -65,8 +65,11 @@ std::vector<const CaseResult*> ok_runs_of(const BenchReport& report, const std::
 }
 
 void cases_table(const BenchReport& report, std::ostream& md) {
-    md << "| case | backend | points | K | iterations run | optimizer s | CPU s | it/s | set-up s | headline | final | goal | s to goal | peak RSS MB | working MB | GPU MB | x sort floor |\n"
-       << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    md << "| case | backend | points | K | iterations run | optimizer s | CPU s | it/s | set-up s "
+          "| headline | final | goal | s to goal | peak RSS MB | working MB | GPU MB | x sort "
+          "floor |\n"
+       << "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- | ---: | ---: | ---: "
+          "| ---: | ---: | ---: | ---: |\n";
     for (const CaseResult& r : report.cases) {
         const BenchCase& c = *r.bench_case;
         if (!r.ok()) {
@@ -79,19 +82,24 @@ void cases_table(const BenchReport& report, std::ostream& md) {
         const double done = r.number("iterations_done"), planned = r.number("iterations_planned");
         std::string run_text = fmt("%.0f", done);
         if (done < planned) run_text += " of " + fmt("%.0f", planned) + " (time budget)";
-        md << "| " << c.name << " | " << r.backend << " | " << fmt("%.0f", r.number("points")) << " | "
-           << fmt("%.0f", r.number("projections")) << " | " << run_text << " | " << sig(r.number("seconds")) << " | " << sig(r.number("cpu_seconds")) << " | "
+        md << "| " << c.name << " | " << r.backend << " | " << fmt("%.0f", r.number("points"))
+           << " | " << fmt("%.0f", r.number("projections")) << " | " << run_text << " | "
+           << sig(r.number("seconds")) << " | " << sig(r.number("cpu_seconds")) << " | "
            << sig(done / r.number("seconds")) << " | " << sig(r.number("setup_seconds")) << " | "
-           << r.text("headline") << " | " << sig(final_q) << " | " << (goal_applies ? sig(c.goal) : "-") << " | "
-           << (goal_applies ? (std::isfinite(r.seconds_to(c.goal)) ? sig(r.seconds_to(c.goal)) : "not reached") : "-")
+           << r.text("headline") << " | " << sig(final_q) << " | "
+           << (goal_applies ? sig(c.goal) : "-") << " | "
+           << (goal_applies ? (std::isfinite(r.seconds_to(c.goal)) ? sig(r.seconds_to(c.goal))
+                                                                   : "not reached")
+                            : "-")
            << " | " << mb(r.number("peak_rss_bytes")) << " | "
-           << mb(r.number("peak_rss_bytes") - r.number("rss_before_bytes")) << " | " << mb(r.number("device_bytes"))
-           << " | " << fmt("%.2f", times_floor(r)) << " |\n";
+           << mb(r.number("peak_rss_bytes") - r.number("rss_before_bytes")) << " | "
+           << mb(r.number("device_bytes")) << " | " << fmt("%.2f", times_floor(r)) << " |\n";
     }
 }
 
 void subsets_table(const BenchReport& report, std::ostream& md) {
-    md << "| case | backend | subset | points | measures at the last checkpoint |\n| --- | --- | --- | ---: | --- |\n";
+    md << "| case | backend | subset | points | measures at the last checkpoint |\n| --- | --- | "
+          "--- | ---: | --- |\n";
     for (const CaseResult& r : report.cases) {
         if (!r.ok() || r.curve.empty()) continue;
         const std::uint64_t last = r.curve.back().iteration;
@@ -99,8 +107,8 @@ void subsets_table(const BenchReport& report, std::ostream& md) {
         std::size_t points = 0;
         auto flush = [&] {
             if (!subset.empty())
-                md << "| " << case_name(r) << " | " << r.backend << " | " << subset << " | " << points << " | "
-                   << values << " |\n";
+                md << "| " << case_name(r) << " | " << r.backend << " | " << subset << " | "
+                   << points << " | " << values << " |\n";
         };
         for (const CurvePoint& p : r.curve) {
             if (p.iteration != last) continue;
@@ -119,7 +127,8 @@ void subsets_table(const BenchReport& report, std::ostream& md) {
 // Between this run's backends: the same iterations (equal work), and the quality every backend
 // reached (equal quality: the worst of their best).
 void backend_comparisons(const BenchReport& report, std::ostream& md) {
-    md << "| case | backends | equal work: iterations | seconds | ratio | equal quality: headline | seconds | ratio |\n"
+    md << "| case | backends | equal work: iterations | seconds | ratio | equal quality: headline "
+          "| seconds | ratio |\n"
        << "| --- | --- | ---: | --- | ---: | ---: | --- | ---: |\n";
     int rows = 0;
     for (const BenchCase& c : bench_cases()) {
@@ -143,8 +152,8 @@ void backend_comparisons(const BenchReport& report, std::ostream& md) {
             slowest_q = std::max(slowest_q, q), fastest_q = std::min(fastest_q, q);
         }
         md << "| " << c.name << " | " << names << " | " << common << " | " << work << " | "
-           << fmt("%.1f", slowest_w / fastest_w) << " | " << sig(quality) << " | " << equal_q << " | "
-           << fmt("%.1f", fastest_q > 0 ? slowest_q / fastest_q : NAN) << " |\n";
+           << fmt("%.1f", slowest_w / fastest_w) << " | " << sig(quality) << " | " << equal_q
+           << " | " << fmt("%.1f", fastest_q > 0 ? slowest_q / fastest_q : NAN) << " |\n";
         ++rows;
     }
     if (!rows) md << "| (one backend ran: nothing to compare) ||||||||\n";
@@ -152,43 +161,56 @@ void backend_comparisons(const BenchReport& report, std::ostream& md) {
 
 // Quoted figures of other programs against this run, where the work or the quality is the same.
 void quoted_comparisons(const BenchReport& report, std::ostream& md) {
-    md << "| case | quoted figure | its iterations x K | its s | its headline | backend | ours at equal work s | ours at equal quality s | its s / ours | source |\n"
+    md << "| case | quoted figure | its iterations x K | its s | its headline | backend | ours at "
+          "equal work s | ours at equal quality s | its s / ours | source |\n"
        << "| --- | --- | --- | ---: | ---: | --- | ---: | ---: | --- | --- |\n";
     for (const BenchCase& c : bench_cases())
         for (const QuotedFigure& q : c.quoted) {
             const auto runs = ok_runs_of(report, c.name);
             for (const CaseResult* r : runs) {
-                const bool same_k = q.projections > 0 && q.projections == static_cast<int>(r->number("projections"));
-                const double at_work = same_k ? seconds_at_iteration(*r, static_cast<std::uint64_t>(q.iterations)) : NAN;
+                const bool same_k = q.projections > 0 &&
+                                    q.projections == static_cast<int>(r->number("projections"));
+                const double at_work =
+                    same_k ? seconds_at_iteration(*r, static_cast<std::uint64_t>(q.iterations))
+                           : NAN;
                 const bool same_measure = r->text("headline") == c.measure;
-                const double at_quality = same_measure && std::isfinite(q.quality) ? r->seconds_to(q.quality) : NAN;
+                const double at_quality =
+                    same_measure && std::isfinite(q.quality) ? r->seconds_to(q.quality) : NAN;
                 std::string ratio;
-                if (std::isfinite(q.seconds) && std::isfinite(at_work)) ratio += fmt("%.0f", q.seconds / at_work) + " (work)";
+                if (std::isfinite(q.seconds) && std::isfinite(at_work))
+                    ratio += fmt("%.0f", q.seconds / at_work) + " (work)";
                 if (std::isfinite(q.seconds) && std::isfinite(at_quality))
-                    ratio += (ratio.empty() ? "" : ", ") + fmt("%.0f", q.seconds / at_quality) + " (quality)";
+                    ratio += (ratio.empty() ? "" : ", ") + fmt("%.0f", q.seconds / at_quality) +
+                             " (quality)";
                 md << "| " << c.name << " | " << q.label << " | "
                    << (q.iterations ? std::to_string(q.iterations) : "?") << " x "
-                   << (q.projections ? std::to_string(q.projections) : "?") << " | " << sig(q.seconds) << " | "
-                   << sig(q.quality) << " | " << r->backend << " | " << sig(at_work) << " | " << sig(at_quality) << " | "
+                   << (q.projections ? std::to_string(q.projections) : "?") << " | "
+                   << sig(q.seconds) << " | " << sig(q.quality) << " | " << r->backend << " | "
+                   << sig(at_work) << " | " << sig(at_quality) << " | "
                    << (ratio.empty() ? "-" : ratio) << " | " << q.source << " |\n";
             }
         }
 }
 
 void sweeps_table(const BenchReport& report, std::ostream& md) {
-    md << "| sweep | backend | target | n | classes | dim | s / iteration | CPU s / iteration | mean kept set | ns per kept point and projection | working MB | bytes per point per dim | GPU MB |\n"
-       << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n";
+    md << "| sweep | backend | target | n | classes | dim | s / iteration | CPU s / iteration | "
+          "mean kept set | ns per kept point and projection | working MB | bytes per point per dim "
+          "| GPU MB |\n"
+       << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: "
+          "|\n";
     for (const SweepResult& s : report.sweeps) {
         const SweepPoint& p = s.point;
-        md << "| " << p.sweep << " | " << s.backend << " | " << p.target << " | " << p.n << " | " << p.classes << " | "
-           << p.dim << " | ";
+        md << "| " << p.sweep << " | " << s.backend << " | " << p.target << " | " << p.n << " | "
+           << p.classes << " | " << p.dim << " | ";
         if (s.status != "ok") {
             md << s.status << " |||||||\n";
             continue;
         }
         const double spi = s.number("seconds_per_iteration"), kept = s.number("mean_kept");
-        md << sig(spi) << " | " << sig(s.number("cpu_seconds_per_iteration")) << " | " << fmt("%.0f", kept) << " | " << sig(1e9 * spi / (kept * p.projections)) << " | "
-           << mb(s.working_bytes()) << " | " << fmt("%.1f", s.working_bytes() / (double(p.n) * p.dim)) << " | "
+        md << sig(spi) << " | " << sig(s.number("cpu_seconds_per_iteration")) << " | "
+           << fmt("%.0f", kept) << " | " << sig(1e9 * spi / (kept * p.projections)) << " | "
+           << mb(s.working_bytes()) << " | "
+           << fmt("%.1f", s.working_bytes() / (double(p.n) * p.dim)) << " | "
            << mb(s.number("device_bytes")) << " |\n";
     }
 }
@@ -200,22 +222,27 @@ void write_csv_files(const BenchReport& report, const std::string& dir) {
         out << "case,backend,iteration,seconds,subset,points,measure,value\n";
         for (const CaseResult& r : report.cases)
             for (const CurvePoint& p : r.curve)
-                out << case_name(r) << "," << r.backend << "," << p.iteration << "," << csv_number(p.seconds) << ","
-                    << p.subset << "," << p.points << "," << p.measure << "," << csv_number(p.value) << "\n";
+                out << case_name(r) << "," << r.backend << "," << p.iteration << ","
+                    << csv_number(p.seconds) << "," << p.subset << "," << p.points << ","
+                    << p.measure << "," << csv_number(p.value) << "\n";
     });
     write_file_atomically(dir + "/runs.csv", [&](std::ostream& out) {
-        out << "case,backend,status,source,points,dim,projections,iterations_planned,iterations_done,seconds,"
-               "cpu_seconds,iterations_per_second,setup_seconds,headline,final_headline,goal,seconds_to_goal,peak_rss_bytes,"
-               "working_bytes,device_bytes,seconds_unsegmented,floor_seconds_per_iteration,times_floor,description\n";
+        out << "case,backend,status,source,points,dim,projections,iterations_planned,iterations_"
+               "done,seconds,"
+               "cpu_seconds,iterations_per_second,setup_seconds,headline,final_headline,goal,"
+               "seconds_to_goal,peak_rss_bytes,"
+               "working_bytes,device_bytes,seconds_unsegmented,floor_seconds_per_iteration,times_"
+               "floor,description\n";
         for (const CaseResult& r : report.cases) {
             const BenchCase& c = *r.bench_case;
             const auto curve = r.headline_curve();
             const bool goal_applies = r.text("headline") == c.measure;
-            out << c.name << "," << r.backend << "," << csv_text(r.status) << "," << r.text("source") << ","
-                << csv_number(r.number("points")) << "," << csv_number(r.number("dim")) << ","
-                << csv_number(r.number("projections")) << "," << csv_number(r.number("iterations_planned")) << ","
-                << csv_number(r.number("iterations_done")) << "," << csv_number(r.number("seconds")) << ","
-                << csv_number(r.number("cpu_seconds")) << ","
+            out << c.name << "," << r.backend << "," << csv_text(r.status) << ","
+                << r.text("source") << "," << csv_number(r.number("points")) << ","
+                << csv_number(r.number("dim")) << "," << csv_number(r.number("projections")) << ","
+                << csv_number(r.number("iterations_planned")) << ","
+                << csv_number(r.number("iterations_done")) << "," << csv_number(r.number("seconds"))
+                << "," << csv_number(r.number("cpu_seconds")) << ","
                 << csv_number(r.number("iterations_done") / r.number("seconds")) << ","
                 << csv_number(r.number("setup_seconds")) << "," << r.text("headline") << ","
                 << csv_number(curve.empty() ? NAN : curve.back().headline) << ","
@@ -223,9 +250,10 @@ void write_csv_files(const BenchReport& report, const std::string& dir) {
                 << csv_number(goal_applies ? r.seconds_to(c.goal) : NAN) << ","
                 << csv_number(r.number("peak_rss_bytes")) << ","
                 << csv_number(r.number("peak_rss_bytes") - r.number("rss_before_bytes")) << ","
-                << csv_number(r.number("device_bytes")) << "," << csv_number(r.number("seconds_unsegmented")) << ","
-                << csv_number(r.number("floor_seconds_per_iteration")) << "," << csv_number(times_floor(r)) << ","
-                << csv_text(r.text("description")) << "\n";
+                << csv_number(r.number("device_bytes")) << ","
+                << csv_number(r.number("seconds_unsegmented")) << ","
+                << csv_number(r.number("floor_seconds_per_iteration")) << ","
+                << csv_number(times_floor(r)) << "," << csv_text(r.text("description")) << "\n";
         }
     });
     write_file_atomically(dir + "/quoted.csv", [&](std::ostream& out) {
@@ -233,9 +261,9 @@ void write_csv_files(const BenchReport& report, const std::string& dir) {
         if (report.quick) return;  // the quick mode's shrunk scenes are not the quoted ones
         for (const BenchCase& c : bench_cases())
             for (const QuotedFigure& q : c.quoted)
-                out << c.name << "," << c.measure << "," << csv_text(q.label) << "," << csv_number(q.seconds) << ","
-                    << csv_number(q.quality) << "," << q.iterations << "," << q.projections << "," << csv_text(q.source)
-                    << "\n";
+                out << c.name << "," << c.measure << "," << csv_text(q.label) << ","
+                    << csv_number(q.seconds) << "," << csv_number(q.quality) << "," << q.iterations
+                    << "," << q.projections << "," << csv_text(q.source) << "\n";
     });
     write_file_atomically(dir + "/sweeps.csv", [&](std::ostream& out) {
         out << "sweep,backend,target,n,classes,dim,projections,status,seconds_per_iteration,"
@@ -243,11 +271,15 @@ void write_csv_files(const BenchReport& report, const std::string& dir) {
                "mean_kept,working_bytes,bytes_per_point_per_dim,peak_rss_bytes,device_bytes\n";
         for (const SweepResult& s : report.sweeps) {
             const SweepPoint& p = s.point;
-            out << p.sweep << "," << s.backend << "," << p.target << "," << p.n << "," << p.classes << "," << p.dim
-                << "," << p.projections << "," << csv_text(s.status) << "," << csv_number(s.number("seconds_per_iteration"))
-                << "," << csv_number(s.number("cpu_seconds_per_iteration")) << "," << csv_number(s.number("iterations_timed")) << "," << csv_number(s.number("mean_kept")) << ","
-                << csv_number(s.working_bytes()) << "," << csv_number(s.working_bytes() / (double(p.n) * p.dim)) << ","
-                << csv_number(s.number("peak_rss_bytes")) << "," << csv_number(s.number("device_bytes")) << "\n";
+            out << p.sweep << "," << s.backend << "," << p.target << "," << p.n << "," << p.classes
+                << "," << p.dim << "," << p.projections << "," << csv_text(s.status) << ","
+                << csv_number(s.number("seconds_per_iteration")) << ","
+                << csv_number(s.number("cpu_seconds_per_iteration")) << ","
+                << csv_number(s.number("iterations_timed")) << ","
+                << csv_number(s.number("mean_kept")) << "," << csv_number(s.working_bytes()) << ","
+                << csv_number(s.working_bytes() / (double(p.n) * p.dim)) << ","
+                << csv_number(s.number("peak_rss_bytes")) << ","
+                << csv_number(s.number("device_bytes")) << "\n";
         }
     });
 }
@@ -259,46 +291,69 @@ std::string summary_markdown(const BenchReport& report) {
        << "- CPU: " << m.cpu << ", " << m.hardware_threads << " hardware threads; CPU runs use "
        << (report.threads > 0 ? std::to_string(report.threads) : "all") << "\n"
        << "- GPU: " << (m.gpu.empty() ? "none" : m.gpu) << "\n"
-       << "- Load average (1, 5, 15 min): " << m.load_average << " at the start, " << report.load_at_end
-       << " at the end (other jobs on the machine inflate the times)\n"
-       << "- Date (UTC): " << m.date << "; wall time of the benchmark " << fmt("%.0f", report.wall_seconds) << " s\n"
+       << "- Load average (1, 5, 15 min): " << m.load_average << " at the start, "
+       << report.load_at_end << " at the end (other jobs on the machine inflate the times)\n"
+       << "- Date (UTC): " << m.date << "; wall time of the benchmark "
+       << fmt("%.0f", report.wall_seconds) << " s\n"
        << "- Mode: "
-       << (report.quick ? "quick (tiny runs that check the outputs; their times say nothing, so no comparison is drawn)"
+       << (report.quick ? "quick (tiny runs that check the outputs; their times say nothing, so no "
+                          "comparison is drawn)"
                         : "full")
        << "\n\n"
-       << "Each case runs on each backend in a fresh process: set-up (construction and a 2-iteration warm-up, then a "
-          "reset to the seed's points), then the optimizer is timed in segments ending at log-spaced iterations, "
-          "each ending when the work is finished (the GPU synchronised), with every subset's quality measured between "
-          "segments, outside the timing. A case stops at its iterations or after the segment that passes the time "
-          "budget. CPU s: the process's user and system time over the same segments, all threads (other jobs' load inflates it less than wall time). The headline is the worst subset's value of the case's measure (lfp: low-frequency power; "
-          "sw2_sqrt_m: sliced W2 to the target times sqrt(m); error_power: error tiles), lower is better. "
-          "Peak RSS is the process's during the optimizer's phases (not the measures'); working = peak less what "
-          "the process held before the optimizer was made. x sort floor (GPU): seconds per iteration without "
-          "checkpoint pauses over the time CUB needs to sort the iteration's K x E[m] keys on the same card.\n\n"
+       << "Each case runs on each backend in a fresh process: set-up (construction and a "
+          "2-iteration warm-up, then a "
+          "reset to the seed's points), then the optimizer is timed in segments ending at "
+          "log-spaced iterations, "
+          "each ending when the work is finished (the GPU synchronised), with every subset's "
+          "quality measured between "
+          "segments, outside the timing. A case stops at its iterations or after the segment that "
+          "passes the time "
+          "budget. CPU s: the process's user and system time over the same segments, all threads "
+          "(other jobs' load inflates it less than wall time). The headline is the worst subset's "
+          "value of the case's measure (lfp: low-frequency power; "
+          "sw2_sqrt_m: sliced W2 to the target times sqrt(m); error_power: error tiles), lower is "
+          "better. "
+          "Peak RSS is the process's during the optimizer's phases (not the measures'); working = "
+          "peak less what "
+          "the process held before the optimizer was made. x sort floor (GPU): seconds per "
+          "iteration without "
+          "checkpoint pauses over the time CUB needs to sort the iteration's K x E[m] keys on the "
+          "same card.\n\n"
        << "## Cases\n\n";
     cases_table(report, md);
     md << "\n## Quality by subset at the end\n\n";
     subsets_table(report, md);
     if (!report.quick) {
-        md << "\n## Backends side by side\n\nEqual work: optimizer seconds to the same iteration; equal quality: "
-              "seconds to the worst of the backends' best headline. Ratio: slowest over fastest.\n\n";
+        md << "\n## Backends side by side\n\nEqual work: optimizer seconds to the same iteration; "
+              "equal quality: "
+              "seconds to the worst of the backends' best headline. Ratio: slowest over "
+              "fastest.\n\n";
         backend_comparisons(report, md);
-        md << "\n## Against quoted figures\n\nFigures of other programs are quoted, not measured in this run: "
-              "their machine, load and date differ (the source column says where and how they were measured). "
-              "Equal work: our seconds at their iteration count with their projections per iteration; equal "
+        md << "\n## Against quoted figures\n\nFigures of other programs are quoted, not measured "
+              "in this run: "
+              "their machine, load and date differ (the source column says where and how they were "
+              "measured). "
+              "Equal work: our seconds at their iteration count with their projections per "
+              "iteration; equal "
               "quality: our seconds to their headline value.\n\n";
         quoted_comparisons(report, md);
     }
     if (!report.sweeps.empty()) {
-        md << "\n## Scaling sweeps\n\nK = 64 projections per iteration, 1 warm-up iteration, then whole iterations "
-              "for at least a second (one where the warm-up took more than 5 s). Classes: class 0 is the union (half the projections), the others equal "
-              "slices of the index range (the other half). Exact: the closed-form projection of the uniform "
-              "cube in every dimension; sampled: the uniform target given as an image (a 1 x 1 white one), so "
-              "that it is sampled as images are; auto (dimension sweep): the optimizer's own choice. Working memory: peak resident memory of the run over what the process held "
+        md << "\n## Scaling sweeps\n\nK = 64 projections per iteration, 1 warm-up iteration, then "
+              "whole iterations "
+              "for at least a second (one where the warm-up took more than 5 s). Classes: class 0 "
+              "is the union (half the projections), the others equal "
+              "slices of the index range (the other half). Exact: the closed-form projection of "
+              "the uniform "
+              "cube in every dimension; sampled: the uniform target given as an image (a 1 x 1 "
+              "white one), so "
+              "that it is sampled as images are; auto (dimension sweep): the optimizer's own "
+              "choice. Working memory: peak resident memory of the run over what the process held "
               "before the optimizer was made.\n\n";
         sweeps_table(report, md);
     }
-    md << "\n## Files\n\ncurves.csv (every checkpoint, subset and measure), runs.csv, quoted.csv, sweeps.csv";
+    md << "\n## Files\n\ncurves.csv (every checkpoint, subset and measure), runs.csv, quoted.csv, "
+          "sweeps.csv";
     for (const std::string& p : report.plots) md << ", " << p;
     md << "\n";
     if (!report.plot_note.empty()) md << "\n" << report.plot_note << "\n";

@@ -13,9 +13,7 @@ double parse_number(const std::map<std::string, std::string>& m, const std::stri
     if (it == m.end()) return kNaN;
     try {
         return std::stod(it->second);
-    } catch (...) {
-        return kNaN;
-    }
+    } catch (...) { return kNaN; }
 }
 
 }  // namespace
@@ -32,9 +30,11 @@ std::vector<Checkpoint> CaseResult::headline_curve() const {
     const std::string measure = text("headline");
     for (const CurvePoint& p : curve) {
         if (p.measure != measure) continue;
-        if (out.empty() || out.back().iteration != p.iteration) out.push_back({p.iteration, p.seconds, kNaN});
+        if (out.empty() || out.back().iteration != p.iteration)
+            out.push_back({p.iteration, p.seconds, kNaN});
         Checkpoint& c = out.back();
-        if (std::isfinite(p.value) && (std::isnan(c.headline) || p.value > c.headline)) c.headline = p.value;
+        if (std::isfinite(p.value) && (std::isnan(c.headline) || p.value > c.headline))
+            c.headline = p.value;
     }
     return out;
 }
@@ -54,6 +54,8 @@ double CaseResult::best_headline() const {
 
 double SweepResult::number(const std::string& key) const { return parse_number(values, key); }
 
-double SweepResult::working_bytes() const { return number("peak_rss_bytes") - number("rss_before_bytes"); }
+double SweepResult::working_bytes() const {
+    return number("peak_rss_bytes") - number("rss_before_bytes");
+}
 
 }  // namespace fsot::cli

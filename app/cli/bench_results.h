@@ -30,7 +30,7 @@ struct Checkpoint {
 struct CaseResult {
     const BenchCase* bench_case = nullptr;
     std::string backend;
-    std::string status = "ok";  // or "skipped: ..." / "failed: ..."
+    std::string status = "ok";               // or "skipped: ..." / "failed: ..."
     std::map<std::string, std::string> run;  // the child's run,KEY,VALUE lines
     std::vector<CurvePoint> curve;
     std::size_t child_max_rss = 0;

@@ -9,7 +9,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "app/backend.h"
+#include "app/backend/backend.h"
 #include "app/cli/bench_gpu_support.h"
 #include "app/cli/bench_machine.h"
 #include "core/error.h"
@@ -24,14 +24,14 @@ using Clock = std::chrono::steady_clock;
 // A sampled uniform target: a 1 x 1 white image is the uniform density, but the optimizer
 // samples it as it samples any image (uniform over the coordinates beyond the first two).
 class FlatImage {
-public:
+  public:
     FlatImage() : path_("/tmp/fsot_bench_flat_" + std::to_string(::getpid()) + ".pgm") {
         write_image_8bit(path_, 1, 1, 1, {255});
     }
     ~FlatImage() { std::remove(path_.c_str()); }
     const std::string& path() const { return path_; }
 
-private:
+  private:
     std::string path_;
 };
 
@@ -84,22 +84,25 @@ std::vector<SweepPoint> sweep_points(const std::string& sweep, bool quick) {
     std::vector<SweepPoint> out;
     // The dimension sweep adds the optimizer's own choice, "auto" (exact up to a dimension,
     // sampled above: core/target_distribution.h), to the two forced ways.
-    const std::vector<const char*> targets = sweep == "dim" ? std::vector<const char*>{"exact", "sampled", "auto"}
-                                                            : std::vector<const char*>{"exact", "sampled"};
+    const std::vector<const char*> targets =
+        sweep == "dim" ? std::vector<const char*>{"exact", "sampled", "auto"}
+                       : std::vector<const char*>{"exact", "sampled"};
     for (const char* target : targets) {
         SweepPoint p;
         p.sweep = sweep;
         p.target = target;
         if (sweep == "n") {
-            const std::vector<std::size_t> ns = quick ? std::vector<std::size_t>{1024, 4096}
-                                                      : std::vector<std::size_t>{1024, 4096, 16384, 65536, 262144, 1048576};
+            const std::vector<std::size_t> ns =
+                quick ? std::vector<std::size_t>{1024, 4096}
+                      : std::vector<std::size_t>{1024, 4096, 16384, 65536, 262144, 1048576};
             for (std::size_t n : ns) {
                 p.n = n;
                 out.push_back(p);
             }
         } else if (sweep == "classes") {
             p.n = quick ? 4096 : 65536;
-            for (int c : quick ? std::vector<int>{1, 16} : std::vector<int>{1, 4, 16, 64, 256, 1024, 4096}) {
+            for (int c : quick ? std::vector<int>{1, 16}
+                               : std::vector<int>{1, 4, 16, 64, 256, 1024, 4096}) {
                 p.classes = c;
                 out.push_back(p);
             }
@@ -116,14 +119,17 @@ std::vector<SweepPoint> sweep_points(const std::string& sweep, bool quick) {
     return out;
 }
 
-void run_sweep_point(const SweepPoint& p, const std::string& backend, int threads, bool quick, std::ostream& out) {
+void run_sweep_point(const SweepPoint& p, const std::string& backend, int threads, bool quick,
+                     std::ostream& out) {
     out << std::setprecision(9);
     std::unique_ptr<FlatImage> image;
     if (p.target == "sampled") image = std::make_unique<FlatImage>();
     // Exact: the closed form in every dimension (this child's only scene: the optimizer reads the
     // limit once per process). Auto: the optimizer's default limit.
-    else if (p.target == "exact") ::setenv("FSOT_EXACT_UNIFORM_MAX_DIM", "8", 1);
-    else if (p.target != "auto") throw Error("bench: unknown sweep target '" + p.target + "'");
+    else if (p.target == "exact")
+        ::setenv("FSOT_EXACT_UNIFORM_MAX_DIM", "8", 1);
+    else if (p.target != "auto")
+        throw Error("bench: unknown sweep target '" + p.target + "'");
     Scene scene = sweep_scene(p, image ? image->path() : "");
     scene.optimizer.backend = backend_from_string(backend);
     scene.optimizer.threads = threads;
@@ -166,7 +172,9 @@ void run_sweep_point(const SweepPoint& p, const std::string& backend, int thread
         << "sweep,rss_before_bytes," << rss_before << "\n"
         << "sweep,peak_rss_bytes," << peak << "\n"
         << "sweep,description," << optimizer->description() << "\n";
-    if (gpu_memory) out << "sweep,device_bytes," << (device_peak - std::min(device_peak, device_before)) << "\n";
+    if (gpu_memory)
+        out << "sweep,device_bytes," << (device_peak - std::min(device_peak, device_before))
+            << "\n";
     out.flush();
 }
 

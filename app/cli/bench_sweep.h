@@ -9,10 +9,10 @@
 namespace fsot::cli {
 
 struct SweepPoint {
-    std::string sweep;    // "n", "classes" or "dim"
-    std::string target;   // "exact" or "sampled"
+    std::string sweep;   // "n", "classes" or "dim"
+    std::string target;  // "exact" or "sampled"
     std::size_t n = 0;
-    int classes = 1;      // class 0 is the union; classes 1.. are equal slices of the index range
+    int classes = 1;  // class 0 is the union; classes 1.. are equal slices of the index range
     int dim = 2;
     int projections = 64;
 

@@ -2,7 +2,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "app/backend.h"
+#include "app/backend/backend.h"
 #include "app/cli/commands.h"
 #include "app/cli/scene_options.h"
 #include "core/analysis/analysis_files.h"
@@ -42,22 +42,22 @@ Scene standalone_scene(const PointSet& points) {
 
 // The subsets to analyse, each checked against the scene before any work is done.
 std::vector<SubsetSpec> requested_subsets(const AnalyzeOptions& opt, const Scene& scene) {
-    if (opt.subclasses.empty() && opt.ranges.empty() && opt.prefixes.empty()) return default_subsets(scene);
+    if (opt.subclasses.empty() && opt.ranges.empty() && opt.prefixes.empty())
+        return default_subsets(scene);
     std::vector<SubsetSpec> out = {SubsetSpec::all()};
     for (const auto& text : opt.subclasses) out.push_back(parse_subclass(scene, text));
     for (const auto& text : opt.ranges) out.push_back(parse_index_range(text));
     for (std::size_t k : opt.prefixes) out.push_back(SubsetSpec::prefix(k));
     for (const SubsetSpec& s : out)
-        if (select_subset(scene, s).empty()) throw Error("subset " + s.label() + ": selects no points");
+        if (select_subset(scene, s).empty())
+            throw Error("subset " + s.label() + ": selects no points");
     return out;
 }
 
 ToneMap tone_from(const std::string& name) {
     try {
         return tone_map_from_string(name);
-    } catch (const Error& e) {
-        throw Error(std::string("--tone: ") + e.what());
-    }
+    } catch (const Error& e) { throw Error(std::string("--tone: ") + e.what()); }
 }
 
 std::string image_extension(const AnalyzeOptions& opt) {
@@ -65,15 +65,18 @@ std::string image_extension(const AnalyzeOptions& opt) {
     if (opt.image == "png" && !png_supported())
         throw Error("--image png: this build has no OpenImageIO (use --image pgm)");
     if (opt.image == "png" || opt.image == "pgm") return opt.image;
-    if (!opt.image.empty()) throw Error("--image: unknown format '" + opt.image + "' (known: png, pgm, none)");
+    if (!opt.image.empty())
+        throw Error("--image: unknown format '" + opt.image + "' (known: png, pgm, none)");
     return png_supported() ? "png" : "pgm";
 }
 
 AnalysisSettings settings_from(const AnalyzeOptions& opt) {
     if (opt.radius < 0 || opt.radius > kMaxSpectrumRadius)
         throw Error("--radius: must be 0 (automatic) to " + std::to_string(kMaxSpectrumRadius));
-    if (opt.directions < 1 || opt.directions > 1 << 16) throw Error("--directions: must be 1 to 65536");
-    if (opt.integrands < 1 || opt.integrands > 1 << 16) throw Error("--integrands: must be 1 to 65536");
+    if (opt.directions < 1 || opt.directions > 1 << 16)
+        throw Error("--directions: must be 1 to 65536");
+    if (opt.integrands < 1 || opt.integrands > 1 << 16)
+        throw Error("--integrands: must be 1 to 65536");
     AnalysisSettings s;
     s.spectrum.radius = opt.radius;
     s.spectrum.remove_dc = !opt.keep_dc;
@@ -100,35 +103,40 @@ std::vector<std::string> scene_notes(const Scene& scene, const std::vector<Point
     sliced.toroidal = scene.domain.boundary == Boundary::Toroidal;
     double loss = 0;
     for (const PointSet& points : realisations)
-        loss += scene_sliced_loss(scene, points, targets, sliced) / static_cast<double>(realisations.size());
+        loss += scene_sliced_loss(scene, points, targets, sliced) /
+                static_cast<double>(realisations.size());
     char line[160];
     std::snprintf(line, sizeof line,
-                  "Scene loss (paper eq. 7, subclasses mass-scaled, %d directions): %.6g", sliced.directions,
-                  loss);
+                  "Scene loss (paper eq. 7, subclasses mass-scaled, %d directions): %.6g",
+                  sliced.directions, loss);
     return {line};
 }
 
 // Pixel scenes: the error images of random integrands rendered with the tile (docs/analysis.md).
-void analyze_error_tile(const AnalyzeOptions& opt, const Scene& scene, const std::vector<PointSet>& realisations,
-                        const ToneMapOptions& tone, const std::string& extension) {
+void analyze_error_tile(const AnalyzeOptions& opt, const Scene& scene,
+                        const std::vector<PointSet>& realisations, const ToneMapOptions& tone,
+                        const std::string& extension) {
     ErrorTileOptions options;
     if (opt.integrands_given) options.integrands = opt.integrands;
     std::vector<ErrorTileQuality> tiles;
-    for (const PointSet& points : realisations) tiles.push_back(error_tile_quality(scene, points, options));
+    for (const PointSet& points : realisations)
+        tiles.push_back(error_tile_quality(scene, points, options));
     const ErrorTileQuality q = average_error_tiles(tiles);
-    write_error_tile_files(opt.output_dir, q, realisations.size(), options.low_frequency_cutoff, tone, extension);
+    write_error_tile_files(opt.output_dir, q, realisations.size(), options.low_frequency_cutoff,
+                           tone, extension);
     if (!opt.quiet)
         std::fprintf(stderr,
-                     "error tile: low-frequency error power %.4g of white noise (gaussian %.4g, heaviside %.4g), "
+                     "error tile: low-frequency error power %.4g of white noise (gaussian %.4g, "
+                     "heaviside %.4g), "
                      "DC %.3g, perceived RMS %.4g\n",
-                     q.low_frequency_power, q.gaussian.low_frequency_power, q.heaviside.low_frequency_power,
-                     q.dc_power, q.perceived_rms);
+                     q.low_frequency_power, q.gaussian.low_frequency_power,
+                     q.heaviside.low_frequency_power, q.dc_power, q.perceived_rms);
 }
 
 void analyze(const AnalyzeOptions& opt) {
     const bool standalone = opt.scene.scene_path.empty() && opt.scene.preset.empty();
-    const Scene scene = standalone ? standalone_scene(read_points(opt.point_files.front()))
-                                   : opt.scene.resolve();
+    const Scene scene =
+        standalone ? standalone_scene(read_points(opt.point_files.front())) : opt.scene.resolve();
     ToneMapOptions tone;
     tone.mode = tone_from(opt.tone);
     AnalysisSettings settings = settings_from(opt);
@@ -139,8 +147,9 @@ void analyze(const AnalyzeOptions& opt) {
     for (const auto& file : opt.point_files) {
         realisations.push_back(read_points(file, scene.domain.dim));
         if (realisations.back().size() != scene.points.count)
-            throw Error(file + ": " + std::to_string(realisations.back().size()) + " points, the scene has " +
-                        std::to_string(scene.points.count) + " (--points changes a preset's count)");
+            throw Error(file + ": " + std::to_string(realisations.back().size()) +
+                        " points, the scene has " + std::to_string(scene.points.count) +
+                        " (--points changes a preset's count)");
     }
     const std::vector<SubsetSpec> subsets = requested_subsets(opt, scene);
     make_output_dir(opt.output_dir);
@@ -155,14 +164,14 @@ void analyze(const AnalyzeOptions& opt) {
                          a.summary.label.c_str(), a.summary.points, a.summary.low_frequency_power,
                          a.summary.nn_min);
     }
-    const std::string title = "fsot analyze: " + (scene.name.empty() ? "scene" : scene.name) + ", " +
-                              std::to_string(realisations.size()) + " realisation(s) of " +
+    const std::string title = "fsot analyze: " + (scene.name.empty() ? "scene" : scene.name) +
+                              ", " + std::to_string(realisations.size()) + " realisation(s) of " +
                               std::to_string(scene.points.count) + " points";
     write_summary(opt.output_dir, rows, title, scene_notes(scene, realisations, settings));
-    if (is_error_tile(scene))
-        analyze_error_tile(opt, scene, realisations, tone, extension);
+    if (is_error_tile(scene)) analyze_error_tile(opt, scene, realisations, tone, extension);
     if (!opt.no_progressive && subset_target_is_uniform(scene, SubsetSpec::all()))
-        write_progressive_csv(opt.output_dir, progressive_error(realisations, settings.integration));
+        write_progressive_csv(opt.output_dir,
+                              progressive_error(realisations, settings.integration));
     if (!opt.quiet)
         std::fprintf(stderr, "wrote %s/summary.md (spectra on the %s)\n", opt.output_dir.c_str(),
                      spectra_on == "cuda" ? "GPU" : "CPU");
@@ -173,24 +182,32 @@ void analyze(const AnalyzeOptions& opt) {
 void add_analyze_command(CLI::App& app) {
     auto opt = std::make_shared<AnalyzeOptions>();
     auto* cmd = app.add_subcommand(
-        "analyze", "Spectra, radial averages and error measures of point sets, per subset (docs/analysis.md)");
+        "analyze",
+        "Spectra, radial averages and error measures of point sets, per subset (docs/analysis.md)");
     // Not "points": newer CLI11 (the GPU machine's) refuses a positional named like --points.
-    cmd->add_option("point-files", opt->point_files, "Point files: realisations of one scene, averaged")->required();
+    cmd->add_option("point-files", opt->point_files,
+                    "Point files: realisations of one scene, averaged")
+        ->required();
     cmd->add_option("--scene", opt->scene.scene_path, "Scene file (JSON) the points were made for");
     opt->scene.add_to(*cmd, false);
-    cmd->add_option("--subclass", opt->subclasses, "Subclass CLASS:Z (index or name, threshold), repeatable");
+    cmd->add_option("--subclass", opt->subclasses,
+                    "Subclass CLASS:Z (index or name, threshold), repeatable");
     cmd->add_option("--prefix", opt->prefixes, "Prefix of the first K points, repeatable");
     cmd->add_option("--range", opt->ranges, "Index range BEGIN:END, repeatable");
-    cmd->add_option("-o,--output", opt->output_dir, "Output folder (created if missing)")->required();
+    cmd->add_option("-o,--output", opt->output_dir, "Output folder (created if missing)")
+        ->required();
     cmd->add_option("--radius", opt->radius, "Spectrum radius R (0: 4 sqrt(m), 16 to 512)");
     cmd->add_flag("--keep-dc", opt->keep_dc, "Keep P(0) = m in the spectrum");
     cmd->add_option("--device", opt->device,
                     "Spectra on: auto (the GPU from 65536 points when present), cpu or cuda");
     cmd->add_option("--tone", opt->tone, "Spectrum image tone map: log or sqrt");
-    cmd->add_option("--image", opt->image, "Spectrum image format: png, pgm or none (default png when available)");
-    cmd->add_option("--directions", opt->directions, "Directions of the sliced Wasserstein distance");
-    auto* integrands = cmd->add_option("--integrands", opt->integrands,
-                                       "Random integrands per family (integration error: 256; error tiles: 1024)");
+    cmd->add_option("--image", opt->image,
+                    "Spectrum image format: png, pgm or none (default png when available)");
+    cmd->add_option("--directions", opt->directions,
+                    "Directions of the sliced Wasserstein distance");
+    auto* integrands =
+        cmd->add_option("--integrands", opt->integrands,
+                        "Random integrands per family (integration error: 256; error tiles: 1024)");
     cmd->add_flag("--no-progressive", opt->no_progressive, "Skip progressive_error.csv");
     cmd->add_flag("-q,--quiet", opt->quiet, "Print nothing but errors");
     cmd->callback([opt, integrands] {

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/backend.h"
+#include "app/backend/backend.h"
 #include "app/cli/bench_case_run.h"
 #include "app/cli/bench_cases.h"
 #include "app/cli/bench_child.h"
@@ -42,7 +42,8 @@ struct BenchOptions {
 // Where the project's files are: the current folder (a source tree), an installed tree
 // (PREFIX/share/fsot from PREFIX/bin), else the source tree this was built from.
 std::string project_file(const std::string& name) {
-    for (const std::string& dir : {std::string("."), program_folder() + "../share/fsot", std::string(FSOT_SOURCE_DIR)})
+    for (const std::string& dir :
+         {std::string("."), program_folder() + "../share/fsot", std::string(FSOT_SOURCE_DIR)})
         if (fs::exists(dir + "/" + name)) return dir + "/" + name;
     return "";
 }
@@ -50,22 +51,27 @@ std::string project_file(const std::string& name) {
 std::string assets_dir(const BenchOptions& o) {
     if (!o.assets.empty()) return o.assets;
     const std::string found = project_file("assets/scenes");
-    return found.empty() ? FSOT_SOURCE_DIR "/assets" : found.substr(0, found.size() - std::string("/scenes").size());
+    return found.empty() ? FSOT_SOURCE_DIR "/assets"
+                         : found.substr(0, found.size() - std::string("/scenes").size());
 }
 
 std::vector<std::string> backends(const std::string& choice) {
     if (choice == "cpu") return {"cpu"};
     const bool gpu = cuda_available();
     if (choice == "cuda") {
-        if (!gpu) throw Error("--backend cuda: no CUDA device is present or this build has no CUDA backend");
+        if (!gpu)
+            throw Error(
+                "--backend cuda: no CUDA device is present or this build has no CUDA backend");
         return {"cuda"};
     }
-    if (choice == "all") return gpu ? std::vector<std::string>{"cpu", "cuda"} : std::vector<std::string>{"cpu"};
+    if (choice == "all")
+        return gpu ? std::vector<std::string>{"cpu", "cuda"} : std::vector<std::string>{"cpu"};
     throw Error("--backend: unknown backend '" + choice + "' (known: cpu, cuda, all)");
 }
 
 std::vector<std::string> common_child_args(const BenchOptions& o) {
-    std::vector<std::string> a = {"bench", "--threads", std::to_string(o.threads), "--assets", assets_dir(o)};
+    std::vector<std::string> a = {"bench", "--threads", std::to_string(o.threads), "--assets",
+                                  assets_dir(o)};
     if (o.quick) a.push_back("--quick");
     return a;
 }
@@ -77,7 +83,8 @@ void parse_case_output(const std::string& text, CaseResult& r) {
         std::stringstream ls(line);
         for (std::string part; std::getline(ls, part, ',');) f.push_back(part);
         if (f.size() == 7 && f[0] == "curve") {
-            r.curve.push_back({std::stoull(f[1]), std::stod(f[2]), f[3], std::stoull(f[4]), f[5], std::stod(f[6])});
+            r.curve.push_back({std::stoull(f[1]), std::stod(f[2]), f[3], std::stoull(f[4]), f[5],
+                               std::stod(f[6])});
         } else if (f.size() >= 3 && f[0] == "run") {
             std::string value = f[2];
             for (std::size_t k = 3; k < f.size(); ++k) value += ";" + f[k];
@@ -87,10 +94,12 @@ void parse_case_output(const std::string& text, CaseResult& r) {
 }
 
 std::string failure(const ChildResult& c) {
-    return "failed: " + (c.last_error.empty() ? "exit code " + std::to_string(c.exit_code) : c.last_error);
+    return "failed: " +
+           (c.last_error.empty() ? "exit code " + std::to_string(c.exit_code) : c.last_error);
 }
 
-CaseResult run_case_child(const BenchOptions& o, const BenchCase& c, const std::string& backend, double budget) {
+CaseResult run_case_child(const BenchOptions& o, const BenchCase& c, const std::string& backend,
+                          double budget) {
     CaseResult r;
     r.bench_case = &c;
     r.backend = backend;
@@ -101,22 +110,27 @@ CaseResult run_case_child(const BenchOptions& o, const BenchCase& c, const std::
         return r;
     }
     std::vector<std::string> args = common_child_args(o);
-    for (const std::string& a : {std::string("--child-case"), c.name, std::string("--child-backend"), backend,
-                                 std::string("--budget"), std::to_string(budget)})
+    for (const std::string& a :
+         {std::string("--child-case"), c.name, std::string("--child-backend"), backend,
+          std::string("--budget"), std::to_string(budget)})
         args.push_back(a);
     const ChildResult child = run_child(args);
     r.child_max_rss = child.max_rss_bytes;
-    if (child.exit_code != 0) r.status = failure(child);
-    else parse_case_output(child.output, r);
+    if (child.exit_code != 0)
+        r.status = failure(child);
+    else
+        parse_case_output(child.output, r);
     return r;
 }
 
-SweepResult run_sweep_child(const BenchOptions& o, const SweepPoint& p, const std::string& backend) {
+SweepResult run_sweep_child(const BenchOptions& o, const SweepPoint& p,
+                            const std::string& backend) {
     SweepResult r;
     r.point = p;
     r.backend = backend;
     std::vector<std::string> args = common_child_args(o);
-    for (const std::string& a : {std::string("--child-sweep"), p.to_text(), std::string("--child-backend"), backend})
+    for (const std::string& a :
+         {std::string("--child-sweep"), p.to_text(), std::string("--child-backend"), backend})
         args.push_back(a);
     const ChildResult child = run_child(args);
     r.child_max_rss = child.max_rss_bytes;
@@ -138,13 +152,16 @@ void draw_plots(const BenchOptions& o, BenchReport& report) {
     const std::string script = project_file("tools/plot_bench.py");
     const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
     if (script.empty()) {
-        report.plot_note = "No plots: tools/plot_bench.py was not found (run it on this folder where it is).";
+        report.plot_note =
+            "No plots: tools/plot_bench.py was not found (run it on this folder where it is).";
         return;
     }
     const std::string log = o.output + "/plots.log";
-    const std::string command = "'" + python + "' '" + script + "' '" + o.output + "' > '" + log + "' 2>&1";
+    const std::string command =
+        "'" + python + "' '" + script + "' '" + o.output + "' > '" + log + "' 2>&1";
     if (std::system(command.c_str()) != 0) {
-        report.plot_note = "No plots: `" + python + " " + script + "` failed (see plots.log; it needs "
+        report.plot_note = "No plots: `" + python + " " + script +
+                           "` failed (see plots.log; it needs "
                            "python3-matplotlib): run it on this folder where it works.";
         return;
     }
@@ -165,9 +182,11 @@ void bench(const BenchOptions& o) {
         std::ofstream out(o.child_out);
         if (!out) throw Error("bench: cannot write '" + o.child_out + "'");
         if (!o.child_case.empty())
-            run_case({o.child_case, o.child_backend, assets_dir(o), o.budget, o.threads, o.quick}, out);
+            run_case({o.child_case, o.child_backend, assets_dir(o), o.budget, o.threads, o.quick},
+                     out);
         else
-            run_sweep_point(SweepPoint::from_text(o.child_sweep), o.child_backend, o.threads, o.quick, out);
+            run_sweep_point(SweepPoint::from_text(o.child_sweep), o.child_backend, o.threads,
+                            o.quick, out);
         return;
     }
     if (o.output.empty()) throw Error("bench: -o DIR is required (the folder for the results)");
@@ -179,7 +198,8 @@ void bench(const BenchOptions& o) {
     for (const std::string& name : o.cases)
         if (name != "none") cases.push_back(&bench_case(name));
     std::vector<SweepPoint> points;
-    for (const std::string& s : o.sweeps.empty() ? std::vector<std::string>{"n", "classes", "dim"} : o.sweeps)
+    for (const std::string& s :
+         o.sweeps.empty() ? std::vector<std::string>{"n", "classes", "dim"} : o.sweeps)
         if (s != "none")
             for (const SweepPoint& p : sweep_points(s, o.quick)) points.push_back(p);
     std::error_code ec;
@@ -191,16 +211,18 @@ void bench(const BenchOptions& o) {
     report.quick = o.quick;
     report.threads = o.threads;
     const double budget = o.budget > 0 ? o.budget : o.quick ? 2.0 : 120.0;
-    say("fsot bench: " + report.machine.cpu + (report.machine.gpu.empty() ? "" : ", " + report.machine.gpu) +
-        "; load average " + report.machine.load_average);
+    say("fsot bench: " + report.machine.cpu +
+        (report.machine.gpu.empty() ? "" : ", " + report.machine.gpu) + "; load average " +
+        report.machine.load_average);
     char buf[256];
     for (const BenchCase* c : cases)
         for (const std::string& b : used) {
             CaseResult r = run_case_child(o, *c, b, budget);
             if (r.ok()) {
                 const auto curve = r.headline_curve();
-                std::snprintf(buf, sizeof buf, "  %-18s %-4s %6.0f it. in %8.3f s, %s %.4g", c->name.c_str(), b.c_str(),
-                              r.number("iterations_done"), r.number("seconds"), r.text("headline").c_str(),
+                std::snprintf(buf, sizeof buf, "  %-18s %-4s %6.0f it. in %8.3f s, %s %.4g",
+                              c->name.c_str(), b.c_str(), r.number("iterations_done"),
+                              r.number("seconds"), r.text("headline").c_str(),
                               curve.empty() ? NAN : curve.back().headline);
                 say(buf);
             } else {
@@ -211,16 +233,22 @@ void bench(const BenchOptions& o) {
     for (const SweepPoint& p : points)
         for (const std::string& b : used) {
             SweepResult r = run_sweep_child(o, p, b);
-            std::snprintf(buf, sizeof buf, "  sweep %-7s %-4s %-7s n %7zu classes %4d dim %d: ", p.sweep.c_str(),
+            std::snprintf(buf, sizeof buf,
+                          "  sweep %-7s %-4s %-7s n %7zu classes %4d dim %d: ", p.sweep.c_str(),
                           b.c_str(), p.target.c_str(), p.n, p.classes, p.dim);
-            say(buf + (r.status == "ok" ? std::to_string(r.number("seconds_per_iteration")) + " s/it." : r.status));
+            say(buf + (r.status == "ok"
+                           ? std::to_string(r.number("seconds_per_iteration")) + " s/it."
+                           : r.status));
             report.sweeps.push_back(std::move(r));
         }
     report.load_at_end = load_average();
-    report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    report.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     write_csv_files(report, o.output);
-    if (o.plots) draw_plots(o, report);
-    else report.plot_note = "No plots (--no-plots): run tools/plot_bench.py on this folder.";
+    if (o.plots)
+        draw_plots(o, report);
+    else
+        report.plot_note = "No plots (--no-plots): run tools/plot_bench.py on this folder.";
     const std::string md = summary_markdown(report);
     write_file_atomically(o.output + "/summary.md", [&](std::ostream& out) { out << md; });
     say("wrote " + o.output + "/summary.md");
@@ -230,17 +258,24 @@ void bench(const BenchOptions& o) {
 
 void add_bench_command(CLI::App& app) {
     auto opt = std::make_shared<BenchOptions>();
-    auto* cmd = app.add_subcommand("bench", "Run time against error of every backend, with curves and scaling sweeps");
+    auto* cmd = app.add_subcommand(
+        "bench", "Run time against error of every backend, with curves and scaling sweeps");
     cmd->add_option("-o,--output", opt->output, "Folder for the results (CSV, PNG, summary.md)");
     cmd->add_option("--backend", opt->backend, "cpu, cuda or all (default: every available one)");
-    cmd->add_option("--case", opt->cases, "Cases to run, or none (default: all; see docs/bench.md)");
+    cmd->add_option("--case", opt->cases,
+                    "Cases to run, or none (default: all; see docs/bench.md)");
     cmd->add_option("--sweep", opt->sweeps, "Sweeps: n, classes, dim or none (default: all three)");
-    cmd->add_flag("--quick", opt->quick, "Tiny runs that check the outputs (seconds; no comparisons)");
-    cmd->add_option("--budget", opt->budget, "Optimizer seconds per case and backend (default 120; quick 2)");
-    cmd->add_option("--threads", opt->threads, "CPU threads (default: all)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--assets", opt->assets, "The assets folder (default: ./assets, else the source tree's)");
+    cmd->add_flag("--quick", opt->quick,
+                  "Tiny runs that check the outputs (seconds; no comparisons)");
+    cmd->add_option("--budget", opt->budget,
+                    "Optimizer seconds per case and backend (default 120; quick 2)");
+    cmd->add_option("--threads", opt->threads, "CPU threads (default: all)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--assets", opt->assets,
+                    "The assets folder (default: ./assets, else the source tree's)");
     cmd->add_flag("!--no-plots", opt->plots, "Do not run tools/plot_bench.py");
-    for (auto* hidden : {cmd->add_option("--child-case", opt->child_case), cmd->add_option("--child-sweep", opt->child_sweep),
+    for (auto* hidden : {cmd->add_option("--child-case", opt->child_case),
+                         cmd->add_option("--child-sweep", opt->child_sweep),
                          cmd->add_option("--child-backend", opt->child_backend),
                          cmd->add_option("--child-out", opt->child_out)})
         hidden->group("");

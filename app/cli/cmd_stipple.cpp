@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "app/backend.h"
+#include "app/backend/backend.h"
 #include "app/cli/commands.h"
 #include "app/cli/progress.h"
 #include "app/render/stipple_drawing.h"
@@ -25,8 +25,8 @@ namespace {
 
 struct StippleOptions {
     std::string start = "density";
-    std::string image, colors = "mono", levels = "auto", gamma, dot_size = "1", density_out, scene_out,
-                order_weights, backend;
+    std::string image, colors = "mono", levels = "auto", gamma, dot_size = "1", density_out,
+                       scene_out, order_weights, backend;
     std::vector<std::string> outputs;
     long long points = 4096;
     std::optional<long long> iterations, projections, seed, threads;
@@ -40,8 +40,7 @@ double parse_double(const std::string& text, const std::string& flag) {
         std::size_t used = 0;
         const double v = std::stod(text, &used);
         if (used == text.size() && std::isfinite(v)) return v;
-    } catch (const std::exception&) {
-    }
+    } catch (const std::exception&) {}
     throw Error(flag + ": '" + text + "' is not a number");
 }
 
@@ -49,7 +48,8 @@ Levels parse_levels(const std::string& text) {
     if (text == "auto") return Levels::automatic();
     if (text == "none") return Levels::none();
     const auto colon = text.find(':');
-    if (colon == std::string::npos) throw Error("--levels: '" + text + "' must be auto, none or LO:HI");
+    if (colon == std::string::npos)
+        throw Error("--levels: '" + text + "' must be auto, none or LO:HI");
     const double lo = parse_double(text.substr(0, colon), "--levels"),
                  hi = parse_double(text.substr(colon + 1), "--levels");
     if (!(lo >= 0 && lo < hi && hi <= 1)) throw Error("--levels: LO:HI needs 0 <= LO < HI <= 1");
@@ -71,8 +71,8 @@ std::vector<double> parse_weights(const std::string& text) {
 
 long long in_range(const char* flag, long long v, long long lo, long long hi) {
     if (v < lo || v > hi)
-        throw Error(std::string(flag) + ": " + std::to_string(v) + " is out of range (" + std::to_string(lo) + " to " +
-                    std::to_string(hi) + ")");
+        throw Error(std::string(flag) + ": " + std::to_string(v) + " is out of range (" +
+                    std::to_string(lo) + " to " + std::to_string(hi) + ")");
     return v;
 }
 
@@ -81,13 +81,12 @@ StippleSettings settings_of(const StippleOptions& o) {
     s.image = o.image;
     try {
         s.colours = parse_stipple_colours(o.colors);
-    } catch (const Error& e) {
-        throw Error(std::string("--colors: ") + e.what());
-    }
+    } catch (const Error& e) { throw Error(std::string("--colors: ") + e.what()); }
     s.points = static_cast<std::size_t>(in_range("--points", o.points, 1, 1ll << 31));
     s.levels = parse_levels(o.levels);
     // auto gamma by default for one channel only: a gamma per ink would shift the hues
-    const std::string gamma = o.gamma.empty() ? (s.colours.channels.size() == 1 ? "auto" : "1") : o.gamma;
+    const std::string gamma =
+        o.gamma.empty() ? (s.colours.channels.size() == 1 ? "auto" : "1") : o.gamma;
     s.auto_gamma = gamma == "auto";
     if (!s.auto_gamma) {
         s.gamma = parse_double(gamma, "--gamma");
@@ -98,11 +97,16 @@ StippleSettings settings_of(const StippleOptions& o) {
 }
 
 void apply_overrides(const StippleOptions& o, Scene& s) {
-    if (o.iterations) s.optimizer.iterations = static_cast<int>(in_range("--iterations", *o.iterations, 0, 1 << 30));
+    if (o.iterations)
+        s.optimizer.iterations =
+            static_cast<int>(in_range("--iterations", *o.iterations, 0, 1 << 30));
     if (o.projections)
-        s.optimizer.projections = static_cast<int>(in_range("--projections", *o.projections, 1, 1 << 20));
-    if (o.seed) s.optimizer.seed = static_cast<std::uint64_t>(in_range("--seed", *o.seed, 0, 1ll << 62));
-    if (o.threads) s.optimizer.threads = static_cast<int>(in_range("--threads", *o.threads, 0, 1024));
+        s.optimizer.projections =
+            static_cast<int>(in_range("--projections", *o.projections, 1, 1 << 20));
+    if (o.seed)
+        s.optimizer.seed = static_cast<std::uint64_t>(in_range("--seed", *o.seed, 0, 1ll << 62));
+    if (o.threads)
+        s.optimizer.threads = static_cast<int>(in_range("--threads", *o.threads, 0, 1024));
     if (o.step_size) {
         if (!(*o.step_size > 0)) throw Error("--step-size: must be > 0");
         s.optimizer.step_size = *o.step_size;
@@ -110,21 +114,22 @@ void apply_overrides(const StippleOptions& o, Scene& s) {
     if (!o.backend.empty()) {
         try {
             s.optimizer.backend = backend_from_string(o.backend);
-        } catch (const Error& e) {
-            throw Error(std::string("--backend: ") + e.what());
-        }
+        } catch (const Error& e) { throw Error(std::string("--backend: ") + e.what()); }
     }
     s.validate();
 }
 
 // Every output is checked before the work: a bad extension or a missing cairo fails at once.
 void check_outputs(const StippleOptions& o) {
-    if (o.outputs.empty()) throw Error("-o: give at least one output (.png, .svg, .pdf, .txt, .csv, .npy)");
+    if (o.outputs.empty())
+        throw Error("-o: give at least one output (.png, .svg, .pdf, .txt, .csv, .npy)");
     for (const auto& out : o.outputs) {
         if (is_render_path(out)) {
             if (!can_render_stipples() && out.substr(out.size() - 4) != ".svg")
-                throw Error("-o " + out + ": this build has no cairo to draw PNG or PDF with (install libcairo2-dev "
-                            "and reconfigure), or write .svg or a point file (.txt, .csv, .npy)");
+                throw Error(
+                    "-o " + out +
+                    ": this build has no cairo to draw PNG or PDF with (install libcairo2-dev "
+                    "and reconfigure), or write .svg or a point file (.txt, .csv, .npy)");
         } else {
             try {
                 point_format_from_path(out);
@@ -164,14 +169,17 @@ std::string image_path_for(const std::string& image, const std::string& scene_pa
 }
 
 void print_report(const Scene& scene, const PointSet& points) {
-    std::fprintf(stderr, "sliced W2 x sqrt(m) to each class's target (0.08: the goal; independent draws: about 0.4):\n");
+    std::fprintf(stderr,
+                 "sliced W2 x sqrt(m) to each class's target (0.08: the goal; independent draws: "
+                 "about 0.4):\n");
     for (int t = 0; t < int(scene.classes.size()); ++t) {
         const auto members = select_subset(scene, SubsetSpec::subclass(scene, t, 0.0));
         const PointSet subset = gather(points, members);
-        const ProjectedTarget target = class_target(scene, t, std::max<std::size_t>(1 << 16, 16 * members.size()));
+        const ProjectedTarget target =
+            class_target(scene, t, std::max<std::size_t>(1 << 16, 16 * members.size()));
         const double sw2 = std::sqrt(sliced_wasserstein_squared(subset, target));
-        std::fprintf(stderr, "  %-12s m = %6zu  %.4f\n", scene.classes[t].name.c_str(), members.size(),
-                     sw2 * std::sqrt(double(members.size())));
+        std::fprintf(stderr, "  %-12s m = %6zu  %.4f\n", scene.classes[t].name.c_str(),
+                     members.size(), sw2 * std::sqrt(double(members.size())));
     }
 }
 
@@ -199,8 +207,10 @@ void stipple(const StippleOptions& o) {
     std::string notice;
     auto optimizer = make_optimizer(scene, &notice);
     if (!o.quiet) std::fprintf(stderr, "%s\n", notice.c_str());
-    if (o.start == "density") optimizer->set_points(initial_stipple_points(st));
-    else if (o.start != "noise") throw Error("--start: '" + o.start + "' must be density or noise");
+    if (o.start == "density")
+        optimizer->set_points(initial_stipple_points(st));
+    else if (o.start != "noise")
+        throw Error("--start: '" + o.start + "' must be density or noise");
     const int total = scene.optimizer.iterations;
     ProgressBar bar(static_cast<std::uint64_t>(total));
     const std::clock_t cpu_start = std::clock();
@@ -212,13 +222,15 @@ void stipple(const StippleOptions& o) {
         bar.update(static_cast<std::uint64_t>(done));
     }
     bar.finish();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     const PointSet points = optimizer->points();
 
     const StippleDrawing drawing = [&] {
         if (o.dot_size.size() > 2 && o.dot_size.substr(o.dot_size.size() - 2) == "mm") {
-            const double mm = parse_double(o.dot_size.substr(0, o.dot_size.size() - 2), "--dot-size");
+            const double mm =
+                parse_double(o.dot_size.substr(0, o.dot_size.size() - 2), "--dot-size");
             if (!(mm > 0)) throw Error("--dot-size: must be > 0");
             return make_stipple_drawing(st, points, 1.0, mm);
         }
@@ -227,20 +239,26 @@ void stipple(const StippleOptions& o) {
         return make_stipple_drawing(st, points, scale);
     }();
     for (const auto& out : o.outputs) {
-        if (is_render_path(out)) render_stipples(out, drawing, points, o.png_size);
-        else write_points(out, points, scene);
+        if (is_render_path(out))
+            render_stipples(out, drawing, points, o.png_size);
+        else
+            write_points(out, points, scene);
     }
     if (o.quiet) return;
-    std::fprintf(stderr, "%s: %zu points, %zu classes, %d iterations x %d projections in %.2f s (%.2f s of CPU, %s)\n",
-                 scene.name.c_str(), points.size(), scene.classes.size(), total, scene.optimizer.projections, seconds,
-                 cpu, optimizer->description().c_str());
+    std::fprintf(stderr,
+                 "%s: %zu points, %zu classes, %d iterations x %d projections in %.2f s (%.2f s of "
+                 "CPU, %s)\n",
+                 scene.name.c_str(), points.size(), scene.classes.size(), total,
+                 scene.optimizer.projections, seconds, cpu, optimizer->description().c_str());
     std::fprintf(stderr, "dots %.3g of the image's long side (%.2f mm on a 180 mm page)\n",
                  drawing.dot_diameter / std::max(drawing.extent_x, drawing.extent_y),
                  180 * drawing.dot_diameter / std::max(drawing.extent_x, drawing.extent_y));
     if (st.colours.channels.size() == 1) {
         const ToneReading r = tone_reading(read_image(o.image), points);
-        std::fprintf(stderr, "reads: the darkest tenth of the image has %.1fx the point density of its lightest\n",
-                     r.ratio());
+        std::fprintf(
+            stderr,
+            "reads: the darkest tenth of the image has %.1fx the point density of its lightest\n",
+            r.ratio());
     }
     if (o.report) print_report(scene, points);
 }
@@ -249,27 +267,39 @@ void stipple(const StippleOptions& o) {
 
 void add_stipple_command(CLI::App& app) {
     auto o = std::make_shared<StippleOptions>();
-    auto* cmd = app.add_subcommand("stipple", "Stipple an image (mono or colour) into a drawing or a point file");
-    cmd->add_option("image", o->image, "The image (PNG, JPEG, EXR, ... ; PGM/PPM/PFM without OpenImageIO)")->required();
-    cmd->add_option("-o,--output", o->outputs, "Output: .png, .svg, .pdf (drawn) or .txt, .csv, .npy (points); repeatable")
+    auto* cmd = app.add_subcommand(
+        "stipple", "Stipple an image (mono or colour) into a drawing or a point file");
+    cmd->add_option("image", o->image,
+                    "The image (PNG, JPEG, EXR, ... ; PGM/PPM/PFM without OpenImageIO)")
+        ->required();
+    cmd->add_option("-o,--output", o->outputs,
+                    "Output: .png, .svg, .pdf (drawn) or .txt, .csv, .npy (points); repeatable")
         ->required();
     cmd->add_option("--colors", o->colors, "mono, cmyk, rgb or a list of channels (e.g. c,m,y,k)");
     cmd->add_option("--points", o->points, "Number of dots (default 4096)");
-    cmd->add_option("--dot-size", o->dot_size, "Dot diameter: a multiple of the adaptive size (default 1), or e.g. 0.4mm");
-    cmd->add_option("--levels", o->levels, "Black and white points: auto (1st/99th luminance percentiles), none or LO:HI");
-    cmd->add_option("--gamma", o->gamma, "Density exponent, or auto (default: auto for mono, 1 for colour)");
-    cmd->add_option("--density-out", o->density_out, "Write the density stippled (.pfm, .exr, 16-bit .png; one per channel)");
-    cmd->add_option("--order-weights", o->order_weights, "Class weights per union order: singles,pairs,triples,... (default 1)");
+    cmd->add_option("--dot-size", o->dot_size,
+                    "Dot diameter: a multiple of the adaptive size (default 1), or e.g. 0.4mm");
+    cmd->add_option("--levels", o->levels,
+                    "Black and white points: auto (1st/99th luminance percentiles), none or LO:HI");
+    cmd->add_option("--gamma", o->gamma,
+                    "Density exponent, or auto (default: auto for mono, 1 for colour)");
+    cmd->add_option("--density-out", o->density_out,
+                    "Write the density stippled (.pfm, .exr, 16-bit .png; one per channel)");
+    cmd->add_option("--order-weights", o->order_weights,
+                    "Class weights per union order: singles,pairs,triples,... (default 1)");
     cmd->add_option("--scene-out", o->scene_out, "Write the generated scene (JSON)");
-    cmd->add_option("--png-size", o->png_size, "PNG: pixels per unit side (the image's long side)")->check(CLI::Range(16, 32768));
+    cmd->add_option("--png-size", o->png_size, "PNG: pixels per unit side (the image's long side)")
+        ->check(CLI::Range(16, 32768));
     cmd->add_option("--iterations", o->iterations, "Override the iteration count");
     cmd->add_option("--projections", o->projections, "Override the projections per iteration");
     cmd->add_option("--step-size", o->step_size, "Override the step size");
     cmd->add_option("--seed", o->seed, "Override the seed");
     cmd->add_option("--threads", o->threads, "CPU threads (0 = all)");
     cmd->add_option("--backend", o->backend, "cpu, cuda or auto");
-    cmd->add_option("--start", o->start, "Start from the density (stratified draws, default) or white noise");
-    cmd->add_flag("--report", o->report, "Print the sliced W2 distance of every class to its target");
+    cmd->add_option("--start", o->start,
+                    "Start from the density (stratified draws, default) or white noise");
+    cmd->add_flag("--report", o->report,
+                  "Print the sliced W2 distance of every class to its target");
     cmd->add_flag("-q,--quiet", o->quiet, "Print nothing but errors");
     cmd->callback([o] { stipple(*o); });
 }

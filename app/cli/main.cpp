@@ -20,9 +20,7 @@ int main(int argc, char** argv) {
             char* args[] = {argv[0], const_cast<char*>("run")};
             app.parse(2, args);
         }
-    } catch (const CLI::ParseError& e) {
-        return app.exit(e);
-    } catch (const fsot::Error& e) {
+    } catch (const CLI::ParseError& e) { return app.exit(e); } catch (const fsot::Error& e) {
         std::fprintf(stderr, "fsot: error: %s\n", e.what());
         return 1;
     } catch (const std::exception& e) {

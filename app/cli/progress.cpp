@@ -1,12 +1,16 @@
 #include "app/cli/progress.h"
 
-#include <cstdio>
 #include <unistd.h>
+
+#include <cstdio>
 
 namespace fsot::cli {
 
 ProgressBar::ProgressBar(std::uint64_t total)
-    : total_(total), enabled_(::isatty(STDERR_FILENO) != 0), start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : total_(total),
+      enabled_(::isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
 void ProgressBar::update(std::uint64_t done) {
     if (!enabled_) return;
@@ -21,8 +25,8 @@ void ProgressBar::update(std::uint64_t done) {
     char bar[width + 1];
     for (int i = 0; i < width; ++i) bar[i] = i < filled ? '#' : '.';
     bar[width] = 0;
-    std::fprintf(stderr, "\r[%s] %llu/%llu  %.0f it/s  %.1f s left   ", bar, (unsigned long long)done,
-                 (unsigned long long)total_, rate, left);
+    std::fprintf(stderr, "\r[%s] %llu/%llu  %.0f it/s  %.1f s left   ", bar,
+                 (unsigned long long)done, (unsigned long long)total_, rate, left);
     std::fflush(stderr);
 }
 

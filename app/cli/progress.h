@@ -7,12 +7,12 @@ namespace fsot::cli {
 // A one-line progress bar on stderr with iterations per second and time left; silent unless
 // stderr is a terminal.
 class ProgressBar {
-public:
+  public:
     explicit ProgressBar(std::uint64_t total);
     void update(std::uint64_t done);
     void finish();
 
-private:
+  private:
     std::uint64_t total_;
     bool enabled_;
     std::chrono::steady_clock::time_point start_, last_;

@@ -21,7 +21,7 @@ PlacementSize placement_size_from_string(const std::string& name);      // equal
 // colours are kPlacementRampSteps steps of a dark-blue-to-yellow ramp. Index-coordinate scenes
 // with at least two coordinates (an Error otherwise).
 inline constexpr int kPlacementRampSteps = 32;
-StippleDrawing make_placement_drawing(const Scene& scene, const PointSet& points, PlacementColour colour,
-                                      PlacementSize size);
+StippleDrawing make_placement_drawing(const Scene& scene, const PointSet& points,
+                                      PlacementColour colour, PlacementSize size);
 
 }  // namespace fsot

@@ -2,7 +2,8 @@
 
 namespace fsot {
 
-SceneDrawing::SceneDrawing(const Scene& scene, const PlacementStyle& style) : scene_(scene), style_(style) {
+SceneDrawing::SceneDrawing(const Scene& scene, const PlacementStyle& style)
+    : scene_(scene), style_(style) {
     const std::optional<StippleSettings> settings = stipple_settings_of(scene);
     if (!settings) return;
     // the index ranges and the dot size come from the image, as the studio's paper view makes them

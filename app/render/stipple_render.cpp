@@ -1,7 +1,7 @@
-// Rendering stipples with cairo: one drawing code for PNG and PDF (SVG: stipple_drawing.cpp). Each ink is drawn as
-// one group of opaque dots, and the groups are combined with the paper's blend mode: inks
-// multiply on white (overlapping cyan and yellow make green, as on paper), lights screen on
-// black (red and green make yellow, as added light would).
+// Rendering stipples with cairo: one drawing code for PNG and PDF (SVG: stipple_drawing.cpp). Each
+// ink is drawn as one group of opaque dots, and the groups are combined with the paper's blend
+// mode: inks multiply on white (overlapping cyan and yellow make green, as on paper), lights screen
+// on black (red and green make yellow, as added light would).
 #include <cairo-pdf.h>
 #include <cairo.h>
 
@@ -22,7 +22,8 @@ std::string extension_of(const std::string& path) {
     return e;
 }
 
-void draw(cairo_t* cr, const StippleDrawing& d, const PointSet& points, double scale, double height) {
+void draw(cairo_t* cr, const StippleDrawing& d, const PointSet& points, double scale,
+          double height) {
     const bool white = d.paper == Paper::White;
     cairo_set_source_rgb(cr, white ? 1 : 0, white ? 1 : 0, white ? 1 : 0);
     cairo_paint(cr);
@@ -39,8 +40,8 @@ void draw(cairo_t* cr, const StippleDrawing& d, const PointSet& points, double s
         cairo_fill(cr);
         cairo_pop_group_to_source(cr);
         cairo_set_operator(cr, d.inks.size() == 1 || !d.blend ? CAIRO_OPERATOR_OVER
-                               : white            ? CAIRO_OPERATOR_MULTIPLY
-                                                  : CAIRO_OPERATOR_SCREEN);
+                               : white                        ? CAIRO_OPERATOR_MULTIPLY
+                                                              : CAIRO_OPERATOR_SCREEN);
         cairo_paint(cr);
         cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
     }
@@ -55,8 +56,8 @@ void check(cairo_status_t status, const std::string& path) {
 
 bool can_render_stipples() { return true; }
 
-void render_stipples(const std::string& path, const StippleDrawing& d, const PointSet& points, int png_pixels,
-                     double page_mm) {
+void render_stipples(const std::string& path, const StippleDrawing& d, const PointSet& points,
+                     int png_pixels, double page_mm) {
     if (points.dim < 2) throw Error("'" + path + "': stipples need two coordinates");
     const std::string ext = extension_of(path);
     if (ext == "svg") return write_stipple_svg(path, d, points, page_mm);

@@ -12,9 +12,9 @@ struct ConvergenceCheck {
     static constexpr std::uint64_t kMinWindow = 200;
     static constexpr double kMinImprovement = 0.01;
 
-    bool known = false;      // enough of the run measured to judge
+    bool known = false;  // enough of the run measured to judge
     bool converged = false;
-    double improvement = 0;  // relative: (best before the window - best now) / best before
+    double improvement = 0;    // relative: (best before the window - best now) / best before
     std::uint64_t window = 0;  // iterations judged over
 };
 

@@ -18,7 +18,8 @@ struct DevicePositionsSource::Pool {};
 DevicePositionsSource::DevicePositionsSource() : pool_(std::make_unique<Pool>()) {}
 DevicePositionsSource::~DevicePositionsSource() = default;
 
-std::shared_ptr<const DevicePositions> DevicePositionsSource::copy_from(const Optimizer& optimizer) {
+std::shared_ptr<const DevicePositions> DevicePositionsSource::copy_from(
+    const Optimizer& optimizer) {
 #if FSOT_HAVE_CUDA
     if (auto* cuda = dynamic_cast<const CudaOptimizer*>(&optimizer))
         if (cuda->size() >= kMinPoints) return pool_->buffers.copy_from(*cuda);

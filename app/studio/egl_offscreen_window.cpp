@@ -5,7 +5,7 @@
 
 #include <cfloat>
 
-#include "app/egl_context.h"
+#include "app/egl/egl_context.h"
 #include "core/error.h"
 #include "ui/gl.h"
 #include "ui/theme.h"

@@ -6,7 +6,7 @@
 #include "app/studio/window.h"
 
 namespace fsot {
-class EglContext;  // app/egl_context.h
+class EglContext;  // app/egl/egl_context.h
 }
 
 namespace fsot::studio {

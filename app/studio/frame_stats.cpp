@@ -18,16 +18,11 @@ void FrameStats::add(double work, double interval, bool record) {
 
 const char* FrameStats::part_name(Part part) {
     switch (part) {
-        case Events:
-            return "events";
-        case BuildUi:
-            return "build_ui";
-        case DrawUi:
-            return "draw_ui";
-        case Swap:
-            return "swap";
-        default:
-            return "?";
+    case Events: return "events";
+    case BuildUi: return "build_ui";
+    case DrawUi: return "draw_ui";
+    case Swap: return "swap";
+    default: return "?";
     }
 }
 

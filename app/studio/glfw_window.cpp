@@ -124,9 +124,7 @@ float GlfwWindow::content_scale() const {
 
 std::vector<std::string> GlfwWindow::take_dropped_paths() { return std::exchange(dropped_, {}); }
 
-std::vector<Window::KeyPress> GlfwWindow::take_key_presses() {
-    return std::exchange(presses_, {});
-}
+std::vector<Window::KeyPress> GlfwWindow::take_key_presses() { return std::exchange(presses_, {}); }
 
 void GlfwWindow::on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
     auto* self = static_cast<GlfwWindow*>(glfwGetWindowUserPointer(window));

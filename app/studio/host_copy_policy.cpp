@@ -3,8 +3,7 @@
 namespace fsot::studio {
 
 bool HostCopyPolicy::due(double now, bool device_copy, bool readers_want, bool final_points) {
-    const bool copy =
-        !device_copy || final_points || (readers_want && now - last_ >= interval_);
+    const bool copy = !device_copy || final_points || (readers_want && now - last_ >= interval_);
     if (copy) last_ = now;
     return copy;
 }

@@ -58,9 +58,7 @@ ThrottledThread::Task LossWorker::prepare(int) {
                 loss_revision_ = revision;
             }
             sample.loss = (*loss_)(points->points);
-        } catch (const std::exception& e) {
-            error = e.what();
-        }
+        } catch (const std::exception& e) { error = e.what(); }
         return [this, points, revision, sample, error] {
             measured_sequence_ = points->sequence;
             if (error.empty()) {

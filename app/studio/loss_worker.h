@@ -23,8 +23,8 @@ struct LossSample {
 // (core/analysis/scene_loss.h), measured on the latest points off the UI thread at most
 // once per `interval` (ThrottledThread). Cheap enough for a live plot with few directions
 // (64 by default); the class targets and their projections (SceneLoss) are rebuilt only when
-// the scene changes, and closing the studio cuts that short (the thread's cancel flag). Pixel-coordinate
-// scenes have no loss (one error message says so).
+// the scene changes, and closing the studio cuts that short (the thread's cancel flag).
+// Pixel-coordinate scenes have no loss (one error message says so).
 class LossWorker final : private ThrottledThread::Owner {
   public:
     explicit LossWorker(int directions = 64);

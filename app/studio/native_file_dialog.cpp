@@ -52,12 +52,9 @@ DialogTool find_dialog_tool(const std::string& mode) {
 
 const char* to_string(DialogTool tool) {
     switch (tool) {
-        case DialogTool::Zenity:
-            return "zenity";
-        case DialogTool::Kdialog:
-            return "kdialog";
-        default:
-            return "the studio's own";
+    case DialogTool::Zenity: return "zenity";
+    case DialogTool::Kdialog: return "kdialog";
+    default: return "the studio's own";
     }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
+#include <sys/types.h>
+
 #include <optional>
 #include <string>
-#include <sys/types.h>
 #include <vector>
 
 #include "ui/file_request.h"

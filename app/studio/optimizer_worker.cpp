@@ -5,7 +5,7 @@
 #include <cmath>
 #include <utility>
 
-#include "app/backend.h"
+#include "app/backend/backend.h"
 #include "app/studio/thread_priority.h"
 #include "core/error.h"
 
@@ -266,9 +266,7 @@ bool OptimizerWorker::run_batch(const Work& work) {
     // A run that starts below the stop ends exactly on it.
     const std::uint64_t first = optimizer_->iteration();
     const bool stops = work.stop_at > first;
-    auto left = [&] {
-        return stops ? double(work.stop_at - optimizer_->iteration()) : 1e18;
-    };
+    auto left = [&] { return stops ? double(work.stop_at - optimizer_->iteration()) : 1e18; };
     if (work.fixed_iterations > 0) {
         optimizer_->step(int(std::min(double(work.fixed_iterations), left())));
         optimizer_->finish();
@@ -297,14 +295,15 @@ bool OptimizerWorker::run_batch(const Work& work) {
 
 void OptimizerWorker::publish(bool final_points) {
     auto snapshot = std::make_shared<PointSnapshot>();
-    if (want_device_positions_) snapshot->device_positions = device_positions_.copy_from(*optimizer_);
+    if (want_device_positions_)
+        snapshot->device_positions = device_positions_.copy_from(*optimizer_);
     bool readers = true;
     {
         std::lock_guard<std::mutex> lock(mutex_);
         readers = host_readers_;
     }
-    snapshot->has_host_points = host_copy_.due(now_seconds(), snapshot->device_positions != nullptr,
-                                               readers, final_points);
+    snapshot->has_host_points =
+        host_copy_.due(now_seconds(), snapshot->device_positions != nullptr, readers, final_points);
     if (snapshot->has_host_points) snapshot->points = optimizer_->points();
     snapshot->count = snapshot->has_host_points ? snapshot->points.size() : count_;
     snapshot->iteration = optimizer_->iteration();

@@ -31,7 +31,8 @@ bool PointsView::write_device_positions(const DevicePositions& positions) {
         buffer_.resize(positions.size());
         if (!interop_ || interop_storage_ != buffer_.position_storage()) {
             interop_.reset();
-            interop_ = std::make_unique<GlBufferInterop>(buffer_.position_buffer(), positions.bytes());
+            interop_ =
+                std::make_unique<GlBufferInterop>(buffer_.position_buffer(), positions.bytes());
             interop_storage_ = buffer_.position_storage();
         }
         interop_->write(positions.data(), positions.bytes());
@@ -144,10 +145,10 @@ void PointsView::draw(const ImDrawCmd& command) {
         style.underlay = nullptr;
     }
     // Drawn again only when what the view shows changed; else the last drawing is copied.
-    const CacheKey key{drawn_sequence_, colors_version_,  viewport.width, viewport.height,
-                       state_->camera.zoom, state_->camera.center_x, state_->camera.center_y,
-                       style.tiled,    style.paper.on,  style.radius_px, style.underlay,
-                       underlay_version_};
+    const CacheKey key{drawn_sequence_,         colors_version_,     viewport.width,
+                       viewport.height,         state_->camera.zoom, state_->camera.center_x,
+                       state_->camera.center_y, style.tiled,         style.paper.on,
+                       style.radius_px,         style.underlay,      underlay_version_};
     GLint screen = cache_.current_framebuffer();
     if (!(key == cached_)) {
         screen = cache_.begin_drawing(viewport.width, viewport.height);

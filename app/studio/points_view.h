@@ -12,8 +12,8 @@
 #include "core/scene.h"
 #include "ui/point_buffer.h"
 #include "ui/point_renderer.h"
-#include "ui/render_cache.h"
 #include "ui/points_panel.h"
+#include "ui/render_cache.h"
 
 namespace fsot {
 class DevicePositions;
@@ -73,8 +73,8 @@ class PointsView {
             return sequence == o.sequence && colors == o.colors && width == o.width &&
                    height == o.height && zoom == o.zoom && center_x == o.center_x &&
                    center_y == o.center_y && tiled == o.tiled && paper == o.paper &&
-                   radius == o.radius &&
-                   underlay == o.underlay && underlay_version == o.underlay_version;
+                   radius == o.radius && underlay == o.underlay &&
+                   underlay_version == o.underlay_version;
         }
     };
 

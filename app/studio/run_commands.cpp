@@ -78,41 +78,35 @@ void restipple(StudioContext& c, const ui::Restipple& cmd) {
 
 void transport(StudioContext& c, ui::TransportAction action) {
     switch (action) {
-        case ui::TransportAction::Play:
-            c.optimizer.play();
-            break;
-        case ui::TransportAction::Pause:
+    case ui::TransportAction::Play: c.optimizer.play(); break;
+    case ui::TransportAction::Pause: c.optimizer.pause(); break;
+    case ui::TransportAction::TogglePlay:
+        if (c.optimizer.running())
             c.optimizer.pause();
-            break;
-        case ui::TransportAction::TogglePlay:
-            if (c.optimizer.running())
-                c.optimizer.pause();
-            else
-                c.optimizer.play();
-            break;
-        case ui::TransportAction::Step:
-            c.optimizer.step(1);
-            break;
-        case ui::TransportAction::Reset:
-            send_scene(c);
-            c.optimizer.reset(c.document.scene().optimizer.seed);
-            c.convergence.clear();
-            c.has_loss = false;
-            start_points(c);
-            break;
-        case ui::TransportAction::Reseed: {
-            Scene edited = c.document.scene();
-            std::random_device entropy;
-            edited.optimizer.seed = (std::uint64_t(entropy()) << 20 ^ entropy()) & 0x7fffffffu;
-            c.document.apply(edited, "reseed");
-            send_scene(c);
-            c.optimizer.reset(edited.optimizer.seed);
-            c.convergence.clear();
-            c.has_loss = false;
-            start_points(c);
-            c.note(ui::Notice::Level::Info, "new seed " + std::to_string(edited.optimizer.seed));
-            break;
-        }
+        else
+            c.optimizer.play();
+        break;
+    case ui::TransportAction::Step: c.optimizer.step(1); break;
+    case ui::TransportAction::Reset:
+        send_scene(c);
+        c.optimizer.reset(c.document.scene().optimizer.seed);
+        c.convergence.clear();
+        c.has_loss = false;
+        start_points(c);
+        break;
+    case ui::TransportAction::Reseed: {
+        Scene edited = c.document.scene();
+        std::random_device entropy;
+        edited.optimizer.seed = (std::uint64_t(entropy()) << 20 ^ entropy()) & 0x7fffffffu;
+        c.document.apply(edited, "reseed");
+        send_scene(c);
+        c.optimizer.reset(edited.optimizer.seed);
+        c.convergence.clear();
+        c.has_loss = false;
+        start_points(c);
+        c.note(ui::Notice::Level::Info, "new seed " + std::to_string(edited.optimizer.seed));
+        break;
+    }
     }
 }
 
@@ -201,9 +195,8 @@ void export_spectrum(StudioContext& c, int id, const std::string& path) {
 // F12 and the menu: "<scene>-NNN.png" in the export folder, the first number not taken.
 std::string screenshot_path(const StudioContext& c) {
     const std::string folder = c.start_folder(ui::FileRequest::Place::Export);
-    const std::string stem = ui::probe_slug(c.document.scene().name.empty()
-                                                ? "fsot-studio"
-                                                : c.document.scene().name);
+    const std::string stem =
+        ui::probe_slug(c.document.scene().name.empty() ? "fsot-studio" : c.document.scene().name);
     for (int k = 1;; ++k) {
         char name[32];
         std::snprintf(name, sizeof name, "-%03d.png", k);
@@ -267,8 +260,8 @@ void load_points(StudioContext& c, const std::string& path) {
     c.optimizer.set_points(points);
     c.convergence.clear();
     c.has_loss = false;
-    c.note(ui::Notice::Level::Info,
-           "the optimizer goes on from the " + std::to_string(points.size()) + " points of " + path);
+    c.note(ui::Notice::Level::Info, "the optimizer goes on from the " +
+                                        std::to_string(points.size()) + " points of " + path);
 }
 
 // Commands that drop the document (or the app): they wait for an answer when it has edits.
@@ -288,15 +281,9 @@ std::string document_title(const StudioContext& c) {
 
 void resolve_unsaved(StudioContext& c, ui::UnsavedChoice choice) {
     switch (choice) {
-        case ui::UnsavedChoice::Save:
-            save(c, ui::SaveScene{"", true});
-            break;
-        case ui::UnsavedChoice::Discard:
-            run_pending(c);
-            break;
-        case ui::UnsavedChoice::Cancel:
-            c.pending.reset();
-            break;
+    case ui::UnsavedChoice::Save: save(c, ui::SaveScene{"", true}); break;
+    case ui::UnsavedChoice::Discard: run_pending(c); break;
+    case ui::UnsavedChoice::Cancel: c.pending.reset(); break;
     }
 }
 
@@ -398,9 +385,7 @@ bool run_commands(StudioContext& c) {
     for (const ui::Command& command : c.commands.take()) {
         try {
             run(c, command, false);
-        } catch (const std::exception& e) {
-            c.error(e.what());
-        }
+        } catch (const std::exception& e) { c.error(e.what()); }
     }
     acted |= answer_file_request(c);
     send_scene(c);
@@ -412,7 +397,8 @@ void handle_dropped_file(StudioContext& c, const std::string& path) {
     if (ext == ".json")
         c.commands.push(ui::OpenScene{path});
     else if (is_image_path(path))
-        c.commands.push(ui::OpenScene{path});  // a stippling of it (the target editor sets a class's image)
+        c.commands.push(
+            ui::OpenScene{path});  // a stippling of it (the target editor sets a class's image)
     else if (ext == ".txt" || ext == ".csv" || ext == ".npy" || ext == ".bin")
         c.commands.push(ui::LoadPoints{path});
     else

@@ -1,8 +1,8 @@
 #pragma once
 #include <vector>
 
-#include "app/studio/window.h"
 #include "app/studio/studio_context.h"
+#include "app/studio/window.h"
 
 namespace fsot::studio {
 

@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "app/backend.h"
-#include "app/studio/spectrum_image.h"
+#include "app/backend/backend.h"
+#include "app/studio/spectrum_rgba.h"
 #include "core/analysis/error_tile_files.h"
 #include "core/analysis/scene_loss.h"
 #include "core/error.h"
@@ -76,7 +76,8 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
     try {
         if (job.error_tile) {
             error_tile_result(job, snapshot, scene, *r);
-            r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            r->seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             return r;
         }
         if (snapshot.points.dim < 2) throw Error("spectra need points of dimension 2 or more");
@@ -86,9 +87,12 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
         if (r->target_class >= 0) {  // a distance needs one point, a spectrum two
             if (subset.size() == 0) throw Error("this subset has no points");
             r->distance = true;
-            r->reference = target_reference(scene, r->target_class, subset.size(), revision, previous, cancel);
-            r->sw2_sqrt_m = std::sqrt(r->reference->distance->squared(subset) * double(subset.size()));
-            r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            r->reference =
+                target_reference(scene, r->target_class, subset.size(), revision, previous, cancel);
+            r->sw2_sqrt_m =
+                std::sqrt(r->reference->distance->squared(subset) * double(subset.size()));
+            r->seconds =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             return r;
         }
         if (subset.size() < 2) throw Error("this subset has fewer than 2 points");
@@ -102,9 +106,7 @@ std::shared_ptr<SpectrumResult> compute(const SpectrumJob& job, const PointSnaps
         r->rgba = spectrum_rgba(spectrum);
         r->radial = radial_average(spectrum);
         r->low_frequency_power = low_frequency_power(spectrum);
-    } catch (const std::exception& e) {
-        r->error = e.what();
-    }
+    } catch (const std::exception& e) { r->error = e.what(); }
     r->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
 }
@@ -181,7 +183,8 @@ ThrottledThread::Task SpectrumWorker::prepare(int id) {
     std::shared_ptr<const TargetReference> previous;
     if (auto it = results_.find(id); it != results_.end()) previous = it->second->reference;
     return [this, job, points = points_, scene = scene_, revision = scene_revision_, previous] {
-        std::shared_ptr<SpectrumResult> result = compute(job, *points, *scene, revision, previous, thread_.cancel_flag());
+        std::shared_ptr<SpectrumResult> result =
+            compute(job, *points, *scene, revision, previous, thread_.cancel_flag());
         result->scene_revision = revision;
         return [this, job, result] {
             results_[job.id] = result;

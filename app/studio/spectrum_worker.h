@@ -30,9 +30,10 @@ struct SpectrumJob {
 
 // Random integrands of each family behind an error tile's spectrum in the studio: as many as
 // make 2^18 pixels of error images, 16 to 64 (`fsot analyze` takes 1024). The work is then
-// about the same for T = 64 and 128 (each integrand's FFT grows as T^2 log T); 64 integrands keep each frequency's mean of a 64 x 64 tile within
-// about 10 per cent, 16 of a 128 x 128 tile within 20, and the radial average and the
-// low-frequency power, means over many frequencies, within a few (docs/studio.md "Error tiles").
+// about the same for T = 64 and 128 (each integrand's FFT grows as T^2 log T); 64 integrands keep
+// each frequency's mean of a 64 x 64 tile within about 10 per cent, 16 of a 128 x 128 tile within
+// 20, and the radial average and the low-frequency power, means over many frequencies, within a few
+// (docs/studio.md "Error tiles").
 int studio_error_tile_integrands(int tile);
 
 // What a section of a class with a non-uniform target is measured against: the class's
@@ -109,7 +110,7 @@ class SpectrumWorker final : private ThrottledThread::Owner {
     std::uint64_t scene_revision_ = 0;
     std::map<int, std::shared_ptr<const SpectrumResult>> results_;
     std::map<int, SpectrumJob> last_job_;  // what each result was computed for
-    mutable ThrottledThread thread_;  // last: its thread ends before the members above go
+    mutable ThrottledThread thread_;       // last: its thread ends before the members above go
 };
 
 }  // namespace fsot::studio

@@ -37,7 +37,8 @@ void StippleState::adopt(StippleScene stipple, const StippleSettings& settings,
     set(std::move(stipple), settings);
 }
 
-void StippleState::set(std::optional<StippleScene> stipple, std::optional<StippleSettings> settings) {
+void StippleState::set(std::optional<StippleScene> stipple,
+                       std::optional<StippleSettings> settings) {
     stipple_ = std::move(stipple);
     settings_ = std::move(settings);
     if (stipple_)

@@ -69,9 +69,7 @@ SubsetSpec parse_subset(const std::string& text, const Scene& scene) {
             s.threshold = std::stod(rest.substr(second + 1));
         else if (kind != "class")
             fail();
-    } catch (const std::logic_error&) {
-        fail();
-    }
+    } catch (const std::logic_error&) { fail(); }
     if (s.class_index < 0 || s.class_index >= int(scene.classes.size()))
         throw Error("--spectrum '" + text + "': the scene has no class " +
                     std::to_string(s.class_index));
@@ -109,7 +107,8 @@ Scene initial_scene(const StudioOptions& o, std::string* path, std::string* erro
             scene = load_scene(o.scene_path);
             *path = o.scene_path;
         } else if (!o.image_path.empty()) {
-            scene = stipple_scene_for_image(o.image_path, o.points > 0 ? std::size_t(o.points) : 0).scene;
+            scene = stipple_scene_for_image(o.image_path, o.points > 0 ? std::size_t(o.points) : 0)
+                        .scene;
         } else {
             scene = make_preset(o.preset.empty() ? default_preset_name() : o.preset);
         }
@@ -126,9 +125,7 @@ Scene initial_scene(const StudioOptions& o, std::string* path, std::string* erro
             scene.points.count = std::size_t(o.points);
         }
         scene.validate();
-    } catch (const Error& e) {
-        *error += (error->empty() ? "" : "; ") + std::string(e.what());
-    }
+    } catch (const Error& e) { *error += (error->empty() ? "" : "; ") + std::string(e.what()); }
     return scene;
 }
 
@@ -148,9 +145,7 @@ StudioApp::StudioApp(const StudioOptions& options)
                 section.id = c.ui.spectra.next_id++;
                 section.subset = parse_subset(s, c.document.scene());
                 c.ui.spectra.sections.push_back(section);
-            } catch (const Error& e) {
-                c.error(e.what());
-            }
+            } catch (const Error& e) { c.error(e.what()); }
         }
     }
     c.note(ui::Notice::Level::Info, "OpenGL renderer: " + window_->renderer_name());
@@ -295,9 +290,8 @@ void StudioApp::frame() {
     if (measures_loss)
         c.loss.update(c.host_snapshot, c.document.shared_scene(), c.document.revision());
     c.optimizer.set_host_readers(!jobs.empty() || measures_loss);
-    c.optimizer.set_stop_at(c.ui.run.stop_at_target
-                                ? std::uint64_t(std::max(0, scene.optimizer.iterations))
-                                : 0);
+    c.optimizer.set_stop_at(
+        c.ui.run.stop_at_target ? std::uint64_t(std::max(0, scene.optimizer.iterations)) : 0);
     c.optimizer.request_batch();
     lap(FrameStats::BuildUi, false);
 
@@ -322,9 +316,7 @@ void StudioApp::frame() {
             state.popup = popup_open;
             state.modal = modal_open;
             write_test_layout(options_.test_layout, c.probe, *window_, frame_index_, state);
-        } catch (const Error& e) {
-            c.error(e.what());
-        }
+        } catch (const Error& e) { c.error(e.what()); }
     }
     window_->swap();
     lap(FrameStats::Swap, true);
@@ -376,9 +368,7 @@ void StudioApp::take_screenshot(const std::string& path) {
         if (!folder.empty()) std::filesystem::create_directories(folder, ec);
         write_image_8bit(path, w, h, 4, read_framebuffer_rgba(w, h, window_->framebuffer()));
         context_->note(ui::Notice::Level::Info, "saved a screenshot to " + path);
-    } catch (const Error& e) {
-        context_->error(e.what());
-    }
+    } catch (const Error& e) { context_->error(e.what()); }
 }
 
 void StudioApp::run_headless() {

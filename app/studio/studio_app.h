@@ -1,9 +1,9 @@
 #pragma once
 #include <memory>
 
-#include "app/studio/window.h"
 #include "app/studio/studio_context.h"
 #include "app/studio/studio_options.h"
+#include "app/studio/window.h"
 
 namespace fsot::studio {
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "app/backend.h"
+#include "app/backend/backend.h"
 #include "core/error.h"
 #include "ui/file_paths.h"
 
@@ -58,23 +58,20 @@ void StudioContext::save_settings() {
     settings.layout = ui.layout;
     try {
         studio::save_settings(settings, settings_path);
-    } catch (const Error& e) {
-        note(ui::Notice::Level::Warning, e.what());
-    }
+    } catch (const Error& e) { note(ui::Notice::Level::Warning, e.what()); }
 }
 
 std::string StudioContext::start_folder(ui::FileRequest::Place place) const {
-    const std::string scene_folder =
-        !document.path().empty()  ? ui::folder_of(document.path())
-        : !settings.recent.empty() ? ui::folder_of(settings.recent.front())
-                                   : ".";
+    const std::string scene_folder = !document.path().empty() ? ui::folder_of(document.path())
+                                     : !settings.recent.empty()
+                                         ? ui::folder_of(settings.recent.front())
+                                         : ".";
     switch (place) {
-        case ui::FileRequest::Place::Export:
-            return settings.export_folder.empty() ? "." : settings.export_folder;
-        case ui::FileRequest::Place::Image:
-            return settings.image_folder.empty() ? scene_folder : settings.image_folder;
-        default:
-            return scene_folder;
+    case ui::FileRequest::Place::Export:
+        return settings.export_folder.empty() ? "." : settings.export_folder;
+    case ui::FileRequest::Place::Image:
+        return settings.image_folder.empty() ? scene_folder : settings.image_folder;
+    default: return scene_folder;
     }
 }
 

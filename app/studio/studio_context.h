@@ -43,7 +43,7 @@ struct UiState {
     ui::ConvergencePanelState convergence;
     ui::StatusBarState status;
     ui::MenuBarState menu;
-    ui::FileRequests files;      // a panel's ask for a file, answered by the app
+    ui::FileRequests files;  // a panel's ask for a file, answered by the app
     ui::FileBrowserState browser;
     ui::UnsavedPromptState unsaved;
     ui::LayoutSizes layout;      // seams the user dragged
@@ -89,7 +89,7 @@ struct StudioContext {
     std::uint64_t seen_revision = 0;       // the scene revision the views last followed
     std::size_t seen_count = 0;            // ... and its point count and dimension
     int seen_dim = 0;
-    std::string screenshot_request;        // taken after this frame is drawn
+    std::string screenshot_request;  // taken after this frame is drawn
     // A command that would drop unsaved edits, held back while the user is asked.
     std::optional<ui::Command> pending;
     bool quit = false;

@@ -48,7 +48,8 @@ void add_options(CLI::App& app, StudioOptions& o, std::string& size) {
 
 void check(StudioOptions& o, const std::string& size) {
     if (o.offscreen && o.frames <= 0 && o.bench_frames <= 0)
-        throw CLI::ValidationError("--offscreen", "needs --frames or --bench-frames (nothing to see)");
+        throw CLI::ValidationError("--offscreen",
+                                   "needs --frames or --bench-frames (nothing to see)");
     if (!o.file.empty()) {
         if (!o.scene_path.empty() || !o.preset.empty())
             throw CLI::ValidationError("file", "give a file, --scene or --preset, not two of them");

@@ -6,13 +6,13 @@ namespace fsot::studio {
 
 // Command-line settings of fsot-studio (docs/studio.md lists them).
 struct StudioOptions {
-    std::string file;                  // the positional FILE: a scene or an image
-    std::string scene_path;            // --scene (or FILE when it is a scene)
-    std::string image_path;            // FILE when it is an image: a stippling scene of it
-    std::string preset;                // --preset (default: the built-in default scene)
-    std::string backend;               // --backend auto|cpu|cuda, overrides the scene's
-    long long points = 0;              // --points: override the scene's point count
-    int width = 1440, height = 900;    // --size WxH (else the size the window had last time)
+    std::string file;                // the positional FILE: a scene or an image
+    std::string scene_path;          // --scene (or FILE when it is a scene)
+    std::string image_path;          // FILE when it is an image: a stippling scene of it
+    std::string preset;              // --preset (default: the built-in default scene)
+    std::string backend;             // --backend auto|cpu|cuda, overrides the scene's
+    long long points = 0;            // --points: override the scene's point count
+    int width = 1440, height = 900;  // --size WxH (else the size the window had last time)
     bool size_given = false;
     double budget_ms = 16;             // --budget: optimizer time per frame
     int iterations_per_frame = 0;      // --iterations-per-frame: fixed batches instead of a budget

@@ -35,9 +35,8 @@ ui::RunStatus run_status(const StudioContext& c) {
     // The error shown in the convergence plots: the loss, or the RMS step without one.
     const ui::ConvergenceSeries& series = c.convergence.series();
     const bool by_loss = !s.loss_unavailable;
-    const ConvergenceCheck check =
-        by_loss ? check_convergence(series.loss_iteration, series.loss)
-                : check_convergence(series.iteration, series.step);
+    const ConvergenceCheck check = by_loss ? check_convergence(series.loss_iteration, series.loss)
+                                           : check_convergence(series.iteration, series.step);
     s.error_name = by_loss ? "sliced loss" : "RMS step";
     s.convergence_known = check.known;
     s.converged = check.converged;

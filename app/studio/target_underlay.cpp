@@ -39,7 +39,8 @@ UnderlayImage density_of(const TargetDistribution& target) {
                 const double x = (col + 0.5) / out.width, y = 1.0 - (row + 0.5) / out.height;
                 const int sc = int(x * extent), sr = im.height - 1 - int(y * extent);
                 if (sc >= im.width || sr < 0) continue;
-                density[std::size_t(row) * out.width + col] += c.weight * im.mass(sc, sr) * per_area;
+                density[std::size_t(row) * out.width + col] +=
+                    c.weight * im.mass(sc, sr) * per_area;
             }
     }
     double peak = *std::max_element(density.begin(), density.end());

@@ -6,8 +6,8 @@
 
 namespace fsot::studio {
 
-void write_test_layout(const std::string& path, const ui::LayoutProbe& probe,
-                       const Window& window, long frame, const TestLayoutState& state) {
+void write_test_layout(const std::string& path, const ui::LayoutProbe& probe, const Window& window,
+                       long frame, const TestLayoutState& state) {
     nlohmann::json j;
     int x = 0, y = 0, w = 0, h = 0;
     window.client_rect(&x, &y, &w, &h);
@@ -18,10 +18,14 @@ void write_test_layout(const std::string& path, const ui::LayoutProbe& probe,
     j["widgets"] = nlohmann::json::object();
     for (const auto& [name, kind] : probe.widgets()) j["widgets"][name] = ui::to_string(kind);
     j["duplicates"] = probe.duplicates();
-    j["state"] = {{"scene", state.scene},       {"undo_depth", state.undo_depth},
-                  {"modified", state.modified}, {"running", state.running},
-                  {"popup", state.popup},       {"modal", state.modal},
-                  {"selected_class", state.selected_class}, {"typing", state.typing},
+    j["state"] = {{"scene", state.scene},
+                  {"undo_depth", state.undo_depth},
+                  {"modified", state.modified},
+                  {"running", state.running},
+                  {"popup", state.popup},
+                  {"modal", state.modal},
+                  {"selected_class", state.selected_class},
+                  {"typing", state.typing},
                   {"shown_running", state.shown_running},
                   {"shown_since_frame", state.shown_since_frame},
                   {"mouse_press_frame", state.mouse_press_frame},

@@ -85,8 +85,7 @@ void ThrottledThread::run(const char* name) {
         Publish publish;
         try {
             publish = task();
-        } catch (const Cancelled&) {
-        }
+        } catch (const Cancelled&) {}
         lock.lock();
         busy_ = false;
         if (stop_) return;  // a task cut short by the cancel flag: nothing to store

@@ -51,8 +51,8 @@ void write_csv(std::ostream& out, const std::vector<SubsetSummary>& rows) {
     }
 }
 
-void write_markdown(std::ostream& out, const std::vector<SubsetSummary>& rows, const std::string& title,
-                    const std::vector<std::string>& notes) {
+void write_markdown(std::ostream& out, const std::vector<SubsetSummary>& rows,
+                    const std::string& title, const std::vector<std::string>& notes) {
     out << "# " << title << "\n\n"
         << "| subset | points | realisations | radius |";
     for (const Column& c : kMeasureColumns) out << ' ' << c.name << " |";
@@ -60,7 +60,8 @@ void write_markdown(std::ostream& out, const std::vector<SubsetSummary>& rows, c
     for (std::size_t k = 0; k < std::size(kMeasureColumns); ++k) out << "---:|";
     out << '\n';
     for (const SubsetSummary& s : rows) {
-        out << "| " << s.label << " | " << s.points << " | " << s.realisations << " | " << s.radius << " |";
+        out << "| " << s.label << " | " << s.points << " | " << s.realisations << " | " << s.radius
+            << " |";
         for (const Column& c : kMeasureColumns) out << ' ' << markdown_number(s.*c.field) << " |";
         out << '\n';
     }
@@ -102,7 +103,8 @@ void write_radial_csv(const std::string& path, const RadialAverage& r) {
 
 void write_summary(const std::string& dir, const std::vector<SubsetSummary>& rows,
                    const std::string& title, const std::vector<std::string>& notes) {
-    write_file_atomically(join(dir, "summary.csv"), [&](std::ostream& out) { write_csv(out, rows); });
+    write_file_atomically(join(dir, "summary.csv"),
+                          [&](std::ostream& out) { write_csv(out, rows); });
     write_file_atomically(join(dir, "summary.md"),
                           [&](std::ostream& out) { write_markdown(out, rows, title, notes); });
 }
@@ -119,7 +121,7 @@ void write_progressive_csv(const std::string& dir, const ProgressiveError& curve
 std::vector<std::size_t> progressive_sample_sizes(std::size_t m) {
     std::vector<std::size_t> sizes;
     for (std::size_t k = 1; k <= m && k <= 64; ++k) sizes.push_back(k);
-    for (double octave = 6 + 1.0 / 16; ; octave += 1.0 / 16) {
+    for (double octave = 6 + 1.0 / 16;; octave += 1.0 / 16) {
         const auto k = static_cast<std::size_t>(std::lround(std::exp2(octave)));
         if (k >= m) break;
         if (k > sizes.back()) sizes.push_back(k);

@@ -21,8 +21,9 @@ const ClassSpec& pixel_class(const Scene& scene) {
 void check_points(const Scene& scene, const PointSet& points) {
     if (points.size() != scene.points.count || points.dim != scene.domain.dim)
         throw Error("error tile: " + std::to_string(points.size()) + " points of dimension " +
-                    std::to_string(points.dim) + ", the scene has " + std::to_string(scene.points.count) +
-                    " of dimension " + std::to_string(scene.domain.dim));
+                    std::to_string(points.dim) + ", the scene has " +
+                    std::to_string(scene.points.count) + " of dimension " +
+                    std::to_string(scene.domain.dim));
 }
 
 // |k| of FFT-order index x along one axis of length T.
@@ -52,12 +53,13 @@ std::vector<double> kernel_response(const ClassMembers& kernel, int T) {
 
 template <class Integrand>
 void add_integrand(const Scene& scene, const PointSet& points, const Integrand& f,
-                   const std::vector<double>& response, double kernel_square_sum, FamilySums& sums) {
+                   const std::vector<double>& response, double kernel_square_sum,
+                   FamilySums& sums) {
     const double variance = f.variance() / scene.points.spp;  // of a white-noise pixel estimate
-    if (!(variance > 1e-12)) return;                           // (nearly) constant on the cube
+    if (!(variance > 1e-12)) return;                          // (nearly) constant on the cube
     const int T = scene.points.tile;
-    const std::vector<double> e =
-        pixel_error_image(scene, points, [&](const double* x) { return f(x); }, f.integral());
+    const std::vector<double> e = pixel_error_image(
+        scene, points, [&](const double* x) { return f(x); }, f.integral());
     const std::vector<double> power = image_periodogram(e, T);
     if (sums.spectrum.empty()) sums.spectrum.assign(power.size(), 0.0);
     double perceived = 0;
@@ -74,16 +76,19 @@ ErrorTileFamily finish(FamilySums& sums, int size, double cutoff) {
     for (double& v : sums.spectrum) v /= sums.count;
     const double dc = sums.spectrum[0];
     sums.spectrum[0] = 0;
-    return {ring_mean_below(sums.spectrum, size, cutoff), dc, std::sqrt(sums.perceived_ratio / sums.count)};
+    return {ring_mean_below(sums.spectrum, size, cutoff), dc,
+            std::sqrt(sums.perceived_ratio / sums.count)};
 }
 
 }  // namespace
 
 std::vector<double> pixel_error_image(const Scene& scene, const PointSet& points,
-                                      const std::function<double(const double*)>& f, double integral) {
+                                      const std::function<double(const double*)>& f,
+                                      double integral) {
     pixel_class(scene);
     check_points(scene, points);
-    const std::size_t pixels = std::size_t(scene.points.tile) * scene.points.tile, spp = scene.points.spp;
+    const std::size_t pixels = std::size_t(scene.points.tile) * scene.points.tile,
+                      spp = scene.points.spp;
     std::vector<double> e(pixels);
     for (std::size_t p = 0; p < pixels; ++p) {
         double sum = 0;
@@ -134,11 +139,13 @@ double ring_mean_below(const std::vector<double>& spectrum, int size, double cut
             sum += ring_sum[r] / ring_count[r];
             ++rings;
         }
-    if (rings == 0) throw Error("error tile: no frequency below the low-frequency cutoff (tile too small)");
+    if (rings == 0)
+        throw Error("error tile: no frequency below the low-frequency cutoff (tile too small)");
     return sum / rings;
 }
 
-ErrorTileQuality error_tile_quality(const Scene& scene, const PointSet& points, const ErrorTileOptions& options) {
+ErrorTileQuality error_tile_quality(const Scene& scene, const PointSet& points,
+                                    const ErrorTileOptions& options) {
     if (options.integrands < 1) throw Error("error tile: needs at least one integrand");
     const ClassMembers kernel = build_class_members(scene, pixel_class(scene));
     check_points(scene, points);
@@ -149,9 +156,10 @@ ErrorTileQuality error_tile_quality(const Scene& scene, const PointSet& points, 
     const std::vector<double> response = kernel_response(kernel, T);
     FamilySums gaussian, heaviside;
     for (int j = 0; j < options.integrands; ++j) {
-        add_integrand(scene, points, GaussianIntegrand::draw(points.dim, options.seed, j), response, square, gaussian);
-        add_integrand(scene, points, HeavisideIntegrand::draw(points.dim, options.seed, j), response, square,
-                      heaviside);
+        add_integrand(scene, points, GaussianIntegrand::draw(points.dim, options.seed, j), response,
+                      square, gaussian);
+        add_integrand(scene, points, HeavisideIntegrand::draw(points.dim, options.seed, j),
+                      response, square, heaviside);
     }
     const double cutoff = options.low_frequency_cutoff * T;
     ErrorTileQuality q;
@@ -159,7 +167,8 @@ ErrorTileQuality error_tile_quality(const Scene& scene, const PointSet& points, 
     q.spp = scene.points.spp;
     q.gaussian = finish(gaussian, T, cutoff);
     q.heaviside = finish(heaviside, T, cutoff);
-    q.low_frequency_power = 0.5 * (q.gaussian.low_frequency_power + q.heaviside.low_frequency_power);
+    q.low_frequency_power =
+        0.5 * (q.gaussian.low_frequency_power + q.heaviside.low_frequency_power);
     q.dc_power = 0.5 * (q.gaussian.dc_power + q.heaviside.dc_power);
     q.perceived_rms = std::sqrt(0.5 * (q.gaussian.perceived_rms * q.gaussian.perceived_rms +
                                        q.heaviside.perceived_rms * q.heaviside.perceived_rms));

@@ -50,7 +50,8 @@ ErrorTileQuality error_tile_quality(const Scene& scene, const PointSet& points,
 
 // The error image e of one integrand, T x T row-major (pixel (i, j) at j * T + i).
 std::vector<double> pixel_error_image(const Scene& scene, const PointSet& points,
-                                      const std::function<double(const double*)>& f, double integral);
+                                      const std::function<double(const double*)>& f,
+                                      double integral);
 
 // The perceived error: the image filtered toroidally by the scene's first pixel kernel,
 // normalised to sum 1.

@@ -34,7 +34,8 @@ GaussianIntegrand bump(int dim) {
 template <class Integrand>
 RenderedError render(const Scene& scene, const PointSet& points, const Integrand& f) {
     RenderedError r;
-    r.error = pixel_error_image(scene, points, [&](const double* x) { return f(x); }, f.integral());
+    r.error = pixel_error_image(
+        scene, points, [&](const double* x) { return f(x); }, f.integral());
     r.perceived = perceived_error_image(scene, r.error);
     double square = 0;
     for (double v : r.perceived) square += v * v;
@@ -48,13 +49,15 @@ const char* to_string(TestIntegrand integrand) {
     return integrand == TestIntegrand::Edge ? "edge" : "gaussian";
 }
 
-RenderedError render_test_integrand(const Scene& scene, const PointSet& points, TestIntegrand integrand) {
+RenderedError render_test_integrand(const Scene& scene, const PointSet& points,
+                                    TestIntegrand integrand) {
     const int dim = scene.domain.dim;
-    return integrand == TestIntegrand::Edge ? render(scene, points, edge(dim)) : render(scene, points, bump(dim));
+    return integrand == TestIntegrand::Edge ? render(scene, points, edge(dim))
+                                            : render(scene, points, bump(dim));
 }
 
 ErrorTileCheck error_tile_check(const Scene& scene, const PointSet& tile, const PointSet& white,
-                              TestIntegrand integrand, int integrands) {
+                                TestIntegrand integrand, int integrands) {
     ErrorTileCheck t;
     t.integrand = integrand;
     t.integrands = integrands;

@@ -28,7 +28,8 @@ struct RenderedError {
     double perceived_rms = 0;
 };
 
-RenderedError render_test_integrand(const Scene& scene, const PointSet& points, TestIntegrand integrand);
+RenderedError render_test_integrand(const Scene& scene, const PointSet& points,
+                                    TestIntegrand integrand);
 
 struct ErrorTileCheck {
     TestIntegrand integrand = TestIntegrand::Edge;
@@ -42,6 +43,6 @@ struct ErrorTileCheck {
 // `white` is a white-noise tile of the same scene (the studio uses the optimizer's start).
 // Throws an Error for a scene that is not an error tile or points that do not fit it.
 ErrorTileCheck error_tile_check(const Scene& scene, const PointSet& tile, const PointSet& white,
-                              TestIntegrand integrand, int integrands);
+                                TestIntegrand integrand, int integrands);
 
 }  // namespace fsot

@@ -21,7 +21,8 @@ PowerSpectrum error_tile_spectrum(const ErrorTileQuality& quality);
 //   error_spectrum.EXT     tone-mapped error spectrum (EXT = image_extension; empty: none)
 //   error_spectrum.f32     its float32 values, (T+1)^2 (even T), PowerSpectrum's order
 //   error_radial.csv       frequency (cycles per pixel), power, anisotropy_db
-void write_error_tile_files(const std::string& dir, const ErrorTileQuality& quality, std::size_t realisations,
-                            double cutoff, const ToneMapOptions& tone, const std::string& image_extension);
+void write_error_tile_files(const std::string& dir, const ErrorTileQuality& quality,
+                            std::size_t realisations, double cutoff, const ToneMapOptions& tone,
+                            const std::string& image_extension);
 
 }  // namespace fsot

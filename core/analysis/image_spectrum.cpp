@@ -40,7 +40,8 @@ void direct_dft(std::vector<std::complex<double>>& a) {
     std::vector<std::complex<double>> out(n, 0.0);
     for (int k = 0; k < n; ++k)
         for (int j = 0; j < n; ++j)
-            out[k] += a[j] * std::polar(1.0, -kTwoPi * double((static_cast<long long>(k) * j) % n) / n);
+            out[k] +=
+                a[j] * std::polar(1.0, -kTwoPi * double((static_cast<long long>(k) * j) % n) / n);
     a = std::move(out);
 }
 
@@ -49,8 +50,10 @@ void direct_dft(std::vector<std::complex<double>>& a) {
 void discrete_fourier_transform(std::complex<double>* values, int n, int stride) {
     std::vector<std::complex<double>> line(n);
     for (int j = 0; j < n; ++j) line[j] = values[static_cast<std::size_t>(j) * stride];
-    if (power_of_two(n)) fft_power_of_two(line);
-    else direct_dft(line);
+    if (power_of_two(n))
+        fft_power_of_two(line);
+    else
+        direct_dft(line);
     for (int j = 0; j < n; ++j) values[static_cast<std::size_t>(j) * stride] = line[j];
 }
 
@@ -58,7 +61,8 @@ std::vector<double> image_periodogram(const std::vector<double>& image, int size
     if (size < 1 || image.size() != static_cast<std::size_t>(size) * size)
         throw Error("image periodogram: needs a square image of size x size values");
     std::vector<std::complex<double>> f(image.begin(), image.end());
-    for (int y = 0; y < size; ++y) discrete_fourier_transform(f.data() + static_cast<std::size_t>(y) * size, size, 1);
+    for (int y = 0; y < size; ++y)
+        discrete_fourier_transform(f.data() + static_cast<std::size_t>(y) * size, size, 1);
     for (int x = 0; x < size; ++x) discrete_fourier_transform(f.data() + x, size, size);
     std::vector<double> power(f.size());
     const double norm = 1.0 / (double(size) * size);

@@ -5,8 +5,8 @@
 
 #include "core/normal_vector.h"
 #include "core/numbers.h"
+#include "core/optimizer/uniform_projection.h"
 #include "core/philox.h"
-#include "core/uniform_projection.h"
 
 namespace fsot {
 namespace {
@@ -41,7 +41,8 @@ namespace {
 double gaussian_box_integral(const std::vector<double>& centre, double s) {
     const double scale = s * std::sqrt(2.0);
     double product = 1;
-    for (double c : centre) product *= s * std::sqrt(kPi / 2) * (std::erf((1 - c) / scale) + std::erf(c / scale));
+    for (double c : centre)
+        product *= s * std::sqrt(kPi / 2) * (std::erf((1 - c) / scale) + std::erf(c / scale));
     return product;
 }
 }  // namespace

@@ -12,7 +12,8 @@ struct GaussianIntegrand {
 
     double operator()(const double* x) const;
     double integral() const;
-    double variance() const;  // of f(X), X uniform in the cube: the integral of f^2 minus the square
+    double variance()
+        const;  // of f(X), X uniform in the cube: the integral of f^2 minus the square
     static GaussianIntegrand draw(int dim, std::uint64_t seed, std::uint64_t index);
 };
 

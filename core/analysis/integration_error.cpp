@@ -1,6 +1,5 @@
 #include "core/analysis/integration_error.h"
 
-
 #include "core/analysis/integrands.h"
 #include "core/error.h"
 
@@ -39,8 +38,10 @@ IntegrationError integration_error(const PointSet& points, const IntegrationOpti
     check(points, options);
     IntegrationError out;
     for (int j = 0; j < options.integrands; ++j) {
-        out.gaussian_mse += squared_error(points, GaussianIntegrand::draw(points.dim, options.seed, j));
-        out.heaviside_mse += squared_error(points, HeavisideIntegrand::draw(points.dim, options.seed, j));
+        out.gaussian_mse +=
+            squared_error(points, GaussianIntegrand::draw(points.dim, options.seed, j));
+        out.heaviside_mse +=
+            squared_error(points, HeavisideIntegrand::draw(points.dim, options.seed, j));
     }
     out.gaussian_mse /= options.integrands;
     out.heaviside_mse /= options.integrands;
@@ -55,10 +56,10 @@ ProgressiveError progressive_integration_error(const PointSet& points,
     out.heaviside_mse.assign(points.size(), 0.0);
     const double count = options.integrands;
     for (int j = 0; j < options.integrands; ++j) {
-        accumulate_prefix_errors(points, GaussianIntegrand::draw(points.dim, options.seed, j), count,
-                                 out.gaussian_mse);
-        accumulate_prefix_errors(points, HeavisideIntegrand::draw(points.dim, options.seed, j), count,
-                                 out.heaviside_mse);
+        accumulate_prefix_errors(points, GaussianIntegrand::draw(points.dim, options.seed, j),
+                                 count, out.gaussian_mse);
+        accumulate_prefix_errors(points, HeavisideIntegrand::draw(points.dim, options.seed, j),
+                                 count, out.heaviside_mse);
     }
     return out;
 }

@@ -19,7 +19,7 @@ struct Polynomial {
     std::array<unsigned, 5> m;
 };
 constexpr Polynomial kPolynomials[kMaxSobolDimension - 1] = {
-    {1, 0, {1}},          {2, 1, {1, 3}},         {3, 1, {1, 3, 1}},      {3, 2, {1, 1, 1}},
+    {1, 0, {1}},          {2, 1, {1, 3}},        {3, 1, {1, 3, 1}},        {3, 2, {1, 1, 1}},
     {4, 1, {1, 1, 3, 3}}, {4, 4, {1, 3, 5, 13}}, {5, 2, {1, 1, 5, 5, 17}},
 };
 
@@ -66,7 +66,8 @@ std::uint32_t owen_scramble(std::uint32_t x, std::uint64_t key) {
 }  // namespace
 
 PointSet owen_scrambled_sobol(std::size_t n, int dim, std::uint64_t seed) {
-    if (dim < 1 || dim > kMaxSobolDimension) throw Error("Owen-scrambled Sobol: dimension must be 1 to 8");
+    if (dim < 1 || dim > kMaxSobolDimension)
+        throw Error("Owen-scrambled Sobol: dimension must be 1 to 8");
     if (n > (std::size_t(1) << kBits)) throw Error("Owen-scrambled Sobol: at most 2^32 points");
     PointSet p(n, dim);
     for (int d = 0; d < dim; ++d) {

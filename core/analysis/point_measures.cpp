@@ -13,9 +13,10 @@ namespace {
 // Points bucketed in a G x G grid over their first two coordinates, about one point per cell:
 // the nearest neighbour is found by visiting rings of cells outwards.
 class CellGrid {
-public:
+  public:
     CellGrid(const PointSet& points, bool toroidal)
-        : points_(points), toroidal_(toroidal),
+        : points_(points),
+          toroidal_(toroidal),
           side_(std::max<std::size_t>(1, static_cast<std::size_t>(std::sqrt(points.size())))) {
         std::vector<std::size_t> counts(side_ * side_ + 1, 0);
         for (std::size_t i = 0; i < points.size(); ++i) ++counts[cell_of(i) + 1];
@@ -41,7 +42,7 @@ public:
         return best;
     }
 
-private:
+  private:
     long cell_coord(double v) const {
         const long side = static_cast<long>(side_);
         return std::clamp(static_cast<long>(v * side), 0L, side - 1);
@@ -100,7 +101,8 @@ double nearest_neighbour_unit(std::size_t m, int dim) {
 }
 
 NearestNeighbour nearest_neighbour_distance(const PointSet& points, bool toroidal) {
-    if (points.dim < 2) throw Error("nearest-neighbour distance: points need at least 2 coordinates");
+    if (points.dim < 2)
+        throw Error("nearest-neighbour distance: points need at least 2 coordinates");
     if (points.size() < 2) throw Error("nearest-neighbour distance: needs at least 2 points");
     const CellGrid grid(points, toroidal);
     double min2 = std::numeric_limits<double>::infinity(), sum = 0;

@@ -65,8 +65,8 @@ int spectrum_radius(int dim, std::size_t m, const SpectrumOptions& options) {
     if (dim < 2) throw Error("power spectrum: points need at least 2 coordinates");
     if (m == 0) throw Error("power spectrum: no points");
     if (options.radius < 0 || options.radius > kMaxSpectrumRadius)
-        throw Error("power spectrum: radius " + std::to_string(options.radius) + " is outside 0 (automatic) to " +
-                    std::to_string(kMaxSpectrumRadius));
+        throw Error("power spectrum: radius " + std::to_string(options.radius) +
+                    " is outside 0 (automatic) to " + std::to_string(kMaxSpectrumRadius));
     return options.radius > 0 ? options.radius : default_spectrum_radius(m);
 }
 

@@ -21,8 +21,8 @@ struct PowerSpectrum {
 inline constexpr int kMaxSpectrumRadius = 4096;
 
 struct SpectrumOptions {
-    int radius = 0;          // 0: default_spectrum_radius(m); at most kMaxSpectrumRadius
-    bool remove_dc = true;   // set P(0) = 0
+    int radius = 0;         // 0: default_spectrum_radius(m); at most kMaxSpectrumRadius
+    bool remove_dc = true;  // set P(0) = 0
 };
 
 // 4 sqrt(m) rounded, at least 16 and at most 512 (the cost grows as m R^2: beyond 512 a CPU

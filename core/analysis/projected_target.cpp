@@ -5,8 +5,8 @@
 
 #include "core/dimension.h"
 #include "core/error.h"
+#include "core/optimizer/uniform_projection.h"
 #include "core/philox.h"
-#include "core/uniform_projection.h"
 
 namespace fsot {
 namespace {
@@ -25,7 +25,8 @@ ProjectedBins project_unit_cube(const double* theta, int dim, std::size_t m) {
     out.bin_mean.resize(m);
     double previous = 0, quantile = 0, moment = 0;
     for (std::size_t j = 0; j < m; ++j) {
-        cube.quantile_and_moment(static_cast<double>(j + 1) / static_cast<double>(m), quantile, moment);
+        cube.quantile_and_moment(static_cast<double>(j + 1) / static_cast<double>(m), quantile,
+                                 moment);
         out.bin_mean[j] = (moment - previous) * static_cast<double>(m);
         previous = moment;
     }
@@ -53,8 +54,9 @@ ProjectedBins project_sorted_samples(const std::vector<double>& t, std::size_t m
     out.bin_mean.resize(m);
     double previous = 0;
     for (std::size_t j = 0; j < m; ++j) {
-        const double next = j + 1 == m ? prefix[count] / n
-                                       : integral(static_cast<double>(j + 1) / static_cast<double>(m));
+        const double next = j + 1 == m
+                                ? prefix[count] / n
+                                : integral(static_cast<double>(j + 1) / static_cast<double>(m));
         out.bin_mean[j] = (next - previous) * static_cast<double>(m);
         previous = next;
     }

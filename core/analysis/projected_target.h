@@ -16,13 +16,14 @@ struct ProjectedBins {
     double second_moment = 0;
 };
 
-// The unit cube [0,1]^d (exact quantiles and bin means from core/uniform_projection.h), or a
-// measure given by dense samples (image targets: the more samples, the closer to the density).
+// The unit cube [0,1]^d (exact quantiles and bin means from core/optimizer/uniform_projection.h),
+// or a measure given by dense samples (image targets: the more samples, the closer to the density).
 class ProjectedTarget {
-public:
+  public:
     static ProjectedTarget uniform(int dim);
     static ProjectedTarget from_samples(PointSet samples);
-    // Exact when the distribution is analytic (uniform), else `samples` stratified draws from `seed`.
+    // Exact when the distribution is analytic (uniform), else `samples` stratified draws from
+    // `seed`.
     static ProjectedTarget from_distribution(const TargetDistribution& target, std::size_t samples,
                                              std::uint64_t seed);
 
@@ -30,7 +31,7 @@ public:
     bool exact() const { return samples_.size() == 0; }
     ProjectedBins project(const double* theta, std::size_t m) const;
 
-private:
+  private:
     int dim_ = 2;
     PointSet samples_;  // empty: the exact unit cube
 };

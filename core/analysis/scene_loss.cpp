@@ -76,7 +76,8 @@ double SceneLoss::operator()(const PointSet& points) const {
         throw Error("scene loss: " + std::to_string(points.size()) + " points, the scene has " +
                     std::to_string(n_));
     double loss = 0;
-    for (const Term& term : terms_) loss += term.weight * term.reference.squared(gather(points, term.members));
+    for (const Term& term : terms_)
+        loss += term.weight * term.reference.squared(gather(points, term.members));
     return loss;
 }
 

@@ -45,7 +45,8 @@ double wasserstein_squared_1d(std::vector<double>& projected, const ProjectedBin
 }  // namespace
 
 std::vector<double> stratified_directions(int dim, int count) {
-    if (dim < 1 || count < 1) throw Error("sliced Wasserstein: needs a dimension and directions >= 1");
+    if (dim < 1 || count < 1)
+        throw Error("sliced Wasserstein: needs a dimension and directions >= 1");
     std::vector<double> out(static_cast<std::size_t>(dim) * count, 0.0);
     Philox rng(0xd1ec7ULL, stream_id(Stream::Analysis, 3), 0);
     for (int l = 0; l < count; ++l) {
@@ -80,7 +81,10 @@ void check_cancel(const SlicedWassersteinOptions& options) {
 
 SlicedDistanceReference::SlicedDistanceReference(const ProjectedTarget& target, std::size_t m,
                                                  const SlicedWassersteinOptions& options)
-    : dim_(target.dim()), m_(m), options_(options), directions_(stratified_directions(target.dim(), options.directions)) {
+    : dim_(target.dim()),
+      m_(m),
+      options_(options),
+      directions_(stratified_directions(target.dim(), options.directions)) {
     if (m == 0) throw Error("sliced Wasserstein: no points");
     bins_.reserve(std::size_t(options.directions));
     for (int l = 0; l < options.directions; ++l) {
@@ -94,8 +98,8 @@ double SlicedDistanceReference::squared(const PointSet& points) const {
         throw Error("sliced Wasserstein: points have " + std::to_string(points.dim) +
                     " coordinates, the target " + std::to_string(dim_));
     if (points.size() != m_)
-        throw Error("sliced Wasserstein: " + std::to_string(points.size()) + " points, the reference is for " +
-                    std::to_string(m_));
+        throw Error("sliced Wasserstein: " + std::to_string(points.size()) +
+                    " points, the reference is for " + std::to_string(m_));
     const int dim = dim_;
     std::vector<double> projected(points.size()), shift(dim, 0.0);
     double total = 0;

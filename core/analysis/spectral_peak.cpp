@@ -13,8 +13,9 @@ double spectral_peak(const PowerSpectrum& spectrum) {
     const double lowest = 0.5 * std::sqrt(static_cast<double>(spectrum.points));
     const int radius = spectrum.radius;
     if (spectrum.points < 5 || lowest > radius)
-        throw Error("spectral peak: no ring of " + std::to_string(radius) + " reaches 0.5 sqrt(m) = " +
-                    std::to_string(lowest) + " (m = " + std::to_string(spectrum.points) + ")");
+        throw Error("spectral peak: no ring of " + std::to_string(radius) +
+                    " reaches 0.5 sqrt(m) = " + std::to_string(lowest) +
+                    " (m = " + std::to_string(spectrum.points) + ")");
     const RadialAverage rings = radial_average(spectrum);  // rings r = 1..R at index r - 1
     double peak = 0;
     for (int ky = -radius; ky <= radius; ++ky) {

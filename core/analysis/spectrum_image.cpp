@@ -13,7 +13,8 @@ namespace fsot {
 namespace {
 
 double grey_level(double p, const ToneMapOptions& o) {
-    if (o.mode == ToneMap::Sqrt) return std::clamp(std::sqrt(std::max(p, 0.0) / o.sqrt_max), 0.0, 1.0);
+    if (o.mode == ToneMap::Sqrt)
+        return std::clamp(std::sqrt(std::max(p, 0.0) / o.sqrt_max), 0.0, 1.0);
     if (!(p > 0)) return 0.0;
     const double lo = std::log10(o.log_min), hi = std::log10(o.log_max);
     return std::clamp((std::log10(p) - lo) / (hi - lo), 0.0, 1.0);
@@ -41,7 +42,8 @@ std::vector<float> tone_map(const PowerSpectrum& spectrum, const ToneMapOptions&
     std::vector<float> grey(static_cast<std::size_t>(w) * w);
     for (int row = 0; row < w; ++row)
         for (int col = 0; col < w; ++col)
-            grey[row * w + col] = static_cast<float>(grey_level(spectrum.at(col - r, r - row), options));
+            grey[row * w + col] =
+                static_cast<float>(grey_level(spectrum.at(col - r, r - row), options));
     return grey;
 }
 
@@ -70,10 +72,9 @@ void write_spectrum_floats(const std::string& path, const PowerSpectrum& spectru
                 const float v = static_cast<float>(p);
                 std::uint32_t bits;
                 std::memcpy(&bits, &v, sizeof bits);
-                const unsigned char bytes[4] = {static_cast<unsigned char>(bits),
-                                                static_cast<unsigned char>(bits >> 8),
-                                                static_cast<unsigned char>(bits >> 16),
-                                                static_cast<unsigned char>(bits >> 24)};
+                const unsigned char bytes[4] = {
+                    static_cast<unsigned char>(bits), static_cast<unsigned char>(bits >> 8),
+                    static_cast<unsigned char>(bits >> 16), static_cast<unsigned char>(bits >> 24)};
                 out.write(reinterpret_cast<const char*>(bytes), 4);
             }
         },

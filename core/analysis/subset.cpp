@@ -133,7 +133,8 @@ std::vector<std::size_t> select_subset(const Scene& scene, const SubsetSpec& sub
         return index_sequence(subset.begin, subset.end);
     case SubsetSpec::Kind::Prefix:
         if (!(subset.end >= 1 && subset.end <= n))
-            throw Error("subset " + subset.label() + ": prefix size must be 1 to " + std::to_string(n));
+            throw Error("subset " + subset.label() + ": prefix size must be 1 to " +
+                        std::to_string(n));
         return index_sequence(0, subset.end);
     }
     return {};
@@ -163,11 +164,12 @@ SubsetSpec parse_subclass(const Scene& scene, const std::string& text) {
     }
     const bool numeric = !who.empty() && who.find_first_not_of("0123456789") == std::string::npos;
     if (t < 0 && !numeric)
-        throw Error("--subclass '" + text + "': no class named '" + who + "' (classes: " + names + ")");
+        throw Error("--subclass '" + text + "': no class named '" + who + "' (classes: " + names +
+                    ")");
     if (t < 0) t = static_cast<int>(parse_count(who, "--subclass " + text + ": class"));
     if (t >= static_cast<int>(scene.classes.size()))
-        throw Error("--subclass '" + text + "': class index " + who + " out of range (classes: " +
-                    names + ")");
+        throw Error("--subclass '" + text + "': class index " + who +
+                    " out of range (classes: " + names + ")");
     char* end = nullptr;
     const double z = std::strtod(level.c_str(), &end);
     if (level.empty() || *end != '\0')

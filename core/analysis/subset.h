@@ -12,10 +12,10 @@ namespace fsot {
 // with w_t(c_i) > z), a class's support (z = 0), the union, an index range or a prefix.
 struct SubsetSpec {
     enum class Kind { All, Subclass, IndexRange, Prefix } kind = Kind::All;
-    int class_index = 0;     // Subclass
-    double threshold = 0.0;  // Subclass: z
+    int class_index = 0;             // Subclass
+    double threshold = 0.0;          // Subclass: z
     std::size_t begin = 0, end = 0;  // IndexRange [begin, end); Prefix uses end = k
-    std::string class_name;  // Subclass: only for label(); filled by subclass()
+    std::string class_name;          // Subclass: only for label(); filled by subclass()
 
     std::string label() const;  // "all", "class1_red_z0.5", "prefix_256", ...
 

@@ -30,7 +30,8 @@ void check_realisations(const Scene& scene, const std::vector<PointSet>& realisa
 
 // Running means of the per-realisation scalars.
 struct Means {
-    double nn_min = 0, nn_mean = 0, sw2 = 0, wraparound = 0, centred = 0, gaussian = 0, heaviside = 0;
+    double nn_min = 0, nn_mean = 0, sw2 = 0, wraparound = 0, centred = 0, gaussian = 0,
+           heaviside = 0;
 };
 
 void add_realisation(const Scene& scene, const PointSet& points, const ProjectedTarget* target,
@@ -70,7 +71,8 @@ void add_realisation(const Scene& scene, const PointSet& points, const Projected
 // other subsets of non-uniform scenes.
 std::unique_ptr<ProjectedTarget> subset_target(const Scene& scene, const SubsetSpec& subset,
                                                std::size_t m, const AnalysisSettings& settings) {
-    const bool single_class_union = subset.kind == SubsetSpec::Kind::All && scene.classes.size() == 1;
+    const bool single_class_union =
+        subset.kind == SubsetSpec::Kind::All && scene.classes.size() == 1;
     if (subset.kind == SubsetSpec::Kind::Subclass || single_class_union) {
         const std::size_t samples = std::max(settings.min_target_samples, 16 * m);
         const int t = single_class_union ? 0 : subset.class_index;
@@ -119,7 +121,8 @@ SubsetAnalysis analyze_subset(const Scene& scene, const std::vector<PointSet>& r
         out.radial = radial_average(out.spectrum);
         s.radius = out.spectrum.radius;
         const double limit = 0.5 * std::sqrt(static_cast<double>(s.points));
-        if (s.points >= 5 && limit <= s.radius + 0.5) s.low_frequency_power = low_frequency_power(out.spectrum);
+        if (s.points >= 5 && limit <= s.radius + 0.5)
+            s.low_frequency_power = low_frequency_power(out.spectrum);
         if (s.points >= 5 && limit <= s.radius) s.spectral_peak = spectral_peak(out.spectrum);
     }
     s.nn_min = means.nn_min;

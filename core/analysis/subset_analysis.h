@@ -17,9 +17,9 @@ namespace fsot {
 struct AnalysisSettings {
     SpectrumOptions spectrum;
     // How spectra are computed: power_spectrum() on the CPU unless set (the CLI passes the GPU's
-    // when one is present: app/backend.h). Same contract either way.
+    // when one is present: app/backend/backend.h). Same contract either way.
     std::function<PowerSpectrum(const PointSet&, const SpectrumOptions&)> spectrum_function;
-    SlicedWassersteinOptions sliced;      // `toroidal` is taken from the scene
+    SlicedWassersteinOptions sliced;  // `toroidal` is taken from the scene
     IntegrationOptions integration;
     std::size_t max_discrepancy_points = 16384;  // O(m^2): above this, discrepancies are skipped
     std::size_t min_target_samples = 1 << 16;    // image targets: max(this, 16 m) samples for SW2
@@ -35,8 +35,9 @@ struct SubsetSummary {
     std::size_t points = 0, realisations = 0;
     int radius = 0;
     static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    double low_frequency_power = kNaN, spectral_peak = kNaN, nn_min = kNaN, nn_mean = kNaN, sw2 = kNaN,
-           wraparound_l2 = kNaN, centred_l2 = kNaN, gaussian_mse = kNaN, heaviside_mse = kNaN;
+    double low_frequency_power = kNaN, spectral_peak = kNaN, nn_min = kNaN, nn_mean = kNaN,
+           sw2 = kNaN, wraparound_l2 = kNaN, centred_l2 = kNaN, gaussian_mse = kNaN,
+           heaviside_mse = kNaN;
 };
 
 struct SubsetAnalysis {

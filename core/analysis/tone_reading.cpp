@@ -11,7 +11,8 @@
 namespace fsot {
 
 double ToneReading::ratio() const {
-    return light_density > 0 ? dark_density / light_density : std::numeric_limits<double>::infinity();
+    return light_density > 0 ? dark_density / light_density
+                             : std::numeric_limits<double>::infinity();
 }
 
 ToneReading tone_reading(const Image& image, const PointSet& points) {
@@ -21,13 +22,15 @@ ToneReading tone_reading(const Image& image, const PointSet& points) {
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) {
             const std::size_t i = std::size_t(y) * image.width + x;
-            lum[i] = image.channels < 3 ? image.at(x, y, 0)
-                                        : 0.2126f * image.at(x, y, 0) + 0.7152f * image.at(x, y, 1) +
-                                              0.0722f * image.at(x, y, 2);
+            lum[i] = image.channels < 3
+                         ? image.at(x, y, 0)
+                         : 0.2126f * image.at(x, y, 0) + 0.7152f * image.at(x, y, 1) +
+                               0.0722f * image.at(x, y, 2);
         }
     std::vector<std::uint32_t> order(pixels);
     std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return lum[a] < lum[b]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return lum[a] < lum[b]; });
     const std::size_t k = std::max<std::size_t>(1, pixels / 10);
     std::vector<signed char> tenth(pixels, 0);  // +1 darkest, -1 lightest
     for (std::size_t i = 0; i < k; ++i) {

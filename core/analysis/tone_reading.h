@@ -1,7 +1,8 @@
 #pragma once
 // Does a stippled picture read? The point density in the darkest tenth of an image's pixels
 // over that in its lightest tenth (by the original luminance, before any levels or gamma),
-// the measure the stippling goal is set on (docs/stippling.md: at least 8 for a low-contrast photograph).
+// the measure the stippling goal is set on (docs/stippling.md: at least 8 for a low-contrast
+// photograph).
 #include "core/image.h"
 #include "core/point_set.h"
 

@@ -4,6 +4,8 @@
 // a third of a second in the dynamic linker (its plugins pull in OpenCV, OpenVDB, FFmpeg, ...),
 // which runs of scenes without images do not need (docs/bench.md, "Start-up").
 // Same compiler and standard library as the program: the entry points take C++ types.
+#include "core/oiio/image_oiio.h"
+
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
@@ -16,7 +18,6 @@
 
 #include "core/error.h"
 #include "core/image.h"
-#include "core/oiio/image_oiio.h"
 #include "core/oiio/png_data_check.h"
 #include "core/png_check.h"
 
@@ -37,13 +38,15 @@ std::string first_line(std::string text) {
 // its data inflates to the scanlines the header promises) into `image` as floats,
 // the first four channels at most; false with `error` set (one line) when it cannot. The size in
 // the header is checked against core/image.h's limits before any pixel is allocated.
-__attribute__((visibility("default"))) bool fsot_oiio_read(const char* path, const unsigned char* data,
+__attribute__((visibility("default"))) bool fsot_oiio_read(const char* path,
+                                                           const unsigned char* data,
                                                            std::size_t size, fsot::Image* image,
                                                            std::string* error) {
     std::unique_ptr<OIIO::Filesystem::IOMemReader> memory;
     if (data) {
         try {
-            const std::string problem = fsot::png_data_problem(data, fsot::check_png(data, size, "PNG"));
+            const std::string problem =
+                fsot::png_data_problem(data, fsot::check_png(data, size, "PNG"));
             if (!problem.empty()) {
                 *error = "corrupt PNG: " + problem;
                 return false;
@@ -54,7 +57,8 @@ __attribute__((visibility("default"))) bool fsot_oiio_read(const char* path, con
         }
         memory = std::make_unique<OIIO::Filesystem::IOMemReader>(data, size);
     }
-    auto input = memory ? OIIO::ImageInput::open("memory.png", nullptr, memory.get()) : OIIO::ImageInput::open(path);
+    auto input = memory ? OIIO::ImageInput::open("memory.png", nullptr, memory.get())
+                        : OIIO::ImageInput::open(path);
     if (!input) {
         *error = first_line(OIIO::geterror());
         return false;
@@ -84,8 +88,9 @@ __attribute__((visibility("default"))) bool fsot_oiio_read(const char* path, con
 }
 
 // Writes 8-bit pixels to `path` in the format its extension names; false with `error` set.
-__attribute__((visibility("default"))) bool fsot_oiio_write_8bit(const char* path, int width, int height,
-                                                                 int channels, const unsigned char* pixels,
+__attribute__((visibility("default"))) bool fsot_oiio_write_8bit(const char* path, int width,
+                                                                 int height, int channels,
+                                                                 const unsigned char* pixels,
                                                                  std::string* error) {
     auto out = OIIO::ImageOutput::create(path);
     if (!out) {
@@ -93,7 +98,8 @@ __attribute__((visibility("default"))) bool fsot_oiio_write_8bit(const char* pat
         return false;
     }
     OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels) || !out->close()) {
+    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::UINT8, pixels) ||
+        !out->close()) {
         *error = out->geterror();
         return false;
     }
@@ -103,23 +109,23 @@ __attribute__((visibility("default"))) bool fsot_oiio_write_8bit(const char* pat
 // Writes float pixels to `path`: as 32-bit floats (EXR) or, with `sixteen_bit`, as 16-bit
 // integers (PNG; values clamped to [0, 1] by the caller), with `names` as channel names where
 // given; false with `error` set.
-__attribute__((visibility("default"))) bool fsot_oiio_write_float(const char* path, int width, int height,
-                                                                  int channels, const float* pixels,
-                                                                  bool sixteen_bit,
-                                                                  const std::vector<std::string>* names,
-                                                                  std::string* error) {
+__attribute__((visibility("default"))) bool fsot_oiio_write_float(
+    const char* path, int width, int height, int channels, const float* pixels, bool sixteen_bit,
+    const std::vector<std::string>* names, std::string* error) {
     auto out = OIIO::ImageOutput::create(path);
     if (!out) {
         *error = OIIO::geterror();
         return false;
     }
-    OIIO::ImageSpec spec(width, height, channels, sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::FLOAT);
+    OIIO::ImageSpec spec(width, height, channels,
+                         sixteen_bit ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::FLOAT);
     spec.attribute("oiio:ColorSpace", "Linear");
     if (names) {
         spec.channelnames = *names;
         spec.alpha_channel = -1;  // a fourth dimension is data, not coverage
     }
-    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels) || !out->close()) {
+    if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, pixels) ||
+        !out->close()) {
         *error = out->geterror();
         return false;
     }

@@ -12,17 +12,18 @@
 
 namespace fsot {
 
-using OiioReadFunction = bool (*)(const char* path, const unsigned char* data, std::size_t size, Image* image,
-                                  std::string* error);
+using OiioReadFunction = bool (*)(const char* path, const unsigned char* data, std::size_t size,
+                                  Image* image, std::string* error);
 using OiioWriteFunction = bool (*)(const char* path, int width, int height, int channels,
                                    const unsigned char* pixels, std::string* error);
-using OiioWriteFloatFunction = bool (*)(const char* path, int width, int height, int channels, const float* pixels,
-                                        bool sixteen_bit, const std::vector<std::string>* channel_names,
+using OiioWriteFloatFunction = bool (*)(const char* path, int width, int height, int channels,
+                                        const float* pixels, bool sixteen_bit,
+                                        const std::vector<std::string>* channel_names,
                                         std::string* error);
 
 inline std::string oiio_module_signature() {
-    return std::string(typeid(OiioReadFunction).name()) + ";" + typeid(OiioWriteFunction).name() + ";" +
-           typeid(OiioWriteFloatFunction).name();
+    return std::string(typeid(OiioReadFunction).name()) + ";" + typeid(OiioWriteFunction).name() +
+           ";" + typeid(OiioWriteFloatFunction).name();
 }
 
 }  // namespace fsot

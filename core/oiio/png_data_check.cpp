@@ -28,14 +28,17 @@ std::string png_data_problem(const unsigned char* data, const PngLayout& layout)
             z.avail_out = static_cast<uInt>(out.size());
             const int rc = inflate(&z, Z_NO_FLUSH);
             if (rc != Z_OK && rc != Z_STREAM_END && rc != Z_BUF_ERROR) {
-                problem = std::string("bad compressed data (") + (z.msg ? z.msg : "zlib error") + ")";
+                problem =
+                    std::string("bad compressed data (") + (z.msg ? z.msg : "zlib error") + ")";
                 break;
             }
             const std::size_t got = out.size() - z.avail_out;
             for (std::size_t i = 0; i < got && problem.empty();) {
                 if (row >= rows.size()) break;  // data past the last row: libpng ignores it too
                 if (at_row_start) {
-                    if (out[i] > 4) problem = "unknown filter type " + std::to_string(out[i]) + " in row " + std::to_string(row);
+                    if (out[i] > 4)
+                        problem = "unknown filter type " + std::to_string(out[i]) + " in row " +
+                                  std::to_string(row);
                     at_row_start = false;
                 }
                 const std::uint64_t take = std::min<std::uint64_t>(left_in_row, got - i);

@@ -22,7 +22,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             __builtin_trap();
         for (float v : img.pixels)
             if (!std::isfinite(v)) __builtin_trap();
-    } catch (const fsot::Error&) {
-    }
+    } catch (const fsot::Error&) {}
     return 0;
 }

@@ -20,10 +20,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         fsot::PointSet p = fsot::read_points_from(in, size - 1, format, "fuzz", dim);
         // what the readers promise: d coordinates per point, all finite and in [0, 1]
-        if (p.dim < 1 || p.dim > 8 || p.coords.size() % p.dim != 0 || (dim > 0 && p.dim != dim)) __builtin_trap();
+        if (p.dim < 1 || p.dim > 8 || p.coords.size() % p.dim != 0 || (dim > 0 && p.dim != dim))
+            __builtin_trap();
         for (double x : p.coords)
             if (!(x >= 0 && x <= 1)) __builtin_trap();
-    } catch (const fsot::Error&) {
-    }
+    } catch (const fsot::Error&) {}
     return 0;
 }

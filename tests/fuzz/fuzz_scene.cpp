@@ -13,9 +13,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fsot::Scene scene;
     try {
         scene = fsot::scene_from_text(text, "fuzz.json", "/nonexistent-fuzz-folder");
-    } catch (const fsot::Error&) {
-        return 0;
-    }
+    } catch (const fsot::Error&) { return 0; }
     // what the studio does on every edit: write the scene and read it back
     fsot::Scene again = fsot::scene_from_json(fsot::scene_to_json(scene), scene.base_dir);
     if (fsot::scene_to_json(again) != fsot::scene_to_json(scene)) __builtin_trap();

@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <vector>
 
-#include "app/backend.h"
+#include "app/backend/backend.h"
+#include "app/egl/egl_context.h"
 #include "core/presets.h"
 #include "gpu/cuda_optimizer.h"
 #include "gpu/device_positions.h"
 #include "gpu/gl_interop.h"
-#include "app/egl_context.h"
 #include "ui/gl.h"
 
 namespace fsot::test {
@@ -22,7 +22,9 @@ double median_ms(int repeats, F&& f) {
     for (int r = 0; r < repeats; ++r) {
         auto start = std::chrono::steady_clock::now();
         f();
-        t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+        t.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count());
     }
     std::sort(t.begin(), t.end());
     return t[t.size() / 2];
@@ -41,7 +43,9 @@ int interop_bench() {
     cuda_available(&device);
     std::printf("Card: %s; GL renderer: %s (headless EGL). Median of 30, glFinish included.\n\n",
                 device.c_str(), gl.renderer().c_str());
-    std::printf("| points | host path ms (download, convert, glBufferSubData) | interop ms (device copy, map, copy, unmap) | host / interop |\n");
+    std::printf(
+        "| points | host path ms (download, convert, glBufferSubData) | interop ms (device copy, "
+        "map, copy, unmap) | host / interop |\n");
     std::printf("| ---: | ---: | ---: | ---: |\n");
     for (std::size_t n : {std::size_t(4096), std::size_t(262144), std::size_t(1048576)}) {
         Scene s = make_preset("blue-noise");

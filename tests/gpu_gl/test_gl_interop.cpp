@@ -7,14 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "app/backend.h"
+#include "app/backend/backend.h"
+#include "app/egl/egl_context.h"
 #include "core/error.h"
 #include "core/presets.h"
 #include "gpu/cuda_optimizer.h"
 #include "gpu/device_positions.h"
 #include "gpu/gl_interop.h"
 #include "tests/catch.h"
-#include "app/egl_context.h"
 #include "tests/gpu_test_support.h"
 #include "ui/gl.h"
 

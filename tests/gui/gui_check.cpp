@@ -126,9 +126,8 @@ void check_spectra(const Shot& shot, const json& layout) {
         if (!(centre < mean)) fail(name + ": the low frequencies are not darker than average");
         const std::string plot = name.substr(0, name.size() - 6) + ".plot";
         Rect pr = rect(layout, plot, &shot);
-        double line =
-            fraction(shot, pr, [](int r, int, int b) { return b > 150 && b > r + 40; }) +
-            fraction(shot, pr, reddish);
+        double line = fraction(shot, pr, [](int r, int, int b) { return b > 150 && b > r + 40; }) +
+                      fraction(shot, pr, reddish);
         std::printf("%s: %.2f%% curve pixels\n", plot.c_str(), 100 * line);
         if (line < 0.002) fail(plot + " shows no curve");
         ++images;

@@ -101,7 +101,7 @@ TEST_CASE("sections of image targets measure SW2 x sqrt(m) to the target, not a 
     auto drawn = std::make_shared<PointSnapshot>();  // draws of the density: close to it
     drawn->points = initial_stipple_points(make_stipple_scene(*settings));
     drawn->sequence = 1;
-    auto noise = snapshot_of(*scene, 2, 3);  // white noise over the square: far from it
+    auto noise = snapshot_of(*scene, 2, 3);            // white noise over the square: far from it
     CHECK(distance_class(*scene, SubsetSpec{}) == 0);  // the one class holds every point
     CHECK(distance_class(make_preset("two-class"), SubsetSpec{}) == -1);  // uniform targets
     SpectrumWorker worker;
@@ -114,7 +114,8 @@ TEST_CASE("sections of image targets measure SW2 x sqrt(m) to the target, not a 
     CHECK(near->rgba.empty());  // no spectrum was computed
     const double expected = std::sqrt(
         sliced_wasserstein_squared(drawn->points, class_target(*scene, 0, std::size_t(16) * 4096),
-                                   {kStudioDistanceDirections, false}) * 4096.0);
+                                   {kStudioDistanceDirections, false}) *
+        4096.0);
     CHECK(near->sw2_sqrt_m == Approx(expected).epsilon(1e-9));
     CHECK(near->sw2_sqrt_m < 0.2);
     REQUIRE(near->reference);
@@ -151,7 +152,9 @@ TEST_CASE("closing a worker cuts its computation short: the task sees the cancel
         bool ready = false;  // under the thread's lock
         const std::atomic<bool>* cancel = nullptr;
         std::atomic<bool> started{false};
-        std::vector<int> stale_keys() const override { return ready ? std::vector<int>{0} : std::vector<int>{}; }
+        std::vector<int> stale_keys() const override {
+            return ready ? std::vector<int>{0} : std::vector<int>{};
+        }
         ThrottledThread::Task prepare(int) override {
             ready = false;
             return [this]() -> ThrottledThread::Publish {

@@ -28,7 +28,8 @@ std::shared_ptr<const PointSnapshot> snapshot(const PointSet& points, std::uint6
 
 }  // namespace
 
-TEST_CASE("an error tile's section: the test integrand with the tile and with the optimizer's start") {
+TEST_CASE(
+    "an error tile's section: the test integrand with the tile and with the optimizer's start") {
     auto scene = std::make_shared<const Scene>(make_preset("error-tile-64"));
     REQUIRE(is_error_tile(*scene));
     CHECK_FALSE(is_error_tile(make_preset("two-class")));
@@ -43,12 +44,13 @@ TEST_CASE("an error tile's section: the test integrand with the tile and with th
     REQUIRE(r);
     REQUIRE(r->error.empty());
     REQUIRE(r->error_tile);
-    const ErrorTileCheck expected =
-        error_tile_check(*scene, other, start, TestIntegrand::Edge, studio_error_tile_integrands(64));
+    const ErrorTileCheck expected = error_tile_check(*scene, other, start, TestIntegrand::Edge,
+                                                     studio_error_tile_integrands(64));
     CHECK(r->error_tile->tile.error == expected.tile.error);
     CHECK(r->error_tile->white_noise.perceived == expected.white_noise.perceived);
     CHECK(r->error_tile->quality.spectrum == expected.quality.spectrum);
-    // the panel's spectrum is the tile's error spectrum: radius T/2, frequencies in cycles per pixel
+    // the panel's spectrum is the tile's error spectrum: radius T/2, frequencies in cycles per
+    // pixel
     const PowerSpectrum spectrum = error_tile_spectrum(expected.quality);
     CHECK(r->width == 65);
     CHECK(r->rgba.size() == 65u * 65u * 4u);
@@ -78,7 +80,8 @@ TEST_CASE("an error tile's section: the test integrand with the tile and with th
     // the optimizer's own start: the tile is that white noise, both images alike
     worker.update({job}, snapshot(start, 2), scene, 1);
     REQUIRE(worker.wait_current(60));
-    CHECK(worker.result(1)->error_tile->tile.error == worker.result(1)->error_tile->white_noise.error);
+    CHECK(worker.result(1)->error_tile->tile.error ==
+          worker.result(1)->error_tile->white_noise.error);
     // points of another scene (an edit under way) are an error result, not a crash
     worker.update({job}, snapshot(white_noise(100, 2, 1), 3), scene, 1);
     REQUIRE(worker.wait_current(60));
@@ -91,11 +94,11 @@ TEST_CASE("error images: blue below, white at zero, red above, both of a pair on
     CHECK(limit == 2.0);
     const std::vector<std::uint8_t> px = error_rgba(a, 1.0);
     REQUIRE(px.size() == 16);
-    CHECK(px[2] > 2 * px[0]);                    // -limit: blue
+    CHECK(px[2] > 2 * px[0]);                               // -limit: blue
     CHECK((px[4] == 255 && px[5] == 255 && px[6] == 255));  // 0: white
-    CHECK(px[8] > px[10]);                       // half way to red: reddish
+    CHECK(px[8] > px[10]);                                  // half way to red: reddish
     CHECK(px[8] < 255);
-    CHECK(px[12] > 3 * px[14]);                  // beyond the limit: the limit's red
+    CHECK(px[12] > 3 * px[14]);  // beyond the limit: the limit's red
     CHECK(std::vector<std::uint8_t>(px.begin() + 12, px.end()) == error_rgba({1.0}, 1.0));
     for (std::size_t i = 3; i < px.size(); i += 4) CHECK(px[i] == 255);
     CHECK(shared_error_limit({0.0}, {0.0}) > 0);  // a zero image draws white, not NaN

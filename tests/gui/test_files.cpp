@@ -97,7 +97,8 @@ TEST_CASE("zenity and kdialog are asked with the request's title, folder and fil
     CHECK(std::find(z.begin(), z.end(), "--filename=/data/") != z.end());
     CHECK(std::find(z.begin(), z.end(), "--save") == z.end());
     bool filter = false;
-    for (const auto& a : z) filter |= a.rfind("--file-filter=Scenes and images | *.json *.png", 0) == 0;
+    for (const auto& a : z)
+        filter |= a.rfind("--file-filter=Scenes and images | *.json *.png", 0) == 0;
     CHECK(filter);
 
     ui::FileRequest save = ui::export_points_request("two-class");
@@ -189,8 +190,9 @@ TEST_CASE("an image opens as the stippling `fsot stipple` makes of it") {
     CHECK(scene_to_json(back) == scene_to_json(s));
     // The very scene the command writes with its defaults (--scene-out beside the image).
     const std::string written = t / "stipple.json";
-    const std::string command = std::string(FSOT_CLI) + " stipple " + image + " --iterations 0 --quiet -o " +
-                                (t / "points.txt") + " --scene-out " + written;
+    const std::string command = std::string(FSOT_CLI) + " stipple " + image +
+                                " --iterations 0 --quiet -o " + (t / "points.txt") +
+                                " --scene-out " + written;
     REQUIRE(std::system(command.c_str()) == 0);
     Scene cli = load_scene(written);
     CHECK(cli.optimizer.iterations == 0);  // the override (the test runs none), else the same

@@ -145,7 +145,8 @@ TEST_CASE("a dropped point file becomes the optimizer's points and the scene's c
     handle_dropped_file(c, "notes.md");
     CHECK(c.notices.latest()->level == ui::Notice::Level::Error);
 }
-TEST_CASE("a dropped image opens as a stippling; the stippling panel remakes it with the generator") {
+TEST_CASE(
+    "a dropped image opens as a stippling; the stippling panel remakes it with the generator") {
     EglOffscreenWindow window(640, 480);
     StudioContext c(headless_options(), make_preset("two-class"), "");
     send_scene(c);
@@ -155,7 +156,8 @@ TEST_CASE("a dropped image opens as a stippling; the stippling panel remakes it 
     std::vector<unsigned char> px;  // 60 x 30 (2:1): a colour gradient, every ink present
     for (int y = 0; y < 30; ++y)
         for (int x = 0; x < 60; ++x)
-            for (int k : {x * 4, 128 + y * 2, 250 - x * 2}) px.push_back(static_cast<unsigned char>(k));
+            for (int k : {x * 4, 128 + y * 2, 250 - x * 2})
+                px.push_back(static_cast<unsigned char>(k));
     write_image_8bit(image, 60, 30, 3, px);
     handle_dropped_file(c, image);
     run_commands(c);
@@ -169,7 +171,8 @@ TEST_CASE("a dropped image opens as a stippling; the stippling panel remakes it 
     REQUIRE(latest);
     REQUIRE(latest->points.size() == 4096);
     std::size_t above = 0;
-    for (std::size_t i = 0; i < latest->points.size(); ++i) above += latest->points.at(i, 1) > 0.5 + 1e-9;
+    for (std::size_t i = 0; i < latest->points.size(); ++i)
+        above += latest->points.at(i, 1) > 0.5 + 1e-9;
     CHECK(above == 0);
 
     // CMYK from the panel: the generator's classes, the inks in the paper view
@@ -181,7 +184,8 @@ TEST_CASE("a dropped image opens as a stippling; the stippling panel remakes it 
     const std::size_t inks = c.stipple.drawing()->inks.size();
     CHECK(inks >= 3);
     CHECK(c.document.scene().classes.size() == (std::size_t(1) << inks) - 1);
-    CHECK(scene_to_json(c.document.scene())["classes"] == scene_to_json(make_stipple_scene(cmyk).scene)["classes"]);
+    CHECK(scene_to_json(c.document.scene())["classes"] ==
+          scene_to_json(make_stipple_scene(cmyk).scene)["classes"]);
     // levels from the panel, then undo: the state follows the document back to mono
     StippleSettings fixed = cmyk;
     fixed.levels = Levels::fixed(0.2, 0.8);

@@ -8,14 +8,14 @@
 #include "core/class_members.h"
 #include "core/dimension.h"
 #include "core/error.h"
-#include "core/kept_points.h"
 #include "core/optimizer.h"
-#include "core/optimizer_setup.h"
-#include "core/point_step.h"
-#include "core/projection.h"
-#include "core/projection_sort.h"
-#include "core/sampled_bin.h"
-#include "core/scratch_block.h"
+#include "core/optimizer/kept_points.h"
+#include "core/optimizer/optimizer_setup.h"
+#include "core/optimizer/point_step.h"
+#include "core/optimizer/projection.h"
+#include "core/optimizer/projection_sort.h"
+#include "core/optimizer/sampled_bin.h"
+#include "core/optimizer/scratch_block.h"
 #include "core/target_distribution.h"
 #include "core/thread_pool.h"
 
@@ -33,40 +33,45 @@ struct Scratch {
     std::vector<ProjectedPoint> projected;  // kept points, sorted by projection
     ScratchBlock block;                     // a sort's scratch, then the projection's bins
     std::vector<std::uint32_t> counts;
-    std::vector<std::uint32_t> kept;        // pixel-class kept sets
-    std::vector<double> sorted;             // a sampled target's projected samples
+    std::vector<std::uint32_t> kept;  // pixel-class kept sets
+    std::vector<double> sorted;       // a sampled target's projected samples
     // n records of `stride` doubles: the offsets' sum (d), then for the bounded rule the sums of
     // their weights w and of w * spacing (one record per point: one cache line per kept point)
     std::vector<double> offsets;
 };
 
 class CpuOptimizer final : public Optimizer {
-public:
+  public:
     explicit CpuOptimizer(const Scene& scene) { set_scene(scene); }
 
     void set_scene(const Scene& scene) override {
-        OptimizerSetup setup = build_optimizer_setup(scene, &images_);  // throws before anything changes
+        OptimizerSetup setup =
+            build_optimizer_setup(scene, &images_);  // throws before anything changes
         const int threads = resolve_threads(scene.optimizer.threads);
-        std::unique_ptr<ThreadPool> pool =
-            pool_ && pool_->size() == threads ? std::move(pool_) : std::make_unique<ThreadPool>(threads);
+        std::unique_ptr<ThreadPool> pool = pool_ && pool_->size() == threads
+                                               ? std::move(pool_)
+                                               : std::make_unique<ThreadPool>(threads);
         const bool keep = points_.size() == scene.points.count && points_.dim == scene.domain.dim;
         scene_ = scene;
         setup_ = std::move(setup);
         pool_ = std::move(pool);
         pools_.assign(setup_.classes.size(), {});
-        for (std::size_t t = 0; t < setup_.classes.size(); ++t) pools_[t].resize(setup_.classes[t].pool_size * scene.domain.dim);
+        for (std::size_t t = 0; t < setup_.classes.size(); ++t)
+            pools_[t].resize(setup_.classes[t].pool_size * scene.domain.dim);
         choices_.resize(scene.optimizer.projections);
         scratch_.resize(threads);
         if (!keep) reset(scene.optimizer.seed);
         // A live switch of the step rule starts the new rule's state at zero (as a fresh run does).
-        else if (!step_state_ready()) reset_moments();
+        else if (!step_state_ready())
+            reset_moments();
     }
 
     void set_points(const PointSet& p) override {
         if (p.size() != scene_.points.count || p.dim != scene_.domain.dim)
             throw Error("initial points: " + std::to_string(p.size()) + " points of dimension " +
-                        std::to_string(p.dim) + ", the scene has " + std::to_string(scene_.points.count) +
-                        " of dimension " + std::to_string(scene_.domain.dim));
+                        std::to_string(p.dim) + ", the scene has " +
+                        std::to_string(scene_.points.count) + " of dimension " +
+                        std::to_string(scene_.domain.dim));
         points_ = p;
         reset_moments();
     }
@@ -78,8 +83,10 @@ public:
         const bool adam = scene_.optimizer.rule == StepRule::Adam;
         const bool bounded = scene_.optimizer.rule == StepRule::Bounded;
         auto set = [](std::vector<double>& v, bool used, std::size_t size) {
-            if (used) v.assign(size, 0.0);
-            else std::vector<double>().swap(v);
+            if (used)
+                v.assign(size, 0.0);
+            else
+                std::vector<double>().swap(v);
         };
         set(adam_m_, adam, points_.coords.size());
         set(adam_v_, adam, points_.coords.size());
@@ -116,10 +123,11 @@ public:
     std::uint64_t iteration() const override { return iteration_; }
     double last_displacement() const override { return last_displacement_; }
     std::string description() const override {
-        return "cpu (" + std::to_string(pool_->size()) + " thread" + (pool_->size() > 1 ? "s)" : ")");
+        return "cpu (" + std::to_string(pool_->size()) + " thread" +
+               (pool_->size() > 1 ? "s)" : ")");
     }
 
-private:
+  private:
     // Every projection's class, threshold, instance, direction and shift, from its own Philox
     // stream (so they do not depend on the thread count), before any work: the pools below are
     // drawn only for the classes some projection picked.
@@ -128,9 +136,11 @@ private:
         const int d = scene_.domain.dim;
         const bool torus = scene_.domain.boundary == Boundary::Toroidal;
         for (int k = 0; k < o.projections; ++k) {
-            Philox rng(o.seed, stream_id(Stream::Projection, iteration_), static_cast<std::uint64_t>(k));
-            choices_[k] = choose_projection(rng, setup_.class_cdf.data(), static_cast<int>(setup_.class_cdf.size()),
-                                            setup_.instances.data(), d, torus, o.axis_probability, k, o.projections);
+            Philox rng(o.seed, stream_id(Stream::Projection, iteration_),
+                       static_cast<std::uint64_t>(k));
+            choices_[k] = choose_projection(
+                rng, setup_.class_cdf.data(), static_cast<int>(setup_.class_cdf.size()),
+                setup_.instances.data(), d, torus, o.axis_probability, k, o.projections);
         }
     }
 
@@ -153,8 +163,10 @@ private:
                 for (std::size_t q = thread * N / T; q < (thread + 1) * N / T; ++q) {
                     Philox rng = pool_sample_rng(o.seed, iteration_, static_cast<int>(t), q);
                     double* x = pools_[t].data() + q * d;
-                    if (o.stratified_targets) sampler.sample_stratified(rng, q, N, shift, x);
-                    else sampler.sample(rng, x);
+                    if (o.stratified_targets)
+                        sampler.sample_stratified(rng, q, N, shift, x);
+                    else
+                        sampler.sample(rng, x);
                 }
             });
         }
@@ -189,13 +201,15 @@ private:
         const int d = scene_.domain.dim;
         const bool torus = scene_.domain.boundary == Boundary::Toroidal;
         const ProjectionChoice& c = choices_[k];
-        KeptSet kept = kept_set(setup_.classes[c.class_index].members, scene_.points, c.z, c.instance, s.kept);
+        KeptSet kept =
+            kept_set(setup_.classes[c.class_index].members, scene_.points, c.z, c.instance, s.kept);
         const std::size_t m = kept.size;
         if (m == 0) return;
 
         // The block holds the sorts' scratch, then the bins: room for all of them at once.
         const std::size_t samples = pool_samples(c.class_index, m);
-        s.block.reserve(std::max({sizeof(ProjectedPoint) * m, sizeof(double) * samples, sizeof(TargetBin) * m}));
+        s.block.reserve(std::max(
+            {sizeof(ProjectedPoint) * m, sizeof(double) * samples, sizeof(TargetBin) * m}));
         s.projected.resize(m);
         for (std::size_t r = 0; r < m; ++r) {
             std::uint32_t i = kept.index[r];
@@ -204,10 +218,11 @@ private:
         sort_projected(s.projected.data(), m, s.block.as<ProjectedPoint>(m), s.counts);
 
         const TargetBin* bins = target_bins(c, m, s);
-        const double scale = projection_offset_scale(o.offset_scale == OffsetScale::Unit, m, points_.size(),
-                                                     setup_.classes[c.class_index].members.offset_factor);
+        const double scale =
+            projection_offset_scale(o.offset_scale == OffsetScale::Unit, m, points_.size(),
+                                    setup_.classes[c.class_index].members.offset_factor);
         const std::size_t stride = this->stride();
-        const bool weights = bounded();  // the bounded rule's weights (core/point_step.h)
+        const bool weights = bounded();  // the bounded rule's weights (core/optimizer/point_step.h)
         const double spacing = kept_spacing(double(m), d);
         for (std::size_t r = 0; r < m; ++r) {
             const std::uint32_t i = s.projected[r].index;
@@ -256,15 +271,16 @@ private:
             }
             sort_values(s.sorted.data(), N, s.block.as<double>(N), s.counts);
             bins = s.block.as<TargetBin>(m);
-            for (std::size_t j = 0; j < m; ++j) bins[j] = sampled_bin(s.sorted.data(), N, m, j, max_gamma);
+            for (std::size_t j = 0; j < m; ++j)
+                bins[j] = sampled_bin(s.sorted.data(), N, m, j, max_gamma);
         }
         if (!o.offset_correction)
             for (std::size_t j = 0; j < m; ++j) bins[j].gamma = 1.0;
         return bins;
     }
 
-    // Every point moves by its mean offset (core/point_step.h), in parallel over points; the
-    // squared displacements are summed per thread, then in thread order.
+    // Every point moves by its mean offset (core/optimizer/point_step.h), in parallel over points;
+    // the squared displacements are summed per thread, then in thread order.
     void apply_step() {
         PointStepRule rule = point_step_rule(scene_);
         adam_bias(rule, iteration_);
@@ -275,7 +291,8 @@ private:
         const std::size_t stride = this->stride();
         const bool weights = bounded();
         const bool adam = scene_.optimizer.rule == StepRule::Adam;
-        rule.anneal = anneal_factor(iteration_, scene_.optimizer.iterations, scene_.optimizer.anneal);
+        rule.anneal =
+            anneal_factor(iteration_, scene_.optimizer.iterations, scene_.optimizer.anneal);
         rule.iteration = iteration_;
         std::vector<double> moved2(T, 0.0);
         pool_->run([&](int thread) {
@@ -307,7 +324,7 @@ private:
     Scene scene_;
     PointSet points_;
     OptimizerSetup setup_;
-    DensityImageCache images_;  // live edits keep their loaded images
+    DensityImageCache images_;                // live edits keep their loaded images
     std::vector<ProjectionChoice> choices_;   // this iteration's, one per projection
     std::vector<std::vector<double>> pools_;  // per class: this iteration's target samples (n x d)
     std::unique_ptr<ThreadPool> pool_;
@@ -320,6 +337,8 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Optimizer> make_cpu_optimizer(const Scene& scene) { return std::make_unique<CpuOptimizer>(scene); }
+std::unique_ptr<Optimizer> make_cpu_optimizer(const Scene& scene) {
+    return std::make_unique<CpuOptimizer>(scene);
+}
 
 }  // namespace fsot

@@ -1,4 +1,4 @@
-#include "app/egl_context.h"
+#include "app/egl/egl_context.h"
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
@@ -19,7 +19,8 @@ F egl_function(const char* name) {
 EGLDisplay pick_display() {
     auto query_devices = egl_function<PFNEGLQUERYDEVICESEXTPROC>("eglQueryDevicesEXT");
     auto query_attrib = egl_function<PFNEGLQUERYDEVICEATTRIBEXTPROC>("eglQueryDeviceAttribEXT");
-    auto platform_display = egl_function<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
+    auto platform_display =
+        egl_function<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
     if (query_devices && platform_display) {
         EGLint count = 0;
         std::vector<EGLDeviceEXT> devices(16);
@@ -56,16 +57,21 @@ EglContext::EglContext() {
         return;
     }
     // Any surface type (the default asks for windows, which a device display has none of).
-    const EGLint config_attribs[] = {EGL_SURFACE_TYPE, 0, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    const EGLint config_attribs[] = {EGL_SURFACE_TYPE, 0, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+                                     EGL_NONE};
     EGLConfig config;
     EGLint configs = 0;
     if (!eglChooseConfig(dpy, config_attribs, &config, 1, &configs) || configs < 1) {
         why_not_ = "no EGL config for OpenGL";
         return;
     }
-    const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
+    const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                      3,
+                                      EGL_CONTEXT_MINOR_VERSION,
+                                      3,
                                       EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+                                      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                      EGL_NONE};
     EGLContext ctx = eglCreateContext(dpy, config, EGL_NO_CONTEXT, context_attribs);
     if (ctx == EGL_NO_CONTEXT) {
         why_not_ = "eglCreateContext failed";

@@ -4,9 +4,9 @@
 // to the one uniform_bins() writes: d = 2 uses the trapezoid's ramp bins, their mirror images
 // and the closed-form flat part; other dimensions the general quantile-and-moment pair.
 // tests/test_uniform_bin_at.cpp checks the identity.
-#include "host_device.h"
-#include "projection.h"
-#include "uniform_projection.h"
+#include "core/host_device.h"
+#include "core/optimizer/projection.h"
+#include "core/optimizer/uniform_projection.h"
 
 namespace fsot {
 

@@ -27,7 +27,8 @@ bool gpu_spectrum_pays(std::size_t points);
 // power_spectrum() (core/analysis) on the GPU where gpu_spectrum_pays(points.size()) (cuBLAS,
 // for large sets and live panels), else on the CPU; same contract and results to rounding.
 // `used` receives "cuda" or "cpu".
-PowerSpectrum power_spectrum_on_best_device(const PointSet& points, const SpectrumOptions& options = {},
+PowerSpectrum power_spectrum_on_best_device(const PointSet& points,
+                                            const SpectrumOptions& options = {},
                                             std::string* used = nullptr);
 
 // Where `fsot analyze` takes spectra: `device` is "cpu", "cuda" (throws an Error without a GPU)

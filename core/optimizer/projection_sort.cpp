@@ -1,4 +1,4 @@
-#include "core/projection_sort.h"
+#include "core/optimizer/projection_sort.h"
 
 #include <algorithm>
 
@@ -54,7 +54,10 @@ void distribution_sort(T* points, std::size_t n, T* buffer, std::vector<std::uin
         if (!(key(a[i]) < key(a[i - 1]))) continue;
         T v = a[i];
         std::size_t j = i;
-        do { a[j] = a[j - 1]; --j; } while (j > 0 && key(a[j - 1]) > key(v));
+        do {
+            a[j] = a[j - 1];
+            --j;
+        } while (j > 0 && key(a[j - 1]) > key(v));
         a[j] = v;
     }
 }
@@ -66,7 +69,8 @@ void sort_projected(ProjectedPoint* points, std::size_t n, ProjectedPoint* buffe
     distribution_sort(points, n, buffer, counts);
 }
 
-void sort_values(double* values, std::size_t n, double* buffer, std::vector<std::uint32_t>& counts) {
+void sort_values(double* values, std::size_t n, double* buffer,
+                 std::vector<std::uint32_t>& counts) {
     distribution_sort(values, n, buffer, counts);
 }
 

@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "class_members.h"
-#include "scene.h"
-#include "target_distribution.h"
+#include "core/class_members.h"
+#include "core/scene.h"
+#include "core/target_distribution.h"
 
 namespace fsot {
 
@@ -26,8 +26,8 @@ struct ActiveClass {
 
 struct OptimizerSetup {
     std::vector<ActiveClass> classes;
-    std::vector<double> class_cdf;          // cumulative kappa of the active classes
-    std::vector<std::uint32_t> instances;   // per active class: T^2 pixels, or 1
+    std::vector<double> class_cdf;         // cumulative kappa of the active classes
+    std::vector<std::uint32_t> instances;  // per active class: T^2 pixels, or 1
 };
 
 // Validates the scene and builds its setup; images are loaded through `images` when given.

@@ -8,7 +8,7 @@
 namespace fsot {
 
 class EglContext {
-public:
+  public:
     EglContext();  // never throws: check ok() and why_not()
     ~EglContext();
     EglContext(const EglContext&) = delete;
@@ -18,7 +18,7 @@ public:
     const std::string& why_not() const { return why_not_; }
     const std::string& renderer() const { return renderer_; }  // GL_RENDERER
 
-private:
+  private:
     void* display_ = nullptr;
     void* context_ = nullptr;
     std::string why_not_, renderer_;

@@ -16,17 +16,17 @@
 // all arithmetic is double. Tests compare against numerical integration for d = 1..8.
 #include <cmath>
 
-#include "dimension.h"
-#include "host_device.h"
+#include "core/dimension.h"
+#include "core/host_device.h"
 
 namespace fsot {
 
 struct ProjectedUniformCube {
-    int d = 0;         // components kept
+    int d = 0;                // components kept
     double a[kMaxDimension];  // kept |theta_j|
-    double offset = 0; // Y = offset + S
-    double length = 0; // L = sum of kept a_j (S in [0, L])
-    double norm = 1;   // d! * prod a_j
+    double offset = 0;        // Y = offset + S
+    double length = 0;        // L = sum of kept a_j (S in [0, L])
+    double norm = 1;          // d! * prod a_j
 
     FSOT_HOST_DEVICE ProjectedUniformCube(const double* theta, int dim) {
         double total = 0;
@@ -37,13 +37,20 @@ struct ProjectedUniformCube {
         for (int j = 0; j < dim; ++j) {
             double t = theta[j], aj = fabs(t);
             if (t < 0) offset += t;
-            if (aj <= tol) { offset += aj * 0.5; continue; }
+            if (aj <= tol) {
+                offset += aj * 0.5;
+                continue;
+            }
             a[d++] = aj;
             length += aj;
         }
         norm = 1;
         for (int j = 0; j < d; ++j) norm *= a[j] * (j + 1);
-        if (d == 2 && a[0] > a[1]) { double t = a[0]; a[0] = a[1]; a[1] = t; }
+        if (d == 2 && a[0] > a[1]) {
+            double t = a[0];
+            a[0] = a[1];
+            a[1] = t;
+        }
     }
 
     // sum_A (-1)^|A| (s - a_A)_+^p, visiting subsets in Gray-code order.
@@ -108,8 +115,10 @@ struct ProjectedUniformCube {
         if (d == 0) return s >= 0 ? offset : 0.0;
         double Ms;
         if (s <= 0) return 0;
-        if (s >= length) Ms = 0.5 * length;
-        else if (s <= 0.5 * length) Ms = moment_lower(s);
+        if (s >= length)
+            Ms = 0.5 * length;
+        else if (s <= 0.5 * length)
+            Ms = moment_lower(s);
         else {
             // int_s^L t f(t) dt = L F(L - s) - M(L - s) by the symmetry t -> L - t
             double r = length - s;
@@ -175,11 +184,17 @@ struct ProjectedUniformCube {
         if (!(s > left && s < right)) s = 0.5 * (left + right);
         for (int it = 0; it < 60; ++it) {
             double f = cdf_lower(s) - v;
-            if (f > 0) right = s; else left = s;
+            if (f > 0)
+                right = s;
+            else
+                left = s;
             double dens = density_lower(s);
             double next = dens > 0 ? s - f / dens : 0.5 * (left + right);
             if (!(next > left && next < right)) next = 0.5 * (left + right);
-            if (fabs(next - s) <= 1e-15 * length) { s = next; break; }
+            if (fabs(next - s) <= 1e-15 * length) {
+                s = next;
+                break;
+            }
             s = next;
             if (right - left <= 1e-15 * length) break;
         }

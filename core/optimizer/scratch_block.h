@@ -10,13 +10,13 @@
 namespace fsot {
 
 class ScratchBlock {
-public:
+  public:
     // At least `bytes` of room. Reserve for every use of a round first: a block that grows
     // between uses leaves the smaller one behind as a hole in the heap, still resident.
     void reserve(std::size_t bytes) {
         const std::size_t units = (bytes + sizeof(Unit) - 1) / sizeof(Unit);
         if (units <= capacity_) return;
-        storage_.reset();                 // free the old block first: both at once would double the peak
+        storage_.reset();  // free the old block first: both at once would double the peak
         storage_.reset(new Unit[units]);  // uninitialised: pages are touched when used
         capacity_ = units;
     }
@@ -32,7 +32,7 @@ public:
         return p;
     }
 
-private:
+  private:
     using Unit = std::max_align_t;
     std::unique_ptr<Unit[]> storage_;
     std::size_t capacity_ = 0;

@@ -10,9 +10,9 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "dimension.h"
-#include "host_device.h"
-#include "philox.h"
+#include "core/dimension.h"
+#include "core/host_device.h"
+#include "core/philox.h"
 
 namespace fsot {
 
@@ -44,7 +44,10 @@ struct TargetSampler {
         int lo = 0, hi = components;  // first cumulative weight above u (std::upper_bound)
         while (lo < hi) {
             int mid = (lo + hi) / 2;
-            if (component_cdf[mid] > u) hi = mid; else lo = mid + 1;
+            if (component_cdf[mid] > u)
+                hi = mid;
+            else
+                lo = mid + 1;
         }
         const int k = lo < components ? lo : components - 1;
         const double base = k ? component_cdf[k - 1] : 0.0, width = component_cdf[k] - base;
@@ -62,7 +65,8 @@ struct TargetSampler {
     // its aspect ratio: pixels are squares of side 1 / max(W, H), the image's bottom-left corner
     // at the origin, so a landscape image covers [0,1] x [0,H/W] and a portrait one
     // [0,W/H] x [0,1] (x = col / max(W, H), as in the paper's code); outside it the density is 0.
-    FSOT_HOST_DEVICE void image_point(const SamplerImage& img, double u, double jx, double jy, double* x) const {
+    FSOT_HOST_DEVICE void image_point(const SamplerImage& img, double u, double jx, double jy,
+                                      double* x) const {
         const std::size_t cells = static_cast<std::size_t>(img.width) * img.height;
         std::size_t g = static_cast<std::size_t>(u * img.guide_size);
         if (g > img.guide_size - 1) g = img.guide_size - 1;
@@ -88,8 +92,8 @@ struct TargetSampler {
 
     // Sample q of a stratified set of N: u = (q + xi) / N picks component and pixel; positions
     // follow frac(shift + q alpha).
-    FSOT_HOST_DEVICE void sample_stratified(Philox& rng, std::size_t q, std::size_t N, const double* shift,
-                                            double* x) const {
+    FSOT_HOST_DEVICE void sample_stratified(Philox& rng, std::size_t q, std::size_t N,
+                                            const double* shift, double* x) const {
         double u = (double(q) + rng.uniform()) / double(N);
         const int c = pick(u);
         double k[kMaxDimension];

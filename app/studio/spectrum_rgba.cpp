@@ -1,4 +1,4 @@
-#include "app/studio/spectrum_image.h"
+#include "app/studio/spectrum_rgba.h"
 
 #include <algorithm>
 #include <cmath>

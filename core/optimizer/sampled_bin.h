@@ -10,8 +10,8 @@
 #include <cmath>
 #include <cstddef>
 
-#include "host_device.h"
-#include "projection.h"
+#include "core/host_device.h"
+#include "core/optimizer/projection.h"
 
 namespace fsot {
 
@@ -26,7 +26,8 @@ FSOT_HOST_DEVICE inline TargetBin sampled_bin(const Samples& y, std::size_t N, s
         return 0.5 * (y[s - 1] + y[s]);
     };
     constexpr double kWindowSamples = 24;
-    const std::size_t w = static_cast<std::size_t>(ceil(0.5 * kWindowSamples * double(m) / double(N)));
+    const std::size_t w =
+        static_cast<std::size_t>(ceil(0.5 * kWindowSamples * double(m) / double(N)));
     const double avg = (y[N - 1] - y[0]) / m;
     const std::size_t lo = j > w ? j - w : 0, hi = j + w + 1 < m ? j + w + 1 : m;
     const double len = (edge(hi) - edge(lo)) / double(hi - lo);

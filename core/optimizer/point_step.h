@@ -38,18 +38,18 @@
 #include <cmath>
 #include <cstdint>
 
-#include "host_device.h"
-#include "normal_vector.h"
-#include "philox.h"
-#include "scene.h"
+#include "core/host_device.h"
+#include "core/normal_vector.h"
+#include "core/philox.h"
+#include "core/scene.h"
 
 namespace fsot {
 
-inline constexpr double kAnnealFloor = 0.05;   // the step at the end of the annealing, relative
-inline constexpr double kSpacingBound = 4.0;   // |displacement| <= kSpacingBound * h_i per iteration
+inline constexpr double kAnnealFloor = 0.05;  // the step at the end of the annealing, relative
+inline constexpr double kSpacingBound = 4.0;  // |displacement| <= kSpacingBound * h_i per iteration
 inline constexpr double kOscillationLimit = 1.0;  // spacings: a wider oscillation backs off
-inline constexpr double kBackOff = 0.5;        // multiplier of a point's step after an oscillation
-inline constexpr double kThermalJitter = 0.05; // spacings: the jitter's deviation at the full step
+inline constexpr double kBackOff = 0.5;         // multiplier of a point's step after an oscillation
+inline constexpr double kThermalJitter = 0.05;  // spacings: the jitter's deviation at the full step
 
 // The step rule as plain data (point_step_rule() below), so device code can take it by value.
 struct PointStepRule {
@@ -79,7 +79,8 @@ FSOT_HOST_DEVICE inline void adam_bias(PointStepRule& rule, std::uint64_t iterat
 // The bounded rule's step factor for 0-based iteration `iteration` of `iterations`: 1, then
 // over the last `fraction` of the iterations kAnnealFloor^s with s going from 0 to 1; after
 // `iterations` (the studio runs on) it stays at kAnnealFloor.
-FSOT_HOST_DEVICE inline double anneal_factor(std::uint64_t iteration, int iterations, double fraction) {
+FSOT_HOST_DEVICE inline double anneal_factor(std::uint64_t iteration, int iterations,
+                                             double fraction) {
     if (!(fraction > 0) || iterations <= 0) return 1;
     const double start = (1 - fraction) * iterations, length = fraction * iterations;
     const double t = static_cast<double>(iteration);
@@ -111,21 +112,22 @@ inline PointStepRule point_step_rule(const Scene& scene) {
 FSOT_HOST_DEVICE inline double kept_spacing(double m, int dim) { return pow(m, -1.0 / dim); }
 
 // What a point carries between iterations and what the iteration measured for it. Pointers are
-// to the point's own entries (dim each; one for `back_offs`); those a rule does not use may be null.
+// to the point's own entries (dim each; one for `back_offs`); those a rule does not use may be
+// null.
 struct PointState {
-    double* adam_m = nullptr;    // Adam moments
+    double* adam_m = nullptr;  // Adam moments
     double* adam_v = nullptr;
-    double* velocity = nullptr;  // bounded: v
-    double* back_offs = nullptr; // bounded: how often the point backed off (0 at the start)
-    double weight = 0;           // bounded: the weights w of this iteration's offsets, summed, over K
-    double spacing = 0;          // bounded: w * kept_spacing(m) of the same projections, summed, over K
-    std::uint64_t index = 0;     // bounded: the point's index (its jitter's Philox counter)
+    double* velocity = nullptr;   // bounded: v
+    double* back_offs = nullptr;  // bounded: how often the point backed off (0 at the start)
+    double weight = 0;   // bounded: the weights w of this iteration's offsets, summed, over K
+    double spacing = 0;  // bounded: w * kept_spacing(m) of the same projections, summed, over K
+    std::uint64_t index = 0;  // bounded: the point's index (its jitter's Philox counter)
 };
 
 // Adds the bounded rule's thermal jitter to the displacement `delta`: dim Gaussians whose
 // squared lengths sum to sigma^2 on average, drawn for this point and iteration.
-FSOT_HOST_DEVICE inline void add_thermal_jitter(const PointStepRule& rule, int dim, std::uint64_t index,
-                                                double sigma, double* delta) {
+FSOT_HOST_DEVICE inline void add_thermal_jitter(const PointStepRule& rule, int dim,
+                                                std::uint64_t index, double sigma, double* delta) {
     Philox rng(rule.seed, stream_id(Stream::Jitter, rule.iteration), index);
     double z[kMaxDimension];
     normal_vector(rng, dim, z);
@@ -136,14 +138,15 @@ FSOT_HOST_DEVICE inline void add_thermal_jitter(const PointStepRule& rule, int d
 // Moves the point x (dim coordinates, changed in place) by D, the mean of its offsets over the K
 // projections (the bounded rule divides it by state.weight, a mean over K as well, so K
 // cancels). Returns the squared length of the displacement made, after the wrap or clamp.
-FSOT_HOST_DEVICE inline double step_point(const PointStepRule& rule, int dim, const double* D, double* x,
-                                          const PointState& state) {
+FSOT_HOST_DEVICE inline double step_point(const PointStepRule& rule, int dim, const double* D,
+                                          double* x, const PointState& state) {
     double delta[kMaxDimension];
     if (rule.rule == StepRule::Bounded) {
         if (!(state.weight > 0)) return 0;  // kept by no projection: no information, no move
         double* v = state.velocity;
         const double backed_off = pow(kBackOff, *state.back_offs);
-        const double gain = rule.full_step * rule.step_size * rule.anneal * backed_off / state.weight;
+        const double gain =
+            rule.full_step * rule.step_size * rule.anneal * backed_off / state.weight;
         double norm2 = 0, turn = 0;
         for (int j = 0; j < dim; ++j) {
             const double before = v[j];
@@ -165,7 +168,8 @@ FSOT_HOST_DEVICE inline double step_point(const PointStepRule& rule, int dim, co
         if (rule.thermal_jitter) {
             const double full = rule.full_step * rule.step_size * backed_off;
             add_thermal_jitter(rule, dim, state.index,
-                               kThermalJitter * rule.anneal * (full < 1 ? full : 1.0) * spacing, delta);
+                               kThermalJitter * rule.anneal * (full < 1 ? full : 1.0) * spacing,
+                               delta);
             // the bound holds for the displacement with its jitter as well
             double jittered2 = 0;
             for (int j = 0; j < dim; ++j) jittered2 += delta[j] * delta[j];
@@ -184,7 +188,8 @@ FSOT_HOST_DEVICE inline double step_point(const PointStepRule& rule, int dim, co
                 double* s = state.adam_v;
                 m[j] = rule.beta1 * m[j] + (1 - rule.beta1) * g;
                 s[j] = rule.beta2 * s[j] + (1 - rule.beta2) * g * g;
-                delta[j] = -rule.step_size * (m[j] / rule.bias1) / (sqrt(s[j] / rule.bias2) + rule.epsilon);
+                delta[j] = -rule.step_size * (m[j] / rule.bias1) /
+                           (sqrt(s[j] / rule.bias2) + rule.epsilon);
             }
         }
     }

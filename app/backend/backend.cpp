@@ -1,4 +1,4 @@
-#include "app/backend.h"
+#include "app/backend/backend.h"
 
 #include "core/error.h"
 
@@ -18,14 +18,15 @@ bool cuda_available(std::string* device_name) {
 }
 
 std::unique_ptr<Optimizer> make_optimizer(const Scene& scene, std::string* notice) {
-    auto say = [&](const std::string& s) { if (notice) *notice = s; };
+    auto say = [&](const std::string& s) {
+        if (notice) *notice = s;
+    };
     switch (scene.optimizer.backend) {
-    case BackendChoice::Cpu:
-        say("backend cpu");
-        return make_cpu_optimizer(scene);
+    case BackendChoice::Cpu: say("backend cpu"); return make_cpu_optimizer(scene);
     case BackendChoice::Cuda: {
 #ifdef FSOT_HAVE_CUDA
-        auto optimizer = make_cuda_optimizer(scene);  // throws, naming the problem, without a usable device
+        auto optimizer =
+            make_cuda_optimizer(scene);  // throws, naming the problem, without a usable device
         say("backend cuda: " + cuda_device_check().name);
         return optimizer;
 #else
@@ -79,7 +80,8 @@ SpectrumFunction spectrum_function(const std::string& device, std::size_t points
     if (used) *used = gpu ? "cuda" : "cpu";
 #ifdef FSOT_HAVE_CUDA
     if (gpu)
-        return [](const PointSet& p, const SpectrumOptions& o) { return cuda_power_spectrum(p, o); };
+        return
+            [](const PointSet& p, const SpectrumOptions& o) { return cuda_power_spectrum(p, o); };
 #endif
     return [](const PointSet& p, const SpectrumOptions& o) { return power_spectrum(p, o); };
 }

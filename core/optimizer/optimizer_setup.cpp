@@ -1,4 +1,4 @@
-#include "core/optimizer_setup.h"
+#include "core/optimizer/optimizer_setup.h"
 
 #include <cmath>
 #include <string>
@@ -24,13 +24,15 @@ OptimizerSetup build_optimizer_setup(const Scene& scene, DensityImageCache* imag
         a.most_kept = a.members.kept_entries(0.0) * per;
         a.fewest_kept = a.members.kept_entries(std::nextafter(1.0, 0.0)) * per;
         if (!a.target.analytic())
-            a.pool_size = static_cast<std::size_t>(std::ceil(scene.optimizer.target_oversampling * double(a.most_kept)));
+            a.pool_size = static_cast<std::size_t>(
+                std::ceil(scene.optimizer.target_oversampling * double(a.most_kept)));
         total += c.weight;
         setup.class_cdf.push_back(total);
         setup.instances.push_back(a.members.instances);
         setup.classes.push_back(std::move(a));
     }
-    if (setup.classes.empty()) throw Error("classes: no class with a positive weight selects any point");
+    if (setup.classes.empty())
+        throw Error("classes: no class with a positive weight selects any point");
     return setup;
 }
 

@@ -6,19 +6,19 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "dimension.h"
-#include "host_device.h"
-#include "normal_vector.h"
-#include "numbers.h"
-#include "philox.h"
-#include "uniform_projection.h"
+#include "core/dimension.h"
+#include "core/host_device.h"
+#include "core/normal_vector.h"
+#include "core/numbers.h"
+#include "core/optimizer/uniform_projection.h"
+#include "core/philox.h"
 
 namespace fsot {
 
 struct ProjectionChoice {
-    int class_index = -1;       // -1: no class drawn (all weights zero)
-    double z = 0;               // subclass threshold
-    std::uint32_t instance = 0; // pixel of a pixel-kernel class
+    int class_index = -1;         // -1: no class drawn (all weights zero)
+    double z = 0;                 // subclass threshold
+    std::uint32_t instance = 0;   // pixel of a pixel-kernel class
     double theta[kMaxDimension];  // unit direction
     double shift[kMaxDimension];  // toroidal shift (zero when bounded)
 };
@@ -26,11 +26,14 @@ struct ProjectionChoice {
 // A direction: a coordinate axis with probability axis_probability; otherwise in 2D a
 // stratified angle over the half circle (theta and -theta are the same slice), projection k of K
 // in stratum k; in higher dimension a normalised Gaussian vector.
-FSOT_HOST_DEVICE inline void sample_direction(Philox& rng, int dim, double axis_probability, int k, int K,
-                                              double* theta) {
+FSOT_HOST_DEVICE inline void sample_direction(Philox& rng, int dim, double axis_probability, int k,
+                                              int K, double* theta) {
     double pick = rng.uniform(), u = rng.uniform();
     for (int j = 0; j < dim; ++j) theta[j] = 0;
-    if (dim == 1) { theta[0] = 1; return; }
+    if (dim == 1) {
+        theta[0] = 1;
+        return;
+    }
     if (pick < axis_probability) {
         int axis = static_cast<int>(u * dim);
         theta[axis < dim ? axis : dim - 1] = 1;
@@ -51,9 +54,11 @@ FSOT_HOST_DEVICE inline void sample_direction(Philox& rng, int dim, double axis_
 
 // Draws class (probability kappa_t / sum kappa via the cumulative weights), threshold, instance,
 // direction and shift for projection k of K.
-FSOT_HOST_DEVICE inline ProjectionChoice choose_projection(Philox& rng, const double* class_cdf, int classes,
-                                                           const std::uint32_t* instances, int dim, bool toroidal,
-                                                           double axis_probability, int k, int K) {
+FSOT_HOST_DEVICE inline ProjectionChoice choose_projection(Philox& rng, const double* class_cdf,
+                                                           int classes,
+                                                           const std::uint32_t* instances, int dim,
+                                                           bool toroidal, double axis_probability,
+                                                           int k, int K) {
     ProjectionChoice c;
     double u = rng.uniform() * class_cdf[classes - 1];
     int t = 0;
@@ -68,12 +73,15 @@ FSOT_HOST_DEVICE inline ProjectionChoice choose_projection(Philox& rng, const do
 }
 
 // theta . x, with x shifted and wrapped on the torus when shift is non-zero.
-FSOT_HOST_DEVICE inline double project(const double* x, const double* theta, const double* shift, int dim,
-                                       bool toroidal) {
+FSOT_HOST_DEVICE inline double project(const double* x, const double* theta, const double* shift,
+                                       int dim, bool toroidal) {
     double p = 0;
     for (int j = 0; j < dim; ++j) {
         double v = x[j];
-        if (toroidal) { v -= shift[j]; if (v < 0) v += 1; }
+        if (toroidal) {
+            v -= shift[j];
+            if (v < 0) v += 1;
+        }
         p += theta[j] * v;
     }
     return p;
@@ -87,8 +95,9 @@ struct TargetBin {
     double gamma;
 };
 
-FSOT_HOST_DEVICE inline TargetBin uniform_bin(const ProjectedUniformCube& cube, double e_lo, double e_hi,
-                                              double moment_lo, double moment_hi, int m, double max_gamma) {
+FSOT_HOST_DEVICE inline TargetBin uniform_bin(const ProjectedUniformCube& cube, double e_lo,
+                                              double e_hi, double moment_lo, double moment_hi,
+                                              int m, double max_gamma) {
     TargetBin b;
     double len = e_hi - e_lo;
     b.mean = m * (moment_hi - moment_lo);
@@ -110,7 +119,8 @@ struct TrapezoidBins {
     double width, gamma, base, centre2;
 };
 
-FSOT_HOST_DEVICE inline TrapezoidBins trapezoid_bins(const ProjectedUniformCube& cube, int m, double max_gamma) {
+FSOT_HOST_DEVICE inline TrapezoidBins trapezoid_bins(const ProjectedUniformCube& cube, int m,
+                                                     double max_gamma) {
     const double lo = cube.a[0], hi = cube.a[1];
     const int ramp = static_cast<int>(lo / (2 * hi) * m);
     const int half = m / 2;
@@ -126,7 +136,8 @@ FSOT_HOST_DEVICE inline TrapezoidBins trapezoid_bins(const ProjectedUniformCube&
 }
 
 // Bin j from the quantiles and moments at j/m and (j+1)/m (any dimension).
-FSOT_HOST_DEVICE inline TargetBin general_uniform_bin(const ProjectedUniformCube& cube, int m, int j, double max_gamma) {
+FSOT_HOST_DEVICE inline TargetBin general_uniform_bin(const ProjectedUniformCube& cube, int m,
+                                                      int j, double max_gamma) {
     double e_lo, m_lo, e_hi, m_hi;
     cube.quantile_and_moment(double(j) / m, e_lo, m_lo);
     cube.quantile_and_moment(double(j + 1) / m, e_hi, m_hi);
@@ -137,7 +148,8 @@ FSOT_HOST_DEVICE inline TargetBin general_uniform_bin(const ProjectedUniformCube
 // length whose means are their midpoints, and the upper ramp mirrors the lower one, so only
 // the lower ramp's bins need the closed forms (walked in order, each edge computed once): the
 // optimizer's hot loop stays a few ns per bin. uniform_bin_at.h gives any one bin alone.
-FSOT_HOST_DEVICE inline void uniform_bins(const ProjectedUniformCube& cube, int m, double max_gamma, TargetBin* bins) {
+FSOT_HOST_DEVICE inline void uniform_bins(const ProjectedUniformCube& cube, int m, double max_gamma,
+                                          TargetBin* bins) {
     if (cube.d != 2) {
         for (int j = 0; j < m; ++j) bins[j] = general_uniform_bin(cube, m, j, max_gamma);
         return;
@@ -154,14 +166,17 @@ FSOT_HOST_DEVICE inline void uniform_bins(const ProjectedUniformCube& cube, int 
     }
     if (t.first >= t.last) return;
     bins[t.first] = general_uniform_bin(cube, m, t.first, max_gamma);
-    if (t.last - 1 > t.first) bins[t.last - 1] = general_uniform_bin(cube, m, t.last - 1, max_gamma);
-    for (int j = t.first + 1; j < t.last - 1; ++j) bins[j] = {t.base + (j + 0.5) * t.width, t.gamma};
+    if (t.last - 1 > t.first)
+        bins[t.last - 1] = general_uniform_bin(cube, m, t.last - 1, max_gamma);
+    for (int j = t.first + 1; j < t.last - 1; ++j)
+        bins[j] = {t.base + (j + 0.5) * t.width, t.gamma};
 }
 
 // Eq. 15's scale of a projection's offsets (docs/algorithm.md, "Offset scaling"): the kept
 // fraction m / n (kept_fraction) or 1 (unit), times the class's offset factor (1 for index
 // classes; ClassMembers::offset_factor).
-FSOT_HOST_DEVICE inline double projection_offset_scale(bool unit, std::size_t m, std::size_t n, double factor) {
+FSOT_HOST_DEVICE inline double projection_offset_scale(bool unit, std::size_t m, std::size_t n,
+                                                       double factor) {
     return (unit ? 1.0 : double(m) / double(n)) * factor;
 }
 
@@ -173,6 +188,8 @@ FSOT_HOST_DEVICE inline double rank_offset(const TargetBin& bin, double p, doubl
 
 // The weight of that offset, gamma_j times the scale: the bounded step rule (point_step.h)
 // divides a point's summed offsets by its summed weights.
-FSOT_HOST_DEVICE inline double rank_weight(const TargetBin& bin, double scale) { return bin.gamma * scale; }
+FSOT_HOST_DEVICE inline double rank_weight(const TargetBin& bin, double scale) {
+    return bin.gamma * scale;
+}
 
 }  // namespace fsot
