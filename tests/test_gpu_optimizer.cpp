@@ -22,7 +22,7 @@
 #include "gpu/cuda_test_hooks.h"
 #endif
 #include "tests/gpu_test_support.h"
-#include "tests/point_checks.h"
+#include "tests/point_set_health.h"
 
 using namespace fsot;
 using namespace fsot::test;
@@ -404,10 +404,10 @@ TEST_CASE("gpu: the bounded rule puts peaked targets' points on the target and n
             near += std::min(std::max(std::abs(c - 32), std::abs(r - 32)),
                              std::max(std::abs(c - 96), std::abs(r - 96))) <= 2;
         }
-        const PointHealth h = point_health(p);
+        const PointSetHealth h = point_set_health(p);
         INFO("step " << eta << ": " << near << " of 512 within 2 pixels of a dot; " << h);
-        CHECK(h.on_corner == 0);
-        CHECK(h.on_face == 0);
+        CHECK(h.at_corners == 0);
+        CHECK(h.on_faces == 0);
         CHECK(near >= 507);
     }
     std::remove(path.c_str());
@@ -418,8 +418,8 @@ TEST_CASE("gpu: the bounded rule puts peaked targets' points on the target and n
     auto opt = make_optimizer(s);
     opt->step(100);
     const PointSet p = opt->points();
-    INFO(point_health(p));
-    CHECK(points_are_healthy(point_health(p)));
+    INFO(point_set_health(p));
+    CHECK(point_set_health(p).healthy(1));
     CHECK(low_frequency_power(power_spectrum(p)) < 0.2);
 }
 

@@ -18,7 +18,7 @@
 #include "core/scene_json.h"
 #include "tests/catch.h"
 #include "tests/cli_run.h"
-#include "tests/point_checks.h"
+#include "tests/point_set_health.h"
 
 using namespace fsot;
 using namespace fsot::test;
@@ -77,7 +77,7 @@ TEST_CASE("progressive presets: every prefix the preset is for is blue on a redu
     for (const auto& [name, bound] : presets) {
         INFO(name);
         const PointSet p = reduced_run(name);
-        CHECK(points_are_healthy(point_health(p)));
+        CHECK(point_set_health(p).healthy(1));
         Scene s = make_preset(name);
         s.points.count = kPoints;
         for (std::size_t k : {kPoints / 16, kPoints / 4, kPoints / 2, kPoints}) {
@@ -89,7 +89,7 @@ TEST_CASE("progressive presets: every prefix the preset is for is blue on a redu
 
 TEST_CASE("ramp-split: both sides of a split and the whole set are blue on a reduced run") {
     const PointSet p = reduced_run("ramp-split");
-    CHECK(points_are_healthy(point_health(p)));
+    CHECK(point_set_health(p).healthy(1));
     Scene s = make_preset("ramp-split");
     s.points.count = kPoints;
     for (std::size_t k : {kPoints / 4, kPoints / 2, 3 * kPoints / 4}) {
@@ -107,7 +107,7 @@ TEST_CASE("ramp-split: both sides of a split and the whole set are blue on a red
 
 TEST_CASE("placement: each of the 7 colours and their union are blue on a reduced run") {
     const PointSet p = reduced_run("placement");
-    CHECK(points_are_healthy(point_health(p)));
+    CHECK(point_set_health(p).healthy(1));
     Scene s = make_preset("placement");
     REQUIRE(s.classes.size() == 7);
     s.points.count = kPoints;

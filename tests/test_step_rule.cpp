@@ -13,7 +13,7 @@
 #include "core/optimizer/point_step.h"
 #include "core/presets.h"
 #include "tests/catch.h"
-#include "tests/point_checks.h"
+#include "tests/point_set_health.h"
 #include "tests/uniform_test_scene.h"
 
 using namespace fsot;
@@ -109,9 +109,9 @@ TEST_CASE("bounded rule: step sizes from 1e-6 to the maximum never collapse the 
             const PointSet start = opt->points();
             opt->step(100);
             const PointSet p = opt->points();
-            const PointHealth h = point_health(p);
+            const PointSetHealth h = point_set_health(p);
             INFO(to_string(b) << ", step " << eta << ": " << h);
-            CHECK(points_are_healthy(h));
+            CHECK(h.healthy(1));
             if (eta >= 1) {
                 const double lfp = union_lfp(p);
                 INFO("union low-frequency power " << lfp);
@@ -162,10 +162,10 @@ TEST_CASE("bounded rule: peaked targets end with the points on the target, not o
                 near += std::min(std::max(std::abs(c - 32), std::abs(r - 32)),
                                  std::max(std::abs(c - 96), std::abs(r - 96))) <= 2;
             }
-            const PointHealth h = point_health(p);
+            const PointSetHealth h = point_set_health(p);
             INFO("step " << eta << ": " << near << " of 512 within 2 pixels of a dot; " << h);
-            CHECK(h.on_corner == 0);
-            CHECK(h.on_face == 0);
+            CHECK(h.at_corners == 0);
+            CHECK(h.on_faces == 0);
             CHECK(near >= 507);  // (the old SGD rule: 965 of 1024 on the corners)
         }
         std::remove(path.c_str());
@@ -181,9 +181,9 @@ TEST_CASE("bounded rule: peaked targets end with the points on the target, not o
             auto [c, r] = pixel_of(p.point(i), W);
             on += std::abs(c - 50) <= 1 && std::abs(r - 77) <= 1;
         }
-        INFO(on << " of 256 within a pixel of the target pixel; " << point_health(p));
+        INFO(on << " of 256 within a pixel of the target pixel; " << point_set_health(p));
         CHECK(on == 256);
-        CHECK(point_health(p).on_face == 0);
+        CHECK(point_set_health(p).on_faces == 0);
         std::remove(path.c_str());
     }
     SECTION("gamma 200: the mass sits in the brightest pixels of a smooth image") {
@@ -201,9 +201,9 @@ TEST_CASE("bounded rule: peaked targets end with the points on the target, not o
             auto [c, r] = pixel_of(p.point(i), W);
             bright += 255 - 2 * std::max(std::abs(c - 40), std::abs(r - 90)) >= 245;
         }
-        const PointHealth h = point_health(p);
+        const PointSetHealth h = point_set_health(p);
         INFO(bright << " of 1024 in pixels of value >= 245; " << h);
-        CHECK(points_are_healthy(h));
+        CHECK(h.healthy(1));
         CHECK(bright >= 1014);
         std::remove(path.c_str());
     }

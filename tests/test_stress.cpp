@@ -1,6 +1,6 @@
 // The stress suite: extreme targets, counts, classes, steps, boundaries and dimensions.
 // After every run each coordinate is finite and inside the domain and nothing piles up on the
-// domain's corners or faces (tests/stress_check.h). Cases that need the step rule which cannot
+// domain's corners or faces (tests/point_set_health.h). Cases that need the step rule which cannot
 // collapse the set (the bounded rule, core/optimizer/point_step.h) are tagged [step-rule].
 #include <unistd.h>
 
@@ -13,7 +13,7 @@
 #include "core/error.h"
 #include "core/optimizer.h"
 #include "tests/catch.h"
-#include "tests/stress_check.h"
+#include "tests/point_set_health.h"
 #include "tests/uniform_test_scene.h"
 
 using namespace fsot;

@@ -2,7 +2,7 @@
 // The invariants every optimizer run must keep, whatever its input: every coordinate
 // finite and inside the domain, and no pile-up on the domain's corners or faces (where the bounded
 // domain's clamp leaves the points that a step throws out). Used by the stress suite
-// (tests/test_stress.cpp) and by any test of a step rule:
+// (tests/test_stress.cpp), the step rule's and the presets' tests and the GPU tests:
 //
 //     const PointSetHealth h = point_set_health(optimizer->points());
 //     INFO(h.describe());
@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -25,12 +26,13 @@ struct PointSetHealth {
     std::size_t at_corners = 0;    // points with every coordinate exactly 0 or 1
     std::size_t largest_pile = 0;  // most points at one position
 
-    // On faces: at most 1% of the points (at least 1); a corner holds none; at most 2 points share
-    // a position (two may meet by chance on a peaked target's single pixel, a pile may not).
+    // On faces: at most 1% of the points (at least 1); a corner holds none; at most `max_pile`
+    // points share a position (by default 2: two may meet by chance on a peaked target's single
+    // pixel, a pile may not; tests of uniform targets ask for 1).
     std::size_t max_on_faces() const { return std::max<std::size_t>(1, points / 100); }
-    bool healthy() const {
+    bool healthy(std::size_t max_pile = 2) const {
         return non_finite == 0 && outside == 0 && on_faces <= max_on_faces() && at_corners == 0 &&
-               largest_pile <= 2;
+               largest_pile <= max_pile;
     }
     std::string describe() const {
         return std::to_string(points) + " points: " + std::to_string(non_finite) + " non-finite, " +
@@ -75,6 +77,11 @@ inline PointSetHealth point_set_health(const PointSet& p) {
         h.largest_pile = std::max(h.largest_pile, run);
     }
     return h;
+}
+
+// For INFO(health).
+inline std::ostream& operator<<(std::ostream& os, const PointSetHealth& h) {
+    return os << h.describe();
 }
 
 }  // namespace fsot
