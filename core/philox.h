@@ -14,6 +14,7 @@ struct Philox {
     std::uint32_t out[4];
     int used = 4;
 
+    Philox() = default;  // for arrays of generators, each assigned before its first draw
     FSOT_HOST_DEVICE Philox(std::uint64_t seed, std::uint64_t stream_hi, std::uint64_t stream_lo) {
         key[0] = static_cast<std::uint32_t>(seed);
         key[1] = static_cast<std::uint32_t>(seed >> 32);

@@ -1,5 +1,6 @@
 // TargetSampler (core/optimizer/target_sampler.h) from TargetDistribution::sampler(): image samples
-// lie in the image's rectangle and fill it.
+// lie in the image's rectangle and fill it; the CPU's batched pool draws (target_pool.h) are its
+// samples.
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "core/image.h"
+#include "core/optimizer/target_pool.h"
 #include "core/optimizer/target_sampler.h"
 #include "core/philox.h"
 #include "core/target_distribution.h"
@@ -41,4 +43,39 @@ TEST_CASE("image samples lie in the image's rectangle: [0,1] x [0,H/W] or [0,W/H
         CHECK(mean_x == Approx(ex / 2).margin(0.01));
         std::remove(path.c_str());
     }
+}
+
+TEST_CASE("pools drawn in batches are the samples drawn one by one, bit for bit") {
+    // A mixture of two images and a uniform component in 3D: every path of the sampler (pick,
+    // guide, CDF walk, jitter or Kronecker positions, further coordinates), and pool sizes that
+    // end inside a batch.
+    const std::string path = "/tmp/fsot_sampler_pool_" + std::to_string(::getpid()) + ".pgm";
+    std::vector<unsigned char> pixels(37 * 23);
+    for (std::size_t i = 0; i < pixels.size(); ++i) pixels[i] = (i * 7919) % 13 == 0 ? 0 : i % 251;
+    write_image_8bit(path, 37, 23, 1, pixels);
+    TargetSpec mixture;
+    mixture.kind = TargetKind::Mixture;
+    mixture.components = {{0.5, TargetSpec::image(path)},
+                          {0.3, TargetSpec::image(path, ImageChannel::Luminance, true)},
+                          {0.2, TargetSpec::uniform()}};
+    const TargetDistribution t = TargetDistribution::build(mixture, 3, "", "target");
+    const TargetSampler s = t.sampler();
+    for (bool stratified : {false, true}) {
+        for (std::size_t N : {std::size_t(1), std::size_t(17), std::size_t(1000)}) {
+            const double shift[3] = {0.25, 0.5, 0.125};
+            std::vector<double> batched(N * 3), single(N * 3);
+            draw_target_pool(s, stratified, 7, 11, 2, N, shift, 0, N / 3, batched.data());
+            draw_target_pool(s, stratified, 7, 11, 2, N, shift, N / 3, N, batched.data());
+            for (std::size_t q = 0; q < N; ++q) {
+                Philox rng = pool_sample_rng(7, 11, 2, q);
+                if (stratified)
+                    s.sample_stratified(rng, q, N, shift, single.data() + q * 3);
+                else
+                    s.sample(rng, single.data() + q * 3);
+            }
+            INFO((stratified ? "stratified, " : "independent, ") << N << " samples");
+            CHECK(batched == single);
+        }
+    }
+    std::remove(path.c_str());
 }

@@ -16,6 +16,7 @@
 #include "core/optimizer/projection_sort.h"
 #include "core/optimizer/sampled_bin.h"
 #include "core/optimizer/scratch_block.h"
+#include "core/optimizer/target_pool.h"
 #include "core/target_distribution.h"
 #include "core/thread_pool.h"
 
@@ -160,14 +161,9 @@ class CpuOptimizer final : public Optimizer {
             double shift[kMaxDimension];
             pool_shift(o.seed, iteration_, static_cast<int>(t), d, shift);
             pool_->run([&](int thread) {
-                for (std::size_t q = thread * N / T; q < (thread + 1) * N / T; ++q) {
-                    Philox rng = pool_sample_rng(o.seed, iteration_, static_cast<int>(t), q);
-                    double* x = pools_[t].data() + q * d;
-                    if (o.stratified_targets)
-                        sampler.sample_stratified(rng, q, N, shift, x);
-                    else
-                        sampler.sample(rng, x);
-                }
+                draw_target_pool(sampler, o.stratified_targets, o.seed, iteration_,
+                                 static_cast<int>(t), N, shift, thread * N / T,
+                                 (thread + 1) * N / T, pools_[t].data());
             });
         }
     }

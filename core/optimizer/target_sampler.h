@@ -61,52 +61,81 @@ struct TargetSampler {
         return k;
     }
 
-    // The pixel of u in image component c, and the position (jx, jy) inside it. The image keeps
-    // its aspect ratio: pixels are squares of side 1 / max(W, H), the image's bottom-left corner
-    // at the origin, so a landscape image covers [0,1] x [0,H/W] and a portrait one
-    // [0,W/H] x [0,1] (x = col / max(W, H), as in the paper's code); outside it the density is 0.
-    FSOT_HOST_DEVICE void image_point(const SamplerImage& img, double u, double jx, double jy,
-                                      double* x) const {
+    // The first pixel whose cdf exceeds u, found from `from` (a pixel at or before it): from
+    // the guide table's entry for u (guide[guide_index]) that walks a step or two.
+    FSOT_HOST_DEVICE static std::size_t guide_index(const SamplerImage& img, double u) {
+        const std::size_t g = static_cast<std::size_t>(u * img.guide_size);
+        return g < img.guide_size - 1 ? g : img.guide_size - 1;
+    }
+    FSOT_HOST_DEVICE static std::size_t pixel_of(const SamplerImage& img, double u,
+                                                 std::size_t from) {
         const std::size_t cells = static_cast<std::size_t>(img.width) * img.height;
-        std::size_t g = static_cast<std::size_t>(u * img.guide_size);
-        if (g > img.guide_size - 1) g = img.guide_size - 1;
-        std::size_t i = img.guide[g];
-        while (i + 1 < cells && img.cdf[i] <= u) ++i;
+        while (from + 1 < cells && img.cdf[from] <= u) ++from;
+        return from;
+    }
+
+    // Position (jx, jy) inside pixel i of an image. The image keeps its aspect ratio: pixels are
+    // squares of side 1 / max(W, H), the image's bottom-left corner at the origin, so a landscape
+    // image covers [0,1] x [0,H/W] and a portrait one [0,W/H] x [0,1] (x = col / max(W, H), as
+    // in the paper's code); outside it the density is 0.
+    FSOT_HOST_DEVICE static void pixel_point(const SamplerImage& img, std::size_t i, double jx,
+                                             double jy, double* x) {
         const int col = static_cast<int>(i % img.width), row = static_cast<int>(i / img.width);
         const double extent = img.width > img.height ? img.width : img.height;
         x[0] = (col + jx) / extent;
         x[1] = (img.height - row - jy) / extent;
     }
 
-    FSOT_HOST_DEVICE void sample(Philox& rng, double* x) const {
-        double u = rng.uniform();
-        const int c = pick(u);
-        int first = 0;
-        if (images[c].cdf) {
-            const double jx = rng.uniformf(), jy = rng.uniformf();
-            image_point(images[c], u, jx, jy, x);
-            first = 2;
+    // A draw in two halves, so that a caller can fetch the pixel tables of many draws at once
+    // (draw_target_pool) between them: begin() takes the uniform that picks the component and
+    // the pixel, finish() the pixel (from `from`, a pixel at or before the answer) and the rest.
+    // sample() and sample_stratified() are the two halves back to back.
+    struct Draw {
+        double u;  // within the component, rescaled
+        int component;
+    };
+    FSOT_HOST_DEVICE Draw begin(Philox& rng, bool stratified, std::size_t q, std::size_t N) const {
+        Draw d;
+        d.u = stratified ? (double(q) + rng.uniform()) / double(N) : rng.uniform();
+        d.component = pick(d.u);
+        return d;
+    }
+    FSOT_HOST_DEVICE void finish(Philox& rng, bool stratified, std::size_t q, const double* shift,
+                                 const Draw& d, std::size_t from, double* x) const {
+        const SamplerImage& img = images[d.component];
+        if (stratified) {  // positions follow frac(shift + q alpha)
+            double k[kMaxDimension];
+            for (int j = 0; j < dim; ++j) {
+                const double v = shift[j] + double(q % (1u << 26)) * kronecker[j];
+                k[j] = v - floor(v);
+            }
+            if (img.cdf) pixel_point(img, pixel_of(img, d.u, from), k[0], k[1], x);
+            for (int j = img.cdf ? 2 : 0; j < dim; ++j) x[j] = k[j];
+        } else {
+            int first = 0;
+            if (img.cdf) {
+                const double jx = rng.uniformf(), jy = rng.uniformf();
+                pixel_point(img, pixel_of(img, d.u, from), jx, jy, x);
+                first = 2;
+            }
+            for (int j = first; j < dim; ++j) x[j] = rng.uniform();
         }
-        for (int j = first; j < dim; ++j) x[j] = rng.uniform();
+    }
+    FSOT_HOST_DEVICE std::size_t guide_start(const Draw& d) const {
+        const SamplerImage& img = images[d.component];
+        return img.cdf ? img.guide[guide_index(img, d.u)] : 0;
     }
 
-    // Sample q of a stratified set of N: u = (q + xi) / N picks component and pixel; positions
-    // follow frac(shift + q alpha).
+    FSOT_HOST_DEVICE void sample(Philox& rng, double* x) const {
+        const Draw d = begin(rng, false, 0, 1);
+        finish(rng, false, 0, nullptr, d, guide_start(d), x);
+    }
+
+    // Sample q of a stratified set of N: u = (q + xi) / N picks component and pixel.
     FSOT_HOST_DEVICE void sample_stratified(Philox& rng, std::size_t q, std::size_t N,
                                             const double* shift, double* x) const {
-        double u = (double(q) + rng.uniform()) / double(N);
-        const int c = pick(u);
-        double k[kMaxDimension];
-        for (int j = 0; j < dim; ++j) {
-            const double v = shift[j] + double(q % (1u << 26)) * kronecker[j];
-            k[j] = v - floor(v);
-        }
-        if (images[c].cdf) {
-            image_point(images[c], u, k[0], k[1], x);
-            for (int j = 2; j < dim; ++j) x[j] = k[j];
-        } else {
-            for (int j = 0; j < dim; ++j) x[j] = k[j];
-        }
+        const Draw d = begin(rng, true, q, N);
+        finish(rng, true, q, shift, d, guide_start(d), x);
     }
 };
 
