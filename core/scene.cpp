@@ -95,6 +95,7 @@ void Scene::validate() const {
     if (!(o.momentum >= 0 && o.momentum <= 0.99))
         throw Error("optimizer.momentum: must be in [0, 0.99]");
     if (!(o.anneal >= 0 && o.anneal <= 1)) throw Error("optimizer.anneal: must be in [0, 1]");
+    if (!(o.growth >= 0 && o.growth <= 1)) throw Error("optimizer.growth: must be in [0, 1]");
     if (!(o.adam_beta1 >= 0 && o.adam_beta1 < 1))
         throw Error("optimizer.adam_beta1: must be in [0, 1)");
     if (!(o.adam_beta2 >= 0 && o.adam_beta2 < 1))

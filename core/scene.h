@@ -65,6 +65,9 @@ struct OptimizerSettings {
     StepRule rule = StepRule::Bounded;
     double momentum = 0.9;  // bounded: heavy-ball momentum beta
     double anneal = 0.4;    // bounded: last fraction of the iterations, step shrinking to 1/20
+    // first fraction of the iterations over which the thresholds open from the top 1/16 of
+    // their range to all of it (core/optimizer/threshold_growth.h); 0: off
+    double growth = 0;
     double adam_beta1 = 0.9, adam_beta2 = 0.99, adam_epsilon = 1e-8;
     double target_oversampling = 3;     // c: sampled targets draw c * m samples
     bool stratified_targets = true;     // stratify target samples by mass (else independent draws)

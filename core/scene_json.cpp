@@ -307,6 +307,7 @@ Scene scene_from_json(const json& j, const std::string& base_dir) {
             x.rule = o.choice("rule", to_string(x.rule), parse_rule);
             x.momentum = o.number("momentum", x.momentum);
             x.anneal = o.number("anneal", x.anneal);
+            x.growth = o.number("growth", x.growth);
             x.adam_beta1 = o.number("adam_beta1", x.adam_beta1);
             x.adam_beta2 = o.number("adam_beta2", x.adam_beta2);
             x.adam_epsilon = o.number("adam_epsilon", x.adam_epsilon);
@@ -366,6 +367,8 @@ json scene_to_json(const Scene& s) {
                       {"seed", o.seed},
                       {"threads", o.threads},
                       {"backend", to_string(o.backend)}};
+    // only when on: the scenes written before the growth read and write back unchanged
+    if (o.growth > 0) j["optimizer"]["growth"] = o.growth;
     return j;
 }
 

@@ -415,6 +415,7 @@ class CudaOptimizerImpl final : public CudaOptimizer {
         }
         p.iterations = o.iterations;
         p.anneal_fraction = o.anneal;
+        p.growth = o.growth;
         p.acc = d.acc.data();
         p.partial = d.partial.data();
         p.n = static_cast<int>(n);

@@ -102,7 +102,8 @@ __global__ void plan_kernel(Params p) {
     Philox rng(p.seed, stream_id(Stream::Projection, iteration), static_cast<std::uint64_t>(k));
     Plan plan;
     plan.choice = choose_projection(rng, p.class_cdf, p.classes, p.instances, p.dim,
-                                    p.toroidal != 0, p.axis_probability, k, p.K);
+                                    p.toroidal != 0, p.axis_probability, k, p.K,
+                                    threshold_share(iteration, p.iterations, p.growth));
     const DeviceClass& c = p.cls[plan.choice.class_index];
     p.picked[plan.choice.class_index] = 1;  // its target pool is drawn this iteration
     const std::uint32_t entries =

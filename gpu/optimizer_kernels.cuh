@@ -72,8 +72,9 @@ struct Params {
     unsigned long long* weights = nullptr;
     double* velocity = nullptr;
     double* back_offs = nullptr;
-    int iterations = 0;  // the scene's, for the annealing
+    int iterations = 0;  // the scene's, for the annealing and the subclass growth
     double anneal_fraction = 0;
+    double growth = 0;  // OptimizerSettings::growth (core/optimizer/threshold_growth.h)
     double* adam_m = nullptr;
     double* adam_v = nullptr;
     double* partial = nullptr;  // per-block squared displacements

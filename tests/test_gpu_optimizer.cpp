@@ -10,6 +10,7 @@
 
 #include "app/backend/backend.h"
 #include "core/analysis/power_spectrum.h"
+#include "core/analysis/scene_loss.h"
 #include "core/analysis/sliced_wasserstein.h"
 #include "core/analysis/subset.h"
 #include "core/error.h"
@@ -107,6 +108,12 @@ std::vector<Case> comparison_scenes() {
             ClassSpec{"lin", 2.0, ClassFunction::linear({{0, 0}, {1, 1}}), TargetSpec::uniform()});
         s.optimizer.offset_scale = OffsetScale::Unit;
         cases.push_back({"smooth and linear classes, unit scale", s});
+    }
+    {
+        // its first iterations draw thresholds from the top 1/16 only (threshold_growth.h)
+        Scene s = make_preset("progressive");
+        s.optimizer.projections = 32;
+        cases.push_back({"progressive preset, growing subclasses", s});
     }
     {
         Scene s = one_class(1500, 2);
@@ -375,6 +382,32 @@ TEST_CASE("gpu: CPU and GPU runs reach the same per-class quality (low-frequency
             CHECK(lfp[1][q] == Approx(lfp[0][q]).epsilon(0.25));
             CHECK(sw[1][q] == Approx(sw[0][q]).epsilon(0.25));
         }
+    }
+}
+
+// test_sampling_presets.cpp's growth case on the device: the same reduced progressive run ends
+// at a lower ramp loss with the subclass growth than without it.
+TEST_CASE("gpu: subclass growth: a reduced progressive run reaches a lower ramp loss than without",
+          "[gpu]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    for (std::uint64_t seed : {1, 2}) {
+        INFO("seed " << seed);
+        double loss[2];
+        for (int grow = 0; grow < 2; ++grow) {
+            Scene s = with_backend(make_preset("progressive"), BackendChoice::Cuda);
+            if (!grow) s.optimizer.growth = 0;
+            s.points.count = 1024;
+            s.optimizer.iterations = 256;
+            s.optimizer.projections = 64;
+            s.optimizer.seed = seed;
+            auto opt = make_optimizer(s);
+            opt->step(s.optimizer.iterations);
+            opt->finish();
+            const std::vector<ProjectedTarget> targets = {class_target(s, 0)};
+            loss[grow] = scene_sliced_loss(s, opt->points(), targets);
+        }
+        INFO("loss without growth " << loss[0] << ", with " << loss[1]);
+        CHECK(loss[1] < 0.97 * loss[0]);
     }
 }
 

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core/analysis/power_spectrum.h"
+#include "core/analysis/scene_loss.h"
 #include "core/analysis/subset.h"
 #include "core/optimizer.h"
 #include "core/presets.h"
@@ -84,6 +85,33 @@ TEST_CASE("progressive presets: every prefix the preset is for is blue on a redu
             INFO("prefix " << k);
             CHECK(lfp(s, p, SubsetSpec::prefix(k)) < bound);
         }
+    }
+}
+
+// The growth (core/optimizer/threshold_growth.h) is a continuation: the ramp's first points
+// settle among themselves before later ones join. On the same seeds it ends at a lower ramp loss
+// (eq. 4) than all prefixes pulling from the start: 8.70e-6 to 8.84e-6 against 9.18e-6 to
+// 9.46e-6 on 4 seeds of this reduced run.
+TEST_CASE("subclass growth: a reduced progressive run reaches a lower ramp loss than without") {
+    for (std::uint64_t seed : {1, 2}) {
+        INFO("seed " << seed);
+        double loss[2];
+        for (int grow = 0; grow < 2; ++grow) {
+            Scene s = make_preset("progressive");
+            REQUIRE(s.optimizer.growth > 0);
+            if (!grow) s.optimizer.growth = 0;
+            s.points.count = kPoints;
+            s.optimizer.iterations = 256;
+            s.optimizer.projections = 64;
+            s.optimizer.threads = 2;
+            s.optimizer.seed = seed;
+            auto opt = make_cpu_optimizer(s);
+            opt->step(s.optimizer.iterations);
+            const std::vector<ProjectedTarget> targets = {class_target(s, 0)};
+            loss[grow] = scene_sliced_loss(s, opt->points(), targets);
+        }
+        INFO("loss without growth " << loss[0] << ", with " << loss[1]);
+        CHECK(loss[1] < 0.97 * loss[0]);
     }
 }
 

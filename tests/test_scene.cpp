@@ -96,6 +96,7 @@ Fields compare(const Scene& a, const Scene& b) {
     f.push_back({"optimizer.rule", x.rule == y.rule});
     f.push_back({"optimizer.momentum", x.momentum == y.momentum});
     f.push_back({"optimizer.anneal", x.anneal == y.anneal});
+    f.push_back({"optimizer.growth", x.growth == y.growth});
     f.push_back({"optimizer.adam_beta1", x.adam_beta1 == y.adam_beta1});
     f.push_back({"optimizer.adam_beta2", x.adam_beta2 == y.adam_beta2});
     f.push_back({"optimizer.adam_epsilon", x.adam_epsilon == y.adam_epsilon});
@@ -144,6 +145,7 @@ OptimizerSettings unusual_optimizer() {
     o.rule = StepRule::Adam;
     o.momentum = 0.5;
     o.anneal = 0.25;
+    o.growth = 0.375;
     o.adam_beta1 = 0.75;
     o.adam_beta2 = 0.875;
     o.adam_epsilon = 1e-6;
@@ -247,7 +249,7 @@ TEST_CASE("the round-trip scenes set every field to a value a reader would not f
     for (const std::string& f : fields)
         if (!set_somewhere.count(f)) defaulted.push_back(f);
     CHECK(defaulted == std::vector<std::string>{});
-    CHECK(fields.size() == 39);  // every key of docs/scene-format.md but the types
+    CHECK(fields.size() == 40);  // every key of docs/scene-format.md but the types
 }
 
 TEST_CASE("a scene with every field set comes back from its file field for field") {

@@ -151,6 +151,8 @@ TEST_CASE("limits that exist are the limits the messages give") {
           "s.json: scene optimizer.max_offset_correction: must be in [1, 1e+06]");
     CHECK(error_of_text(scene_with(R"("optimizer": {"adam_epsilon": 2})")) ==
           "s.json: scene optimizer.adam_epsilon: must be in (0, 1]");
+    CHECK(error_of_text(scene_with(R"("optimizer": {"growth": 1.5})")) ==
+          "s.json: scene optimizer.growth: must be in [0, 1]");
     std::string many = R"({"fsot_scene": 1, "classes": [{})";
     for (int k = 0; k < 4096; ++k) many += ", {}";
     CHECK(error_of_text(many + "]}") == "s.json: scene classes: 4097 classes, at most 4096");

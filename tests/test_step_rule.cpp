@@ -11,6 +11,7 @@
 #include "core/analysis/spectral_peak.h"
 #include "core/optimizer.h"
 #include "core/optimizer/point_step.h"
+#include "core/optimizer/threshold_growth.h"
 #include "core/presets.h"
 #include "tests/catch.h"
 #include "tests/point_checks.h"
@@ -49,6 +50,23 @@ std::pair<int, int> pixel_of(const double* x, int W) {
 double union_lfp(const PointSet& p) { return low_frequency_power(power_spectrum(p)); }
 
 }  // namespace
+
+TEST_CASE("subclass growth: thresholds from the top 1/16 of their range, opening to all of it") {
+    CHECK(threshold_share(0, 1000, 0.5) == Approx(kGrowthStart));
+    CHECK(threshold_share(250, 1000, 0.5) == Approx(0.25));  // geometric: half-way is 1/4
+    CHECK(threshold_share(500, 1000, 0.5) == 1.0);
+    CHECK(threshold_share(5000, 1000, 0.5) == 1.0);  // the studio runs on
+    CHECK(threshold_share(0, 1000, 0.0) == 1.0);     // off
+    CHECK(threshold_share(0, 0, 0.5) == 1.0);
+    for (double u : {0.0, 0.3, 0.999}) {
+        INFO("u " << u);
+        CHECK(grown_threshold(u, 1.0) == u);  // scenes without growth draw what they drew
+        const double z = grown_threshold(u, 0.25);
+        CHECK(z >= 0.75);
+        CHECK(z < 1.0);
+        CHECK(z == Approx(0.75 + 0.25 * u));
+    }
+}
 
 TEST_CASE("anneal factor: 1, then down to kAnnealFloor over the last fraction, then flat") {
     CHECK(anneal_factor(0, 1000, 0.4) == 1.0);

@@ -135,12 +135,13 @@ class CpuOptimizer final : public Optimizer {
         const OptimizerSettings& o = scene_.optimizer;
         const int d = scene_.domain.dim;
         const bool torus = scene_.domain.boundary == Boundary::Toroidal;
+        const double share = threshold_share(iteration_, o.iterations, o.growth);
         for (int k = 0; k < o.projections; ++k) {
             Philox rng(o.seed, stream_id(Stream::Projection, iteration_),
                        static_cast<std::uint64_t>(k));
             choices_[k] = choose_projection(
                 rng, setup_.class_cdf.data(), static_cast<int>(setup_.class_cdf.size()),
-                setup_.instances.data(), d, torus, o.axis_probability, k, o.projections);
+                setup_.instances.data(), d, torus, o.axis_probability, k, o.projections, share);
         }
     }
 

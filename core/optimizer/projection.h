@@ -10,6 +10,7 @@
 #include "core/host_device.h"
 #include "core/normal_vector.h"
 #include "core/numbers.h"
+#include "core/optimizer/threshold_growth.h"
 #include "core/optimizer/uniform_projection.h"
 #include "core/philox.h"
 
@@ -52,19 +53,20 @@ FSOT_HOST_DEVICE inline void sample_direction(Philox& rng, int dim, double axis_
     for (int j = 0; j < dim; ++j) theta[j] *= inv;
 }
 
-// Draws class (probability kappa_t / sum kappa via the cumulative weights), threshold, instance,
-// direction and shift for projection k of K.
+// Draws class (probability kappa_t / sum kappa via the cumulative weights), threshold (in the
+// top `threshold_share` of its range: threshold_growth.h), instance, direction and shift for
+// projection k of K.
 FSOT_HOST_DEVICE inline ProjectionChoice choose_projection(Philox& rng, const double* class_cdf,
                                                            int classes,
                                                            const std::uint32_t* instances, int dim,
                                                            bool toroidal, double axis_probability,
-                                                           int k, int K) {
+                                                           int k, int K, double threshold_share) {
     ProjectionChoice c;
     double u = rng.uniform() * class_cdf[classes - 1];
     int t = 0;
     while (t < classes - 1 && !(u < class_cdf[t])) ++t;
     c.class_index = t;
-    c.z = rng.uniform();
+    c.z = grown_threshold(rng.uniform(), threshold_share);
     c.instance = static_cast<std::uint32_t>(rng.uniform() * instances[t]);
     if (c.instance >= instances[t]) c.instance = instances[t] - 1;
     sample_direction(rng, dim, axis_probability, k, K, c.theta);
