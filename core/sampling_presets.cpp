@@ -28,15 +28,16 @@ ClassFunction falling_ramp(double floor = 0) { return ClassFunction::linear({{0,
 ClassFunction rising_ramp(double floor = 0) { return ClassFunction::linear({{0, floor}, {1, 1}}); }
 
 // Fig. 11's two ramps: the split at index k leaves the prefix (left ramp) and the suffix (right
-// ramp) as subclasses. The ramps stop at 0.35: the whole set gets 35% of the draws (ramps to 0:
-// its LFP 0.032, NN 0.04; to 1/4: 0.015, NN 0.32 to 0.44). The subclasses grow over the first
-// half of the run (threshold_growth.h), from both ends inwards, the whole set last: that and
-// 2048 iterations took the whole set to 0.010 to 0.013 (NN 0.40 to 0.50) and the sides from
-// 0.070 to 0.093 to 0.063 to 0.087 (docs/algorithm.md "Application presets").
+// ramp) as subclasses. The ramps stop at 0.4: the whole set gets 40% of the draws (ramps to 0:
+// its LFP 0.032, NN 0.04; to 1/4: 0.015 to 0.016, NN 0.32 to 0.44). The subclasses grow over
+// the first half of the run (threshold_growth.h), from both ends inwards, the whole set last.
+// With 2048 iterations the whole set reaches 0.007 to 0.009 (NN 0.46 to 0.51) and the sides at
+// the splits 512, 1024, 1536 0.067 to 0.089 (before: 0.070 to 0.090; docs/algorithm.md
+// "Application presets").
 Scene two_ramps(const char* name) {
     Scene s = index_scene(name, 2048);
-    s.classes.push_back(uniform_class("left", falling_ramp(0.35)));
-    s.classes.push_back(uniform_class("right", rising_ramp(0.35)));
+    s.classes.push_back(uniform_class("left", falling_ramp(0.4)));
+    s.classes.push_back(uniform_class("right", rising_ramp(0.4)));
     // unit: a subclass of k points pulls as hard as the whole set; with kept_fraction the short
     // sides (k/n) hardly count (docs/algorithm.md "Application presets")
     s.optimizer.offset_scale = OffsetScale::Unit;
@@ -69,16 +70,16 @@ ClassFunction log2_staircase(int levels, double power) {
 // The linear ramp of section 7 (Fig. 15, pink): the subclass of threshold z > 0.1 is the prefix
 // of (1 - z) / 0.9 n points, so every prefix size is drawn alike, and z < 0.1 (a tenth of the
 // draws) keeps all points: the ramp to 0 drew the last points almost never (the whole set's LFP
-// 0.063, NN 0.06 to 0.19; with the tenth 0.039, NN 0.38 to 0.42). The prefixes grow over the
-// first half of the run (threshold_growth.h): the first points settle before later ones join
-// (the largest prefix LFP from 0.11 to 0.12 down to 0.08 to 0.10). Offsets at unit scale, so a
-// prefix of 256 points pulls as hard as the whole set (kept_fraction leaves the first prefixes
-// at a sixteenth of the pull and their LFP at 0.1 to 0.2).
+// 0.063 to 0.069, NN 0.06 to 0.19; with the tenth 0.037, NN 0.39 to 0.44). The prefixes grow
+// over the first half of the run (threshold_growth.h): the first points settle before later
+// ones join (the worst of 256, 384, ..., 4096 from 0.094-0.122 to 0.073-0.078). Offsets at unit
+// scale, so a prefix of 256 points pulls as hard as the whole set (kept_fraction leaves the
+// first prefixes at a sixteenth of the pull and their LFP at 0.1 to 0.2).
 Scene progressive_preset() {
     Scene s = index_scene("progressive", 4096);
     s.classes.push_back(uniform_class("all", falling_ramp(0.1)));
     s.optimizer.offset_scale = OffsetScale::Unit;
-    s.optimizer.iterations = 1536;  // 1024: prefixes up to 0.08 to 0.10, at 2/3 of the time
+    s.optimizer.iterations = 1536;  // 1024: prefixes up to 0.08 to 0.10 at 2/3 of the time
     s.optimizer.projections = 256;
     s.optimizer.step_size = 1.0;
     s.optimizer.growth = 0.5;
