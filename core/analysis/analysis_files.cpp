@@ -31,6 +31,7 @@ struct Column {
 constexpr Column kMeasureColumns[] = {
     {"low_frequency_power", &SubsetSummary::low_frequency_power},
     {"spectral_peak", &SubsetSummary::spectral_peak},
+    {"face_rows", &SubsetSummary::face_rows},
     {"nn_min", &SubsetSummary::nn_min},
     {"nn_mean", &SubsetSummary::nn_mean},
     {"sw2", &SubsetSummary::sw2},
@@ -71,6 +72,9 @@ void write_markdown(std::ostream& out, const std::vector<SubsetSummary>& rows,
            " (white noise 1)\n"
         << "- spectral_peak: max over |k| >= 0.5 sqrt(m), off the axes, of P(k) / mean P of its"
            " ring (irregular sets about 11 to 16, lattices 25 and more)\n"
+        << "- face_rows: max over row periods 0.7 to 1.4 spacings of the periodogram of the"
+           " distances to the nearest face, 1 to 4 spacings in (irregular about 1 to 4; rows"
+           " tens and more; bounded scenes, uniform targets)\n"
         << "- nn_min, nn_mean: nearest-neighbour distance / sqrt(2 / (sqrt(3) m)) (hexagonal"
            " packing 1; toroidal when the scene is)\n"
         << "- sw2: sliced Wasserstein-2 distance to the uniform target, probability measures\n"

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/analysis/discrepancy.h"
+#include "core/analysis/face_rows.h"
 #include "core/analysis/point_measures.h"
 #include "core/analysis/scene_loss.h"
 #include "core/analysis/spectral_peak.h"
@@ -31,7 +32,7 @@ void check_realisations(const Scene& scene, const std::vector<PointSet>& realisa
 // Running means of the per-realisation scalars.
 struct Means {
     double nn_min = 0, nn_mean = 0, sw2 = 0, wraparound = 0, centred = 0, gaussian = 0,
-           heaviside = 0;
+           heaviside = 0, face_rows = 0;
 };
 
 void add_realisation(const Scene& scene, const PointSet& points, const ProjectedTarget* target,
@@ -58,6 +59,12 @@ void add_realisation(const Scene& scene, const PointSet& points, const Projected
     } else {
         means.gaussian = means.heaviside = kNotApplicable;
     }
+    // Rows along the faces: only where there are faces, and only against a uniform target (the
+    // spacing near a face is the target's there).
+    if (uniform && !toroidal && points.size() >= 16)
+        means.face_rows += weight * face_rows(points);
+    else
+        means.face_rows = kNotApplicable;
     if (uniform && points.size() <= settings.max_discrepancy_points) {
         means.wraparound += weight * wraparound_l2_discrepancy(points);
         means.centred += weight * centred_l2_discrepancy(points);
@@ -125,6 +132,7 @@ SubsetAnalysis analyze_subset(const Scene& scene, const std::vector<PointSet>& r
             s.low_frequency_power = low_frequency_power(out.spectrum);
         if (s.points >= 5 && limit <= s.radius) s.spectral_peak = spectral_peak(out.spectrum);
     }
+    s.face_rows = means.face_rows;
     s.nn_min = means.nn_min;
     s.nn_mean = means.nn_mean;
     s.sw2 = means.sw2;

@@ -27,16 +27,16 @@ struct AnalysisSettings {
 
 // Every scalar measure of one subset, averaged over the realisations (low-frequency power from
 // the averaged spectrum). A measure that does not apply is NaN: too few points, a non-uniform
-// target (discrepancy, integration error; SW2 for subsets other than subclasses and the union
-// of a one-class scene), or a subset
+// target (discrepancy, integration error, face rows; SW2 for subsets other than subclasses and
+// the union of a one-class scene), a toroidal domain (face rows), or a subset
 // above max_discrepancy_points (discrepancies).
 struct SubsetSummary {
     std::string label;
     std::size_t points = 0, realisations = 0;
     int radius = 0;
     static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-    double low_frequency_power = kNaN, spectral_peak = kNaN, nn_min = kNaN, nn_mean = kNaN,
-           sw2 = kNaN, wraparound_l2 = kNaN, centred_l2 = kNaN, gaussian_mse = kNaN,
+    double low_frequency_power = kNaN, spectral_peak = kNaN, face_rows = kNaN, nn_min = kNaN,
+           nn_mean = kNaN, sw2 = kNaN, wraparound_l2 = kNaN, centred_l2 = kNaN, gaussian_mse = kNaN,
            heaviside_mse = kNaN;
 };
 
