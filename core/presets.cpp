@@ -18,6 +18,7 @@ Scene blue_noise() {
     s.optimizer.iterations = 1024;
     s.optimizer.projections = 64;
     s.optimizer.step_size = 0.5;  // bounded rule: a single class is noise-limited, so a half step
+    s.optimizer.axis_probability = kFaceAxisProbability;
     return s;
 }
 
@@ -35,6 +36,7 @@ Scene two_class() {
         1024;  // the authors' code needs 4096 for its quality; 512 reach it here
     s.optimizer.projections = 256;
     s.optimizer.step_size = 2.0;
+    s.optimizer.axis_probability = kFaceAxisProbability;
     return s;
 }
 
@@ -56,6 +58,7 @@ Scene three_class() {
     s.optimizer.iterations = 2048;
     s.optimizer.projections = 256;
     s.optimizer.step_size = 1.0;
+    s.optimizer.axis_probability = kFaceAxisProbability;
     return s;
 }
 

@@ -113,9 +113,11 @@ Scene placement_preset() {
         s.classes.push_back(uniform_class(names[k], ClassFunction::staircase(steps)));
     }
     s.optimizer.offset_scale = OffsetScale::Unit;
-    s.optimizer.iterations = 768;   // 1024 were bluer by a few per cent at 37 CPU s instead of 26
+    // 768 left the union at 0.0064 to 0.0076 (12 CPU s on 2 threads); 1536 take about 25 s
+    s.optimizer.iterations = 1536;
     s.optimizer.projections = 256;  // 128 left the colours at 0.027 to 0.030
     s.optimizer.step_size = 2.0;
+    s.optimizer.axis_probability = kFaceAxisProbability;
     return s;
 }
 

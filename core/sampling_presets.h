@@ -15,6 +15,15 @@
 
 namespace fsot {
 
+// The chance that a direction is a coordinate axis in the presets of bounded, uniform scenes
+// (blue-noise, two-class, three-class, placement): an axis is the one projection in which a face
+// is a point, so it is the one that sees rows along that face (their distances to it on a comb)
+// and spreads them, where the other directions see rows a few spacings long at most. Without it
+// the union of two-class read 35 to 56 on face_rows (irregular sets 1 to 4), with it 1 to 8;
+// 0.005 left 3 to 16, 0.05 cost a third of the low-frequency power (docs/algorithm.md "The
+// bounded rule and the lattice").
+inline constexpr double kFaceAxisProbability = 0.01;
+
 // A class of weight 1 with a uniform target: what every index-coordinate preset is made of.
 ClassSpec uniform_class(std::string name, ClassFunction f);
 

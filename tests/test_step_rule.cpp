@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 
+#include "core/analysis/face_rows.h"
 #include "core/analysis/power_spectrum.h"
 #include "core/analysis/spectral_peak.h"
 #include "core/optimizer.h"
@@ -131,7 +132,9 @@ TEST_CASE(
     "bounded rule: the two-class preset stays irregular, with no lattice grown from the faces") {
     // Without the thermal jitter the preset's union froze into rows along every face and square
     // rings inside: spectral peak 33 (seeds 21 and 22: 29 and 43), where irregular sets read 11
-    // to 16 (docs/algorithm.md "The bounded rule and the lattice"); with it 19 (15 and 21).
+    // to 16 (docs/algorithm.md "The bounded rule and the lattice"); with it 19 (15 and 21). The
+    // jitter alone left rows along the faces (face_rows 35 to 56 on 3 seeds, irregular sets 1
+    // to 4); the preset's axis projections (kFaceAxisProbability) spread them: 1 to 8.
     Scene s = make_preset("two-class");
     s.optimizer.threads = 2;
     auto opt = make_cpu_optimizer(s);
@@ -139,8 +142,11 @@ TEST_CASE(
     const PointSet p = opt->points();
     const PowerSpectrum spectrum = power_spectrum(p);
     const double peak = spectral_peak(spectrum), lfp = low_frequency_power(spectrum);
-    INFO("union: spectral peak " << peak << ", low-frequency power " << lfp);
+    const double rows = face_rows(p);
+    INFO("union: spectral peak " << peak << ", low-frequency power " << lfp << ", face rows "
+                                 << rows);
     CHECK(peak < 25);
+    CHECK(rows < 15);
     CHECK(lfp < 0.004);  // and still blue: 0.0029 (0.0023 as a lattice)
 }
 
@@ -224,4 +230,30 @@ TEST_CASE("the sgd rule stays selectable and is the old update: x + eta * mean o
         const double da = pa.coords[i] - start.coords[i], db = pb.coords[i] - start.coords[i];
         if (pa.coords[i] > 0 && pa.coords[i] < 1) CHECK(db == Approx(0.5 * da).margin(1e-15));
     }
+}
+
+TEST_CASE("bounded rule: the thermal jitter is in the whole set's spacing, not the point's") {
+    // A point with no offsets moves by its jitter alone: a Gaussian of kThermalJitter times
+    // n^(-1/d) at the full step, whatever the spacing h_i of its subsets (here 5 times larger,
+    // as a small class's would be).
+    Scene s = make_preset("two-class");
+    const PointStepRule rule = point_step_rule(s);
+    REQUIRE(rule.thermal_jitter);
+    REQUIRE(rule.jitter_spacing == Approx(1.0 / 32));  // 1024 points in the square
+    const double D[2] = {0, 0};
+    double sum2 = 0;
+    const int draws = 4000;
+    for (int i = 0; i < draws; ++i) {
+        double x[2] = {0.5, 0.5}, velocity[2] = {0, 0}, back_offs = 0;
+        PointState state;
+        state.velocity = velocity;
+        state.back_offs = &back_offs;
+        state.weight = 1;
+        state.spacing = 5.0 / 32;  // h_i: the weighted mean of the subsets' spacings
+        state.index = static_cast<std::uint64_t>(i);
+        sum2 += step_point(rule, 2, D, x, state);
+    }
+    const double rms = std::sqrt(sum2 / draws), expected = kThermalJitter / 32;
+    INFO("rms displacement " << rms << ", expected " << expected);
+    CHECK(rms == Approx(expected).epsilon(0.05));
 }

@@ -20,13 +20,16 @@
 //      geometrically to kAnnealFloor of itself, which removes the stochastic jitter that a
 //      constant step leaves.
 //   3b. Thermal jitter (scenes that anneal): every iteration each point also moves by a Gaussian
-//      of kThermalJitter of its spacing h_i, times the annealing factor, and times its full step
-//      d eta (with its back-off) where that is below 1. The rule's own gradient noise fades as
-//      the set converges, and a set that converges far in the bounded square freezes into a
-//      lattice that grows from the faces (rows along every face, square rings), which the
-//      low-frequency power cannot see; a jitter in spacings keeps it irregular whatever eta,
-//      and annealing it with the step removes it at the end (docs/algorithm.md "The bounded
-//      rule and the lattice"). Its draws are Philox keyed by seed, iteration and point.
+//      of kThermalJitter of the whole set's spacing n^(-1/d), times the annealing factor, and
+//      times its full step d eta (with its back-off) where that is below 1. The rule's own
+//      gradient noise fades as the set converges, and a set that converges far in the bounded
+//      square freezes into a lattice that grows from the faces (rows along every face, square
+//      rings), which the low-frequency power cannot see; a jitter in spacings keeps it irregular
+//      whatever eta, and annealing it with the step removes it at the end (docs/algorithm.md
+//      "The bounded rule and the lattice"). The lattice that forms is the whole set's, so the
+//      jitter is in its spacing, not in h_i, which leans to the larger spacings of a point's
+//      small subsets (placement's colours: 1.5 times the union's, a jitter that cost its union
+//      a fifth of its blue). Its draws are Philox keyed by seed, iteration and point.
 //   4. A bound and a back-off: |v| is at most kSpacingBound times the point's spacing h_i, the
 //      weighted mean over its projections of m^(-1/d) (the spacing of m points in the unit
 //      cube), so no step can throw a point across the domain; and when the velocity turns back
@@ -66,8 +69,13 @@ struct PointStepRule {
     // bounded: the thermal jitter (on where the scene anneals), drawn from the scene's seed and
     // the iteration being stepped.
     bool thermal_jitter = false;
+    double jitter_spacing = 0;  // bounded: n^(-1/d), the spacing of all n points of the scene
     std::uint64_t seed = 0, iteration = 0;
 };
+
+// The spacing m^(-1/d) of m points in the unit cube, which the bounded rule's bound averages and
+// the thermal jitter is measured in.
+FSOT_HOST_DEVICE inline double kept_spacing(double m, int dim) { return pow(m, -1.0 / dim); }
 
 // Sets the bias corrections of `rule` for 0-based iteration `iteration` (t = iteration + 1).
 FSOT_HOST_DEVICE inline void adam_bias(PointStepRule& rule, std::uint64_t iteration) {
@@ -104,12 +112,10 @@ inline PointStepRule point_step_rule(const Scene& scene) {
     adam_bias(r, 0);
     r.anneal = anneal_factor(0, o.iterations, o.anneal);
     r.thermal_jitter = o.anneal > 0;
+    r.jitter_spacing = kept_spacing(static_cast<double>(scene.points.count), scene.domain.dim);
     r.seed = o.seed;
     return r;
 }
-
-// The spacing m^(-1/d) of m points in the unit cube, which the bounded rule's bound averages.
-FSOT_HOST_DEVICE inline double kept_spacing(double m, int dim) { return pow(m, -1.0 / dim); }
 
 // What a point carries between iterations and what the iteration measured for it. Pointers are
 // to the point's own entries (dim each; one for `back_offs`); those a rule does not use may be
@@ -167,9 +173,10 @@ FSOT_HOST_DEVICE inline double step_point(const PointStepRule& rule, int dim, co
         for (int j = 0; j < dim; ++j) delta[j] = v[j];
         if (rule.thermal_jitter) {
             const double full = rule.full_step * rule.step_size * backed_off;
-            add_thermal_jitter(rule, dim, state.index,
-                               kThermalJitter * rule.anneal * (full < 1 ? full : 1.0) * spacing,
-                               delta);
+            add_thermal_jitter(
+                rule, dim, state.index,
+                kThermalJitter * rule.anneal * (full < 1 ? full : 1.0) * rule.jitter_spacing,
+                delta);
             // the bound holds for the displacement with its jitter as well
             double jittered2 = 0;
             for (int j = 0; j < dim; ++j) jittered2 += delta[j] * delta[j];
