@@ -99,12 +99,14 @@ Scene placement_continuous_preset() { return two_ramps("placement-continuous"); 
 // seventh and kUnion elsewhere: a projection keeps all points (the union) with probability
 // kUnion and one colour with (1 - kUnion) / 7. Offsets at unit scale, so that a colour's 585
 // points pull as hard as the union's 4096; then the union needs most of the draws: 1/2 left it
-// at 0.0135 (colours 0.010 to 0.013), 0.85 the colours at 0.033 to 0.039 (union 0.0026).
+// at 0.0135 (colours 0.010 to 0.013), 0.85 the colours at 0.033 to 0.039 (union 0.0026); at
+// 1536 iterations 0.7 left the union at 0.0058 to 0.0061 on 3 seeds, 0.72 at 0.0052 to 0.0056
+// with the colours alike (0.015 to 0.023: the colours' worst of 7 is the goal that can miss).
 Scene placement_preset() {
     Scene s = index_scene("placement", 4096);
     static const char* names[] = {"red", "orange", "yellow", "green", "cyan", "blue", "violet"};
     constexpr int kColours = 7;
-    constexpr double kUnion = 0.7;
+    constexpr double kUnion = 0.72;
     for (int k = 0; k < kColours; ++k) {
         std::vector<ControlPoint> steps;
         if (k > 0) steps.push_back({0, kUnion});

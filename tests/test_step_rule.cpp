@@ -245,7 +245,10 @@ TEST_CASE("bounded rule: the thermal jitter is in the whole set's spacing, not t
     const int draws = 4000;
     for (int i = 0; i < draws; ++i) {
         double x[2] = {0.5, 0.5}, velocity[2] = {0, 0}, back_offs = 0;
+        double adam_m[2] = {0, 0}, adam_v[2] = {0, 0};  // unused by the bounded rule
         PointState state;
+        state.adam_m = adam_m;
+        state.adam_v = adam_v;
         state.velocity = velocity;
         state.back_offs = &back_offs;
         state.weight = 1;

@@ -28,8 +28,8 @@
 //      whatever eta, and annealing it with the step removes it at the end (docs/algorithm.md
 //      "The bounded rule and the lattice"). The lattice that forms is the whole set's, so the
 //      jitter is in its spacing, not in h_i, which leans to the larger spacings of a point's
-//      small subsets (placement's colours: 1.5 times the union's, a jitter that cost its union
-//      a fifth of its blue). Its draws are Philox keyed by seed, iteration and point.
+//      small subsets (placement's h_i: 1.5 times its union's spacing; two-class's halves 1.28
+//      times). Its draws are Philox keyed by seed, iteration and point.
 //   4. A bound and a back-off: |v| is at most kSpacingBound times the point's spacing h_i, the
 //      weighted mean over its projections of m^(-1/d) (the spacing of m points in the unit
 //      cube), so no step can throw a point across the domain; and when the velocity turns back
