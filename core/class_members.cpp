@@ -8,7 +8,19 @@
 namespace fsot {
 
 std::size_t ClassMembers::kept_entries(double z) const {
+    if (every_point) return every_weight > z ? every_point : 0;  // the search over equal weights
     return kept_entry_count(weight.data(), weight.size(), z);
+}
+
+std::vector<std::uint32_t> ClassMembers::listed_index() const {
+    if (!every_point) return index;
+    std::vector<std::uint32_t> out(every_point);
+    std::iota(out.begin(), out.end(), 0u);
+    return out;
+}
+
+std::vector<double> ClassMembers::listed_weight() const {
+    return every_point ? std::vector<double>(every_point, every_weight) : weight;
 }
 
 double pixel_offset_factor(const std::vector<double>& weight, int tile, OffsetScale scale) {
@@ -68,6 +80,12 @@ ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec) {
         w[i] = f(scene.index_coordinate(i));
         if (w[i] > 0) order.push_back(i);
     }
+    if (n > 0 && order.size() == n &&
+        std::all_of(w.begin(), w.end(), [&](double v) { return v == w[0]; })) {
+        m.every_point = n;
+        m.every_weight = w[0];
+        return m;
+    }
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t a, std::size_t b) { return w[a] > w[b]; });
     m.index.reserve(order.size());
@@ -82,7 +100,7 @@ ClassMembers build_class_members(const Scene& scene, const ClassSpec& spec) {
 KeptSet kept_set(const ClassMembers& members, const PointLayout& layout, double z,
                  std::uint32_t pixel, std::vector<std::uint32_t>& scratch) {
     const std::size_t entries = members.kept_entries(z);
-    if (!members.pixel) return {members.index.data(), entries};
+    if (!members.pixel) return {members.every_point ? nullptr : members.index.data(), entries};
     scratch.resize(entries * layout.spp);
     for (std::size_t r = 0; r < scratch.size(); ++r)
         scratch[r] = pixel_kept_point(members.dx.data(), members.dy.data(), layout.tile, layout.spp,

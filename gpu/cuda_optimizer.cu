@@ -260,16 +260,20 @@ class CudaOptimizerImpl final : public CudaOptimizer {
         const int dim = scene.domain.dim;
         d.class_buffers.resize(setup.classes.size());
         std::vector<gpu::DeviceClass> classes(setup.classes.size());
-        // Host arrays the uploads read from until the stream is synchronised.
+        // Host arrays the uploads read from until the stream is synchronised (the member lists
+        // too: a class of every point lists none on the host, class_members.h).
         std::vector<std::vector<SamplerImage>> images(setup.classes.size());
+        std::vector<std::vector<double>> listed_weight(setup.classes.size());
+        std::vector<std::vector<std::uint32_t>> listed_index(setup.classes.size());
         for (std::size_t t = 0; t < setup.classes.size(); ++t) {
             const ActiveClass& a = setup.classes[t];
             const ClassMembers& m = a.members;
             ClassBuffers& b = d.class_buffers[t];
             gpu::DeviceClass& c = classes[t];
-            upload(b.weight, m.weight, s);
+            listed_weight[t] = m.listed_weight();
+            upload(b.weight, listed_weight[t], s);
             c.weight = b.weight.data();
-            c.entries = static_cast<std::uint32_t>(m.weight.size());
+            c.entries = static_cast<std::uint32_t>(m.entries());
             c.pixel = m.pixel ? 1 : 0;
             c.offset_factor = m.offset_factor;
             if (m.pixel) {
@@ -278,7 +282,8 @@ class CudaOptimizerImpl final : public CudaOptimizer {
                 c.dx = b.dx.data();
                 c.dy = b.dy.data();
             } else {
-                upload(b.index, m.index, s);
+                listed_index[t] = m.listed_index();
+                upload(b.index, listed_index[t], s);
                 c.index = b.index.data();
             }
             c.sampled = a.target.analytic() ? 0 : 1;

@@ -2,6 +2,7 @@
 
 #include "core/class_members.h"
 #include "core/error.h"
+#include "core/optimizer/kept_points.h"
 #include "core/presets.h"
 #include "tests/catch.h"
 
@@ -159,4 +160,36 @@ TEST_CASE("class function validation names the offending field") {
     CHECK(message(ClassFunction::box(0.6, 0.2)).find("classes[0].function.lo") == 0);
     CHECK(message(ClassFunction::pixel_gaussian(-1)) ==
           "classes[0].function.sigma: must be in (0, 64] pixels");
+}
+
+TEST_CASE(
+    "a class that gives every point one weight keeps every point in index order, listing "
+    "none") {
+    for (double level : {1.0, 0.25}) {
+        Scene s = index_scene(1000, ClassFunction::box(0, 1));
+        s.classes[0].function = ClassFunction::staircase({{0, level}});
+        ClassMembers m = build_class_members(s, s.classes[0]);
+        INFO("level " << level);
+        CHECK(m.every_point == 1000);
+        CHECK(m.index.empty());  // 12 bytes a point saved (docs/bench.md "Memory")
+        CHECK(m.weight.empty());
+        CHECK(m.entries() == 1000);
+        // the same prefixes as a search over the listed weights
+        const std::vector<double> w = m.listed_weight();
+        const std::vector<std::uint32_t> index = m.listed_index();
+        REQUIRE(w.size() == 1000);
+        REQUIRE(index.size() == 1000);
+        for (double z : {0.0, 0.2, level - 1e-12, level, 0.999})
+            CHECK(m.kept_entries(z) == kept_entry_count(w.data(), w.size(), z));
+        std::vector<std::uint32_t> scratch;
+        KeptSet k = kept_set(m, s.points, 0.0, 0, scratch);
+        REQUIRE(k.size == 1000);
+        for (std::size_t r = 0; r < k.size; ++r) CHECK(k.point(r) == index[r]);
+        CHECK(index[999] == 999);
+    }
+    // some points with another weight: listed
+    Scene s = index_scene(1000, ClassFunction::staircase({{0, 1}, {0.99, 0.5}}));
+    ClassMembers m = build_class_members(s, s.classes[0]);
+    CHECK(m.every_point == 0);
+    CHECK(m.index.size() == 1000);
 }

@@ -48,6 +48,34 @@ TEST_CASE("same scene, seed and thread count give bit-identical points") {
     CHECK(c->points().coords != a->points().coords);
 }
 
+// The CPU optimizer adds every point's offsets in projection order, whatever the thread count
+// (core/optimizer/cpu_optimizer.cpp): index classes of one projection a round, pixel classes of
+// many a round, an exact and a sampled target (3D uniform), the bounded rule and sgd.
+TEST_CASE("the CPU optimizer's points do not depend on the thread count") {
+    Scene two = make_preset("two-class");
+    two.optimizer.projections = 24;
+    Scene tile = make_preset("error-tile-64");
+    tile.points.tile = 16;
+    tile.points.count = 16 * 16;
+    tile.optimizer.projections = 128;
+    tile.optimizer.rule = StepRule::Sgd;
+    Scene sampled = uniform_test_scene(700, 3);  // sampled above kExactUniformMaxDim
+    sampled.optimizer.projections = 12;
+    for (Scene* s : {&two, &tile, &sampled}) {
+        s->validate();
+        s->optimizer.threads = 1;
+        auto one = make_cpu_optimizer(*s);
+        one->step(6);
+        for (int threads : {2, 3, 7}) {
+            s->optimizer.threads = threads;
+            auto many = make_cpu_optimizer(*s);
+            many->step(6);
+            INFO(s->name << ", " << threads << " threads");
+            CHECK(many->points().coords == one->points().coords);
+        }
+    }
+}
+
 TEST_CASE("a short two-class run makes each half and the union blue") {
     Scene s = make_preset("two-class");
     s.optimizer.threads = 2;

@@ -17,8 +17,8 @@ using fsot::ProjectedPoint;
 void check_sorts(std::vector<ProjectedPoint> v) {
     std::vector<ProjectedPoint> expected = v;
     std::vector<ProjectedPoint> buffer(v.size());
-    std::vector<std::uint32_t> counts;
-    fsot::sort_projected(v.data(), v.size(), buffer.data(), counts);
+    std::vector<std::uint32_t> counts(v.size());
+    fsot::sort_projected(v.data(), v.size(), buffer.data(), counts.data());
     // the keys in std::sort's order
     std::vector<ProjectedPoint> by_std = expected;
     std::sort(by_std.begin(), by_std.end(),
@@ -67,8 +67,8 @@ TEST_CASE(
             for (const ProjectedPoint& q : *v) values.push_back(q.p);
             expected = values;
             std::sort(expected.begin(), expected.end());
-            std::vector<std::uint32_t> counts;
-            fsot::sort_values(values.data(), n, buffer.data(), counts);
+            std::vector<std::uint32_t> counts(n);
+            fsot::sort_values(values.data(), n, buffer.data(), counts.data());
             CHECK(values == expected);
         }
     }

@@ -46,7 +46,8 @@ std::vector<std::size_t> select_subclass(const Scene& scene, const SubsetSpec& s
     const ClassMembers members = build_class_members(scene, scene.classes[s.class_index]);
     std::vector<std::uint32_t> scratch;
     const KeptSet kept = kept_set(members, scene.points, s.threshold, 0, scratch);
-    std::vector<std::size_t> out(kept.index, kept.index + kept.size);
+    std::vector<std::size_t> out(kept.size);
+    for (std::size_t r = 0; r < kept.size; ++r) out[r] = kept.point(r);
     std::sort(out.begin(), out.end());
     return out;
 }

@@ -1,6 +1,10 @@
-// The FSOT optimizer on the CPU: K projections per iteration spread over a thread pool, each
-// thread accumulating offsets into its own buffer, summed in thread order (bit-identical results
-// for the same scene, seed and thread count).
+// The FSOT optimizer on the CPU: K projections per iteration spread over a thread pool in rounds.
+// In a round each thread projects, sorts and bins a run of consecutive projections and keeps
+// every kept point's offset; then the threads add the round's offsets into the one accumulator,
+// each over its own range of points, in projection order. Every point's offsets are so summed in
+// the order k = 0 .. K-1, whatever the thread count: the results are bit-identical for the same
+// scene and seed on any number of threads, and no thread holds an accumulator of its own
+// (docs/bench.md, "Memory").
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -28,17 +32,62 @@ int resolve_threads(int requested) {
     return hw ? static_cast<int>(hw) : 1;
 }
 
-// Per-thread working memory, reused across projections.
+// What one kept point of a projection adds to its point: the offset along theta (eq. 14) and,
+// for the bounded rule, its weight (core/optimizer/point_step.h). It takes the place of the
+// point's bin once the offset is known.
+struct KeptOffset {
+    double offset;
+    double weight;
+};
+static_assert(sizeof(KeptOffset) == sizeof(TargetBin), "a kept offset replaces its bin");
+
+// Bytes per kept point of a round in a thread's block: the sort's scratch (a 12-byte copy and a
+// 4-byte bucket count), then the bin, then the kept offset, one after another in the same place.
+constexpr std::size_t kBlockBytesPerKept = sizeof(TargetBin);
+static_assert(sizeof(ProjectedPoint) + sizeof(std::uint32_t) <= kBlockBytesPerKept,
+              "the sort's scratch fits the bins' place");
+
+// One projection of a thread's round: its kept points are entries [first, first + size) of the
+// thread's arrays.
+struct RoundProjection {
+    int k;
+    std::size_t first, size;
+    double spacing;  // kept_spacing(size, d)
+};
+
+// Per-thread working memory, reused across rounds and iterations.
 struct Scratch {
-    std::vector<ProjectedPoint> projected;  // kept points, sorted by projection
-    ScratchBlock block;                     // a sort's scratch, then the projection's bins
-    std::vector<std::uint32_t> counts;
+    // The round's kept points, projection after projection, each projection's sorted by p.
+    std::vector<ProjectedPoint> projected;
+    ScratchBlock block;  // kBlockBytesPerKept for each entry of `projected`
+    std::vector<RoundProjection> round;
     std::vector<std::uint32_t> kept;  // pixel-class kept sets
     std::vector<double> sorted;       // a sampled target's projected samples
-    // n records of `stride` doubles: the offsets' sum (d), then for the bounded rule the sums of
-    // their weights w and of w * spacing (one record per point: one cache line per kept point)
-    std::vector<double> offsets;
+    ScratchBlock sample_block;        // their sort's scratch: a copy and a count per sample
+
+    // Room for a round of `kept` points and a sampled target's `samples`, made before the
+    // round: arrays that grew between uses would leave holes in the heap (scratch_block.h).
+    void reserve(std::size_t kept, std::size_t samples) {
+        grow(projected, kept);
+        block.reserve(kept * kBlockBytesPerKept);
+        grow(sorted, samples);
+        sample_block.reserve(samples * (sizeof(double) + sizeof(std::uint32_t)));
+    }
+
+  private:
+    template <typename T>
+    static void grow(std::vector<T>& v, std::size_t size) {
+        if (v.size() >= size) return;
+        std::vector<T>().swap(v);  // free the old array first: both at once would double the peak
+        v.resize(size);
+    }
 };
+
+// The bounded rule's back-off count (core/optimizer/point_step.h) as the CPU keeps it, one byte
+// a point: counts beyond 255 stay 255, a step multiplier of 0.5^255, which is no step either.
+std::uint8_t stored_back_offs(double count) {
+    return count < 255 ? static_cast<std::uint8_t>(count) : std::uint8_t{255};
+}
 
 class CpuOptimizer final : public Optimizer {
   public:
@@ -59,6 +108,7 @@ class CpuOptimizer final : public Optimizer {
         for (std::size_t t = 0; t < setup_.classes.size(); ++t)
             pools_[t].resize(setup_.classes[t].pool_size * scene.domain.dim);
         choices_.resize(scene.optimizer.projections);
+        kept_sizes_.resize(scene.optimizer.projections);
         scratch_.resize(threads);
         if (!keep) reset(scene.optimizer.seed);
         // A live switch of the step rule starts the new rule's state at zero (as a fresh run does).
@@ -91,7 +141,10 @@ class CpuOptimizer final : public Optimizer {
         set(adam_m_, adam, points_.coords.size());
         set(adam_v_, adam, points_.coords.size());
         set(velocity_, bounded, points_.coords.size());
-        set(back_offs_, bounded, points_.size());
+        if (bounded)
+            back_offs_.assign(points_.size(), 0);
+        else
+            std::vector<std::uint8_t>().swap(back_offs_);
     }
 
     // Whether the per-point state of the scene's step rule exists (reset_moments()).
@@ -172,31 +225,65 @@ class CpuOptimizer final : public Optimizer {
         }
     }
 
+    // The K projections' offsets, summed per point into offsets_ (stride() doubles a point),
+    // round by round (top of the file).
     void accumulate_offsets() {
         choose_projections();
         draw_target_pools();
         const int K = scene_.optimizer.projections, T = pool_->size();
-        pool_->run([&](int thread) {
-            Scratch& s = scratch_[thread];
-            s.offsets.assign(points_.size() * stride(), 0.0);
-            for (int k = thread * K / T; k < (thread + 1) * K / T; ++k) run_projection(k, s);
-        });
-        // Sum the per-thread buffers in thread order, in parallel over points.
-        const std::size_t total = scratch_[0].offsets.size();
-        pool_->run([&](int thread) {
-            std::size_t lo = thread * total / T, hi = (thread + 1) * total / T;
-            double* acc = scratch_[0].offsets.data();
-            for (int t = 1; t < T; ++t) {
-                const double* o = scratch_[t].offsets.data();
-                for (std::size_t i = lo; i < hi; ++i) acc[i] += o[i];
+        const std::size_t n = points_.size();
+        offsets_.assign(n * stride(), 0.0);
+        // A round gives each thread consecutive projections of at most `capacity` kept points in
+        // all (at least one projection): n / T, or one projection's kept set if larger. Small
+        // kept sets (pixel classes) so share a round instead of paying a round each.
+        std::size_t capacity = (n + T - 1) / T, samples = 0;
+        for (int k = 0; k < K; ++k) {
+            kept_sizes_[k] = kept_size(choices_[k]);
+            capacity = std::max(capacity, kept_sizes_[k]);
+            samples = std::max(samples, pool_samples(choices_[k].class_index, kept_sizes_[k]));
+        }
+        pool_->run([&](int thread) { scratch_[thread].reserve(capacity, samples); });
+        std::vector<int> bounds(T + 1);
+        for (int k = 0; k < K; k = bounds[T]) {
+            bounds[0] = k;
+            for (int t = 0; t < T; ++t) {
+                int e = bounds[t];
+                for (std::size_t held = 0;
+                     e < K && (e == bounds[t] || held + kept_sizes_[e] <= capacity); ++e)
+                    held += kept_sizes_[e];
+                bounds[t + 1] = e;
             }
-        });
+            pool_->run([&](int thread) {
+                Scratch& s = scratch_[thread];
+                s.round.clear();
+                std::size_t first = 0;
+                for (int q = bounds[thread]; q < bounds[thread + 1]; ++q) {
+                    run_projection(q, first, s);
+                    first += kept_sizes_[q];
+                }
+            });
+            pool_->run([&](int thread) {
+                const std::size_t lo = thread * n / T, hi = (thread + 1) * n / T;
+                for (int t = 0; t < T; ++t) add_round(scratch_[t], lo, hi);
+            });
+        }
     }
 
     bool bounded() const { return scene_.optimizer.rule == StepRule::Bounded; }
+    // Doubles a point in offsets_: the offsets' sum (d), then for the bounded rule the sums of
+    // their weights w and of w * spacing (one record per point: one cache line per kept point).
     std::size_t stride() const { return scene_.domain.dim + (bounded() ? 2 : 0); }
 
-    void run_projection(int k, Scratch& s) {
+    // How many points projection `c` keeps.
+    std::size_t kept_size(const ProjectionChoice& c) const {
+        const ClassMembers& members = setup_.classes[c.class_index].members;
+        return members.kept_entries(c.z) *
+               (members.pixel ? static_cast<std::size_t>(scene_.points.spp) : 1);
+    }
+
+    // Projection k of the round, its kept points at entry `first` of the thread's arrays: their
+    // projections, sorted, their bins, then their offsets in the bins' place.
+    void run_projection(int k, std::size_t first, Scratch& s) {
         const OptimizerSettings& o = scene_.optimizer;
         const int d = scene_.domain.dim;
         const bool torus = scene_.domain.boundary == Boundary::Toroidal;
@@ -206,33 +293,53 @@ class CpuOptimizer final : public Optimizer {
         const std::size_t m = kept.size;
         if (m == 0) return;
 
-        // The block holds the sorts' scratch, then the bins: room for all of them at once.
-        const std::size_t samples = pool_samples(c.class_index, m);
-        s.block.reserve(std::max(
-            {sizeof(ProjectedPoint) * m, sizeof(double) * samples, sizeof(TargetBin) * m}));
-        s.projected.resize(m);
+        ProjectedPoint* projected = s.projected.data() + first;
         for (std::size_t r = 0; r < m; ++r) {
-            std::uint32_t i = kept.index[r];
-            s.projected[r] = {project(points_.point(i), c.theta, c.shift, d, torus), i};
+            const std::uint32_t i = kept.point(r);
+            projected[r] = {project(points_.point(i), c.theta, c.shift, d, torus), i};
         }
-        sort_projected(s.projected.data(), m, s.block.as<ProjectedPoint>(m), s.counts);
+        const std::size_t at = first * kBlockBytesPerKept;
+        sort_projected(projected, m, s.block.place<ProjectedPoint>(at, m),
+                       s.block.place<std::uint32_t>(at + sizeof(ProjectedPoint) * m, m));
 
-        const TargetBin* bins = target_bins(c, m, s);
+        TargetBin* bins = target_bins(c, m, s, at);
         const double scale =
             projection_offset_scale(o.offset_scale == OffsetScale::Unit, m, points_.size(),
                                     setup_.classes[c.class_index].members.offset_factor);
-        const std::size_t stride = this->stride();
         const bool weights = bounded();  // the bounded rule's weights (core/optimizer/point_step.h)
-        const double spacing = kept_spacing(double(m), d);
+        KeptOffset* offsets = reinterpret_cast<KeptOffset*>(bins);  // in the bins' place
         for (std::size_t r = 0; r < m; ++r) {
-            const std::uint32_t i = s.projected[r].index;
-            const double delta = rank_offset(bins[r], s.projected[r].p, scale);
-            double* acc = s.offsets.data() + std::size_t(i) * stride;
-            for (int j = 0; j < d; ++j) acc[j] += delta * c.theta[j];
-            if (weights) {
-                const double w = rank_weight(bins[r], scale);
-                acc[d] += w;
-                acc[d + 1] += w * spacing;
+            const TargetBin bin = bins[r];
+            offsets[r] = {rank_offset(bin, projected[r].p, scale),
+                          weights ? rank_weight(bin, scale) : 0.0};
+        }
+        s.round.push_back({k, first, m, kept_spacing(double(m), d)});
+    }
+
+    // Adds the offsets of a thread's round (run_projection()) to the points in [lo, hi), in
+    // projection order.
+    void add_round(const Scratch& s, std::size_t lo, std::size_t hi) {
+        const int d = scene_.domain.dim;
+        const std::size_t stride = this->stride();
+        const bool weights = bounded();
+        double* sums = offsets_.data();
+        for (const RoundProjection& q : s.round) {
+            const double* theta = choices_[q.k].theta;
+            const ProjectedPoint* projected = s.projected.data() + q.first;
+            const KeptOffset* offsets = s.block.at<KeptOffset>(q.first * kBlockBytesPerKept);
+            for (std::size_t r = 0; r < q.size; ++r) {
+                const std::uint32_t i = projected[r].index;
+                // a branch: a select that sent other threads' points to a spare record was
+                // slower (each add then waits for the one before)
+                if (i < lo || i >= hi) continue;
+                double* acc = sums + std::size_t(i) * stride;
+                const double delta = offsets[r].offset;
+                for (int j = 0; j < d; ++j) acc[j] += delta * theta[j];
+                if (weights) {
+                    const double w = offsets[r].weight;
+                    acc[d] += w;
+                    acc[d + 1] += w * q.spacing;
+                }
             }
         }
     }
@@ -246,9 +353,9 @@ class CpuOptimizer final : public Optimizer {
     }
 
     // The m bins of the class's projected target: closed form for uniform targets, else from
-    // c * m samples of the class's pool. They live in the thread's scratch block (the sorts are
-    // done with it) until the next projection.
-    const TargetBin* target_bins(const ProjectionChoice& c, std::size_t m, Scratch& s) {
+    // c * m samples of the class's pool. They go into the thread's block at byte `at`, where the
+    // sort of the kept points is done with it.
+    TargetBin* target_bins(const ProjectionChoice& c, std::size_t m, Scratch& s, std::size_t at) {
         const OptimizerSettings& o = scene_.optimizer;
         const int d = scene_.domain.dim;
         const bool torus = scene_.domain.boundary == Boundary::Toroidal;
@@ -256,7 +363,7 @@ class CpuOptimizer final : public Optimizer {
         const TargetDistribution& target = setup_.classes[c.class_index].target;
         TargetBin* bins = nullptr;
         if (target.analytic()) {
-            bins = s.block.as<TargetBin>(m);
+            bins = s.block.place<TargetBin>(at, m);
             uniform_bins(ProjectedUniformCube(c.theta, d), static_cast<int>(m), max_gamma, bins);
         } else {
             // c * m samples from this iteration's pool of the class: every (pool / N)-th one, which
@@ -264,13 +371,13 @@ class CpuOptimizer final : public Optimizer {
             const std::vector<double>& pool = pools_[c.class_index];
             const std::size_t P = pool.size() / d;
             const std::size_t N = target_sample_count(o.target_oversampling, m, P);
-            s.sorted.resize(N);
             for (std::size_t q = 0; q < N; ++q) {
                 const double* x = pool.data() + (q * P / N) * d;
                 s.sorted[q] = project(x, c.theta, c.shift, d, torus);
             }
-            sort_values(s.sorted.data(), N, s.block.as<double>(N), s.counts);
-            bins = s.block.as<TargetBin>(m);
+            sort_values(s.sorted.data(), N, s.sample_block.place<double>(0, N),
+                        s.sample_block.place<std::uint32_t>(sizeof(double) * N, N));
+            bins = s.block.place<TargetBin>(at, m);
             for (std::size_t j = 0; j < m; ++j)
                 bins[j] = sampled_bin(s.sorted.data(), N, m, j, max_gamma);
         }
@@ -287,7 +394,7 @@ class CpuOptimizer final : public Optimizer {
         const double inv_k = 1.0 / scene_.optimizer.projections;
         const int d = scene_.domain.dim, T = pool_->size();
         const std::size_t n = points_.size();
-        double* D = scratch_[0].offsets.data();
+        double* D = offsets_.data();
         const std::size_t stride = this->stride();
         const bool weights = bounded();
         const bool adam = scene_.optimizer.rule == StepRule::Adam;
@@ -305,14 +412,16 @@ class CpuOptimizer final : public Optimizer {
                     state.adam_m = adam_m_.data() + i * d;
                     state.adam_v = adam_v_.data() + i * d;
                 }
+                double back_offs = weights ? back_offs_[i] : 0;
                 if (weights) {
                     state.velocity = velocity_.data() + i * d;
-                    state.back_offs = back_offs_.data() + i;
+                    state.back_offs = &back_offs;
                     state.weight = mean[d] * inv_k;
                     state.spacing = mean[d + 1] * inv_k;
                     state.index = i;
                 }
                 sum += step_point(rule, d, mean, points_.coords.data() + i * d, state);
+                if (weights) back_offs_[i] = stored_back_offs(back_offs);
             }
             moved2[thread] = sum;
         });
@@ -326,11 +435,14 @@ class CpuOptimizer final : public Optimizer {
     OptimizerSetup setup_;
     DensityImageCache images_;                // live edits keep their loaded images
     std::vector<ProjectionChoice> choices_;   // this iteration's, one per projection
+    std::vector<std::size_t> kept_sizes_;     // their kept sets' sizes
     std::vector<std::vector<double>> pools_;  // per class: this iteration's target samples (n x d)
     std::unique_ptr<ThreadPool> pool_;
     std::vector<Scratch> scratch_;
+    std::vector<double> offsets_;  // the iteration's summed offsets, stride() doubles a point
     std::vector<double> adam_m_, adam_v_;
-    std::vector<double> velocity_, back_offs_;  // bounded rule
+    std::vector<double> velocity_;         // bounded rule
+    std::vector<std::uint8_t> back_offs_;  // bounded rule (stored_back_offs())
     std::uint64_t iteration_ = 0;
     double last_displacement_ = 0;
 };

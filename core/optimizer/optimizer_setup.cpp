@@ -16,7 +16,7 @@ OptimizerSetup build_optimizer_setup(const Scene& scene, DensityImageCache* imag
         if (c.weight <= 0) continue;  // zero-weight classes cost nothing, not even their image
         ActiveClass a;
         a.members = build_class_members(scene, c);
-        if (a.members.weight.empty()) continue;
+        if (a.members.entries() == 0) continue;
         a.scene_index = static_cast<int>(t);
         a.target = TargetDistribution::build(c.target, scene.domain.dim, scene.base_dir,
                                              "classes[" + std::to_string(t) + "].target", images);

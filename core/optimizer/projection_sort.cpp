@@ -9,7 +9,7 @@ double key(const ProjectedPoint& q) { return q.p; }
 double key(double v) { return v; }
 
 template <typename T>
-void distribution_sort(T* points, std::size_t n, T* buffer, std::vector<std::uint32_t>& counts) {
+void distribution_sort(T* points, std::size_t n, T* buffer, std::uint32_t* counts) {
     auto less = [](const T& a, const T& b) { return key(a) < key(b); };
     if (n < 32) {
         std::sort(points, points + n, less);
@@ -29,8 +29,8 @@ void distribution_sort(T* points, std::size_t n, T* buffer, std::vector<std::uin
         const std::uint32_t b = static_cast<std::uint32_t>((p - lo) * scale);
         return b < buckets ? b : buckets - 1;
     };
-    counts.assign(n, 0);
-    std::uint32_t* size = counts.data();
+    std::uint32_t* size = counts;
+    std::fill(size, size + n, 0u);
     for (std::size_t i = 0; i < n; ++i) ++size[bucket(key(points[i]))];
     std::uint32_t sum = 0;
     for (std::uint32_t b = 0; b < buckets; ++b) {
@@ -65,12 +65,11 @@ void distribution_sort(T* points, std::size_t n, T* buffer, std::vector<std::uin
 }  // namespace
 
 void sort_projected(ProjectedPoint* points, std::size_t n, ProjectedPoint* buffer,
-                    std::vector<std::uint32_t>& counts) {
+                    std::uint32_t* counts) {
     distribution_sort(points, n, buffer, counts);
 }
 
-void sort_values(double* values, std::size_t n, double* buffer,
-                 std::vector<std::uint32_t>& counts) {
+void sort_values(double* values, std::size_t n, double* buffer, std::uint32_t* counts) {
     distribution_sort(values, n, buffer, counts);
 }
 

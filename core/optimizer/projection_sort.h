@@ -1,7 +1,6 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
-#include <vector>
 
 namespace fsot {
 
@@ -20,12 +19,13 @@ static_assert(sizeof(ProjectedPoint) == 12, "ProjectedPoint is packed");
 // buckets (strongly clustered data) fall back to std::sort, so the worst case stays n log n.
 // Ties keep no particular order; the order is deterministic for given input. Sorts the n
 // `points` in place, with room for n more at `buffer` (overwritten) and one bucket count per
-// point in `counts` (4 bytes each).
+// point at `counts` (n of them, overwritten; 4 bytes each). The caller owns both, so that one
+// block can hold them and then other arrays (docs/bench.md, "Memory").
 void sort_projected(ProjectedPoint* points, std::size_t n, ProjectedPoint* buffer,
-                    std::vector<std::uint32_t>& counts);
+                    std::uint32_t* counts);
 
 // The same for plain values (a sampled target's projected samples, whose order is all the bins
-// need): n values sorted in place, n more of scratch at `buffer`.
-void sort_values(double* values, std::size_t n, double* buffer, std::vector<std::uint32_t>& counts);
+// need): n values sorted in place, n more of scratch at `buffer`, n counts at `counts`.
+void sort_values(double* values, std::size_t n, double* buffer, std::uint32_t* counts);
 
 }  // namespace fsot

@@ -11,8 +11,9 @@ namespace fsot {
 
 class ScratchBlock {
   public:
-    // At least `bytes` of room. Reserve for every use of a round first: a block that grows
-    // between uses leaves the smaller one behind as a hole in the heap, still resident.
+    // At least `bytes` of room (contents lost when it grows). Reserve for every use of a round
+    // first: a block that grows between uses leaves the smaller one behind as a hole in the heap,
+    // still resident.
     void reserve(std::size_t bytes) {
         const std::size_t units = (bytes + sizeof(Unit) - 1) / sizeof(Unit);
         if (units <= capacity_) return;
@@ -21,15 +22,21 @@ class ScratchBlock {
         capacity_ = units;
     }
 
-    // Room for `count` objects of trivial type T, contents undefined; valid until the next call.
+    // Room for `count` objects of trivial type T at `offset` bytes into the block, which must
+    // hold them (reserve() first), contents undefined: several arrays side by side.
     template <typename T>
-    T* as(std::size_t count) {
+    T* place(std::size_t offset, std::size_t count) {
         static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>);
         static_assert(alignof(T) <= alignof(Unit));
-        reserve(count * sizeof(T));
-        T* p = reinterpret_cast<T*>(storage_.get());
+        T* p = at<T>(offset);
         for (std::size_t i = 0; i < count; ++i) new (p + i) T;  // starts their lifetimes; no code
         return p;
+    }
+
+    // The objects that place<T>() put at `offset` (or that were written there since).
+    template <typename T>
+    T* at(std::size_t offset) const {
+        return reinterpret_cast<T*>(reinterpret_cast<unsigned char*>(storage_.get()) + offset);
     }
 
   private:
