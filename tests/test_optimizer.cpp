@@ -50,7 +50,8 @@ TEST_CASE("same scene, seed and thread count give bit-identical points") {
 
 // The CPU optimizer adds every point's offsets in projection order, whatever the thread count
 // (core/optimizer/cpu_optimizer.cpp): index classes of one projection a round, pixel classes of
-// many a round, an exact and a sampled target (3D uniform), the bounded rule and sgd.
+// many a round, an exact and a sampled target (3D uniform), the bounded rule and sgd, kept sets
+// added by range of points and by rank.
 TEST_CASE("the CPU optimizer's points do not depend on the thread count") {
     Scene two = make_preset("two-class");
     two.optimizer.projections = 24;
@@ -61,7 +62,11 @@ TEST_CASE("the CPU optimizer's points do not depend on the thread count") {
     tile.optimizer.rule = StepRule::Sgd;
     Scene sampled = uniform_test_scene(700, 3);  // sampled above kExactUniformMaxDim
     sampled.optimizer.projections = 12;
-    for (Scene* s : {&two, &tile, &sampled}) {
+    // kept sets above kSplitByRank (cpu_optimizer.cpp), added by the threads split by rank
+    Scene large = make_preset("two-class");
+    large.points.count = 40000;
+    large.optimizer.projections = 8;
+    for (Scene* s : {&two, &tile, &sampled, &large}) {
         s->validate();
         s->optimizer.threads = 1;
         auto one = make_cpu_optimizer(*s);

@@ -47,6 +47,11 @@ constexpr std::size_t kBlockBytesPerKept = sizeof(TargetBin);
 static_assert(sizeof(ProjectedPoint) + sizeof(std::uint32_t) <= kBlockBytesPerKept,
               "the sort's scratch fits the bins' place");
 
+// Kept points from which a projection's offsets are added by the threads together, split by rank
+// (CpuOptimizer::add_round()): a hand-over to the pool costs about as much as the threads reading
+// some thousands of kept points that are not theirs.
+constexpr std::size_t kSplitByRank = 1 << 14;
+
 // One projection of a thread's round: its kept points are entries [first, first + size) of the
 // thread's arrays.
 struct RoundProjection {
@@ -63,15 +68,16 @@ struct Scratch {
     std::vector<RoundProjection> round;
     std::vector<std::uint32_t> kept;  // pixel-class kept sets
     std::vector<double> sorted;       // a sampled target's projected samples
-    ScratchBlock sample_block;        // their sort's scratch: a copy and a count per sample
+    ScratchBlock sample_block;        // their sort's scratch (sample_sort_bytes())
 
-    // Room for a round of `kept` points and a sampled target's `samples`, made before the
-    // round: arrays that grew between uses would leave holes in the heap (scratch_block.h).
-    void reserve(std::size_t kept, std::size_t samples) {
+    // Room for a round of `kept` points and a sampled target's `samples` with `sample_bytes` of
+    // sort scratch, made before the round: arrays that grew between uses would leave holes in
+    // the heap (scratch_block.h).
+    void reserve(std::size_t kept, std::size_t samples, std::size_t sample_bytes) {
         grow(projected, kept);
         block.reserve(kept * kBlockBytesPerKept);
         grow(sorted, samples);
-        sample_block.reserve(samples * (sizeof(double) + sizeof(std::uint32_t)));
+        sample_block.reserve(sample_bytes);
     }
 
   private:
@@ -82,6 +88,19 @@ struct Scratch {
         v.resize(size);
     }
 };
+
+// Whether the bucket counts of the sort of N target samples fit the place of the m kept points'
+// bins, free between the kept points' sort and the bins (with the default oversampling c = 3,
+// and any c up to 4).
+bool sample_counts_in_block(std::size_t N, std::size_t m) {
+    return sizeof(std::uint32_t) * N <= kBlockBytesPerKept * m;
+}
+
+// The sample block's bytes for the sort of N samples matched with m kept points: a copy of the
+// samples, and their counts unless they fit the block.
+std::size_t sample_sort_bytes(std::size_t N, std::size_t m) {
+    return N * sizeof(double) + (sample_counts_in_block(N, m) ? 0 : N * sizeof(std::uint32_t));
+}
 
 // The bounded rule's back-off count (core/optimizer/point_step.h) as the CPU keeps it, one byte
 // a point: counts beyond 255 stay 255, a step multiplier of 0.5^255, which is no step either.
@@ -236,13 +255,15 @@ class CpuOptimizer final : public Optimizer {
         // A round gives each thread consecutive projections of at most `capacity` kept points in
         // all (at least one projection): n / T, or one projection's kept set if larger. Small
         // kept sets (pixel classes) so share a round instead of paying a round each.
-        std::size_t capacity = (n + T - 1) / T, samples = 0;
+        std::size_t capacity = (n + T - 1) / T, samples = 0, sample_bytes = 0;
         for (int k = 0; k < K; ++k) {
             kept_sizes_[k] = kept_size(choices_[k]);
             capacity = std::max(capacity, kept_sizes_[k]);
-            samples = std::max(samples, pool_samples(choices_[k].class_index, kept_sizes_[k]));
+            const std::size_t N = pool_samples(choices_[k].class_index, kept_sizes_[k]);
+            samples = std::max(samples, N);
+            sample_bytes = std::max(sample_bytes, sample_sort_bytes(N, kept_sizes_[k]));
         }
-        pool_->run([&](int thread) { scratch_[thread].reserve(capacity, samples); });
+        pool_->run([&](int thread) { scratch_[thread].reserve(capacity, samples, sample_bytes); });
         std::vector<int> bounds(T + 1);
         for (int k = 0; k < K; k = bounds[T]) {
             bounds[0] = k;
@@ -262,11 +283,45 @@ class CpuOptimizer final : public Optimizer {
                     first += kept_sizes_[q];
                 }
             });
+            add_round();
+        }
+    }
+
+    // Adds the round's offsets to offsets_ in projection order (the threads' runs one after
+    // another). An index class's projection of many kept points is split by rank among the
+    // threads: its ranks' points are distinct. Runs of smaller projections (and pixel classes)
+    // go to the threads by range of points instead, each thread reading them all, which costs
+    // more reading but one hand-over to the pool per run, not per projection.
+    void add_round() {
+        const int T = pool_->size();
+        const std::size_t n = points_.size();
+        struct Added {
+            const Scratch* scratch;
+            const RoundProjection* projection;
+        };
+        std::vector<Added> small;
+        auto add_small = [&] {
+            if (small.empty()) return;
             pool_->run([&](int thread) {
                 const std::size_t lo = thread * n / T, hi = (thread + 1) * n / T;
-                for (int t = 0; t < T; ++t) add_round(scratch_[t], lo, hi);
+                for (const Added& a : small)
+                    add_offsets(*a.scratch, *a.projection, 0, a.projection->size, lo, hi);
             });
-        }
+            small.clear();
+        };
+        for (const Scratch& s : scratch_)
+            for (const RoundProjection& q : s.round) {
+                if (q.size < kSplitByRank ||
+                    setup_.classes[choices_[q.k].class_index].members.pixel) {
+                    small.push_back({&s, &q});
+                    continue;
+                }
+                add_small();
+                pool_->run([&](int thread) {
+                    add_offsets(s, q, thread * q.size / T, (thread + 1) * q.size / T, 0, n);
+                });
+            }
+        add_small();
     }
 
     bool bounded() const { return scene_.optimizer.rule == StepRule::Bounded; }
@@ -316,30 +371,29 @@ class CpuOptimizer final : public Optimizer {
         s.round.push_back({k, first, m, kept_spacing(double(m), d)});
     }
 
-    // Adds the offsets of a thread's round (run_projection()) to the points in [lo, hi), in
-    // projection order.
-    void add_round(const Scratch& s, std::size_t lo, std::size_t hi) {
+    // Adds the offsets of ranks [begin, end) of projection q of a thread's round
+    // (run_projection()) to those of its points in [lo, hi).
+    void add_offsets(const Scratch& s, const RoundProjection& q, std::size_t begin, std::size_t end,
+                     std::size_t lo, std::size_t hi) {
         const int d = scene_.domain.dim;
         const std::size_t stride = this->stride();
         const bool weights = bounded();
         double* sums = offsets_.data();
-        for (const RoundProjection& q : s.round) {
-            const double* theta = choices_[q.k].theta;
-            const ProjectedPoint* projected = s.projected.data() + q.first;
-            const KeptOffset* offsets = s.block.at<KeptOffset>(q.first * kBlockBytesPerKept);
-            for (std::size_t r = 0; r < q.size; ++r) {
-                const std::uint32_t i = projected[r].index;
-                // a branch: a select that sent other threads' points to a spare record was
-                // slower (each add then waits for the one before)
-                if (i < lo || i >= hi) continue;
-                double* acc = sums + std::size_t(i) * stride;
-                const double delta = offsets[r].offset;
-                for (int j = 0; j < d; ++j) acc[j] += delta * theta[j];
-                if (weights) {
-                    const double w = offsets[r].weight;
-                    acc[d] += w;
-                    acc[d + 1] += w * q.spacing;
-                }
+        const double* theta = choices_[q.k].theta;
+        const ProjectedPoint* projected = s.projected.data() + q.first;
+        const KeptOffset* offsets = s.block.at<KeptOffset>(q.first * kBlockBytesPerKept);
+        for (std::size_t r = begin; r < end; ++r) {
+            const std::uint32_t i = projected[r].index;
+            // a branch: a select that sent other threads' points to a spare record was slower
+            // (each add then waits for the one before)
+            if (i < lo || i >= hi) continue;
+            double* acc = sums + std::size_t(i) * stride;
+            const double delta = offsets[r].offset;
+            for (int j = 0; j < d; ++j) acc[j] += delta * theta[j];
+            if (weights) {
+                const double w = offsets[r].weight;
+                acc[d] += w;
+                acc[d + 1] += w * q.spacing;
             }
         }
     }
@@ -375,8 +429,11 @@ class CpuOptimizer final : public Optimizer {
                 const double* x = pool.data() + (q * P / N) * d;
                 s.sorted[q] = project(x, c.theta, c.shift, d, torus);
             }
-            sort_values(s.sorted.data(), N, s.sample_block.place<double>(0, N),
-                        s.sample_block.place<std::uint32_t>(sizeof(double) * N, N));
+            std::uint32_t* counts =
+                sample_counts_in_block(N, m)
+                    ? s.block.place<std::uint32_t>(at, N)
+                    : s.sample_block.place<std::uint32_t>(sizeof(double) * N, N);
+            sort_values(s.sorted.data(), N, s.sample_block.place<double>(0, N), counts);
             bins = s.block.place<TargetBin>(at, m);
             for (std::size_t j = 0; j < m; ++j)
                 bins[j] = sampled_bin(s.sorted.data(), N, m, j, max_gamma);
