@@ -173,3 +173,33 @@ TEST_CASE("fsot bench refuses bad options in one line") {
     CHECK(err == "fsot: error: bench: -o DIR is required (the folder for the results)\n");
     CHECK(!fs::exists(dir));
 }
+
+// docs/bench.md "Memory": the CPU optimizer's working memory (peak resident growth of a sweep
+// child, one warm-up and one timed iteration) at 262,144 2D points on 2 threads, bounded rule.
+// The goal is 64 bytes a point and dimension for the exact target (measured 61.7; 90 before
+// the one accumulator, the implicit member list and the 1-byte back-off counts); sampled targets
+// hold their pool of 3 n d doubles besides (measured 133.8; 154 before).
+TEST_CASE("the CPU optimizer's working memory at 262144 2D points on 2 threads") {
+    for (auto [target, limit] : {std::pair<const char*, double>{"exact", 64}, {"sampled", 140}}) {
+        const std::string out = "/tmp/fsot_bench_memory_" + std::to_string(::getpid()) + ".csv";
+        REQUIRE(run_cli(std::string("bench --quick --threads 2 --child-backend cpu --child-sweep "
+                                    "n:") +
+                        target + ":262144:1:2:64 --child-out " + out) == 0);
+        std::map<std::string, double> values;
+        std::ifstream in(out);
+        for (std::string line; std::getline(in, line);) {
+            const std::size_t a = line.find(','), b = line.find(',', a + 1);
+            if (line.compare(0, a, "sweep") == 0 && b != std::string::npos &&
+                line.compare(a + 1, b - a - 1, "description") != 0)
+                values[line.substr(a + 1, b - a - 1)] = number(line.substr(b + 1));
+        }
+        std::remove(out.c_str());
+        REQUIRE(values.count("peak_rss_bytes") == 1);
+        REQUIRE(values.count("rss_before_bytes") == 1);
+        const double per_point_and_dim =
+            (values["peak_rss_bytes"] - values["rss_before_bytes"]) / (262144.0 * 2);
+        INFO(target << ": " << per_point_and_dim << " bytes a point and dimension");
+        CHECK(per_point_and_dim > 16);  // the positions and the accumulator at least
+        CHECK(per_point_and_dim <= limit);
+    }
+}
