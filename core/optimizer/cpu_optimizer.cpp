@@ -1,10 +1,10 @@
 // The FSOT optimizer on the CPU: K projections per iteration spread over a thread pool in rounds.
 // In a round each thread projects, sorts and bins a run of consecutive projections and keeps
-// every kept point's offset; then the threads add the round's offsets into the one accumulator,
-// each over its own range of points, in projection order. Every point's offsets are so summed in
-// the order k = 0 .. K-1, whatever the thread count: the results are bit-identical for the same
-// scene and seed on any number of threads, and no thread holds an accumulator of its own
-// (docs/bench.md, "Memory").
+// every kept point's offset; then the threads add the round's offsets into the one accumulator
+// in projection order (add_round()). Every point's offsets are so summed in the order
+// k = 0 .. K-1, whatever the thread count: the points are bit-identical for the same scene and
+// seed on any number of threads, and no thread holds an accumulator of its own (docs/bench.md,
+// "Memory").
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -249,31 +249,12 @@ class CpuOptimizer final : public Optimizer {
     void accumulate_offsets() {
         choose_projections();
         draw_target_pools();
+        offsets_.assign(points_.size() * stride(), 0.0);
+        const std::size_t capacity = reserve_rounds();
         const int K = scene_.optimizer.projections, T = pool_->size();
-        const std::size_t n = points_.size();
-        offsets_.assign(n * stride(), 0.0);
-        // A round gives each thread consecutive projections of at most `capacity` kept points in
-        // all (at least one projection): n / T, or one projection's kept set if larger. Small
-        // kept sets (pixel classes) so share a round instead of paying a round each.
-        std::size_t capacity = (n + T - 1) / T, samples = 0, sample_bytes = 0;
-        for (int k = 0; k < K; ++k) {
-            kept_sizes_[k] = kept_size(choices_[k]);
-            capacity = std::max(capacity, kept_sizes_[k]);
-            const std::size_t N = pool_samples(choices_[k].class_index, kept_sizes_[k]);
-            samples = std::max(samples, N);
-            sample_bytes = std::max(sample_bytes, sample_sort_bytes(N, kept_sizes_[k]));
-        }
-        pool_->run([&](int thread) { scratch_[thread].reserve(capacity, samples, sample_bytes); });
         std::vector<int> bounds(T + 1);
         for (int k = 0; k < K; k = bounds[T]) {
-            bounds[0] = k;
-            for (int t = 0; t < T; ++t) {
-                int e = bounds[t];
-                for (std::size_t held = 0;
-                     e < K && (e == bounds[t] || held + kept_sizes_[e] <= capacity); ++e)
-                    held += kept_sizes_[e];
-                bounds[t + 1] = e;
-            }
+            plan_round(k, capacity, bounds);
             pool_->run([&](int thread) {
                 Scratch& s = scratch_[thread];
                 s.round.clear();
@@ -284,6 +265,38 @@ class CpuOptimizer final : public Optimizer {
                 }
             });
             add_round();
+        }
+    }
+
+    // The kept sets' sizes of this iteration's projections, and room in every thread for a
+    // round: kept points up to the capacity it returns, n / T or one projection's kept set if
+    // larger (small kept sets, as pixel classes have, so share a round instead of paying one
+    // each), and the largest sampled target's samples.
+    std::size_t reserve_rounds() {
+        const int K = scene_.optimizer.projections, T = pool_->size();
+        std::size_t capacity = (points_.size() + T - 1) / T, samples = 0, sample_bytes = 0;
+        for (int k = 0; k < K; ++k) {
+            kept_sizes_[k] = kept_size(choices_[k]);
+            capacity = std::max(capacity, kept_sizes_[k]);
+            const std::size_t N = pool_samples(choices_[k].class_index, kept_sizes_[k]);
+            samples = std::max(samples, N);
+            sample_bytes = std::max(sample_bytes, sample_sort_bytes(N, kept_sizes_[k]));
+        }
+        pool_->run([&](int thread) { scratch_[thread].reserve(capacity, samples, sample_bytes); });
+        return capacity;
+    }
+
+    // The round from projection k: thread t takes projections [bounds[t], bounds[t + 1]), as
+    // many consecutive ones as hold at most `capacity` kept points (at least one).
+    void plan_round(int k, std::size_t capacity, std::vector<int>& bounds) const {
+        const int K = scene_.optimizer.projections, T = pool_->size();
+        bounds[0] = k;
+        for (int t = 0; t < T; ++t) {
+            int e = bounds[t];
+            for (std::size_t held = 0;
+                 e < K && (e == bounds[t] || held + kept_sizes_[e] <= capacity); ++e)
+                held += kept_sizes_[e];
+            bounds[t + 1] = e;
         }
     }
 
