@@ -7,6 +7,7 @@
 // "Memory").
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 #include "core/class_members.h"
@@ -48,9 +49,13 @@ static_assert(sizeof(ProjectedPoint) + sizeof(std::uint32_t) <= kBlockBytesPerKe
               "the sort's scratch fits the bins' place");
 
 // Kept points from which a projection's offsets are added by the threads together, split by rank
-// (CpuOptimizer::add_round()): a hand-over to the pool costs about as much as the threads reading
-// some thousands of kept points that are not theirs.
+// (CpuOptimizer::add_round()), with a hand-over to the pool of its own; smaller ones are added
+// by owner, whose reads jump about the projection's arrays (in cache while they are small).
 constexpr std::size_t kSplitByRank = 1 << 14;
+
+// Kept points a thread's share of a round may hold at least, whatever n: with fewer, rounds of
+// small kept sets would cost more in hand-overs to the pool than in work (28 bytes each: 460 kB).
+constexpr std::size_t kMinRoundKept = 1 << 14;
 
 // One projection of a thread's round: its kept points are entries [first, first + size) of the
 // thread's arrays.
@@ -58,7 +63,20 @@ struct RoundProjection {
     int k;
     std::size_t first, size;
     double spacing;  // kept_spacing(size, d)
+    bool by_rank;    // added split by rank (add_round()); else by owner, from entry `groups` on
+    std::size_t groups;
 };
+
+// After a projection's offsets are known, the place of its kept points' projections p holds
+// the list of its ranks by owner (group_by_owner()): entry e's first 4 bytes, rank list[e].
+void set_listed_rank(ProjectedPoint* projected, std::size_t e, std::uint32_t r) {
+    std::memcpy(reinterpret_cast<unsigned char*>(projected + e), &r, sizeof r);
+}
+std::uint32_t listed_rank(const ProjectedPoint* projected, std::size_t e) {
+    std::uint32_t r;
+    std::memcpy(&r, reinterpret_cast<const unsigned char*>(projected + e), sizeof r);
+    return r;
+}
 
 // Per-thread working memory, reused across rounds and iterations.
 struct Scratch {
@@ -66,6 +84,9 @@ struct Scratch {
     std::vector<ProjectedPoint> projected;
     ScratchBlock block;  // kBlockBytesPerKept for each entry of `projected`
     std::vector<RoundProjection> round;
+    // Per projection added by owner: T + 1 starts of the owners' runs in its list of ranks.
+    std::vector<std::uint32_t> groups;
+    std::vector<std::uint32_t> next;  // group_by_owner()'s next entry of each owner
     std::vector<std::uint32_t> kept;  // pixel-class kept sets
     std::vector<double> sorted;       // a sampled target's projected samples
     ScratchBlock sample_block;        // their sort's scratch (sample_sort_bytes())
@@ -251,6 +272,7 @@ class CpuOptimizer final : public Optimizer {
         draw_target_pools();
         offsets_.assign(points_.size() * stride(), 0.0);
         const std::size_t capacity = reserve_rounds();
+        owner_scale_ = double(pool_->size()) / double(points_.size());
         const int K = scene_.optimizer.projections, T = pool_->size();
         std::vector<int> bounds(T + 1);
         for (int k = 0; k < K; k = bounds[T]) {
@@ -258,6 +280,7 @@ class CpuOptimizer final : public Optimizer {
             pool_->run([&](int thread) {
                 Scratch& s = scratch_[thread];
                 s.round.clear();
+                s.groups.clear();
                 std::size_t first = 0;
                 for (int q = bounds[thread]; q < bounds[thread + 1]; ++q) {
                     run_projection(q, first, s);
@@ -269,12 +292,15 @@ class CpuOptimizer final : public Optimizer {
     }
 
     // The kept sets' sizes of this iteration's projections, and room in every thread for a
-    // round: kept points up to the capacity it returns, n / T or one projection's kept set if
-    // larger (small kept sets, as pixel classes have, so share a round instead of paying one
-    // each), and the largest sampled target's samples.
+    // round: kept points up to the capacity it returns, and the largest sampled target's
+    // samples. The capacity is n / T, or one projection's kept set if larger, and at least
+    // kMinRoundKept: small kept sets (small scenes, pixel classes) share a round instead of
+    // paying two hand-overs to the pool each.
     std::size_t reserve_rounds() {
         const int K = scene_.optimizer.projections, T = pool_->size();
-        std::size_t capacity = (points_.size() + T - 1) / T, samples = 0, sample_bytes = 0;
+        // (one thread hands over nothing: its rounds are one projection, added while in cache)
+        std::size_t capacity = std::max((points_.size() + T - 1) / T, T > 1 ? kMinRoundKept : 0);
+        std::size_t samples = 0, sample_bytes = 0;
         for (int k = 0; k < K; ++k) {
             kept_sizes_[k] = kept_size(choices_[k]);
             capacity = std::max(capacity, kept_sizes_[k]);
@@ -286,15 +312,23 @@ class CpuOptimizer final : public Optimizer {
         return capacity;
     }
 
-    // The round from projection k: thread t takes projections [bounds[t], bounds[t + 1]), as
-    // many consecutive ones as hold at most `capacity` kept points (at least one).
+    // The round from projection k: thread t takes projections [bounds[t], bounds[t + 1]). The
+    // round spans as many projections as the threads can hold (`capacity` kept points each),
+    // shared out in consecutive runs of about equal kept points; every thread takes at least
+    // one projection while any is left.
     void plan_round(int k, std::size_t capacity, std::vector<int>& bounds) const {
         const int K = scene_.optimizer.projections, T = pool_->size();
+        std::size_t total = 0;
+        int end = k;
+        for (; end < K && total + kept_sizes_[end] <= T * capacity; ++end)
+            total += kept_sizes_[end];
+        const std::size_t share = (total + T - 1) / T;
         bounds[0] = k;
         for (int t = 0; t < T; ++t) {
             int e = bounds[t];
             for (std::size_t held = 0;
-                 e < K && (e == bounds[t] || held + kept_sizes_[e] <= capacity); ++e)
+                 e < end && (e == bounds[t] || (held < share && held + kept_sizes_[e] <= capacity));
+                 ++e)
                 held += kept_sizes_[e];
             bounds[t + 1] = e;
         }
@@ -302,12 +336,11 @@ class CpuOptimizer final : public Optimizer {
 
     // Adds the round's offsets to offsets_ in projection order (the threads' runs one after
     // another). An index class's projection of many kept points is split by rank among the
-    // threads: its ranks' points are distinct. Runs of smaller projections (and pixel classes)
-    // go to the threads by range of points instead, each thread reading them all, which costs
-    // more reading but one hand-over to the pool per run, not per projection.
+    // threads: its ranks' points are distinct, and the reads run in order. Runs of smaller
+    // projections (and pixel classes) go to the threads by owner of the points
+    // (group_by_owner()), one hand-over to the pool per run, not per projection.
     void add_round() {
         const int T = pool_->size();
-        const std::size_t n = points_.size();
         struct Added {
             const Scratch* scratch;
             const RoundProjection* projection;
@@ -316,25 +349,50 @@ class CpuOptimizer final : public Optimizer {
         auto add_small = [&] {
             if (small.empty()) return;
             pool_->run([&](int thread) {
-                const std::size_t lo = thread * n / T, hi = (thread + 1) * n / T;
-                for (const Added& a : small)
-                    add_offsets(*a.scratch, *a.projection, 0, a.projection->size, lo, hi);
+                for (const Added& a : small) {
+                    const std::uint32_t* start =
+                        a.scratch->groups.data() + a.projection->groups + thread;
+                    add_offsets(*a.scratch, *a.projection, start[0], start[1], true);
+                }
             });
             small.clear();
         };
         for (const Scratch& s : scratch_)
             for (const RoundProjection& q : s.round) {
-                if (q.size < kSplitByRank ||
-                    setup_.classes[choices_[q.k].class_index].members.pixel) {
+                if (!q.by_rank) {
                     small.push_back({&s, &q});
                     continue;
                 }
                 add_small();
                 pool_->run([&](int thread) {
-                    add_offsets(s, q, thread * q.size / T, (thread + 1) * q.size / T, 0, n);
+                    add_offsets(s, q, thread * q.size / T, (thread + 1) * q.size / T, false);
                 });
             }
         add_small();
+    }
+
+    // Adds the offsets of entries [begin, end) of projection q of a thread's round
+    // (run_projection()): ranks, or with `listed` the ranks of the list group_by_owner() made.
+    void add_offsets(const Scratch& s, const RoundProjection& q, std::size_t begin, std::size_t end,
+                     bool listed) {
+        const int d = scene_.domain.dim;
+        const std::size_t stride = this->stride();
+        const bool weights = bounded();
+        double* sums = offsets_.data();
+        const double* theta = choices_[q.k].theta;
+        const ProjectedPoint* projected = s.projected.data() + q.first;
+        const KeptOffset* offsets = s.block.at<KeptOffset>(q.first * kBlockBytesPerKept);
+        for (std::size_t e = begin; e < end; ++e) {
+            const std::size_t r = listed ? listed_rank(projected, e) : e;
+            double* acc = sums + std::size_t(projected[r].index) * stride;
+            const double delta = offsets[r].offset;
+            for (int j = 0; j < d; ++j) acc[j] += delta * theta[j];
+            if (weights) {
+                const double w = offsets[r].weight;
+                acc[d] += w;
+                acc[d + 1] += w * q.spacing;
+            }
+        }
     }
 
     bool bounded() const { return scene_.optimizer.rule == StepRule::Bounded; }
@@ -381,34 +439,35 @@ class CpuOptimizer final : public Optimizer {
             offsets[r] = {rank_offset(bin, projected[r].p, scale),
                           weights ? rank_weight(bin, scale) : 0.0};
         }
-        s.round.push_back({k, first, m, kept_spacing(double(m), d)});
+        // (one thread adds every projection by rank, in order: a pixel class's too)
+        const bool by_rank = pool_->size() == 1 ||
+                             (m >= kSplitByRank && !setup_.classes[c.class_index].members.pixel);
+        s.round.push_back({k, first, m, kept_spacing(double(m), d), by_rank, s.groups.size()});
+        if (!by_rank) group_by_owner(projected, m, s);
     }
 
-    // Adds the offsets of ranks [begin, end) of projection q of a thread's round
-    // (run_projection()) to those of its points in [lo, hi).
-    void add_offsets(const Scratch& s, const RoundProjection& q, std::size_t begin, std::size_t end,
-                     std::size_t lo, std::size_t hi) {
-        const int d = scene_.domain.dim;
-        const std::size_t stride = this->stride();
-        const bool weights = bounded();
-        double* sums = offsets_.data();
-        const double* theta = choices_[q.k].theta;
-        const ProjectedPoint* projected = s.projected.data() + q.first;
-        const KeptOffset* offsets = s.block.at<KeptOffset>(q.first * kBlockBytesPerKept);
-        for (std::size_t r = begin; r < end; ++r) {
-            const std::uint32_t i = projected[r].index;
-            // a branch: a select that sent other threads' points to a spare record was slower
-            // (each add then waits for the one before)
-            if (i < lo || i >= hi) continue;
-            double* acc = sums + std::size_t(i) * stride;
-            const double delta = offsets[r].offset;
-            for (int j = 0; j < d; ++j) acc[j] += delta * theta[j];
-            if (weights) {
-                const double w = offsets[r].weight;
-                acc[d] += w;
-                acc[d + 1] += w * q.spacing;
-            }
-        }
+    // The thread that adds point i's offsets in a run of small projections: about i T / n, by a
+    // multiply (a division per kept point cost more than the adds); any fixed choice will do.
+    std::size_t owner(std::uint32_t i) const {
+        const std::size_t T = pool_->size();
+        const std::size_t u = static_cast<std::size_t>(double(i) * owner_scale_);
+        return u < T ? u : T - 1;
+    }
+
+    // Lists a projection's ranks by owner, each owner's in rank order, in the place of the kept
+    // points' projections (listed_rank()), and appends the owners' T + 1 starts to s.groups:
+    // each thread then reads only its own kept points, with no branch to miss on every other.
+    void group_by_owner(ProjectedPoint* projected, std::size_t m, Scratch& s) const {
+        const int T = pool_->size();
+        const std::size_t base = s.groups.size();
+        s.groups.resize(base + T + 1, 0);
+        std::uint32_t* start = s.groups.data() + base;
+        for (std::size_t r = 0; r < m; ++r) ++start[owner(projected[r].index) + 1];
+        for (int u = 0; u < T; ++u) start[u + 1] += start[u];
+        s.next.assign(start, start + T);
+        for (std::size_t r = 0; r < m; ++r)
+            set_listed_rank(projected, s.next[owner(projected[r].index)]++,
+                            static_cast<std::uint32_t>(r));
     }
 
     // How many samples of its pool a sampled target's projection of m points takes (0 for
@@ -506,6 +565,7 @@ class CpuOptimizer final : public Optimizer {
     DensityImageCache images_;                // live edits keep their loaded images
     std::vector<ProjectionChoice> choices_;   // this iteration's, one per projection
     std::vector<std::size_t> kept_sizes_;     // their kept sets' sizes
+    double owner_scale_ = 0;                  // T / n (owner())
     std::vector<std::vector<double>> pools_;  // per class: this iteration's target samples (n x d)
     std::unique_ptr<ThreadPool> pool_;
     std::vector<Scratch> scratch_;
