@@ -51,7 +51,7 @@ TEST_CASE("same scene, seed and thread count give bit-identical points") {
 // The CPU optimizer adds every point's offsets in projection order, whatever the thread count
 // (core/optimizer/cpu_optimizer.cpp): index classes of one projection a round, pixel classes of
 // many a round, an exact and a sampled target (3D uniform), the bounded rule and sgd, kept sets
-// added by range of points and by rank.
+// added by owner of the points and by rank.
 TEST_CASE("the CPU optimizer's points do not depend on the thread count") {
     Scene two = make_preset("two-class");
     two.optimizer.projections = 24;

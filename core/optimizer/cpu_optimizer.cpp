@@ -53,9 +53,10 @@ static_assert(sizeof(ProjectedPoint) + sizeof(std::uint32_t) <= kBlockBytesPerKe
 // by owner, whose reads jump about the projection's arrays (in cache while they are small).
 constexpr std::size_t kSplitByRank = 1 << 14;
 
-// Kept points a thread's share of a round may hold at least, whatever n: with fewer, rounds of
-// small kept sets would cost more in hand-overs to the pool than in work (28 bytes each: 460 kB).
-constexpr std::size_t kMinRoundKept = 1 << 14;
+// Kept points a thread's share of a round may hold at least, whatever n (28 bytes each: 1.8 MB):
+// rounds of small kept sets cost hand-overs to the pool; three-class (2049 points, 2 threads)
+// took less CPU time at 2^16 than at 2^14 and 2^12.
+constexpr std::size_t kMinRoundKept = 1 << 16;
 
 // One projection of a thread's round: its kept points are entries [first, first + size) of the
 // thread's arrays.
@@ -272,7 +273,6 @@ class CpuOptimizer final : public Optimizer {
         draw_target_pools();
         offsets_.assign(points_.size() * stride(), 0.0);
         const std::size_t capacity = reserve_rounds();
-        owner_scale_ = double(pool_->size()) / double(points_.size());
         const int K = scene_.optimizer.projections, T = pool_->size();
         std::vector<int> bounds(T + 1);
         for (int k = 0; k < K; k = bounds[T]) {
@@ -446,12 +446,13 @@ class CpuOptimizer final : public Optimizer {
         if (!by_rank) group_by_owner(projected, m, s);
     }
 
-    // The thread that adds point i's offsets in a run of small projections: about i T / n, by a
-    // multiply (a division per kept point cost more than the adds); any fixed choice will do.
+    // The thread that adds point i's offsets in a run of small projections: blocks of 64 points
+    // (2 kB of sums, so that no two threads write one cache line) hashed to threads (a class of
+    // an index range, such as three-class's, then still keeps every thread busy). Any fixed
+    // choice gives the same sums; this one costs two multiplies, not a division.
     std::size_t owner(std::uint32_t i) const {
-        const std::size_t T = pool_->size();
-        const std::size_t u = static_cast<std::size_t>(double(i) * owner_scale_);
-        return u < T ? u : T - 1;
+        const std::uint32_t block = (i >> 6) * 2654435769u;  // 2^32 / golden ratio
+        return static_cast<std::size_t>((std::uint64_t(block) * pool_->size()) >> 32);
     }
 
     // Lists a projection's ranks by owner, each owner's in rank order, in the place of the kept
@@ -565,7 +566,6 @@ class CpuOptimizer final : public Optimizer {
     DensityImageCache images_;                // live edits keep their loaded images
     std::vector<ProjectionChoice> choices_;   // this iteration's, one per projection
     std::vector<std::size_t> kept_sizes_;     // their kept sets' sizes
-    double owner_scale_ = 0;                  // T / n (owner())
     std::vector<std::vector<double>> pools_;  // per class: this iteration's target samples (n x d)
     std::unique_ptr<ThreadPool> pool_;
     std::vector<Scratch> scratch_;
