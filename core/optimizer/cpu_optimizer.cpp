@@ -7,7 +7,6 @@
 // "Memory").
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <memory>
 
 #include "core/class_members.h"
@@ -68,16 +67,11 @@ struct RoundProjection {
     std::size_t groups;
 };
 
-// After a projection's offsets are known, the place of its kept points' projections p holds
-// the list of its ranks by owner (group_by_owner()): entry e's first 4 bytes, rank list[e].
-void set_listed_rank(ProjectedPoint* projected, std::size_t e, std::uint32_t r) {
-    std::memcpy(reinterpret_cast<unsigned char*>(projected + e), &r, sizeof r);
-}
-std::uint32_t listed_rank(const ProjectedPoint* projected, std::size_t e) {
-    std::uint32_t r;
-    std::memcpy(&r, reinterpret_cast<const unsigned char*>(projected + e), sizeof r);
-    return r;
-}
+// A kept point's index and offset, while group_by_owner() reorders a small projection's.
+struct OwnedOffset {
+    std::uint32_t index;
+    KeptOffset offset;
+};
 
 // Per-thread working memory, reused across rounds and iterations.
 struct Scratch {
@@ -87,10 +81,11 @@ struct Scratch {
     std::vector<RoundProjection> round;
     // Per projection added by owner: T + 1 starts of the owners' runs in its list of ranks.
     std::vector<std::uint32_t> groups;
-    std::vector<std::uint32_t> next;  // group_by_owner()'s next entry of each owner
-    std::vector<std::uint32_t> kept;  // pixel-class kept sets
-    std::vector<double> sorted;       // a sampled target's projected samples
-    ScratchBlock sample_block;        // their sort's scratch (sample_sort_bytes())
+    std::vector<std::uint32_t> next;   // group_by_owner()'s next entry of each owner
+    std::vector<OwnedOffset> reorder;  // group_by_owner()'s copy (small projections only)
+    std::vector<std::uint32_t> kept;   // pixel-class kept sets
+    std::vector<double> sorted;        // a sampled target's projected samples
+    ScratchBlock sample_block;         // their sort's scratch (sample_sort_bytes())
 
     // Room for a round of `kept` points and a sampled target's `samples` with `sample_bytes` of
     // sort scratch, made before the round: arrays that grew between uses would leave holes in
@@ -352,7 +347,7 @@ class CpuOptimizer final : public Optimizer {
                 for (const Added& a : small) {
                     const std::uint32_t* start =
                         a.scratch->groups.data() + a.projection->groups + thread;
-                    add_offsets(*a.scratch, *a.projection, start[0], start[1], true);
+                    add_offsets(*a.scratch, *a.projection, start[0], start[1]);
                 }
             });
             small.clear();
@@ -365,16 +360,16 @@ class CpuOptimizer final : public Optimizer {
                 }
                 add_small();
                 pool_->run([&](int thread) {
-                    add_offsets(s, q, thread * q.size / T, (thread + 1) * q.size / T, false);
+                    add_offsets(s, q, thread * q.size / T, (thread + 1) * q.size / T);
                 });
             }
         add_small();
     }
 
     // Adds the offsets of entries [begin, end) of projection q of a thread's round
-    // (run_projection()): ranks, or with `listed` the ranks of the list group_by_owner() made.
-    void add_offsets(const Scratch& s, const RoundProjection& q, std::size_t begin, std::size_t end,
-                     bool listed) {
+    // (run_projection(); by rank, or by owner after group_by_owner()).
+    void add_offsets(const Scratch& s, const RoundProjection& q, std::size_t begin,
+                     std::size_t end) {
         const int d = scene_.domain.dim;
         const std::size_t stride = this->stride();
         const bool weights = bounded();
@@ -382,8 +377,7 @@ class CpuOptimizer final : public Optimizer {
         const double* theta = choices_[q.k].theta;
         const ProjectedPoint* projected = s.projected.data() + q.first;
         const KeptOffset* offsets = s.block.at<KeptOffset>(q.first * kBlockBytesPerKept);
-        for (std::size_t e = begin; e < end; ++e) {
-            const std::size_t r = listed ? listed_rank(projected, e) : e;
+        for (std::size_t r = begin; r < end; ++r) {
             double* acc = sums + std::size_t(projected[r].index) * stride;
             const double delta = offsets[r].offset;
             for (int j = 0; j < d; ++j) acc[j] += delta * theta[j];
@@ -443,7 +437,7 @@ class CpuOptimizer final : public Optimizer {
         const bool by_rank = pool_->size() == 1 ||
                              (m >= kSplitByRank && !setup_.classes[c.class_index].members.pixel);
         s.round.push_back({k, first, m, kept_spacing(double(m), d), by_rank, s.groups.size()});
-        if (!by_rank) group_by_owner(projected, m, s);
+        if (!by_rank) group_by_owner(projected, offsets, m, s);
     }
 
     // The thread that adds point i's offsets in a run of small projections: blocks of 64 points
@@ -455,10 +449,11 @@ class CpuOptimizer final : public Optimizer {
         return static_cast<std::size_t>((std::uint64_t(block) * pool_->size()) >> 32);
     }
 
-    // Lists a projection's ranks by owner, each owner's in rank order, in the place of the kept
-    // points' projections (listed_rank()), and appends the owners' T + 1 starts to s.groups:
-    // each thread then reads only its own kept points, with no branch to miss on every other.
-    void group_by_owner(ProjectedPoint* projected, std::size_t m, Scratch& s) const {
+    // Reorders a small projection's kept points (their indices and offsets) by owner, each
+    // owner's in rank order, and appends the owners' T + 1 starts to s.groups: each thread then
+    // reads only its own kept points, in order, while they are still in cache.
+    void group_by_owner(ProjectedPoint* projected, KeptOffset* offsets, std::size_t m,
+                        Scratch& s) const {
         const int T = pool_->size();
         const std::size_t base = s.groups.size();
         s.groups.resize(base + T + 1, 0);
@@ -466,9 +461,13 @@ class CpuOptimizer final : public Optimizer {
         for (std::size_t r = 0; r < m; ++r) ++start[owner(projected[r].index) + 1];
         for (int u = 0; u < T; ++u) start[u + 1] += start[u];
         s.next.assign(start, start + T);
+        if (s.reorder.size() < m) s.reorder.resize(m);
         for (std::size_t r = 0; r < m; ++r)
-            set_listed_rank(projected, s.next[owner(projected[r].index)]++,
-                            static_cast<std::uint32_t>(r));
+            s.reorder[s.next[owner(projected[r].index)]++] = {projected[r].index, offsets[r]};
+        for (std::size_t e = 0; e < m; ++e) {
+            projected[e].index = s.reorder[e].index;
+            offsets[e] = s.reorder[e].offset;
+        }
     }
 
     // How many samples of its pool a sampled target's projection of m points takes (0 for
