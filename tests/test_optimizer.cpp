@@ -48,34 +48,33 @@ TEST_CASE("same scene, seed and thread count give bit-identical points") {
     CHECK(c->points().coords != a->points().coords);
 }
 
-// The CPU optimizer adds every point's offsets in projection order, whatever the thread count
-// (core/optimizer/cpu_optimizer.cpp): index classes of one projection a round, pixel classes of
-// many a round, an exact and a sampled target (3D uniform), the bounded rule and sgd, kept sets
-// added by owner of the points and by rank.
-TEST_CASE("the CPU optimizer's points do not depend on the thread count") {
-    Scene two = make_preset("two-class");
-    two.optimizer.projections = 24;
+// From kRoundsFrom (2^17) points the CPU optimizer adds every point's offsets in projection
+// order, whatever the thread count (core/optimizer/cpu_optimizer.cpp): kept sets added by rank
+// (the union) and by owner (a class of a tenth of the points, and pixel classes), an exact and
+// a sampled target (3D uniform), the bounded rule and sgd.
+TEST_CASE("the CPU optimizer's points of a large scene do not depend on the thread count") {
+    Scene classes = uniform_test_scene(1 << 17);
+    classes.classes.push_back(
+        ClassSpec{"tenth", 1.0, ClassFunction::box(0, 0.1), TargetSpec::uniform()});
+    classes.optimizer.projections = 8;
     Scene tile = make_preset("error-tile-64");
-    tile.points.tile = 16;
-    tile.points.count = 16 * 16;
-    tile.optimizer.projections = 128;
+    tile.points.tile = 368;
+    tile.points.count = 368 * 368;
+    tile.optimizer.projections = 2048;
     tile.optimizer.rule = StepRule::Sgd;
-    Scene sampled = uniform_test_scene(700, 3);  // sampled above kExactUniformMaxDim
-    sampled.optimizer.projections = 12;
-    // kept sets above kSplitByRank (cpu_optimizer.cpp), added by the threads split by rank
-    Scene large = make_preset("two-class");
-    large.points.count = 40000;
-    large.optimizer.projections = 8;
-    for (Scene* s : {&two, &tile, &sampled, &large}) {
+    Scene sampled = uniform_test_scene(1 << 17, 3);  // sampled above kExactUniformMaxDim
+    sampled.optimizer.projections = 4;
+    for (Scene* s : {&classes, &tile, &sampled}) {
         s->validate();
         s->optimizer.threads = 1;
         auto one = make_cpu_optimizer(*s);
-        one->step(6);
-        for (int threads : {2, 3, 7}) {
+        one->step(2);
+        for (int threads : {2, 3}) {
             s->optimizer.threads = threads;
             auto many = make_cpu_optimizer(*s);
-            many->step(6);
-            INFO(s->name << ", " << threads << " threads");
+            many->step(2);
+            INFO(s->points.count << " points, " << s->classes.size() << " classes, " << threads
+                                 << " threads");
             CHECK(many->points().coords == one->points().coords);
         }
     }

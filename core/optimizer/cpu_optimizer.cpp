@@ -52,6 +52,14 @@ static_assert(sizeof(ProjectedPoint) + sizeof(std::uint32_t) <= kBlockBytesPerKe
 // by owner, whose reads jump about the projection's arrays (in cache while they are small).
 constexpr std::size_t kSplitByRank = 1 << 14;
 
+// Points from which the threads add their offsets into one accumulator in rounds; below, each
+// thread sums its share of the projections into sums of its own (T x 32 bytes a 2D point under
+// the bounded rule: 4 MB each at 2^17 points), added in thread order as before the rounds. The
+// rounds move every kept point's offset between cores, which costs small scenes on 2 threads
+// 6 to 64% more CPU time (docs/bench.md "Memory"); the points of small scenes so depend on the
+// thread count, those of large ones do not.
+constexpr std::size_t kRoundsFrom = 1 << 17;
+
 // Kept points a thread's share of a round may hold at least, whatever n (28 bytes each: 1.8 MB):
 // rounds of small kept sets cost hand-overs to the pool; three-class (2049 points, 2 threads)
 // took less CPU time at 2^16 than at 2^14 and 2^12.
@@ -83,6 +91,7 @@ struct Scratch {
     std::vector<std::uint32_t> groups;
     std::vector<std::uint32_t> next;   // group_by_owner()'s next entry of each owner
     std::vector<OwnedOffset> reorder;  // group_by_owner()'s copy (small projections only)
+    std::vector<double> own_sums;      // small scenes: the thread's sums (own_sums())
     std::vector<std::uint32_t> kept;   // pixel-class kept sets
     std::vector<double> sorted;        // a sampled target's projected samples
     ScratchBlock sample_block;         // their sort's scratch (sample_sort_bytes())
@@ -267,7 +276,12 @@ class CpuOptimizer final : public Optimizer {
         choose_projections();
         draw_target_pools();
         offsets_.assign(points_.size() * stride(), 0.0);
-        const std::size_t capacity = reserve_rounds();
+        if (own_sums()) {
+            accumulate_own_sums();
+            return;
+        }
+        for (Scratch& s : scratch_) std::vector<double>().swap(s.own_sums);
+        const std::size_t capacity = reserve_rounds(kMinRoundKept);
         const int K = scene_.optimizer.projections, T = pool_->size();
         std::vector<int> bounds(T + 1);
         for (int k = 0; k < K; k = bounds[T]) {
@@ -286,15 +300,48 @@ class CpuOptimizer final : public Optimizer {
         }
     }
 
+    // Whether each thread sums its projections' offsets into sums of its own (kRoundsFrom).
+    bool own_sums() const { return pool_->size() > 1 && points_.size() < kRoundsFrom; }
+
+    // Small scenes on several threads: each thread sums the offsets of its share of the
+    // projections (consecutive ones) into sums of its own, thread 0 into offsets_, and the
+    // threads' sums are added in thread order, in parallel over points.
+    void accumulate_own_sums() {
+        reserve_rounds(0);
+        const int K = scene_.optimizer.projections, T = pool_->size();
+        const std::size_t total = offsets_.size();
+        pool_->run([&](int thread) {
+            Scratch& s = scratch_[thread];
+            double* sums = offsets_.data();
+            if (thread > 0) {
+                s.own_sums.assign(total, 0.0);
+                sums = s.own_sums.data();
+            }
+            for (int k = thread * K / T; k < (thread + 1) * K / T; ++k) {
+                s.round.clear();
+                run_projection(k, 0, s);
+                for (const RoundProjection& q : s.round) add_offsets(s, q, 0, q.size, sums);
+            }
+        });
+        pool_->run([&](int thread) {
+            const std::size_t lo = thread * total / T, hi = (thread + 1) * total / T;
+            double* acc = offsets_.data();
+            for (int t = 1; t < T; ++t) {
+                const double* o = scratch_[t].own_sums.data();
+                for (std::size_t i = lo; i < hi; ++i) acc[i] += o[i];
+            }
+        });
+    }
+
     // The kept sets' sizes of this iteration's projections, and room in every thread for a
     // round: kept points up to the capacity it returns, and the largest sampled target's
     // samples. The capacity is n / T, or one projection's kept set if larger, and at least
-    // kMinRoundKept: small kept sets (small scenes, pixel classes) share a round instead of
-    // paying two hand-overs to the pool each.
-    std::size_t reserve_rounds() {
+    // `minimum`: small kept sets (pixel classes) share a round instead of paying two
+    // hand-overs to the pool each.
+    std::size_t reserve_rounds(std::size_t minimum) {
         const int K = scene_.optimizer.projections, T = pool_->size();
         // (one thread hands over nothing: its rounds are one projection, added while in cache)
-        std::size_t capacity = std::max((points_.size() + T - 1) / T, T > 1 ? kMinRoundKept : 0);
+        std::size_t capacity = std::max((points_.size() + T - 1) / T, T > 1 ? minimum : 0);
         std::size_t samples = 0, sample_bytes = 0;
         for (int k = 0; k < K; ++k) {
             kept_sizes_[k] = kept_size(choices_[k]);
@@ -347,7 +394,7 @@ class CpuOptimizer final : public Optimizer {
                 for (const Added& a : small) {
                     const std::uint32_t* start =
                         a.scratch->groups.data() + a.projection->groups + thread;
-                    add_offsets(*a.scratch, *a.projection, start[0], start[1]);
+                    add_offsets(*a.scratch, *a.projection, start[0], start[1], offsets_.data());
                 }
             });
             small.clear();
@@ -360,20 +407,20 @@ class CpuOptimizer final : public Optimizer {
                 }
                 add_small();
                 pool_->run([&](int thread) {
-                    add_offsets(s, q, thread * q.size / T, (thread + 1) * q.size / T);
+                    add_offsets(s, q, thread * q.size / T, (thread + 1) * q.size / T,
+                                offsets_.data());
                 });
             }
         add_small();
     }
 
     // Adds the offsets of entries [begin, end) of projection q of a thread's round
-    // (run_projection(); by rank, or by owner after group_by_owner()).
-    void add_offsets(const Scratch& s, const RoundProjection& q, std::size_t begin,
-                     std::size_t end) {
+    // (run_projection(); by rank, or by owner after group_by_owner()) to `sums`.
+    void add_offsets(const Scratch& s, const RoundProjection& q, std::size_t begin, std::size_t end,
+                     double* sums) {
         const int d = scene_.domain.dim;
         const std::size_t stride = this->stride();
         const bool weights = bounded();
-        double* sums = offsets_.data();
         const double* theta = choices_[q.k].theta;
         const ProjectedPoint* projected = s.projected.data() + q.first;
         const KeptOffset* offsets = s.block.at<KeptOffset>(q.first * kBlockBytesPerKept);
@@ -433,8 +480,9 @@ class CpuOptimizer final : public Optimizer {
             offsets[r] = {rank_offset(bin, projected[r].p, scale),
                           weights ? rank_weight(bin, scale) : 0.0};
         }
-        // (one thread adds every projection by rank, in order: a pixel class's too)
-        const bool by_rank = pool_->size() == 1 ||
+        // (one thread, or a thread with sums of its own, adds every projection by rank, in
+        // order: a pixel class's too)
+        const bool by_rank = pool_->size() == 1 || own_sums() ||
                              (m >= kSplitByRank && !setup_.classes[c.class_index].members.pixel);
         s.round.push_back({k, first, m, kept_spacing(double(m), d), by_rank, s.groups.size()});
         if (!by_rank) group_by_owner(projected, offsets, m, s);
