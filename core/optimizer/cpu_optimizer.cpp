@@ -1,10 +1,11 @@
-// The FSOT optimizer on the CPU: K projections per iteration spread over a thread pool in rounds.
-// In a round each thread projects, sorts and bins a run of consecutive projections and keeps
-// every kept point's offset; then the threads add the round's offsets into the one accumulator
-// in projection order (add_round()). Every point's offsets are so summed in the order
-// k = 0 .. K-1, whatever the thread count: the points are bit-identical for the same scene and
-// seed on any number of threads, and no thread holds an accumulator of its own (docs/bench.md,
-// "Memory").
+// The FSOT optimizer on the CPU: K projections per iteration spread over a thread pool. From
+// kRoundsFrom points it works in rounds: each thread projects, sorts and bins a run of
+// consecutive projections and keeps every kept point's offset; then the threads add the round's
+// offsets into the one accumulator in projection order (add_round()). Every point's offsets are
+// so summed in the order k = 0 .. K-1: the points are bit-identical for the same scene and seed
+// on any number of threads, and no thread holds an accumulator of its own (docs/bench.md,
+// "Memory"). Smaller scenes keep an accumulator per thread, summed in thread order
+// (accumulate_own_sums()): bit-identical for the same scene, seed and thread count.
 #include <algorithm>
 #include <cmath>
 #include <memory>
