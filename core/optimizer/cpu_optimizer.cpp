@@ -49,8 +49,8 @@ static_assert(sizeof(ProjectedPoint) + sizeof(std::uint32_t) <= kBlockBytesPerKe
               "the sort's scratch fits the bins' place");
 
 // Kept points from which a projection's offsets are added by the threads together, split by rank
-// (CpuOptimizer::add_round()), with a hand-over to the pool of its own; smaller ones are added
-// by owner, whose reads jump about the projection's arrays (in cache while they are small).
+// (CpuOptimizer::add_round()), with a hand-over to the pool of its own; smaller ones are
+// reordered by owner of the points while in cache, and a run of them added in one hand-over.
 constexpr std::size_t kSplitByRank = 1 << 14;
 
 // Points from which the threads add their offsets into one accumulator in rounds; below, each
@@ -88,7 +88,7 @@ struct Scratch {
     std::vector<ProjectedPoint> projected;
     ScratchBlock block;  // kBlockBytesPerKept for each entry of `projected`
     std::vector<RoundProjection> round;
-    // Per projection added by owner: T + 1 starts of the owners' runs in its list of ranks.
+    // Per projection added by owner: T + 1 starts of the owners' runs of its kept points.
     std::vector<std::uint32_t> groups;
     std::vector<std::uint32_t> next;   // group_by_owner()'s next entry of each owner
     std::vector<OwnedOffset> reorder;  // group_by_owner()'s copy (small projections only)
@@ -282,7 +282,7 @@ class CpuOptimizer final : public Optimizer {
             return;
         }
         for (Scratch& s : scratch_) std::vector<double>().swap(s.own_sums);
-        const std::size_t capacity = reserve_rounds(kMinRoundKept);
+        const std::size_t capacity = reserve_rounds(true);
         const int K = scene_.optimizer.projections, T = pool_->size();
         std::vector<int> bounds(T + 1);
         for (int k = 0; k < K; k = bounds[T]) {
@@ -308,7 +308,7 @@ class CpuOptimizer final : public Optimizer {
     // projections (consecutive ones) into sums of its own, thread 0 into offsets_, and the
     // threads' sums are added in thread order, in parallel over points.
     void accumulate_own_sums() {
-        reserve_rounds(0);
+        reserve_rounds(false);
         const int K = scene_.optimizer.projections, T = pool_->size();
         const std::size_t total = offsets_.size();
         pool_->run([&](int thread) {
@@ -334,15 +334,16 @@ class CpuOptimizer final : public Optimizer {
         });
     }
 
-    // The kept sets' sizes of this iteration's projections, and room in every thread for a
-    // round: kept points up to the capacity it returns, and the largest sampled target's
-    // samples. The capacity is n / T, or one projection's kept set if larger, and at least
-    // `minimum`: small kept sets (pixel classes) share a round instead of paying two
-    // hand-overs to the pool each.
-    std::size_t reserve_rounds(std::size_t minimum) {
+    // The kept sets' sizes of this iteration's projections, and room in every thread for its
+    // kept points, up to the capacity it returns, and the largest sampled target's samples.
+    // In `rounds` the capacity is n / T, or one projection's kept set if larger, and with
+    // several threads at least kMinRoundKept: small kept sets (pixel classes) share a round
+    // instead of paying two hand-overs to the pool each (one thread hands over nothing: its
+    // rounds are one projection, added while in cache). Else it is the largest kept set.
+    std::size_t reserve_rounds(bool rounds) {
         const int K = scene_.optimizer.projections, T = pool_->size();
-        // (one thread hands over nothing: its rounds are one projection, added while in cache)
-        std::size_t capacity = std::max((points_.size() + T - 1) / T, T > 1 ? minimum : 0);
+        std::size_t capacity =
+            rounds ? std::max((points_.size() + T - 1) / T, T > 1 ? kMinRoundKept : 0) : 0;
         std::size_t samples = 0, sample_bytes = 0;
         for (int k = 0; k < K; ++k) {
             kept_sizes_[k] = kept_size(choices_[k]);
