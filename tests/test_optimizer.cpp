@@ -48,6 +48,38 @@ TEST_CASE("same scene, seed and thread count give bit-identical points") {
     CHECK(c->points().coords != a->points().coords);
 }
 
+// From kRoundsFrom (2^17) points the CPU optimizer adds every point's offsets in projection
+// order, whatever the thread count (core/optimizer/cpu_optimizer.cpp): kept sets added by rank
+// (the union) and by owner (a class of a tenth of the points, and pixel classes), an exact and
+// a sampled target (3D uniform), the bounded rule and sgd.
+TEST_CASE("the CPU optimizer's points of a large scene do not depend on the thread count") {
+    Scene classes = uniform_test_scene(1 << 17);
+    classes.classes.push_back(
+        ClassSpec{"tenth", 1.0, ClassFunction::box(0, 0.1), TargetSpec::uniform()});
+    classes.optimizer.projections = 8;
+    Scene tile = make_preset("error-tile-64");
+    tile.points.tile = 368;
+    tile.points.count = 368 * 368;
+    tile.optimizer.projections = 2048;
+    tile.optimizer.rule = StepRule::Sgd;
+    Scene sampled = uniform_test_scene(1 << 17, 3);  // sampled above kExactUniformMaxDim
+    sampled.optimizer.projections = 4;
+    for (Scene* s : {&classes, &tile, &sampled}) {
+        s->validate();
+        s->optimizer.threads = 1;
+        auto one = make_cpu_optimizer(*s);
+        one->step(2);
+        for (int threads : {2, 3}) {
+            s->optimizer.threads = threads;
+            auto many = make_cpu_optimizer(*s);
+            many->step(2);
+            INFO(s->points.count << " points, " << s->classes.size() << " classes, " << threads
+                                 << " threads");
+            CHECK(many->points().coords == one->points().coords);
+        }
+    }
+}
+
 TEST_CASE("a short two-class run makes each half and the union blue") {
     Scene s = make_preset("two-class");
     s.optimizer.threads = 2;

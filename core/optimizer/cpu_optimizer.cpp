@@ -1,6 +1,11 @@
-// The FSOT optimizer on the CPU: K projections per iteration spread over a thread pool, each
-// thread accumulating offsets into its own buffer, summed in thread order (bit-identical results
-// for the same scene, seed and thread count).
+// The FSOT optimizer on the CPU: K projections per iteration spread over a thread pool. From
+// kRoundsFrom points it works in rounds: each thread projects, sorts and bins a run of
+// consecutive projections and keeps every kept point's offset; then the threads add the round's
+// offsets into the one accumulator in projection order (add_round()). Every point's offsets are
+// so summed in the order k = 0 .. K-1: the points are bit-identical for the same scene and seed
+// on any number of threads, and no thread holds an accumulator of its own (docs/bench.md,
+// "Memory"). Smaller scenes keep an accumulator per thread, summed in thread order
+// (accumulate_own_sums()): bit-identical for the same scene, seed and thread count.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -29,17 +34,107 @@ int resolve_threads(int requested) {
     return hw ? static_cast<int>(hw) : 1;
 }
 
-// Per-thread working memory, reused across projections.
-struct Scratch {
-    std::vector<ProjectedPoint> projected;  // kept points, sorted by projection
-    ScratchBlock block;                     // a sort's scratch, then the projection's bins
-    std::vector<std::uint32_t> counts;
-    std::vector<std::uint32_t> kept;  // pixel-class kept sets
-    std::vector<double> sorted;       // a sampled target's projected samples
-    // n records of `stride` doubles: the offsets' sum (d), then for the bounded rule the sums of
-    // their weights w and of w * spacing (one record per point: one cache line per kept point)
-    std::vector<double> offsets;
+// What one kept point of a projection adds to its point: the offset along theta (eq. 14) and,
+// for the bounded rule, its weight (core/optimizer/point_step.h). It takes the place of the
+// point's bin once the offset is known.
+struct KeptOffset {
+    double offset;
+    double weight;
 };
+static_assert(sizeof(KeptOffset) == sizeof(TargetBin), "a kept offset replaces its bin");
+
+// Bytes per kept point of a round in a thread's block: the sort's scratch (a 12-byte copy and a
+// 4-byte bucket count), then the bin, then the kept offset, one after another in the same place.
+constexpr std::size_t kBlockBytesPerKept = sizeof(TargetBin);
+static_assert(sizeof(ProjectedPoint) + sizeof(std::uint32_t) <= kBlockBytesPerKept,
+              "the sort's scratch fits the bins' place");
+
+// Kept points from which a projection's offsets are added by the threads together, split by rank
+// (CpuOptimizer::add_round()), with a hand-over to the pool of its own; smaller ones are
+// reordered by owner of the points while in cache, and a run of them added in one hand-over.
+constexpr std::size_t kSplitByRank = 1 << 14;
+
+// Points from which the threads add their offsets into one accumulator in rounds; below, each
+// thread sums its share of the projections into sums of its own (T x 32 bytes a 2D point under
+// the bounded rule: 4 MB each at 2^17 points), added in thread order as before the rounds. The
+// rounds move every kept point's offset between cores, which costs small scenes on 2 threads
+// 6 to 64% more CPU time (docs/bench.md "Memory"); the points of small scenes so depend on the
+// thread count, those of large ones do not.
+constexpr std::size_t kRoundsFrom = 1 << 17;
+
+// Kept points a thread's share of a round may hold at least, whatever n (28 bytes each: 1.8 MB):
+// rounds of small kept sets cost hand-overs to the pool; three-class (2049 points, 2 threads)
+// took less CPU time at 2^16 than at 2^14 and 2^12.
+constexpr std::size_t kMinRoundKept = 1 << 16;
+
+// One projection of a thread's round: its kept points are entries [first, first + size) of the
+// thread's arrays.
+struct RoundProjection {
+    int k;
+    std::size_t first, size;
+    double spacing;  // kept_spacing(size, d)
+    bool by_rank;    // added split by rank (add_round()); else by owner, from entry `groups` on
+    std::size_t groups;
+};
+
+// A kept point's index and offset, while group_by_owner() reorders a small projection's.
+struct OwnedOffset {
+    std::uint32_t index;
+    KeptOffset offset;
+};
+
+// Per-thread working memory, reused across rounds and iterations.
+struct Scratch {
+    // The round's kept points, projection after projection, each projection's sorted by p.
+    std::vector<ProjectedPoint> projected;
+    ScratchBlock block;  // kBlockBytesPerKept for each entry of `projected`
+    std::vector<RoundProjection> round;
+    // Per projection added by owner: T + 1 starts of the owners' runs of its kept points.
+    std::vector<std::uint32_t> groups;
+    std::vector<std::uint32_t> next;   // group_by_owner()'s next entry of each owner
+    std::vector<OwnedOffset> reorder;  // group_by_owner()'s copy (small projections only)
+    std::vector<double> own_sums;      // small scenes: the thread's sums (own_sums())
+    std::vector<std::uint32_t> kept;   // pixel-class kept sets
+    std::vector<double> sorted;        // a sampled target's projected samples
+    ScratchBlock sample_block;         // their sort's scratch (sample_sort_bytes())
+
+    // Room for a round of `kept` points and a sampled target's `samples` with `sample_bytes` of
+    // sort scratch, made before the round: arrays that grew between uses would leave holes in
+    // the heap (scratch_block.h).
+    void reserve(std::size_t kept, std::size_t samples, std::size_t sample_bytes) {
+        grow(projected, kept);
+        block.reserve(kept * kBlockBytesPerKept);
+        grow(sorted, samples);
+        sample_block.reserve(sample_bytes);
+    }
+
+  private:
+    template <typename T>
+    static void grow(std::vector<T>& v, std::size_t size) {
+        if (v.size() >= size) return;
+        std::vector<T>().swap(v);  // free the old array first: both at once would double the peak
+        v.resize(size);
+    }
+};
+
+// Whether the bucket counts of the sort of N target samples fit the place of the m kept points'
+// bins, free between the kept points' sort and the bins (with the default oversampling c = 3,
+// and any c up to 4).
+bool sample_counts_in_block(std::size_t N, std::size_t m) {
+    return sizeof(std::uint32_t) * N <= kBlockBytesPerKept * m;
+}
+
+// The sample block's bytes for the sort of N samples matched with m kept points: a copy of the
+// samples, and their counts unless they fit the block.
+std::size_t sample_sort_bytes(std::size_t N, std::size_t m) {
+    return N * sizeof(double) + (sample_counts_in_block(N, m) ? 0 : N * sizeof(std::uint32_t));
+}
+
+// The bounded rule's back-off count (core/optimizer/point_step.h) as the CPU keeps it, one byte
+// a point: counts beyond 255 stay 255, a step multiplier of 0.5^255, which is no step either.
+std::uint8_t stored_back_offs(double count) {
+    return count < 255 ? static_cast<std::uint8_t>(count) : std::uint8_t{255};
+}
 
 class CpuOptimizer final : public Optimizer {
   public:
@@ -60,6 +155,7 @@ class CpuOptimizer final : public Optimizer {
         for (std::size_t t = 0; t < setup_.classes.size(); ++t)
             pools_[t].resize(setup_.classes[t].pool_size * scene.domain.dim);
         choices_.resize(scene.optimizer.projections);
+        kept_sizes_.resize(scene.optimizer.projections);
         scratch_.resize(threads);
         if (!keep) reset(scene.optimizer.seed);
         // A live switch of the step rule starts the new rule's state at zero (as a fresh run does).
@@ -92,7 +188,10 @@ class CpuOptimizer final : public Optimizer {
         set(adam_m_, adam, points_.coords.size());
         set(adam_v_, adam, points_.coords.size());
         set(velocity_, bounded, points_.coords.size());
-        set(back_offs_, bounded, points_.size());
+        if (bounded)
+            back_offs_.assign(points_.size(), 0);
+        else
+            std::vector<std::uint8_t>().swap(back_offs_);
     }
 
     // Whether the per-point state of the scene's step rule exists (reset_moments()).
@@ -169,31 +268,188 @@ class CpuOptimizer final : public Optimizer {
         }
     }
 
+    // The K projections' offsets, summed per point into offsets_ (stride() doubles a point),
+    // round by round (top of the file).
     void accumulate_offsets() {
         choose_projections();
         draw_target_pools();
+        offsets_.assign(points_.size() * stride(), 0.0);
+        if (own_sums()) {
+            accumulate_own_sums();
+            return;
+        }
+        for (Scratch& s : scratch_) std::vector<double>().swap(s.own_sums);
+        const std::size_t capacity = reserve_rounds(true);
         const int K = scene_.optimizer.projections, T = pool_->size();
+        std::vector<int> bounds(T + 1);
+        for (int k = 0; k < K; k = bounds[T]) {
+            plan_round(k, capacity, bounds);
+            pool_->run([&](int thread) {
+                Scratch& s = scratch_[thread];
+                s.round.clear();
+                s.groups.clear();
+                std::size_t first = 0;
+                for (int q = bounds[thread]; q < bounds[thread + 1]; ++q) {
+                    run_projection(q, first, s);
+                    first += kept_sizes_[q];
+                }
+            });
+            add_round();
+        }
+    }
+
+    // Whether each thread sums its projections' offsets into sums of its own (kRoundsFrom).
+    bool own_sums() const { return pool_->size() > 1 && points_.size() < kRoundsFrom; }
+
+    // Small scenes on several threads: each thread sums the offsets of its share of the
+    // projections (consecutive ones) into sums of its own, thread 0 into offsets_, and the
+    // threads' sums are added in thread order, in parallel over points.
+    void accumulate_own_sums() {
+        reserve_rounds(false);
+        const int K = scene_.optimizer.projections, T = pool_->size();
+        const std::size_t total = offsets_.size();
         pool_->run([&](int thread) {
             Scratch& s = scratch_[thread];
-            s.offsets.assign(points_.size() * stride(), 0.0);
-            for (int k = thread * K / T; k < (thread + 1) * K / T; ++k) run_projection(k, s);
+            double* sums = offsets_.data();
+            if (thread > 0) {
+                s.own_sums.assign(total, 0.0);
+                sums = s.own_sums.data();
+            }
+            for (int k = thread * K / T; k < (thread + 1) * K / T; ++k) {
+                s.round.clear();
+                run_projection(k, 0, s);
+                for (const RoundProjection& q : s.round) add_offsets(s, q, 0, q.size, sums);
+            }
         });
-        // Sum the per-thread buffers in thread order, in parallel over points.
-        const std::size_t total = scratch_[0].offsets.size();
         pool_->run([&](int thread) {
-            std::size_t lo = thread * total / T, hi = (thread + 1) * total / T;
-            double* acc = scratch_[0].offsets.data();
+            const std::size_t lo = thread * total / T, hi = (thread + 1) * total / T;
+            double* acc = offsets_.data();
             for (int t = 1; t < T; ++t) {
-                const double* o = scratch_[t].offsets.data();
+                const double* o = scratch_[t].own_sums.data();
                 for (std::size_t i = lo; i < hi; ++i) acc[i] += o[i];
             }
         });
     }
 
+    // The kept sets' sizes of this iteration's projections, and room in every thread for its
+    // kept points, up to the capacity it returns, and the largest sampled target's samples.
+    // In `rounds` the capacity is n / T, or one projection's kept set if larger, and with
+    // several threads at least kMinRoundKept: small kept sets (pixel classes) share a round
+    // instead of paying two hand-overs to the pool each (one thread hands over nothing: its
+    // rounds are one projection, added while in cache). Else it is the largest kept set.
+    std::size_t reserve_rounds(bool rounds) {
+        const int K = scene_.optimizer.projections, T = pool_->size();
+        std::size_t capacity =
+            rounds ? std::max((points_.size() + T - 1) / T, T > 1 ? kMinRoundKept : 0) : 0;
+        std::size_t samples = 0, sample_bytes = 0;
+        for (int k = 0; k < K; ++k) {
+            kept_sizes_[k] = kept_size(choices_[k]);
+            capacity = std::max(capacity, kept_sizes_[k]);
+            const std::size_t N = pool_samples(choices_[k].class_index, kept_sizes_[k]);
+            samples = std::max(samples, N);
+            sample_bytes = std::max(sample_bytes, sample_sort_bytes(N, kept_sizes_[k]));
+        }
+        pool_->run([&](int thread) { scratch_[thread].reserve(capacity, samples, sample_bytes); });
+        return capacity;
+    }
+
+    // The round from projection k: thread t takes projections [bounds[t], bounds[t + 1]). The
+    // round spans as many projections as the threads can hold (`capacity` kept points each),
+    // shared out in consecutive runs of about equal kept points; every thread takes at least
+    // one projection while any is left.
+    void plan_round(int k, std::size_t capacity, std::vector<int>& bounds) const {
+        const int K = scene_.optimizer.projections, T = pool_->size();
+        std::size_t total = 0;
+        int end = k;
+        for (; end < K && total + kept_sizes_[end] <= T * capacity; ++end)
+            total += kept_sizes_[end];
+        const std::size_t share = (total + T - 1) / T;
+        bounds[0] = k;
+        for (int t = 0; t < T; ++t) {
+            int e = bounds[t];
+            for (std::size_t held = 0;
+                 e < end && (e == bounds[t] || (held < share && held + kept_sizes_[e] <= capacity));
+                 ++e)
+                held += kept_sizes_[e];
+            bounds[t + 1] = e;
+        }
+    }
+
+    // Adds the round's offsets to offsets_ in projection order (the threads' runs one after
+    // another). An index class's projection of many kept points is split by rank among the
+    // threads: its ranks' points are distinct, and the reads run in order. Runs of smaller
+    // projections (and pixel classes) go to the threads by owner of the points
+    // (group_by_owner()), one hand-over to the pool per run, not per projection.
+    void add_round() {
+        const int T = pool_->size();
+        struct Added {
+            const Scratch* scratch;
+            const RoundProjection* projection;
+        };
+        std::vector<Added> small;
+        auto add_small = [&] {
+            if (small.empty()) return;
+            pool_->run([&](int thread) {
+                for (const Added& a : small) {
+                    const std::uint32_t* start =
+                        a.scratch->groups.data() + a.projection->groups + thread;
+                    add_offsets(*a.scratch, *a.projection, start[0], start[1], offsets_.data());
+                }
+            });
+            small.clear();
+        };
+        for (const Scratch& s : scratch_)
+            for (const RoundProjection& q : s.round) {
+                if (!q.by_rank) {
+                    small.push_back({&s, &q});
+                    continue;
+                }
+                add_small();
+                pool_->run([&](int thread) {
+                    add_offsets(s, q, thread * q.size / T, (thread + 1) * q.size / T,
+                                offsets_.data());
+                });
+            }
+        add_small();
+    }
+
+    // Adds the offsets of entries [begin, end) of projection q of a thread's round
+    // (run_projection(); by rank, or by owner after group_by_owner()) to `sums`.
+    void add_offsets(const Scratch& s, const RoundProjection& q, std::size_t begin, std::size_t end,
+                     double* sums) {
+        const int d = scene_.domain.dim;
+        const std::size_t stride = this->stride();
+        const bool weights = bounded();
+        const double* theta = choices_[q.k].theta;
+        const ProjectedPoint* projected = s.projected.data() + q.first;
+        const KeptOffset* offsets = s.block.at<KeptOffset>(q.first * kBlockBytesPerKept);
+        for (std::size_t r = begin; r < end; ++r) {
+            double* acc = sums + std::size_t(projected[r].index) * stride;
+            const double delta = offsets[r].offset;
+            for (int j = 0; j < d; ++j) acc[j] += delta * theta[j];
+            if (weights) {
+                const double w = offsets[r].weight;
+                acc[d] += w;
+                acc[d + 1] += w * q.spacing;
+            }
+        }
+    }
+
     bool bounded() const { return scene_.optimizer.rule == StepRule::Bounded; }
+    // Doubles a point in offsets_: the offsets' sum (d), then for the bounded rule the sums of
+    // their weights w and of w * spacing (one record per point: one cache line per kept point).
     std::size_t stride() const { return scene_.domain.dim + (bounded() ? 2 : 0); }
 
-    void run_projection(int k, Scratch& s) {
+    // How many points projection `c` keeps.
+    std::size_t kept_size(const ProjectionChoice& c) const {
+        const ClassMembers& members = setup_.classes[c.class_index].members;
+        return members.kept_entries(c.z) *
+               (members.pixel ? static_cast<std::size_t>(scene_.points.spp) : 1);
+    }
+
+    // Projection k of the round, its kept points at entry `first` of the thread's arrays: their
+    // projections, sorted, their bins, then their offsets in the bins' place.
+    void run_projection(int k, std::size_t first, Scratch& s) {
         const OptimizerSettings& o = scene_.optimizer;
         const int d = scene_.domain.dim;
         const bool torus = scene_.domain.boundary == Boundary::Toroidal;
@@ -203,34 +459,61 @@ class CpuOptimizer final : public Optimizer {
         const std::size_t m = kept.size;
         if (m == 0) return;
 
-        // The block holds the sorts' scratch, then the bins: room for all of them at once.
-        const std::size_t samples = pool_samples(c.class_index, m);
-        s.block.reserve(std::max(
-            {sizeof(ProjectedPoint) * m, sizeof(double) * samples, sizeof(TargetBin) * m}));
-        s.projected.resize(m);
+        ProjectedPoint* projected = s.projected.data() + first;
         for (std::size_t r = 0; r < m; ++r) {
-            std::uint32_t i = kept.index[r];
-            s.projected[r] = {project(points_.point(i), c.theta, c.shift, d, torus), i};
+            const std::uint32_t i = kept.point(r);
+            projected[r] = {project(points_.point(i), c.theta, c.shift, d, torus), i};
         }
-        sort_projected(s.projected.data(), m, s.block.as<ProjectedPoint>(m), s.counts);
+        const std::size_t at = first * kBlockBytesPerKept;
+        sort_projected(projected, m, s.block.place<ProjectedPoint>(at, m),
+                       s.block.place<std::uint32_t>(at + sizeof(ProjectedPoint) * m, m));
 
-        const TargetBin* bins = target_bins(c, m, s);
+        TargetBin* bins = target_bins(c, m, s, at);
         const double scale =
             projection_offset_scale(o.offset_scale == OffsetScale::Unit, m, points_.size(),
                                     setup_.classes[c.class_index].members.offset_factor);
-        const std::size_t stride = this->stride();
         const bool weights = bounded();  // the bounded rule's weights (core/optimizer/point_step.h)
-        const double spacing = kept_spacing(double(m), d);
+        KeptOffset* offsets = reinterpret_cast<KeptOffset*>(bins);  // in the bins' place
         for (std::size_t r = 0; r < m; ++r) {
-            const std::uint32_t i = s.projected[r].index;
-            const double delta = rank_offset(bins[r], s.projected[r].p, scale);
-            double* acc = s.offsets.data() + std::size_t(i) * stride;
-            for (int j = 0; j < d; ++j) acc[j] += delta * c.theta[j];
-            if (weights) {
-                const double w = rank_weight(bins[r], scale);
-                acc[d] += w;
-                acc[d + 1] += w * spacing;
-            }
+            const TargetBin bin = bins[r];
+            offsets[r] = {rank_offset(bin, projected[r].p, scale),
+                          weights ? rank_weight(bin, scale) : 0.0};
+        }
+        // (one thread, or a thread with sums of its own, adds every projection by rank, in
+        // order: a pixel class's too)
+        const bool by_rank = pool_->size() == 1 || own_sums() ||
+                             (m >= kSplitByRank && !setup_.classes[c.class_index].members.pixel);
+        s.round.push_back({k, first, m, kept_spacing(double(m), d), by_rank, s.groups.size()});
+        if (!by_rank) group_by_owner(projected, offsets, m, s);
+    }
+
+    // The thread that adds point i's offsets in a run of small projections: blocks of 64 points
+    // (2 kB of sums, so that no two threads write one cache line) hashed to threads (a class of
+    // an index range, such as three-class's, then still keeps every thread busy). Any fixed
+    // choice gives the same sums; this one costs two multiplies, not a division.
+    std::size_t owner(std::uint32_t i) const {
+        const std::uint32_t block = (i >> 6) * 2654435769u;  // 2^32 / golden ratio
+        return static_cast<std::size_t>((std::uint64_t(block) * pool_->size()) >> 32);
+    }
+
+    // Reorders a small projection's kept points (their indices and offsets) by owner, each
+    // owner's in rank order, and appends the owners' T + 1 starts to s.groups: each thread then
+    // reads only its own kept points, in order, while they are still in cache.
+    void group_by_owner(ProjectedPoint* projected, KeptOffset* offsets, std::size_t m,
+                        Scratch& s) const {
+        const int T = pool_->size();
+        const std::size_t base = s.groups.size();
+        s.groups.resize(base + T + 1, 0);
+        std::uint32_t* start = s.groups.data() + base;
+        for (std::size_t r = 0; r < m; ++r) ++start[owner(projected[r].index) + 1];
+        for (int u = 0; u < T; ++u) start[u + 1] += start[u];
+        s.next.assign(start, start + T);
+        if (s.reorder.size() < m) s.reorder.resize(m);
+        for (std::size_t r = 0; r < m; ++r)
+            s.reorder[s.next[owner(projected[r].index)]++] = {projected[r].index, offsets[r]};
+        for (std::size_t e = 0; e < m; ++e) {
+            projected[e].index = s.reorder[e].index;
+            offsets[e] = s.reorder[e].offset;
         }
     }
 
@@ -243,9 +526,9 @@ class CpuOptimizer final : public Optimizer {
     }
 
     // The m bins of the class's projected target: closed form for uniform targets, else from
-    // c * m samples of the class's pool. They live in the thread's scratch block (the sorts are
-    // done with it) until the next projection.
-    const TargetBin* target_bins(const ProjectionChoice& c, std::size_t m, Scratch& s) {
+    // c * m samples of the class's pool. They go into the thread's block at byte `at`, where the
+    // sort of the kept points is done with it.
+    TargetBin* target_bins(const ProjectionChoice& c, std::size_t m, Scratch& s, std::size_t at) {
         const OptimizerSettings& o = scene_.optimizer;
         const int d = scene_.domain.dim;
         const bool torus = scene_.domain.boundary == Boundary::Toroidal;
@@ -253,7 +536,7 @@ class CpuOptimizer final : public Optimizer {
         const TargetDistribution& target = setup_.classes[c.class_index].target;
         TargetBin* bins = nullptr;
         if (target.analytic()) {
-            bins = s.block.as<TargetBin>(m);
+            bins = s.block.place<TargetBin>(at, m);
             uniform_bins(ProjectedUniformCube(c.theta, d), static_cast<int>(m), max_gamma, bins);
         } else {
             // c * m samples from this iteration's pool of the class: every (pool / N)-th one, which
@@ -261,13 +544,16 @@ class CpuOptimizer final : public Optimizer {
             const std::vector<double>& pool = pools_[c.class_index];
             const std::size_t P = pool.size() / d;
             const std::size_t N = target_sample_count(o.target_oversampling, m, P);
-            s.sorted.resize(N);
             for (std::size_t q = 0; q < N; ++q) {
                 const double* x = pool.data() + (q * P / N) * d;
                 s.sorted[q] = project(x, c.theta, c.shift, d, torus);
             }
-            sort_values(s.sorted.data(), N, s.block.as<double>(N), s.counts);
-            bins = s.block.as<TargetBin>(m);
+            std::uint32_t* counts =
+                sample_counts_in_block(N, m)
+                    ? s.block.place<std::uint32_t>(at, N)
+                    : s.sample_block.place<std::uint32_t>(sizeof(double) * N, N);
+            sort_values(s.sorted.data(), N, s.sample_block.place<double>(0, N), counts);
+            bins = s.block.place<TargetBin>(at, m);
             for (std::size_t j = 0; j < m; ++j)
                 bins[j] = sampled_bin(s.sorted.data(), N, m, j, max_gamma);
         }
@@ -284,7 +570,7 @@ class CpuOptimizer final : public Optimizer {
         const double inv_k = 1.0 / scene_.optimizer.projections;
         const int d = scene_.domain.dim, T = pool_->size();
         const std::size_t n = points_.size();
-        double* D = scratch_[0].offsets.data();
+        double* D = offsets_.data();
         const std::size_t stride = this->stride();
         const bool weights = bounded();
         const bool adam = scene_.optimizer.rule == StepRule::Adam;
@@ -302,14 +588,16 @@ class CpuOptimizer final : public Optimizer {
                     state.adam_m = adam_m_.data() + i * d;
                     state.adam_v = adam_v_.data() + i * d;
                 }
+                double back_offs = weights ? back_offs_[i] : 0;
                 if (weights) {
                     state.velocity = velocity_.data() + i * d;
-                    state.back_offs = back_offs_.data() + i;
+                    state.back_offs = &back_offs;
                     state.weight = mean[d] * inv_k;
                     state.spacing = mean[d + 1] * inv_k;
                     state.index = i;
                 }
                 sum += step_point(rule, d, mean, points_.coords.data() + i * d, state);
+                if (weights) back_offs_[i] = stored_back_offs(back_offs);
             }
             moved2[thread] = sum;
         });
@@ -323,11 +611,14 @@ class CpuOptimizer final : public Optimizer {
     OptimizerSetup setup_;
     DensityImageCache images_;                // live edits keep their loaded images
     std::vector<ProjectionChoice> choices_;   // this iteration's, one per projection
+    std::vector<std::size_t> kept_sizes_;     // their kept sets' sizes
     std::vector<std::vector<double>> pools_;  // per class: this iteration's target samples (n x d)
     std::unique_ptr<ThreadPool> pool_;
     std::vector<Scratch> scratch_;
+    std::vector<double> offsets_;  // the iteration's summed offsets, stride() doubles a point
     std::vector<double> adam_m_, adam_v_;
-    std::vector<double> velocity_, back_offs_;  // bounded rule
+    std::vector<double> velocity_;         // bounded rule
+    std::vector<std::uint8_t> back_offs_;  // bounded rule (stored_back_offs())
     std::uint64_t iteration_ = 0;
     double last_displacement_ = 0;
 };
