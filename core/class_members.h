@@ -29,6 +29,11 @@ struct ClassMembers {
     std::size_t entries() const { return every_point ? every_point : weight.size(); }
     // Number of entries with w > z.
     std::size_t kept_entries(double z) const;
+    // Number of points a projection at threshold z keeps: its entries, times `spp` samples per
+    // pixel for pixel classes.
+    std::size_t kept_points(double z, int spp) const {
+        return kept_entries(z) * (pixel ? static_cast<std::size_t>(spp) : 1);
+    }
     // The point indices and weights as lists, also for a class of every point (for the GPU).
     std::vector<std::uint32_t> listed_index() const;
     std::vector<double> listed_weight() const;

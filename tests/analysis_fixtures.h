@@ -1,5 +1,7 @@
 #pragma once
 // Point sets with known spectra and distances, shared by the analysis tests.
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "core/point_set.h"
@@ -15,6 +17,16 @@ inline PointSet regular_grid(int n) {
             p.at(j * n + i, 0) = (i + 0.5) / n;
             p.at(j * n + i, 1) = (j + 0.5) / n;
         }
+    return p;
+}
+
+// An n x n grid at the cell centres, each point moved by a Gaussian of `jitter` cell widths
+// per coordinate (kept inside the square): a lattice with thermal noise.
+inline PointSet perturbed_grid(int n, double jitter, unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> g(0.0, jitter / n);
+    PointSet p = regular_grid(n);
+    for (double& x : p.coords) x = std::min(std::max(x + g(rng), 0.0), std::nextafter(1.0, 0.0));
     return p;
 }
 

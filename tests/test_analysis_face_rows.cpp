@@ -11,16 +11,6 @@ using namespace fsot;
 
 namespace {
 
-// An n x n grid at the cell centres, each point moved by a Gaussian of `jitter` cell widths
-// per coordinate (kept inside the square).
-PointSet perturbed_grid(int n, double jitter, unsigned seed) {
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> g(0.0, jitter / n);
-    PointSet p = test::regular_grid(n);
-    for (double& x : p.coords) x = std::min(std::max(x + g(rng), 0.0), std::nextafter(1.0, 0.0));
-    return p;
-}
-
 // What the optimizer's bounded sets showed: `rows` square rings of an n x n grid along the
 // faces (each point moved by a Gaussian of 0.05 cells), white noise inside them.
 PointSet rows_around_noise(int n, int rows, unsigned seed) {
@@ -51,7 +41,7 @@ TEST_CASE("face rows: irregular sets read a few units, rows along the faces read
         CHECK(face_rows(test::jittered_grid(32, seed)) < 8);  // a uniform point in every cell
     }
     CHECK(face_rows(test::regular_grid(32)) > 50);
-    CHECK(face_rows(perturbed_grid(32, 0.1, 4)) > 30);
+    CHECK(face_rows(test::perturbed_grid(32, 0.1, 4)) > 30);
     // Three rings of rows around white noise: the optimizer's failure, the inside irregular.
     CHECK(face_rows(rows_around_noise(32, 3, 5)) > 20);
     // One ring only (the row that every bounded set has half a spacing in) is left out.

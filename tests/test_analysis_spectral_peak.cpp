@@ -13,16 +13,6 @@ using namespace fsot;
 
 namespace {
 
-// An n x n grid at the cell centres, each point moved by a Gaussian of `jitter` cell widths
-// per coordinate (kept inside the square): a lattice with thermal noise.
-PointSet perturbed_grid(int n, double jitter, unsigned seed) {
-    std::mt19937_64 rng(seed);
-    std::normal_distribution<double> g(0.0, jitter / n);
-    PointSet p = test::regular_grid(n);
-    for (double& x : p.coords) x = std::min(std::max(x + g(rng), 0.0), std::nextafter(1.0, 0.0));
-    return p;
-}
-
 // The hexagonal lattice of m points per unit area, turned by `angle` (radians) about the
 // square's centre, cut to the unit square: its peaks fall between the integer frequencies.
 PointSet hexagonal_lattice(std::size_t m, double angle) {
@@ -79,8 +69,8 @@ TEST_CASE("spectral peak: lattices score high, white noise and blue noise near l
     CHECK(blue > 8);
     CHECK(blue < 16);
     CHECK(peak_of(test::jittered_grid(32, 5)) < 16);  // a point per cell: not a lattice
-    CHECK(peak_of(perturbed_grid(32, 0.1, 6)) > 50);
-    CHECK(peak_of(perturbed_grid(32, 0.2, 7)) > 20);
+    CHECK(peak_of(test::perturbed_grid(32, 0.1, 6)) > 50);
+    CHECK(peak_of(test::perturbed_grid(32, 0.2, 7)) > 20);
     const PointSet hexagonal = hexagonal_lattice(1024, 0.17);
     REQUIRE(hexagonal.size() > 1000);
     CHECK(peak_of(hexagonal) > 50);
@@ -101,7 +91,7 @@ TEST_CASE("spectral peak: averaging realisations lowers an irregular set's peak,
     std::vector<PowerSpectrum> white, lattice;
     for (unsigned seed = 0; seed < 8; ++seed) {
         white.push_back(power_spectrum(white_noise(1024, 2, 100 + seed)));
-        lattice.push_back(power_spectrum(perturbed_grid(32, 0.1, 200 + seed)));
+        lattice.push_back(power_spectrum(test::perturbed_grid(32, 0.1, 200 + seed)));
     }
     CHECK(spectral_peak(average_spectra(white)) < 4);
     CHECK(spectral_peak(average_spectra(lattice)) > 50);

@@ -23,6 +23,7 @@
 #include "gpu/cuda_test_hooks.h"
 #endif
 #include "tests/gpu_test_support.h"
+#include "tests/growth_check.h"
 #include "tests/point_set_health.h"
 
 using namespace fsot;
@@ -385,30 +386,21 @@ TEST_CASE("gpu: CPU and GPU runs reach the same per-class quality (low-frequency
     }
 }
 
-// test_sampling_presets.cpp's growth case on the device: the same reduced progressive run ends
-// at a lower ramp loss with the subclass growth than without it.
+// test_sampling_presets.cpp's growth case on the device (tests/growth_check.h).
 TEST_CASE("gpu: subclass growth: a reduced progressive run reaches a lower ramp loss than without",
           "[gpu]") {
     FSOT_REQUIRE_GPU_OR_SKIP();
-    for (std::uint64_t seed : {1, 2}) {
-        INFO("seed " << seed);
-        double loss[2];
-        for (int grow = 0; grow < 2; ++grow) {
-            Scene s = with_backend(make_preset("progressive"), BackendChoice::Cuda);
-            if (!grow) s.optimizer.growth = 0;
-            s.points.count = 1024;
-            s.optimizer.iterations = 256;
-            s.optimizer.projections = 64;
-            s.optimizer.seed = seed;
-            auto opt = make_optimizer(s);
-            opt->step(s.optimizer.iterations);
-            opt->finish();
-            const std::vector<ProjectedTarget> targets = {class_target(s, 0)};
-            loss[grow] = scene_sliced_loss(s, opt->points(), targets);
-        }
-        INFO("loss without growth " << loss[0] << ", with " << loss[1]);
-        CHECK(loss[1] < 0.97 * loss[0]);
+    double ratio_sum = 0;
+    for (std::uint64_t seed = 1; seed <= test::kGrowthSeeds; ++seed) {
+        const test::GrowthLosses l = test::growth_losses(seed, [](const Scene& s) {
+            return make_optimizer(with_backend(s, BackendChoice::Cuda));
+        });
+        INFO("seed " << seed << ": loss without growth " << l.without << ", with " << l.with);
+        CHECK(l.with < l.without);
+        ratio_sum += l.with / l.without;
     }
+    INFO("mean ratio with / without growth " << ratio_sum / test::kGrowthSeeds);
+    CHECK(ratio_sum / test::kGrowthSeeds < test::kGrowthMeanRatio);
 }
 
 // The bounded rule on the device (test_step_rule.cpp has the CPU's version): two one-pixel dots

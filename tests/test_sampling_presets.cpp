@@ -19,6 +19,7 @@
 #include "core/scene_json.h"
 #include "tests/catch.h"
 #include "tests/cli_run.h"
+#include "tests/growth_check.h"
 #include "tests/point_set_health.h"
 
 using namespace fsot;
@@ -89,36 +90,18 @@ TEST_CASE("progressive presets: every prefix the preset is for is blue on a redu
 }
 
 // The growth (core/optimizer/threshold_growth.h) is a continuation: the ramp's first points
-// settle among themselves before later ones join. On the same seeds it ends at a lower ramp loss
-// (eq. 4) than all prefixes pulling from the start, on every seed and by 3% on
-// average over seeds 1 to 4 (measured: 0.93, 0.98, 0.98, 0.92 of the loss without, mean 0.95) of
-// this reduced run (with the jitter in the whole set's spacing).
+// settle among themselves before later ones join, and the run ends at a lower ramp loss
+// (tests/growth_check.h).
 TEST_CASE("subclass growth: a reduced progressive run reaches a lower ramp loss than without") {
     double ratio_sum = 0;
-    const int seeds = 4;
-    for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
-        INFO("seed " << seed);
-        double loss[2];
-        for (int grow = 0; grow < 2; ++grow) {
-            Scene s = make_preset("progressive");
-            REQUIRE(s.optimizer.growth > 0);
-            if (!grow) s.optimizer.growth = 0;
-            s.points.count = kPoints;
-            s.optimizer.iterations = 256;
-            s.optimizer.projections = 64;
-            s.optimizer.threads = 2;
-            s.optimizer.seed = seed;
-            auto opt = make_cpu_optimizer(s);
-            opt->step(s.optimizer.iterations);
-            const std::vector<ProjectedTarget> targets = {class_target(s, 0)};
-            loss[grow] = scene_sliced_loss(s, opt->points(), targets);
-        }
-        INFO("loss without growth " << loss[0] << ", with " << loss[1]);
-        CHECK(loss[1] < loss[0]);
-        ratio_sum += loss[1] / loss[0];
+    for (std::uint64_t seed = 1; seed <= test::kGrowthSeeds; ++seed) {
+        const test::GrowthLosses l = test::growth_losses(seed, make_cpu_optimizer);
+        INFO("seed " << seed << ": loss without growth " << l.without << ", with " << l.with);
+        CHECK(l.with < l.without);
+        ratio_sum += l.with / l.without;
     }
-    INFO("mean ratio with / without growth " << ratio_sum / seeds);
-    CHECK(ratio_sum / seeds < 0.97);
+    INFO("mean ratio with / without growth " << ratio_sum / test::kGrowthSeeds);
+    CHECK(ratio_sum / test::kGrowthSeeds < test::kGrowthMeanRatio);
 }
 
 TEST_CASE("ramp-split: both sides of a split and the whole set are blue on a reduced run") {

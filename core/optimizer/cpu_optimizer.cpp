@@ -442,9 +442,7 @@ class CpuOptimizer final : public Optimizer {
 
     // How many points projection `c` keeps.
     std::size_t kept_size(const ProjectionChoice& c) const {
-        const ClassMembers& members = setup_.classes[c.class_index].members;
-        return members.kept_entries(c.z) *
-               (members.pixel ? static_cast<std::size_t>(scene_.points.spp) : 1);
+        return setup_.classes[c.class_index].members.kept_points(c.z, scene_.points.spp);
     }
 
     // Projection k of the round, its kept points at entry `first` of the thread's arrays: their

@@ -20,9 +20,8 @@ OptimizerSetup build_optimizer_setup(const Scene& scene, DensityImageCache* imag
         a.scene_index = static_cast<int>(t);
         a.target = TargetDistribution::build(c.target, scene.domain.dim, scene.base_dir,
                                              "classes[" + std::to_string(t) + "].target", images);
-        const std::size_t per = a.members.pixel ? static_cast<std::size_t>(scene.points.spp) : 1;
-        a.most_kept = a.members.kept_entries(0.0) * per;
-        a.fewest_kept = a.members.kept_entries(std::nextafter(1.0, 0.0)) * per;
+        a.most_kept = a.members.kept_points(0.0, scene.points.spp);
+        a.fewest_kept = a.members.kept_points(std::nextafter(1.0, 0.0), scene.points.spp);
         if (!a.target.analytic())
             a.pool_size = static_cast<std::size_t>(
                 std::ceil(scene.optimizer.target_oversampling * double(a.most_kept)));
