@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/numbers.h"
 
 namespace fsot {
 
@@ -26,7 +27,7 @@ double face_rows(const PointSet& points) {
         }
         const double u = (d / h - start) / length;  // 0 to 1 across the band
         if (!(u > 0 && u < 1)) continue;
-        const double s = std::sin(M_PI * u), w = s * s;  // Hann taper
+        const double s = std::sin(kPi * u), w = s * s;  // Hann taper
         distance.push_back(d / h);
         weight.push_back(w);
         weight2 += w * w;
@@ -41,7 +42,7 @@ double face_rows(const PointSet& points) {
         const double q = lowest + (highest - lowest) * s / (samples - 1);
         double re = 0, im = 0;
         for (std::size_t i = 0; i < distance.size(); ++i) {
-            const double phase = 2 * M_PI * q * distance[i];
+            const double phase = 2 * kPi * q * distance[i];
             re += weight[i] * std::cos(phase);
             im += weight[i] * std::sin(phase);
         }
