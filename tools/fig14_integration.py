@@ -9,10 +9,11 @@ Owen-scrambled Sobol (`fsot sample`), on three integrand families:
     tools/fig14_integration.py [--fsot build/app/fsot] [--realisations 5] [--max-points 4096]
                                [--integrands 64] [--work DIR] [-o docs/images/fig14-integration.png]
 
-MSE is averaged over the integrands and the realisations (seeds 1..R). FSOT sets use the
-`blue-noise` preset's settings (1024 iterations of 64 directions, step 1, bounded).
+MSE is averaged over the integrands and the realisations (seeds 1..R). FSOT sets are the
+`blue-noise` preset as shipped at each N, with axis probability 0 ("FSOT") and 0.3.
 """
 import argparse
+import csv
 import pathlib
 import tempfile
 
@@ -22,7 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from figure_common import gaussian_integral, halfplane_fraction, read_points, run_fsot, write_scene
+from figure_common import gaussian_integral, halfplane_fraction, preset_scene, read_points, run_fsot, write_scene
 
 
 def integrands(count, rng):
@@ -41,17 +42,11 @@ def integrands(count, rng):
     return families
 
 
-def fsot_scene(n, seed, axis_probability):
-    return {"fsot_scene": 1, "name": "fig14", "points": {"count": n},
-            "classes": [{"name": "all", "function": {"type": "box", "lo": 0, "hi": 1}}],
-            "optimizer": {"iterations": 1024, "projections": 64, "step_size": 1,
-                          "axis_probability": axis_probability, "seed": seed}}
-
-
 def point_sets(fsot, work, n, seed):
     out = {}
     for name, axis in (("FSOT", 0.0), ("FSOT, axis priority 0.3", 0.3)):
-        scene = write_scene(work / f"s_{n}_{seed}_{axis}.json", fsot_scene(n, seed, axis))
+        scene = write_scene(work / f"s_{n}_{seed}_{axis}.json",
+                            preset_scene(fsot, "blue-noise", n, seed, axis_probability=axis))
         path = work / f"fsot_{n}_{seed}_{axis}.txt"
         run_fsot(fsot, "run", scene, "-q", "-o", path)
         out[name] = path
@@ -102,10 +97,11 @@ def main():
     pathlib.Path(args.output).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(args.output, dpi=100)
     print(f"wrote {args.output}")
-    with open(pathlib.Path(args.output).with_suffix(".csv"), "w") as f:
-        f.write("family,set," + ",".join(map(str, sizes)) + "\n")
+    with open(pathlib.Path(args.output).with_suffix(".csv"), "w", newline="") as f:
+        out = csv.writer(f)  # quotes the set names that hold commas
+        out.writerow(["family", "set", *sizes])
         for (family, set_name), v in mse.items():
-            f.write(f"{family},{set_name}," + ",".join(f"{x:.6g}" for x in v) + "\n")
+            out.writerow([family, set_name, *(f"{x:.6g}" for x in v)])
 
 
 if __name__ == "__main__":

@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
-"""Paper Fig. 15: progressive integration error of one staircase class with L levels equal in
-log2 scale (prefixes of n / 2^(L-1), ..., n / 2, n points optimised) and of the linear ramp (every
-prefix), against the number of points taken, from `fsot analyze`'s progressive_error.csv.
+"""Paper Fig. 15: progressive integration error of staircase classes with L levels equal in
+log2 scale and of the linear ramp (every prefix), against the number of points taken, from
+`fsot analyze`'s progressive_error.csv.
 
-    tools/fig15_progressive.py [--fsot build/app/fsot] [--points 4096] [--levels 1 2 4 8]
-                               [--realisations 2] [--work DIR] [-o docs/images/fig15-progressive.png]
+    tools/fig15_progressive.py [--fsot build/app/fsot] [--points 4096] [--realisations 2]
+                               [--work DIR] [-o docs/images/fig15-progressive.png]
 
-Scenes written here (the `progressive` presets may replace them): 1024 iterations of
-128 directions, `unit` offsets, step 1 for the single level and 2 otherwise (points late in the
-order are in few subclasses, so they need the larger step).
+The curves are the presets as shipped: `blue-noise` (1 level: only the whole set is optimised),
+`progressive-steps` (5 levels, 256 ... 4096 points) and `progressive` (the ramp), and a 2-level
+staircase (n / 2 and n) with `progressive-steps`' settings.
 """
 import argparse
 import pathlib
@@ -18,49 +18,40 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-from figure_common import read_csv, run_fsot, write_scene
+from figure_common import preset_scene, read_csv, run_fsot, write_scene
 
 
-def scene(n, function, step, seed):
-    return {"fsot_scene": 1, "name": "fig15", "points": {"count": n},
-            "classes": [{"name": "order", "function": function}],
-            "optimizer": {"iterations": 1024, "projections": 128, "step_size": step, "offset_scale": "unit",
-                          "seed": seed}}
-
-
-def variants(levels):
-    out = []
-    for L in levels:
-        if L == 1:
-            out.append(("1 level (whole set)", {"type": "box", "lo": 0, "hi": 1}, 1.0))
-        else:
-            pts = [{"c": 0, "w": 1}] + [{"c": 2.0 ** (j - L), "w": (L - j) / L} for j in range(1, L)]
-            out.append((f"{L} levels", {"type": "staircase", "points": pts}, 2.0))
-    out.append(("linear ramp (every prefix)", {"type": "linear", "points": [{"c": 0, "w": 1}, {"c": 1, "w": 0}]}, 2.0))
-    return out
+def variants(fsot, n, seed):
+    """(label, scene) of each curve."""
+    two = preset_scene(fsot, "progressive-steps", n, seed)
+    two["classes"][0]["function"] = {"type": "staircase", "points": [[0.0, 1.0], [0.5, 0.5]]}
+    return [("1 level (whole set: blue-noise)", preset_scene(fsot, "blue-noise", n, seed)),
+            ("2 levels (n/2, n)", two),
+            ("5 levels (progressive-steps)", preset_scene(fsot, "progressive-steps", n, seed)),
+            ("linear ramp (progressive)", preset_scene(fsot, "progressive", n, seed))]
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fsot", default="build/app/fsot")
     ap.add_argument("--points", type=int, default=4096)
-    ap.add_argument("--levels", type=int, nargs="+", default=[1, 2, 4, 8])
     ap.add_argument("--realisations", type=int, default=2)
     ap.add_argument("--work", help="folder for the point sets (default: a temporary one)")
     ap.add_argument("-o", "--output", default="docs/images/fig15-progressive.png")
     args = ap.parse_args()
     work = pathlib.Path(args.work or tempfile.mkdtemp(prefix="fsot_fig15_"))
     work.mkdir(parents=True, exist_ok=True)
-    curves = {}
-    for k, (label, function, step) in enumerate(variants(args.levels)):
-        files = []
-        for seed in range(1, args.realisations + 1):
+    files = {}  # label -> point files, one per seed
+    for seed in range(1, args.realisations + 1):
+        for k, (label, scene) in enumerate(variants(args.fsot, args.points, seed)):
             path = work / f"v{k}_{seed}.txt"
-            sc = write_scene(work / f"v{k}_{seed}.json", scene(args.points, function, step, seed))
-            run_fsot(args.fsot, "run", sc, "-q", "-o", path)
-            files.append(path)
+            run_fsot(args.fsot, "run", write_scene(work / f"v{k}_{seed}.json", scene), "-q", "-o", path)
+            files.setdefault(label, []).append(path)
+    curves = {}
+    for k, label in enumerate(files):
         out = work / f"v{k}_analysis"
-        run_fsot(args.fsot, "analyze", *files, "--scene", work / f"v{k}_1.json", "--image", "none", "-q", "-o", out)
+        run_fsot(args.fsot, "analyze", *files[label], "--scene", work / f"v{k}_1.json", "--image", "none", "-q",
+                 "-o", out)
         curves[label] = read_csv(out / "progressive_error.csv")
         print(f"{label} done", flush=True)
     files = []

@@ -20,6 +20,21 @@ def run_fsot(fsot, *args):
     return result.stderr
 
 
+def preset_scene(fsot, name, points=None, seed=None, **optimizer):
+    """The built-in preset NAME as a scene (`fsot presets --show NAME`), with the point count,
+    the seed and optimizer settings replaced where given: figures use the presets as shipped."""
+    result = subprocess.run([str(fsot), "presets", "--show", name], capture_output=True, text=True)
+    if result.returncode != 0:
+        raise SystemExit(f"fsot presets --show {name}: {result.stderr.strip()}")
+    scene = json.loads(result.stdout)
+    if points is not None:
+        scene["points"]["count"] = points
+    if seed is not None:
+        optimizer["seed"] = seed
+    scene["optimizer"].update(optimizer)
+    return scene
+
+
 def write_scene(path, scene):
     pathlib.Path(path).write_text(json.dumps(scene, indent=1))
     return path
