@@ -104,6 +104,8 @@ void Scene::validate() const {
         throw Error("optimizer.adam_epsilon: must be in (0, 1]");
     if (!(o.target_oversampling >= 1 && o.target_oversampling <= 64))
         throw Error("optimizer.target_oversampling: must be 1 to 64");
+    if (o.min_target_samples < 0 || o.min_target_samples > kMaxTargetSamples)
+        throw Error("optimizer.min_target_samples: must be 0 to 2^31");
     if (!(o.max_offset_correction >= 1 && o.max_offset_correction <= kMaxOffsetCorrection))
         throw Error("optimizer.max_offset_correction: must be in [1, " +
                     number(kMaxOffsetCorrection) + "]");

@@ -13,13 +13,14 @@ inline constexpr int kSceneVersion = 1;
 
 // Limits of a scene's values (docs/scene-format.md). The loader refuses values outside them
 // with a message that gives the range; none is clamped.
-inline constexpr long long kMaxPoints = 1ll << 31;  // points.count
-inline constexpr int kMaxTile = 4096;               // points.tile
-inline constexpr int kMaxSpp = 1 << 16;             // points.spp
-inline constexpr int kMaxClasses = 4096;            // classes
-inline constexpr double kMaxClassWeight = 1e6;      // classes[i].weight, mixture weights
-inline constexpr int kMaxIterations = 1 << 30;      // optimizer.iterations
-inline constexpr int kMaxProjections = 1 << 20;     // optimizer.projections
+inline constexpr long long kMaxPoints = 1ll << 31;         // points.count
+inline constexpr int kMaxTile = 4096;                      // points.tile
+inline constexpr int kMaxSpp = 1 << 16;                    // points.spp
+inline constexpr int kMaxClasses = 4096;                   // classes
+inline constexpr double kMaxClassWeight = 1e6;             // classes[i].weight, mixture weights
+inline constexpr int kMaxIterations = 1 << 30;             // optimizer.iterations
+inline constexpr int kMaxProjections = 1 << 20;            // optimizer.projections
+inline constexpr long long kMaxTargetSamples = 1ll << 31;  // optimizer.min_target_samples
 inline constexpr double kMaxStepSize = 1e6;  // optimizer.step_size (pixel scenes need 1e4 and more)
 inline constexpr double kMaxOffsetCorrection = 1e6;  // optimizer.max_offset_correction
 inline constexpr long long kMaxSeed = 1ll << 62;     // optimizer.seed
@@ -69,7 +70,10 @@ struct OptimizerSettings {
     // their range to all of it (core/optimizer/threshold_growth.h); 0: off
     double growth = 0;
     double adam_beta1 = 0.9, adam_beta2 = 0.99, adam_epsilon = 1e-8;
-    double target_oversampling = 3;     // c: sampled targets draw c * m samples
+    double target_oversampling = 3;  // c: sampled targets draw c * m samples
+    // sampled targets: a class's projections of its largest kept set m use at least this many
+    // samples, max(c m, min_target_samples) (its c raised to that); 0 = c m only
+    long long min_target_samples = 0;
     bool stratified_targets = true;     // stratify target samples by mass (else independent draws)
     bool offset_correction = true;      // gamma of eq. 16
     double max_offset_correction = 16;  // bound on gamma (tiny bins)

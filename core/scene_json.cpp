@@ -312,6 +312,8 @@ Scene scene_from_json(const json& j, const std::string& base_dir) {
             x.adam_beta2 = o.number("adam_beta2", x.adam_beta2);
             x.adam_epsilon = o.number("adam_epsilon", x.adam_epsilon);
             x.target_oversampling = o.number("target_oversampling", x.target_oversampling);
+            x.min_target_samples =
+                o.integer("min_target_samples", x.min_target_samples, 0, kMaxTargetSamples);
             x.stratified_targets = o.boolean("stratified_targets", x.stratified_targets);
             x.offset_correction = o.boolean("offset_correction", x.offset_correction);
             x.max_offset_correction = o.number("max_offset_correction", x.max_offset_correction);
@@ -369,6 +371,7 @@ json scene_to_json(const Scene& s) {
                       {"backend", to_string(o.backend)}};
     // only when on: the scenes written before the growth read and write back unchanged
     if (o.growth > 0) j["optimizer"]["growth"] = o.growth;
+    if (o.min_target_samples > 0) j["optimizer"]["min_target_samples"] = o.min_target_samples;
     return j;
 }
 

@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "core/philox.h"
+#include "core/stipple_bound.h"
 #include "core/target_distribution.h"
 #include "core/tone.h"
 
@@ -123,11 +124,15 @@ std::vector<double> default_order_weights(int channels) {
 }
 
 OptimizerSettings default_stipple_optimizer(std::size_t points, int classes) {
-    (void)points;
     OptimizerSettings o;
     o.iterations = classes > 1 ? 1024 : 512;
     o.projections = 32;
     o.step_size = 1.0;
+    // Small inks: every class's target is matched with as many samples as the whole set's,
+    // c n, not c m (docs/stippling.md, "Small inks"). One class (mono) is the whole set already.
+    if (classes > 1)
+        o.min_target_samples =
+            static_cast<long long>(std::ceil(o.target_oversampling * double(points)));
     return o;
 }
 
@@ -187,6 +192,21 @@ StippleScene make_stipple_scene(const StippleSettings& settings, DensityImageCac
             out.tones.erase(out.tones.begin() + long(k));
         }
     size = range_sizes(out.ink, n);
+    // an ink too concentrated for its dots: no set of its m points can reach the goal
+    for (std::size_t k = 0; k < size.size(); ++k) {
+        const ToneDensity& tone = out.tones[k];
+        out.sw2_bound.push_back(stipple_sw2_bound(tone.values, tone.width, tone.height, size[k]));
+        if (out.sw2_bound[k] > kStippleAccuracyGoal) {
+            char bound[200];
+            std::snprintf(bound, sizeof bound,
+                          "channel %s: no set of %zu point%s can draw its density within %.2f "
+                          "(sliced W2 x sqrt(m) of at least %.3f): its ink is too concentrated "
+                          "for its share of the points",
+                          channels[k].name.c_str(), size[k], size[k] == 1 ? "" : "s",
+                          kStippleAccuracyGoal, out.sw2_bound[k]);
+            out.notices.push_back(bound);
+        }
+    }
     out.density.assign(out.tones[0].values.size(), 0.0);
     for (const auto& tone : out.tones)
         for (std::size_t i = 0; i < tone.values.size(); ++i) out.density[i] += tone.values[i];

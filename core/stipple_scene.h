@@ -73,6 +73,8 @@ struct StippleScene {
     StippleColours colours;             // the channels kept (those with ink), in index-range order
     std::vector<int> channel_of_class;  // single-channel classes: their channel; unions: -1
     std::vector<double> ink;            // per channel: its total density (before normalisation)
+    // per channel: the SW2 x sqrt(m) that no set of its m points can go below (stipple_bound.h)
+    std::vector<double> sw2_bound;
     std::vector<std::size_t>
         range_begin;                 // per channel: first index of its range (then the next's)
     int width = 0, height = 0;       // the image

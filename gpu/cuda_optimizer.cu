@@ -311,6 +311,7 @@ class CudaOptimizerImpl final : public CudaOptimizer {
             allocate(b.pool, a.pool_size * dim);
             c.pool = b.pool.data();
             c.pool_size = static_cast<std::uint32_t>(a.pool_size);
+            c.oversampling = a.oversampling;
             d.shape.pools.push_back({static_cast<int>(t), c.pool_size});
             d.shape.sampled = true;
         }
@@ -334,7 +335,7 @@ class CudaOptimizerImpl final : public CudaOptimizer {
             const std::size_t lo = a.fewest_kept, hi = a.most_kept;
             const bool sampled = !a.target.analytic();
             auto sort_size = [&](std::size_t m) {
-                return sampled ? target_sample_count(o.target_oversampling, m, a.pool_size) : m;
+                return sampled ? target_sample_count(a.oversampling, m, a.pool_size) : m;
             };
             const std::size_t size_lo = std::max<std::size_t>(1, sort_size(lo)),
                               size_hi = sort_size(hi);
@@ -439,7 +440,6 @@ class CudaOptimizerImpl final : public CudaOptimizer {
         p.iteration = iteration_counter_.data();
         p.seed = o.seed;
         p.axis_probability = o.axis_probability;
-        p.oversampling = o.target_oversampling;
         p.stratified = o.stratified_targets ? 1 : 0;
         p.max_gamma = o.offset_correction ? o.max_offset_correction : 1.0;
         p.offset_correction = o.offset_correction ? 1 : 0;

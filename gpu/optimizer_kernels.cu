@@ -113,7 +113,7 @@ __global__ void plan_kernel(Params p) {
     plan.spacing = plan.m ? kept_spacing(double(plan.m), p.dim) : 0.0;
     if (c.sampled && plan.m)
         plan.samples =
-            static_cast<std::uint32_t>(target_sample_count(p.oversampling, plan.m, c.pool_size));
+            static_cast<std::uint32_t>(target_sample_count(c.oversampling, plan.m, c.pool_size));
     double key_lo = 0, span = 0;
     for (int j = 0; j < p.dim; ++j) {
         const double t = plan.choice.theta[j];

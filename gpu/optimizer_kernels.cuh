@@ -27,6 +27,7 @@ struct DeviceClass {
     TargetSampler target;         // sampled targets
     double* pool = nullptr;       // this iteration's target samples, pool_size x dim
     std::uint32_t pool_size = 0;  // c times the largest kept set (as the CPU's pool)
+    double oversampling = 3;      // c of this class (ActiveClass::oversampling)
     double offset_factor = 1;     // ClassMembers::offset_factor
 };
 
@@ -91,7 +92,6 @@ struct Params {
     unsigned long long* iteration = nullptr;  // next iteration to run
     std::uint64_t seed = 0;
     double axis_probability = 0;
-    double oversampling = 3;
     int stratified = 1;
     double max_gamma = 16;
     int offset_correction = 1;

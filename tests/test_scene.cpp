@@ -101,6 +101,7 @@ Fields compare(const Scene& a, const Scene& b) {
     f.push_back({"optimizer.adam_beta2", x.adam_beta2 == y.adam_beta2});
     f.push_back({"optimizer.adam_epsilon", x.adam_epsilon == y.adam_epsilon});
     f.push_back({"optimizer.target_oversampling", x.target_oversampling == y.target_oversampling});
+    f.push_back({"optimizer.min_target_samples", x.min_target_samples == y.min_target_samples});
     f.push_back({"optimizer.stratified_targets", x.stratified_targets == y.stratified_targets});
     f.push_back({"optimizer.offset_correction", x.offset_correction == y.offset_correction});
     f.push_back(
@@ -150,6 +151,7 @@ OptimizerSettings unusual_optimizer() {
     o.adam_beta2 = 0.875;
     o.adam_epsilon = 1e-6;
     o.target_oversampling = 5;
+    o.min_target_samples = 12345;
     o.stratified_targets = false;
     o.offset_correction = false;
     o.max_offset_correction = 8;
@@ -249,7 +251,7 @@ TEST_CASE("the round-trip scenes set every field to a value a reader would not f
     for (const std::string& f : fields)
         if (!set_somewhere.count(f)) defaulted.push_back(f);
     CHECK(defaulted == std::vector<std::string>{});
-    CHECK(fields.size() == 40);  // every key of docs/scene-format.md but the types
+    CHECK(fields.size() == 41);  // every key of docs/scene-format.md but the types
 }
 
 TEST_CASE("a scene with every field set comes back from its file field for field") {

@@ -14,6 +14,8 @@
 #include "core/error.h"
 #include "core/finest_class.h"
 #include "core/image.h"
+#include "core/optimizer/kept_points.h"
+#include "core/optimizer/optimizer_setup.h"
 #include "core/point_io.h"
 #include "core/stipple_scene.h"
 #include "tests/catch.h"
@@ -162,6 +164,48 @@ TEST_CASE("a stippling scene gives back the settings that make it; other scenes 
     CHECK_FALSE(stipple_settings_of(plain));
     plain.classes[0].target.invert = true;
     CHECK(stipple_settings_of(plain));
+    std::remove(image.c_str());
+}
+
+TEST_CASE("small inks: every class is matched with the whole set's samples; too few are told") {
+    // 50% grey with two pure cyan pixels far apart: C holds 0.5% of the ink
+    const int w = 40, h = 20;
+    std::vector<unsigned char> px;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const bool cyan = y == 10 && (x == 5 || x == 35);
+            for (int c = 0; c < 3; ++c) px.push_back(cyan ? (c == 0 ? 0 : 255) : 128);
+        }
+    const std::string image = temp("specks.ppm");
+    write_image_8bit(image, w, h, 3, px);
+    const StippleScene st = make_stipple_scene(settings(image, "cmyk", 250));
+    REQUIRE(st.colours.channels.size() == 2);
+    const OptimizerSettings& o = st.scene.optimizer;
+    CHECK(o.min_target_samples == std::lround(o.target_oversampling * 250));
+    // every class (C: 1 point, K, CK) gets c n samples: a small ink's target is drawn as finely
+    // as the whole set's
+    const OptimizerSetup setup = build_optimizer_setup(st.scene, nullptr);
+    REQUIRE(setup.classes.size() == 3);
+    CHECK(setup.classes[0].most_kept == 1);
+    for (const ActiveClass& a : setup.classes) {
+        CHECK(a.pool_size == std::size_t(o.min_target_samples));
+        CHECK(target_sample_count(a.oversampling, a.most_kept, a.pool_size) == a.pool_size);
+    }
+    // one point between two specks 0.75 apart: 0.375 |cos| from either, so SW2 x sqrt(1) is
+    // 0.375 sqrt(1/2), above the goal, and the generator says so
+    CHECK(st.sw2_bound[0] == Approx(0.375 * std::sqrt(0.5)).epsilon(1e-3));
+    int told = 0;
+    for (const auto& n : st.notices)
+        told += n.rfind("channel C: no set of 1 point can draw its density within 0.08", 0) == 0;
+    CHECK(told == 1);
+    // two points can sit on the specks: no notice
+    const StippleScene more = make_stipple_scene(settings(image, "cmyk", 400));
+    CHECK(more.range_begin[1] == 2);
+    CHECK(more.sw2_bound[0] == Approx(0).margin(1e-3));
+    for (const auto& n : more.notices) CHECK(n.find("no set of") == std::string::npos);
+    // mono is the whole set: its c m samples unchanged
+    const StippleScene mono = make_stipple_scene(settings(image, "mono", 250));
+    CHECK(mono.scene.optimizer.min_target_samples == 0);
     std::remove(image.c_str());
 }
 

@@ -18,6 +18,7 @@
 #include "core/image.h"
 #include "core/point_io.h"
 #include "core/scene_json.h"
+#include "core/stipple_bound.h"
 #include "core/stipple_scene.h"
 
 namespace fsot::cli {
@@ -168,18 +169,25 @@ std::string image_path_for(const std::string& image, const std::string& scene_pa
     return fs::relative(fs::absolute(image), folder).generic_string();
 }
 
-void print_report(const Scene& scene, const PointSet& points) {
+// An ink whose m points cannot reach the goal (core/stipple_bound.h) shows the bound with it.
+void print_report(const StippleScene& st, const Scene& scene, const PointSet& points) {
     std::fprintf(stderr,
-                 "sliced W2 x sqrt(m) to each class's target (0.08: the goal; independent draws: "
-                 "about 0.4):\n");
+                 "sliced W2 x sqrt(m) to each class's target (%.2f: the goal; independent draws: "
+                 "about 0.4):\n",
+                 kStippleAccuracyGoal);
     for (int t = 0; t < int(scene.classes.size()); ++t) {
         const auto members = select_subset(scene, SubsetSpec::subclass(scene, t, 0.0));
         const PointSet subset = gather(points, members);
         const ProjectedTarget target =
             class_target(scene, t, std::max<std::size_t>(1 << 16, 16 * members.size()));
         const double sw2 = std::sqrt(sliced_wasserstein_squared(subset, target));
-        std::fprintf(stderr, "  %-12s m = %6zu  %.4f\n", scene.classes[t].name.c_str(),
+        const int channel = st.channel_of_class[t];
+        const double bound = channel >= 0 ? st.sw2_bound[channel] : 0.0;
+        std::fprintf(stderr, "  %-12s m = %6zu  %.4f", scene.classes[t].name.c_str(),
                      members.size(), sw2 * std::sqrt(double(members.size())));
+        if (bound > kStippleAccuracyGoal)
+            std::fprintf(stderr, "  (no %zu points can go below %.4f)", members.size(), bound);
+        std::fprintf(stderr, "\n");
     }
 }
 
@@ -260,7 +268,7 @@ void stipple(const StippleOptions& o) {
             "reads: the darkest tenth of the image has %.1fx the point density of its lightest\n",
             r.ratio());
     }
-    if (o.report) print_report(scene, points);
+    if (o.report) print_report(st, scene, points);
 }
 
 }  // namespace

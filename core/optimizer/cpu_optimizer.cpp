@@ -520,7 +520,7 @@ class CpuOptimizer final : public Optimizer {
     std::size_t pool_samples(int class_index, std::size_t m) const {
         if (setup_.classes[class_index].target.analytic()) return 0;
         const std::size_t P = pools_[class_index].size() / scene_.domain.dim;
-        return target_sample_count(scene_.optimizer.target_oversampling, m, P);
+        return target_sample_count(setup_.classes[class_index].oversampling, m, P);
     }
 
     // The m bins of the class's projected target: closed form for uniform targets, else from
@@ -541,7 +541,8 @@ class CpuOptimizer final : public Optimizer {
             // keeps a stratified pool stratified.
             const std::vector<double>& pool = pools_[c.class_index];
             const std::size_t P = pool.size() / d;
-            const std::size_t N = target_sample_count(o.target_oversampling, m, P);
+            const std::size_t N =
+                target_sample_count(setup_.classes[c.class_index].oversampling, m, P);
             for (std::size_t q = 0; q < N; ++q) {
                 const double* x = pool.data() + (q * P / N) * d;
                 s.sorted[q] = project(x, c.theta, c.shift, d, torus);

@@ -22,6 +22,9 @@ struct ActiveClass {
     // Sampled targets: samples drawn per iteration, ceil(c x most_kept), shared by the
     // iteration's projections of the class; 0 for analytic targets.
     std::size_t pool_size = 0;
+    // c of this class: the scene's target_oversampling, raised where c x most_kept is below
+    // optimizer.min_target_samples so that its largest kept set gets that many samples.
+    double oversampling = 0;
 };
 
 struct OptimizerSetup {
@@ -29,6 +32,10 @@ struct OptimizerSetup {
     std::vector<double> class_cdf;         // cumulative kappa of the active classes
     std::vector<std::uint32_t> instances;  // per active class: T^2 pixels, or 1
 };
+
+// c of a class whose largest kept set is `most_kept` points: target_oversampling, or where
+// that gives fewer than min_target_samples samples, min_target_samples / most_kept.
+double class_oversampling(const OptimizerSettings& o, std::size_t most_kept);
 
 // Validates the scene and builds its setup; images are loaded through `images` when given.
 // Throws an Error when no class with a positive weight selects any point.
