@@ -153,6 +153,16 @@ std::vector<Case> comparison_scenes() {
         s.optimizer.stratified_targets = false;
         cases.push_back({"mixture target, independent samples", s});
     }
+    {
+        // the small class's c is raised to 3000 / 100 (optimizer_setup.h, class_oversampling)
+        Scene s = one_class(1000, 2);
+        s.classes[0].target = TargetSpec::image(ramp_image());
+        s.classes.push_back(
+            ClassSpec{"small", 1.0, ClassFunction::box(0, 0.1),
+                      TargetSpec::image(ramp_image(), ImageChannel::Luminance, true, 1.0)});
+        s.optimizer.min_target_samples = 3000;
+        cases.push_back({"image targets, a small class raised to min_target_samples", s});
+    }
     cases.push_back({"8000 points (tier 3)", one_class(8000, 2, Boundary::Bounded, 8)});
     cases.push_back({"16000 points (tier 4)", one_class(16000, 2, Boundary::Bounded, 4)});
     cases.push_back({"20000 points (segmented sort)", one_class(20000, 2, Boundary::Bounded, 4)});
