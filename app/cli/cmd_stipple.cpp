@@ -186,7 +186,8 @@ void print_report(const StippleScene& st, const Scene& scene, const PointSet& po
         std::fprintf(stderr, "  %-12s m = %6zu  %.4f", scene.classes[t].name.c_str(),
                      members.size(), sw2 * std::sqrt(double(members.size())));
         if (bound > kStippleAccuracyGoal)
-            std::fprintf(stderr, "  (no %zu points can go below %.4f)", members.size(), bound);
+            std::fprintf(stderr, "  (no set of %zu point%s can go below %.4f)", members.size(),
+                         members.size() == 1 ? "" : "s", bound);
         std::fprintf(stderr, "\n");
     }
 }
