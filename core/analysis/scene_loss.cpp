@@ -47,16 +47,13 @@ ProjectedTarget class_target(const Scene& scene, int class_index, std::size_t sa
     return ProjectedTarget::from_distribution(target, samples, scene.optimizer.seed + class_index);
 }
 
-SceneLoss::SceneLoss(const Scene& scene, const std::vector<ProjectedTarget>& class_targets,
-                     const SlicedWassersteinOptions& options)
-    : n_(scene.points.count) {
+std::vector<SceneLossTerm> scene_loss_terms(const Scene& scene) {
     if (scene.points.coordinate != ClassCoordinate::Index)
         throw Error("scene loss: only index-coordinate scenes are supported");
-    if (class_targets.size() != scene.classes.size())
-        throw Error("scene loss: one target per class is needed");
     double total_weight = 0;
     for (const ClassSpec& c : scene.classes) total_weight += c.weight;
-    const double n = static_cast<double>(n_);
+    const double n = static_cast<double>(scene.points.count);
+    std::vector<SceneLossTerm> terms;
     for (std::size_t t = 0; t < scene.classes.size(); ++t) {
         if (scene.classes[t].weight == 0) continue;
         for (const Level& level : subclass_levels(scene, scene.classes[t].function)) {
@@ -65,9 +62,22 @@ SceneLoss::SceneLoss(const Scene& scene, const std::vector<ProjectedTarget>& cla
             if (members.empty()) continue;
             const double weight = scene.classes[t].weight / total_weight * level.weight *
                                   (static_cast<double>(members.size()) / n);
-            SlicedDistanceReference reference(class_targets[t], members.size(), options);
-            terms_.push_back({std::move(members), weight, std::move(reference)});
+            terms.push_back({static_cast<int>(t), std::move(members), weight});
         }
+    }
+    return terms;
+}
+
+SceneLoss::SceneLoss(const Scene& scene, const std::vector<ProjectedTarget>& class_targets,
+                     const SlicedWassersteinOptions& options)
+    : n_(scene.points.count) {
+    std::vector<SceneLossTerm> terms = scene_loss_terms(scene);
+    if (class_targets.size() != scene.classes.size())
+        throw Error("scene loss: one target per class is needed");
+    for (SceneLossTerm& term : terms) {
+        SlicedDistanceReference reference(class_targets[term.class_index], term.members.size(),
+                                          options);
+        terms_.push_back({std::move(term.members), term.weight, std::move(reference)});
     }
 }
 

@@ -7,6 +7,18 @@
 
 namespace fsot {
 
+// One term of the scene's loss (below): the subclass S_{t,z} of class t at one level of its
+// class function, and its weight kappa_t / sum(kappa) x the z interval x m_z / n.
+struct SceneLossTerm {
+    int class_index;
+    std::vector<std::size_t> members;  // ascending
+    double weight;
+};
+
+// The terms of scene_sliced_loss(), empty subclasses and zero-weight classes left out.
+// Index-coordinate scenes only (an Error otherwise).
+std::vector<SceneLossTerm> scene_loss_terms(const Scene& scene);
+
 // The target of class t as the sliced Wasserstein distance sees it: the exact unit cube for
 // uniform targets, else `samples` draws from it (images are loaded relative to the scene's
 // folder; a missing image is an Error naming the key and file).
