@@ -31,8 +31,9 @@ int cells_per_axis(std::size_t n, int d) {
     return static_cast<int>(std::max(1.0, std::min(g, most)));
 }
 
-CellGrid make_grid(const PointSet& points) {
-    CellGrid grid{points.dim, cells_per_axis(points.size(), points.dim), {}, {}};
+// g cells per axis
+CellGrid make_grid(const PointSet& points, int g) {
+    CellGrid grid{points.dim, g, {}, {}};
     std::size_t cells = 1;
     for (int k = 0; k < grid.d; ++k) cells *= grid.g;
     grid.start.assign(cells + 1, 0);
@@ -87,7 +88,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> neighbour_pairs(const Point
                                                                      int k) {
     if (points.dim < 1 || points.dim > 16) throw Error("neighbour pairs: dimensions 1 to 16 only");
     if (k < 1) throw Error("neighbour pairs: k must be at least 1");
-    const CellGrid grid = make_grid(points);
+    const CellGrid grid = make_grid(points, cells_per_axis(points.size(), points.dim));
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
     std::vector<std::uint32_t> around;
     for (std::uint32_t a = 0; a < points.size(); ++a) {
@@ -105,6 +106,25 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> neighbour_pairs(const Point
     std::sort(pairs.begin(), pairs.end());
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
     return pairs;
+}
+
+std::vector<std::vector<std::uint32_t>> points_within(const PointSet& points, double radius) {
+    if (points.dim < 1 || points.dim > 16) throw Error("points within: dimensions 1 to 16 only");
+    if (!(radius >= 0)) throw Error("points within: the radius must be 0 or more");
+    // cells at least `radius` wide, so that the 3^d around a point's hold all that are nearer
+    const int widest =
+        radius > 0 ? static_cast<int>(std::max(1.0, std::floor(1 / radius))) : 1 << 30;
+    const CellGrid grid =
+        make_grid(points, std::min(widest, cells_per_axis(points.size(), points.dim)));
+    std::vector<std::vector<std::uint32_t>> within(points.size());
+    std::vector<std::uint32_t> around;
+    for (std::uint32_t a = 0; a < points.size(); ++a) {
+        points_around(grid, points, a, around);
+        for (std::uint32_t b : around)
+            if (squared_distance(points, a, b) < radius * radius) within[a].push_back(b);
+        std::sort(within[a].begin(), within[a].end());
+    }
+    return within;
 }
 
 }  // namespace fsot

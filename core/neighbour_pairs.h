@@ -14,4 +14,7 @@ namespace fsot {
 // well-spread set lie there for k up to about 8 in 2D). Ascending, without repeats.
 std::vector<std::pair<std::uint32_t, std::uint32_t>> neighbour_pairs(const PointSet& points, int k);
 
+// For each point, the others nearer than `radius` (ascending indices).
+std::vector<std::vector<std::uint32_t>> points_within(const PointSet& points, double radius);
+
 }  // namespace fsot

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "core/label_swaps.h"
 
 namespace fsot {
 namespace {
@@ -109,6 +110,10 @@ void Scene::validate() const {
                     number(kMaxOffsetCorrection) + "]");
     if (!(o.axis_probability >= 0 && o.axis_probability <= 1))
         throw Error("optimizer.axis_probability: must be in [0, 1]");
+    if (o.label_swaps) {
+        const std::string problem = label_swap_problem(*this);
+        if (!problem.empty()) throw Error("optimizer.label_swaps: " + problem);
+    }
     if (o.seed > std::uint64_t(kMaxSeed)) throw Error("optimizer.seed: must be 0 to 2^62");
     if (o.threads < 0 || o.threads > kMaxThreads)
         throw Error("optimizer.threads: must be 0 (all) to " + std::to_string(kMaxThreads));

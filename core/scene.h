@@ -75,6 +75,9 @@ struct OptimizerSettings {
     double max_offset_correction = 16;  // bound on gamma (tiny bins)
     OffsetScale offset_scale = OffsetScale::KeptFraction;
     double axis_probability = 0.0;  // chance that a direction is a coordinate axis
+    // after the last iteration, exchange the positions of neighbours of different classes where
+    // that makes the classes bluer (core/label_swaps.h)
+    bool label_swaps = false;
     std::uint64_t seed = 133742;
     int threads = 0;  // 0 = all hardware threads
     BackendChoice backend = BackendChoice::Auto;

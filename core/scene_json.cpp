@@ -318,6 +318,7 @@ Scene scene_from_json(const json& j, const std::string& base_dir) {
             x.offset_scale =
                 o.choice("offset_scale", to_string(x.offset_scale), parse_offset_scale);
             x.axis_probability = o.number("axis_probability", x.axis_probability);
+            x.label_swaps = o.boolean("label_swaps", x.label_swaps);
             long long seed = o.integer("seed", static_cast<long long>(x.seed), 0, kMaxSeed);
             x.seed = static_cast<std::uint64_t>(seed);
             x.threads = static_cast<int>(o.integer("threads", x.threads, 0, kMaxThreads));
@@ -369,6 +370,7 @@ json scene_to_json(const Scene& s) {
                       {"backend", to_string(o.backend)}};
     // only when on: the scenes written before the growth read and write back unchanged
     if (o.growth > 0) j["optimizer"]["growth"] = o.growth;
+    if (o.label_swaps) j["optimizer"]["label_swaps"] = true;
     return j;
 }
 

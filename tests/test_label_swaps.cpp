@@ -4,16 +4,17 @@
 #include <algorithm>
 #include <numeric>
 
+#include "core/analysis/point_measures.h"
 #include "core/analysis/power_spectrum.h"
-#include "core/analysis/projected_target.h"
-#include "core/analysis/scene_loss.h"
-#include "core/analysis/sliced_wasserstein.h"
 #include "core/analysis/subset.h"
+#include "core/label_swapping_optimizer.h"
 #include "core/label_swaps.h"
+#include "core/low_frequency_sums.h"
 #include "core/neighbour_pairs.h"
+#include "core/optimizer.h"
 #include "core/philox.h"
 #include "core/sampling_presets.h"
-#include "core/sorted_projections.h"
+#include "core/scene_json.h"
 #include "tests/catch.h"
 
 using namespace fsot;
@@ -57,6 +58,12 @@ double colour_lfp(const Scene& s, const PointSet& p, int k) {
         power_spectrum(gather(p, select_subset(s, SubsetSpec::subclass(s, k, 0.75)))));
 }
 
+double colour_nn(const Scene& s, const PointSet& p, int k) {
+    return nearest_neighbour_distance(gather(p, select_subset(s, SubsetSpec::subclass(s, k, 0.75))),
+                                      false)
+        .min;
+}
+
 std::vector<double> sorted_coords(const PointSet& p) {
     std::vector<double> c = p.coords;
     std::sort(c.begin(), c.end());
@@ -65,49 +72,54 @@ std::vector<double> sorted_coords(const PointSet& p) {
 
 }  // namespace
 
-TEST_CASE("a sorted projection's move cost is the change of its cost", "[label_swaps]") {
+TEST_CASE("low-frequency sums give the low-frequency power and a move's change exactly",
+          "[label_swaps]") {
     const PointSet points = shuffled_jittered_grid(5);
     std::vector<std::size_t> members;
     for (std::size_t i = 0; i < points.size(); i += 3) members.push_back(i);
-    const std::vector<double> directions = stratified_directions(2, 16);
-    SortedProjections sorted(members, points, directions, ProjectedTarget::uniform(2));
-    std::vector<double> v(16);
-    for (std::size_t target : {std::size_t(1), std::size_t(500), std::size_t(1000)}) {
-        for (int l = 0; l < 16; ++l)
-            v[l] = directions[2 * l] * points.at(target, 0) +
-                   directions[2 * l + 1] * points.at(target, 1);
-        const double before = sorted.cost();
-        const double predicted = sorted.move_cost(members[7], v.data());
-        sorted.move(members[7], v.data());
-        CHECK(sorted.cost() - before == Approx(predicted).margin(1e-12));
+    const PositionPhasors phasors(points, LowFrequencySums::radius_for(points.size()));
+    LowFrequencySums sums(phasors, members);
+    CHECK(sums.power() ==
+          Approx(low_frequency_power(power_spectrum(gather(points, members)))).epsilon(1e-9));
+    // member 21 goes to the positions of non-members 1, 500, 1000 in turn
+    std::size_t at = members[7];
+    for (std::size_t to : {std::size_t(1), std::size_t(500), std::size_t(1000)}) {
+        const double before = sums.power();
+        const double predicted = sums.move_cost(at, to);
+        sums.move(at, to);
+        std::replace(members.begin(), members.end(), at, to);
+        at = to;
+        CHECK(sums.power() - before == Approx(predicted).margin(1e-12));
+        CHECK(sums.power() ==
+              Approx(low_frequency_power(power_spectrum(gather(points, members)))).epsilon(1e-9));
     }
 }
 
-TEST_CASE("label swaps lower the loss, keep the union and make a bad labelling bluer",
-          "[label_swaps]") {
+TEST_CASE(
+    "label swaps keep the union and its classes' nearest pairs, and make a bad labelling "
+    "bluer",
+    "[label_swaps]") {
     for (std::uint64_t seed : {1u, 2u, 3u}) {
         const Scene s = colour_scene(4);
         PointSet points = shuffled_jittered_grid(seed);
-        std::vector<ProjectedTarget> targets(4, ProjectedTarget::uniform(2));
-        // the pass's own directions are stratified_directions(2, 256); these are others
-        SlicedWassersteinOptions other;
-        other.directions = 97;
-        const double loss_before = scene_sliced_loss(s, points, targets, other);
-        std::vector<double> lfp_before;
-        for (int k = 0; k < 4; ++k) lfp_before.push_back(colour_lfp(s, points, k));
+        std::vector<double> lfp_before, nn_before;
+        for (int k = 0; k < 4; ++k) {
+            lfp_before.push_back(colour_lfp(s, points, k));
+            nn_before.push_back(colour_nn(s, points, k));
+        }
         const std::vector<double> union_before = sorted_coords(points);
 
         const LabelSwapReport report = swap_labels(s, points);
         INFO("seed " << seed << ": " << report.swaps << " swaps in " << report.sweeps);
         CHECK(report.swaps > 0);
-        CHECK(report.loss_change < 0);
+        CHECK(report.power_after < report.power_before);
         CHECK(sorted_coords(points) == union_before);
-        CHECK(scene_sliced_loss(s, points, targets, other) < loss_before);
         for (int k = 0; k < 4; ++k) {
             // a random quarter of a jittered grid is white (LFP near 0.75); the pass makes it blue
             INFO("colour " << k << ": " << lfp_before[k] << " -> " << colour_lfp(s, points, k));
             CHECK(lfp_before[k] > 0.4);
             CHECK(colour_lfp(s, points, k) < 0.25 * lfp_before[k]);
+            CHECK(colour_nn(s, points, k) >= nn_before[k]);
         }
     }
 }
@@ -117,6 +129,11 @@ TEST_CASE("label swaps refuse what they cannot do", "[label_swaps]") {
     PointSet points = shuffled_jittered_grid(1);
     s.domain.boundary = Boundary::Toroidal;
     CHECK_THROWS_WITH(swap_labels(s, points), contains_text("bounded domains only"));
+    s.optimizer.label_swaps = true;
+    CHECK_THROWS_WITH(s.validate(), "optimizer.label_swaps: bounded domains only");
+    s = colour_scene(2);
+    s.classes[1].target = TargetSpec::image("x.png");
+    CHECK_THROWS_WITH(swap_labels(s, points), contains_text("uniform targets only"));
     s = colour_scene(2);
     PointSet wrong(10, 2);
     CHECK_THROWS_WITH(swap_labels(s, wrong), contains_text("not the scene's"));
@@ -138,4 +155,50 @@ TEST_CASE("neighbour pairs hold each point's nearest", "[label_swaps]") {
                                                            std::max(a, nearest)};
         CHECK(std::binary_search(pairs.begin(), pairs.end(), pair));
     }
+}
+
+TEST_CASE("points within a radius are all the points nearer than it", "[label_swaps]") {
+    const PointSet points = shuffled_jittered_grid(6);
+    const double radius = 0.05;
+    const auto within = points_within(points, radius);
+    for (std::uint32_t a : {0u, 333u, 1023u}) {
+        std::vector<std::uint32_t> expected;
+        for (std::uint32_t b = 0; b < points.size(); ++b) {
+            const double x = points.at(a, 0) - points.at(b, 0),
+                         y = points.at(a, 1) - points.at(b, 1);
+            if (b != a && x * x + y * y < radius * radius) expected.push_back(b);
+        }
+        CHECK(within[a] == expected);
+    }
+}
+
+TEST_CASE("a scene's label swaps run once its iterations are done, on the same positions",
+          "[label_swaps]") {
+    Scene s = placement_preset();
+    s.points.count = 1024;
+    s.optimizer.iterations = 96;
+    s.optimizer.projections = 64;
+    s.optimizer.threads = 2;
+    s.validate();
+    auto plain = make_cpu_optimizer(s);
+    plain->step(s.optimizer.iterations);
+    s.optimizer.label_swaps = true;
+    CHECK(scene_from_json(scene_to_json(s), "").optimizer.label_swaps);
+    auto swapping = with_label_swaps(make_cpu_optimizer(s), s);
+    const auto& report = dynamic_cast<const LabelSwappingOptimizer&>(*swapping).last_swaps();
+    swapping->step(s.optimizer.iterations - 1);
+    CHECK(report.pairs == 0);  // not yet
+    swapping->step(1);
+    CHECK(report.swaps > 0);
+    CHECK(report.power_after < report.power_before);
+    const PointSet a = plain->points(), b = swapping->points();
+    CHECK(sorted_coords(a) == sorted_coords(b));
+    double worst_before = 0, worst_after = 0;
+    for (int k = 0; k < 7; ++k) {
+        worst_before = std::max(worst_before, colour_lfp(s, a, k));
+        worst_after = std::max(worst_after, colour_lfp(s, b, k));
+    }
+    INFO("the colours' worst LFP " << worst_before << " -> " << worst_after);
+    CHECK(worst_after < 0.9 * worst_before);
+    CHECK(&backend_optimizer(*swapping) != swapping.get());
 }

@@ -1,6 +1,7 @@
 #include "app/backend/backend.h"
 
 #include "core/error.h"
+#include "core/label_swapping_optimizer.h"
 
 #ifdef FSOT_HAVE_CUDA
 #include "gpu/cuda_optimizer.h"
@@ -17,7 +18,9 @@ bool cuda_available(std::string* device_name) {
 #endif
 }
 
-std::unique_ptr<Optimizer> make_optimizer(const Scene& scene, std::string* notice) {
+namespace {
+
+std::unique_ptr<Optimizer> make_backend_optimizer(const Scene& scene, std::string* notice) {
     auto say = [&](const std::string& s) {
         if (notice) *notice = s;
     };
@@ -54,6 +57,13 @@ std::unique_ptr<Optimizer> make_optimizer(const Scene& scene, std::string* notic
     }
 }
 
+}  // namespace
+
+std::unique_ptr<Optimizer> make_optimizer(const Scene& scene, std::string* notice) {
+    // the label swaps run on the host, after either backend's iterations
+    return with_label_swaps(make_backend_optimizer(scene, notice), scene);
+}
+
 bool gpu_spectrum_pays(std::size_t points) {
     return points >= kGpuSpectrumMinPoints && cuda_available();
 }
@@ -88,7 +98,7 @@ SpectrumFunction spectrum_function(const std::string& device, std::size_t points
 
 bool runs_on_gpu(const Optimizer& optimizer) {
 #ifdef FSOT_HAVE_CUDA
-    return dynamic_cast<const CudaOptimizer*>(&optimizer) != nullptr;
+    return dynamic_cast<const CudaOptimizer*>(&backend_optimizer(optimizer)) != nullptr;
 #else
     (void)optimizer;
     return false;

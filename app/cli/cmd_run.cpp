@@ -13,6 +13,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/error_tile_scene.h"
+#include "core/label_swapping_optimizer.h"
 #include "core/point_io.h"
 #include "core/tile_export.h"
 
@@ -140,6 +141,14 @@ void run(const RunOptions& opt) {
         if (log.enabled()) log.add(static_cast<std::uint64_t>(done), seconds, optimizer->points());
     }
     bar.finish();
+    if (auto* swapping = dynamic_cast<const LabelSwappingOptimizer*>(optimizer.get());
+        swapping && !opt.quiet) {
+        const LabelSwapReport& r = swapping->last_swaps();
+        std::fprintf(stderr,
+                     "label swaps: %zu of %zu neighbour pairs in %d sweeps, the classes' "
+                     "low-frequency power %.4g -> %.4g\n",
+                     r.swaps, r.pairs, r.sweeps, r.power_before, r.power_after);
+    }
     // Both outputs are staged, then renamed into place: a failure leaves neither behind.
     const PointSet points = optimizer->points();
     std::unique_ptr<StagedFile> log_file = log.stage();

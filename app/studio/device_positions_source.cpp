@@ -1,5 +1,7 @@
 #include "app/studio/device_positions_source.h"
 
+#include "core/label_swapping_optimizer.h"
+
 #if FSOT_HAVE_CUDA
 #include "gpu/cuda_optimizer.h"
 #include "gpu/device_positions.h"
@@ -21,7 +23,7 @@ DevicePositionsSource::~DevicePositionsSource() = default;
 std::shared_ptr<const DevicePositions> DevicePositionsSource::copy_from(
     const Optimizer& optimizer) {
 #if FSOT_HAVE_CUDA
-    if (auto* cuda = dynamic_cast<const CudaOptimizer*>(&optimizer))
+    if (auto* cuda = dynamic_cast<const CudaOptimizer*>(&backend_optimizer(optimizer)))
         if (cuda->size() >= kMinPoints) return pool_->buffers.copy_from(*cuda);
 #else
     (void)optimizer;

@@ -240,13 +240,15 @@ void OptimizerWorker::carry_out(const Work& work) {
 
 void OptimizerWorker::apply_scene(const Scene& scene) {
     count_ = scene.points.count;
-    if (optimizer_ && scene.optimizer.backend == backend_) {
+    if (optimizer_ && scene.optimizer.backend == backend_ &&
+        scene.optimizer.label_swaps == label_swaps_) {
         optimizer_->set_scene(scene);
         return;
     }
     std::string notice;
     std::unique_ptr<Optimizer> fresh = factory_(scene, &notice);
-    // A backend switch keeps the points when they still fit the scene.
+    // A backend switch (or label swaps turned on or off) keeps the points when they still fit the
+    // scene.
     if (optimizer_) {
         PointSet points = optimizer_->points();
         if (points.size() == scene.points.count && points.dim == scene.domain.dim)
@@ -254,6 +256,7 @@ void OptimizerWorker::apply_scene(const Scene& scene) {
     }
     optimizer_ = std::move(fresh);
     backend_ = scene.optimizer.backend;
+    label_swaps_ = scene.optimizer.label_swaps;
     optimize_seconds_ = 0;
     if (!notice.empty()) post(false, notice);
     std::lock_guard<std::mutex> lock(mutex_);

@@ -109,6 +109,7 @@ class OptimizerWorker {
     // Owned and used by the worker thread only.
     std::unique_ptr<Optimizer> optimizer_;
     BackendChoice backend_ = BackendChoice::Auto;
+    bool label_swaps_ = false;  // whether optimizer_ makes them (core/label_swapping_optimizer.h)
     std::uint64_t revision_ = 0;
     std::size_t count_ = 0;  // points of the optimizer's set
     double optimize_seconds_ = 0;
