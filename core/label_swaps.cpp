@@ -168,6 +168,9 @@ void check_swappable(const Scene& scene, const PointSet& points,
 std::string label_swap_problem(const Scene& scene) {
     if (scene.points.coordinate != ClassCoordinate::Index)
         return "index-coordinate scenes only (pixel classes overlap everywhere)";
+    if (scene.points.count > kMaxLabelSwapPoints)
+        return "at most " + std::to_string(kMaxLabelSwapPoints) + " points (the scene has " +
+               std::to_string(scene.points.count) + ": a sweep costs about n m / 2.5)";
     if (scene.domain.dim != 2) return "2D scenes only (the low-frequency power is a 2D measure)";
     if (scene.domain.boundary != Boundary::Bounded) return "bounded domains only";
     for (const ClassSpec& c : scene.classes)

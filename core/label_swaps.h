@@ -18,6 +18,11 @@ namespace fsot {
 // power is blind to close pairs). Sweeps over the pairs until one makes no swap, or `sweeps`.
 // (Accepting swaps by the scene's sliced loss instead lowered that loss and raised the power:
 // docs/algorithm.md.)
+// Points a scene with label swaps may have: a sweep costs about n times the largest subclass's
+// frequencies (m / 2.5), and the phasor table n (1.5 sqrt(m) + 2) complex numbers (100 MB at
+// 2^15 points).
+inline constexpr std::size_t kMaxLabelSwapPoints = 1 << 15;
+
 struct LabelSwapSettings {
     int neighbours = 8;  // candidates: each point's k nearest (core/neighbour_pairs.h)
     int sweeps = 16;

@@ -108,15 +108,17 @@ Scene placement_continuous_preset() { return two_ramps("placement-continuous"); 
 // Fig. 1 middle: 7 colours in sevenths of the index range, each colour's staircase 1 on its own
 // seventh and kUnion elsewhere: a projection keeps all points (the union) with probability
 // kUnion and one colour with (1 - kUnion) / 7. Offsets at unit scale, so that a colour's 585
-// points pull as hard as the union's 4096; then the union needs most of the draws: 1/2 left it
-// at 0.0135 (colours 0.010 to 0.013), 0.85 the colours at 0.033 to 0.039 (union 0.0026); at
-// 1536 iterations 0.7 left the union at 0.0058 to 0.0061 on 3 seeds, 0.72 at 0.0052 to 0.0056
-// with the colours alike (0.015 to 0.023: the colours' worst of 7 is the goal that can miss).
+// points pull as hard as the union's 4096. The share trades the two (1/2: union 0.0135, colours
+// 0.010 to 0.013; 0.72 at 1536 iterations: union 0.0052 to 0.0056, colours' worst 0.018 to
+// 0.023); the label swaps after the last iteration (core/label_swaps.h) make the colours bluer
+// without moving the union, so the union takes more of the draws: 0.8 at 1280 iterations leaves
+// the union at 0.0043 to 0.0045 and the colours at most 0.0167 (seeds 133742, 21, 22;
+// docs/algorithm.md "Label swaps").
 Scene placement_preset() {
     Scene s = index_scene("placement", 4096);
     static const char* names[] = {"red", "orange", "yellow", "green", "cyan", "blue", "violet"};
     constexpr int kColours = 7;
-    constexpr double kUnion = 0.72;
+    constexpr double kUnion = 0.8;
     for (int k = 0; k < kColours; ++k) {
         std::vector<ControlPoint> steps;
         if (k > 0) steps.push_back({0, kUnion});
@@ -125,11 +127,13 @@ Scene placement_preset() {
         s.classes.push_back(uniform_class(names[k], ClassFunction::staircase(steps)));
     }
     s.optimizer.offset_scale = OffsetScale::Unit;
-    // 768 left the union at 0.0064 to 0.0076 (12 CPU s on 2 threads); 1536 take about 25 s
-    s.optimizer.iterations = 1536;
+    // 1280 iterations and the swaps take 22 to 23 CPU s on 2 threads (1536 and 0.8: 28 to 29 s,
+    // union 0.0039 to 0.0041, colours at most 0.0141)
+    s.optimizer.iterations = 1280;
     s.optimizer.projections = 256;  // 128 left the colours at 0.027 to 0.030
     s.optimizer.step_size = 2.0;
     s.optimizer.axis_probability = kFaceAxisProbability;
+    s.optimizer.label_swaps = true;
     return s;
 }
 

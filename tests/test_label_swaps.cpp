@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <numeric>
 
+#include "app/backend/backend.h"
 #include "core/analysis/point_measures.h"
 #include "core/analysis/power_spectrum.h"
 #include "core/analysis/subset.h"
@@ -16,6 +17,7 @@
 #include "core/sampling_presets.h"
 #include "core/scene_json.h"
 #include "tests/catch.h"
+#include "tests/gpu_test_support.h"
 
 using namespace fsot;
 
@@ -135,6 +137,10 @@ TEST_CASE("label swaps refuse what they cannot do", "[label_swaps]") {
     s.classes[1].target = TargetSpec::image("x.png");
     CHECK_THROWS_WITH(swap_labels(s, points), contains_text("uniform targets only"));
     s = colour_scene(2);
+    s.points.count = kMaxLabelSwapPoints + 1;
+    s.optimizer.label_swaps = true;
+    CHECK_THROWS_WITH(s.validate(), contains_text("label_swaps: at most 32768 points"));
+    s = colour_scene(2);
     PointSet wrong(10, 2);
     CHECK_THROWS_WITH(swap_labels(s, wrong), contains_text("not the scene's"));
 }
@@ -201,4 +207,26 @@ TEST_CASE("a scene's label swaps run once its iterations are done, on the same p
     INFO("the colours' worst LFP " << worst_before << " -> " << worst_after);
     CHECK(worst_after < 0.9 * worst_before);
     CHECK(&backend_optimizer(*swapping) != swapping.get());
+}
+
+TEST_CASE("gpu: the CUDA backend's points get the scene's label swaps", "[gpu][label_swaps]") {
+    FSOT_REQUIRE_GPU_OR_SKIP();
+    Scene s = placement_preset();
+    s.points.count = 1024;
+    s.optimizer.iterations = 96;
+    s.optimizer.projections = 64;
+    s.optimizer.backend = BackendChoice::Cuda;
+    s.validate();
+    auto plain = make_optimizer(s);
+    plain->step(s.optimizer.iterations);
+    s.optimizer.label_swaps = true;
+    auto swapping = make_optimizer(s);
+    CHECK(runs_on_gpu(*swapping));
+    swapping->step(s.optimizer.iterations);
+    const auto& report = dynamic_cast<const LabelSwappingOptimizer&>(*swapping).last_swaps();
+    CHECK(report.swaps > 0);
+    CHECK(report.power_after < report.power_before);
+    // the device's run is deterministic: the same positions, other labels
+    CHECK(sorted_coords(swapping->points()) == sorted_coords(plain->points()));
+    CHECK(swapping->points().coords != plain->points().coords);
 }

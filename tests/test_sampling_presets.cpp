@@ -13,6 +13,7 @@
 #include "core/analysis/power_spectrum.h"
 #include "core/analysis/scene_loss.h"
 #include "core/analysis/subset.h"
+#include "core/label_swapping_optimizer.h"
 #include "core/optimizer.h"
 #include "core/presets.h"
 #include "core/sampling_presets.h"
@@ -36,7 +37,7 @@ PointSet reduced_run(const std::string& preset) {
     s.optimizer.projections = 64;
     s.optimizer.threads = 2;
     s.validate();
-    auto opt = make_cpu_optimizer(s);
+    auto opt = with_label_swaps(make_cpu_optimizer(s), s);  // the preset's swaps too
     opt->step(s.optimizer.iterations);
     return opt->points();
 }
