@@ -55,13 +55,14 @@ Scene colour_scene(int colours) {
     return s;
 }
 
+// Colour k of colour_scene() or of the placement preset: class k above its union level.
 double colour_lfp(const Scene& s, const PointSet& p, int k) {
     return low_frequency_power(
-        power_spectrum(gather(p, select_subset(s, SubsetSpec::subclass(s, k, 0.75)))));
+        power_spectrum(gather(p, select_subset(s, SubsetSpec::subclass(s, k, 0.9)))));
 }
 
 double colour_nn(const Scene& s, const PointSet& p, int k) {
-    return nearest_neighbour_distance(gather(p, select_subset(s, SubsetSpec::subclass(s, k, 0.75))),
+    return nearest_neighbour_distance(gather(p, select_subset(s, SubsetSpec::subclass(s, k, 0.9))),
                                       false)
         .min;
 }
@@ -201,6 +202,7 @@ TEST_CASE("a scene's label swaps run once its iterations are done, on the same p
     CHECK(sorted_coords(a) == sorted_coords(b));
     double worst_before = 0, worst_after = 0;
     for (int k = 0; k < 7; ++k) {
+        REQUIRE(select_subset(s, SubsetSpec::subclass(s, k, 0.9)).size() < 150);  // not the union
         worst_before = std::max(worst_before, colour_lfp(s, a, k));
         worst_after = std::max(worst_after, colour_lfp(s, b, k));
     }
