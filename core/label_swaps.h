@@ -11,15 +11,15 @@ namespace fsot {
 // leaves every subclass that holds both or neither as it was: placement's union, two-class's
 // union. So a swap can make the subclasses that hold one of the two (the colours) bluer without
 // touching the others. The pass takes pairs of near neighbours and exchanges a pair's positions
-// when that lowers the subclasses' low-frequency power (their weighted sum, weighted as the
-// optimizer weighs them: eq. 7, with m/n under `kept_fraction`, without under `unit`), known
+// when that lowers the subclasses' tapered low-frequency power (their weighted sum, weighted as
+// the optimizer weighs them: eq. 7, with m/n under `kept_fraction`, without under `unit`), known
 // exactly from their Fourier sums (core/low_frequency_sums.h), and brings no point of a
 // subclass nearer to another of it than the subclass's nearest pair was before the pass (the
 // power is blind to close pairs). Sweeps over the pairs until one makes no swap, or `sweeps`.
 // (Accepting swaps by the scene's sliced loss instead lowered that loss and raised the power:
 // docs/algorithm.md.)
 // Points a scene with label swaps may have: a sweep costs about n times the largest subclass's
-// frequencies (m / 2.5), and the phasor table n (1.5 sqrt(m) + 2) complex numbers (100 MB at
+// frequencies (0.9 m), and the phasor table n (2.25 sqrt(m) + 2) complex numbers (150 MB at
 // 2^15 points).
 inline constexpr std::size_t kMaxLabelSwapPoints = 1 << 15;
 

@@ -7,8 +7,15 @@
 namespace fsot {
 namespace {
 
-// low_frequency_power()'s limit, 0.5 sqrt(m)
-double frequency_limit(std::size_t m) { return 0.5 * std::sqrt(static_cast<double>(m)); }
+double frequency_limit(std::size_t m) {
+    return LowFrequencySums::kWindow * std::sqrt(static_cast<double>(m));
+}
+
+// The window's smooth fall from 1 at k = 0 to 0 at the limit: (1 - (k / limit)^2)^2.
+double taper(double k, double limit) {
+    const double t = 1 - (k / limit) * (k / limit);
+    return t * t;
+}
 
 }  // namespace
 
@@ -32,13 +39,14 @@ LowFrequencySums::LowFrequencySums(const PositionPhasors& phasors,
         }
     int rings = 0;
     for (int count : ring_size) rings += count > 0;
-    if (rings == 0) throw Error("low-frequency sums: no frequency below 0.5 sqrt(m) (m < 5)");
+    if (rings == 0) throw Error("low-frequency sums: no frequency inside the window (m < 2)");
     // half of the plane: k_y > 0, or k_y = 0 and k_x > 0; each stands for itself and -k
     for (int ky = 0; ky <= r; ++ky)
         for (int kx = -r; kx <= r; ++kx) {
             const double k = std::hypot(kx, ky);
             if ((ky == 0 && kx <= 0) || k >= limit) continue;
-            const double share = 2.0 / (ring_size[std::lround(k)] * double(rings));
+            const double share =
+                2.0 * taper(k, limit) / (ring_size[std::lround(k)] * double(rings));
             frequencies_.push_back({kx, ky, share / static_cast<double>(m)});
         }
     sums_.assign(frequencies_.size(), 0.0);

@@ -111,14 +111,14 @@ Scene placement_continuous_preset() { return two_ramps("placement-continuous"); 
 // points pull as hard as the union's 4096. The share trades the two (1/2: union 0.0135, colours
 // 0.010 to 0.013; 0.72 at 1536 iterations: union 0.0052 to 0.0056, colours' worst 0.018 to
 // 0.023); the label swaps after the last iteration (core/label_swaps.h) make the colours bluer
-// without moving the union, so the union takes more of the draws: 0.8 at 1280 iterations leaves
-// the union at 0.0043 to 0.0045 and the colours at most 0.0167 (seeds 133742, 21, 22;
+// without moving the union: 0.74 at 1280 iterations leaves the union at 0.0052 to 0.0055 and
+// the colours at most 0.0171 to 0.0189 (seeds 133742, 21, 22, 1, 2; without the swaps 0.023;
 // docs/algorithm.md "Label swaps").
 Scene placement_preset() {
     Scene s = index_scene("placement", 4096);
     static const char* names[] = {"red", "orange", "yellow", "green", "cyan", "blue", "violet"};
     constexpr int kColours = 7;
-    constexpr double kUnion = 0.8;
+    constexpr double kUnion = 0.74;
     for (int k = 0; k < kColours; ++k) {
         std::vector<ControlPoint> steps;
         if (k > 0) steps.push_back({0, kUnion});
@@ -127,8 +127,7 @@ Scene placement_preset() {
         s.classes.push_back(uniform_class(names[k], ClassFunction::staircase(steps)));
     }
     s.optimizer.offset_scale = OffsetScale::Unit;
-    // 1280 iterations and the swaps take 22 to 23 CPU s on 2 threads (1536 and 0.8: 28 to 29 s,
-    // union 0.0039 to 0.0041, colours at most 0.0141)
+    // 1280 iterations and the swaps take 20 to 21 CPU s on 2 threads
     s.optimizer.iterations = 1280;
     s.optimizer.projections = 256;  // 128 left the colours at 0.027 to 0.030
     s.optimizer.step_size = 2.0;

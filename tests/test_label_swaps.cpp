@@ -2,6 +2,8 @@
 // loss and leave the union's positions as they were, and a bad labelling of a well-spread set
 // comes out with bluer classes.
 #include <algorithm>
+#include <cmath>
+#include <complex>
 #include <numeric>
 
 #include "app/backend/backend.h"
@@ -12,6 +14,7 @@
 #include "core/label_swaps.h"
 #include "core/low_frequency_sums.h"
 #include "core/neighbour_pairs.h"
+#include "core/numbers.h"
 #include "core/optimizer.h"
 #include "core/philox.h"
 #include "core/sampling_presets.h"
@@ -75,15 +78,39 @@ std::vector<double> sorted_coords(const PointSet& p) {
 
 }  // namespace
 
-TEST_CASE("low-frequency sums give the low-frequency power and a move's change exactly",
+// The tapered power of low_frequency_sums.h from its definition: every grid frequency of the
+// window (the whole plane), its periodogram times the taper, averaged in rings round(|k|).
+double tapered_power_direct(const PointSet& p, const std::vector<std::size_t>& members) {
+    const double m = double(members.size()), limit = LowFrequencySums::kWindow * std::sqrt(m);
+    const int r = int(std::floor(limit));
+    std::vector<double> ring_sum(r + 2, 0.0), ring_count(r + 2, 0.0);
+    for (int ky = -r; ky <= r; ++ky)
+        for (int kx = -r; kx <= r; ++kx) {
+            const double k = std::hypot(kx, ky);
+            if (k == 0 || k >= limit) continue;
+            std::complex<double> sum = 0;
+            for (std::size_t i : members) {
+                const double phase = -2 * kPi * (kx * p.coords[2 * i] + ky * p.coords[2 * i + 1]);
+                sum += std::polar(1.0, phase);
+            }
+            const double t = 1 - (k / limit) * (k / limit);
+            ring_sum[std::lround(k)] += t * t * std::norm(sum) / m;
+            ring_count[std::lround(k)] += 1;
+        }
+    double total = 0, rings = 0;
+    for (std::size_t q = 0; q < ring_sum.size(); ++q)
+        if (ring_count[q] > 0) total += ring_sum[q] / ring_count[q], rings += 1;
+    return total / rings;
+}
+
+TEST_CASE("low-frequency sums give the tapered power and a move's change exactly",
           "[label_swaps]") {
     const PointSet points = shuffled_jittered_grid(5);
     std::vector<std::size_t> members;
     for (std::size_t i = 0; i < points.size(); i += 3) members.push_back(i);
     const PositionPhasors phasors(points, LowFrequencySums::radius_for(points.size()));
     LowFrequencySums sums(phasors, members);
-    CHECK(sums.power() ==
-          Approx(low_frequency_power(power_spectrum(gather(points, members)))).epsilon(1e-9));
+    CHECK(sums.power() == Approx(tapered_power_direct(points, members)).epsilon(1e-9));
     // member 21 goes to the positions of non-members 1, 500, 1000 in turn
     std::size_t at = members[7];
     for (std::size_t to : {std::size_t(1), std::size_t(500), std::size_t(1000)}) {
@@ -93,8 +120,7 @@ TEST_CASE("low-frequency sums give the low-frequency power and a move's change e
         std::replace(members.begin(), members.end(), at, to);
         at = to;
         CHECK(sums.power() - before == Approx(predicted).margin(1e-12));
-        CHECK(sums.power() ==
-              Approx(low_frequency_power(power_spectrum(gather(points, members)))).epsilon(1e-9));
+        CHECK(sums.power() == Approx(tapered_power_direct(points, members)).epsilon(1e-9));
     }
 }
 
