@@ -317,6 +317,31 @@ int run_cli(const std::string& args, std::string* err = nullptr) {
 
 }  // namespace
 
+// The report's lines of classes ("  NAME  m = M  SW2"), in order.
+std::vector<std::string> report_lines(const std::string& err) {
+    std::vector<std::string> lines;
+    std::istringstream in(err);
+    for (std::string line; std::getline(in, line);)
+        if (line.find(" m = ") != std::string::npos) lines.push_back(line);
+    return lines;
+}
+
+TEST_CASE("fsot stipple --report measures every class, the same on one thread and on three") {
+    const std::string image = cyan_and_grey(), out = temp("report.txt");
+    std::string one, three;
+    // no iterations: the same points (the density draws) whatever the thread count
+    const std::string args =
+        "stipple " + image +
+        " --colors cmyk --points 300 --iterations 0 --levels none --report -o " + out +
+        " --threads ";
+    REQUIRE(run_cli(args + "1", &one) == 0);
+    REQUIRE(run_cli(args + "3", &three) == 0);
+    const std::vector<std::string> lines = report_lines(one);
+    CHECK(lines.size() == 3);  // C, K and their union (M and Y have no ink)
+    CHECK(lines == report_lines(three));
+    std::remove(out.c_str());
+}
+
 TEST_CASE(
     "fsot stipple writes points with classes, the density stippled, and refuses bad outputs "
     "first") {

@@ -1,10 +1,13 @@
 // `fsot stipple IMAGE -o OUT`: a stippling scene generated from the image (core/stipple_scene.h),
 // optimised, and written as drawings (.png, .svg, .pdf) and/or point files.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
 #include <optional>
+#include <thread>
+#include <vector>
 
 #include "app/backend/backend.h"
 #include "app/cli/commands.h"
@@ -20,6 +23,7 @@
 #include "core/scene_json.h"
 #include "core/stipple_bound.h"
 #include "core/stipple_scene.h"
+#include "core/thread_pool.h"
 
 namespace fsot::cli {
 namespace {
@@ -169,25 +173,48 @@ std::string image_path_for(const std::string& image, const std::string& scene_pa
     return fs::relative(fs::absolute(image), folder).generic_string();
 }
 
+// SW2 x sqrt(m) of every class to its target; the classes measured in parallel (each sorts its
+// 65536 or more target draws on every direction: 20 s of one thread for CMYK's 15 classes).
+std::vector<double> class_accuracies(const Scene& scene, const PointSet& points) {
+    const int classes = int(scene.classes.size());
+    const int threads = scene.optimizer.threads > 0
+                            ? scene.optimizer.threads
+                            : int(std::max(1u, std::thread::hardware_concurrency()));
+    // the targets (their images read, their draws made) on this thread, the distances on all
+    std::vector<PointSet> subsets;
+    std::vector<ProjectedTarget> targets;
+    for (int t = 0; t < classes; ++t) {
+        subsets.push_back(
+            gather(points, select_subset(scene, SubsetSpec::subclass(scene, t, 0.0))));
+        targets.push_back(
+            class_target(scene, t, std::max<std::size_t>(1 << 16, 16 * subsets.back().size())));
+    }
+    std::vector<double> accuracy(classes);
+    ThreadPool pool(std::min(threads, classes));
+    pool.run([&](int thread) {
+        for (int t = thread; t < classes; t += pool.size())
+            accuracy[t] = std::sqrt(sliced_wasserstein_squared(subsets[t], targets[t]) *
+                                    double(subsets[t].size()));
+    });
+    return accuracy;
+}
+
 // An ink whose m points cannot reach the goal (core/stipple_bound.h) shows the bound with it.
 void print_report(const StippleScene& st, const Scene& scene, const PointSet& points) {
     std::fprintf(stderr,
                  "sliced W2 x sqrt(m) to each class's target (%.2f: the goal; independent draws: "
                  "about 0.4):\n",
                  kStippleAccuracyGoal);
+    const std::vector<double> accuracy = class_accuracies(scene, points);
     for (int t = 0; t < int(scene.classes.size()); ++t) {
-        const auto members = select_subset(scene, SubsetSpec::subclass(scene, t, 0.0));
-        const PointSet subset = gather(points, members);
-        const ProjectedTarget target =
-            class_target(scene, t, std::max<std::size_t>(1 << 16, 16 * members.size()));
-        const double sw2 = std::sqrt(sliced_wasserstein_squared(subset, target));
+        const std::size_t m = select_subset(scene, SubsetSpec::subclass(scene, t, 0.0)).size();
         const int channel = st.channel_of_class[t];
         const double bound = channel >= 0 ? st.sw2_bound[channel] : 0.0;
-        std::fprintf(stderr, "  %-12s m = %6zu  %.4f", scene.classes[t].name.c_str(),
-                     members.size(), sw2 * std::sqrt(double(members.size())));
+        std::fprintf(stderr, "  %-12s m = %6zu  %.4f", scene.classes[t].name.c_str(), m,
+                     accuracy[t]);
         if (bound > kStippleAccuracyGoal)
-            std::fprintf(stderr, "  (no set of %zu point%s can go below %.4f)", members.size(),
-                         members.size() == 1 ? "" : "s", bound);
+            std::fprintf(stderr, "  (no set of %zu point%s can go below %.4f)", m,
+                         m == 1 ? "" : "s", bound);
         std::fprintf(stderr, "\n");
     }
 }
