@@ -34,13 +34,13 @@ double nearest_pair(const PointSet& points, const std::vector<std::size_t>& memb
 
 // Every subclass but those of all n points (no swap changes them), weighted as the scene's
 // optimizer weighs them, the weights summing to 1.
-std::vector<SwapTerm> swap_terms(const Scene& scene, const PointSet& points,
-                                 const PositionPhasors& phasors) {
+std::vector<SwapTerm> swap_terms(const Scene& scene, const std::vector<SceneLossTerm>& loss_terms,
+                                 const PointSet& points, const PositionPhasors& phasors) {
     const double n = static_cast<double>(points.size());
     const bool unit = scene.optimizer.offset_scale == OffsetScale::Unit;
     std::vector<SwapTerm> terms;
     double total = 0;
-    for (const SceneLossTerm& term : scene_loss_terms(scene)) {
+    for (const SceneLossTerm& term : loss_terms) {
         if (term.members.size() == points.size() || term.members.size() < 5) continue;
         std::vector<char> holds(points.size(), 0);
         for (std::size_t i : term.members) holds[i] = 1;
@@ -55,11 +55,10 @@ std::vector<SwapTerm> swap_terms(const Scene& scene, const PointSet& points,
     return terms;
 }
 
-int phasor_radius(const Scene& scene) {
+int phasor_radius(const std::vector<SceneLossTerm>& loss_terms, std::size_t n) {
     std::size_t largest = 0;
-    for (const SceneLossTerm& term : scene_loss_terms(scene))
-        if (term.members.size() < scene.points.count)
-            largest = std::max(largest, term.members.size());
+    for (const SceneLossTerm& term : loss_terms)
+        if (term.members.size() < n) largest = std::max(largest, term.members.size());
     return LowFrequencySums::radius_for(largest);
 }
 
@@ -73,14 +72,20 @@ double largest_floor(const std::vector<SwapTerm>& terms) {
 class LabelSwapper {
   public:
     LabelSwapper(const Scene& scene, const PointSet& points)
+        : LabelSwapper(scene, scene_loss_terms(scene), points) {}
+
+  private:
+    LabelSwapper(const Scene& scene, const std::vector<SceneLossTerm>& loss_terms,
+                 const PointSet& points)
         : positions_(points),
-          phasors_(points, phasor_radius(scene)),
-          terms_(swap_terms(scene, points, phasors_)),
+          phasors_(points, phasor_radius(loss_terms, points.size())),
+          terms_(swap_terms(scene, loss_terms, points, phasors_)),
           near_(points_within(points, largest_floor(terms_))),
           holder_(points.size()) {
         for (std::size_t p = 0; p < holder_.size(); ++p) holder_[p] = p;
     }
 
+  public:
     // Exchanges the points at positions p and q if that lowers power() by more than
     // `tolerance` and keeps every subclass's floor. Returns whether it did.
     bool try_pair(std::size_t p, std::size_t q, double tolerance) {
@@ -169,7 +174,7 @@ std::string label_swap_problem(const Scene& scene) {
         return "index-coordinate scenes only (pixel classes overlap everywhere)";
     if (scene.points.count > kMaxLabelSwapPoints)
         return "at most " + std::to_string(kMaxLabelSwapPoints) + " points (the scene has " +
-               std::to_string(scene.points.count) + ": a sweep costs about n m / 2.5)";
+               std::to_string(scene.points.count) + ": a sweep costs about 0.9 n m)";
     if (scene.domain.dim != 2) return "2D scenes only (the low-frequency power is a 2D measure)";
     if (scene.domain.boundary != Boundary::Bounded) return "bounded domains only";
     for (const ClassSpec& c : scene.classes)
