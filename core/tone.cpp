@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/error.h"
+#include "core/image_on_paper.h"
 
 namespace fsot {
 namespace {
@@ -195,7 +196,22 @@ double channel_value(const Image& img, int x, int y, ImageChannel channel, const
     return 0;
 }
 
-ToneDensity tone_density(const Image& image, const TargetSpec& spec, const std::string& name) {
+bool density_is_ink(const TargetSpec& spec) {
+    switch (spec.channel) {
+    case ImageChannel::C:
+    case ImageChannel::M:
+    case ImageChannel::Y:
+    case ImageChannel::K: return !spec.invert;
+    case ImageChannel::Alpha: return false;
+    default: return spec.invert;  // luminance, r, g, b: light, unless inverted
+    }
+}
+
+ToneDensity tone_density(const Image& file_image, const TargetSpec& spec, const std::string& name) {
+    // ink is drawn on white: transparent areas are paper; light on black: they are black already
+    const bool on_white = density_is_ink(spec) && has_alpha(file_image);
+    const Image composited = on_white ? on_white_paper(file_image) : Image{};
+    const Image& image = on_white ? composited : file_image;
     ToneDensity d;
     d.width = image.width;
     d.height = image.height;

@@ -56,7 +56,11 @@ double choose_gamma_for_points(const std::vector<double>& values, int width, int
 // The channel value of pixel (x, y) after levels (CMYK by the naive conversion).
 double channel_value(const Image& image, int x, int y, ImageChannel channel,
                      const ToneReport& levels, const std::string& name);
-// The density `spec` (an image target) gives `image`; throws an Error naming `name` for NaN
+// True when `spec`'s density is ink, drawn on white paper (c, m, y, k; inverted luminance, r, g,
+// b), false when it is light, drawn on black (luminance, r, g, b; alpha is coverage).
+bool density_is_ink(const TargetSpec& spec);
+// The density `spec` (an image target) gives `image`, over the paper it is drawn on (an ink's
+// transparent pixels are white, core/image_on_paper.h); throws an Error naming `name` for NaN
 // or negative values.
 ToneDensity tone_density(const Image& image, const TargetSpec& spec, const std::string& name);
 

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 
 #include "core/error.h"
 #include "core/image.h"
@@ -198,6 +199,26 @@ TEST_CASE("PNG files are checked before decoding: size, structure, CRCs and data
     CHECK(error_of(path).find("cannot read image '" + path +
                               "': corrupt PNG: bad compressed data") == 0);
     for (const std::string& e : {error_of(path)}) CHECK(e.find('\n') == std::string::npos);
+    std::remove(path.c_str());
+}
+
+TEST_CASE("a truncated JPEG is refused: its decoder fills the missing rows with grey") {
+    const std::string path = temp_path("t.jpg");
+    const int w = 64, h = 48;
+    std::vector<unsigned char> px;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            px.insert(px.end(), {(unsigned char)(4 * x), (unsigned char)(5 * y), 90});
+    write_image_8bit(path, w, h, 3, px);
+    Image whole = read_image(path);
+    CHECK(whole.width == w);
+    CHECK(whole.height == h);
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    write_bytes(path, bytes.substr(0, bytes.size() / 2));
+    // one line, the file named once
+    CHECK(error_of(path) ==
+          "cannot read image '" + path + "': JPEG error: Premature end of JPEG file");
     std::remove(path.c_str());
 }
 #endif

@@ -243,6 +243,13 @@ TEST_CASE("the adaptive dot: 0.8 of the hexagonal spacing where the points are d
     const std::vector<double> wide(100 * 50, 0.5);
     CHECK(adaptive_dot_diameter(wide, 100, 50, 1000) ==
           Approx(0.8 * std::sqrt(2 / (std::sqrt(3.0) * 2000))));
+    // ink on fewer than 1% of the pixels (the 99th percentile is paper): the dots are sized
+    // where the ink is, not infinite
+    std::vector<double> speck(100 * 100, 0.0);
+    speck[5050] = 1.0;
+    // all 1000 points in one pixel of side 1/100
+    CHECK(adaptive_dot_diameter(speck, 100, 100, 1000) ==
+          Approx(0.8 * std::sqrt(2 / (std::sqrt(3.0) * 1000 * 100 * 100))));
 }
 
 TEST_CASE("drawings: dots in ink colours at the image's aspect ratio, multiplied on white") {

@@ -125,6 +125,58 @@ TEST_CASE(
     CHECK(r.dark_density == Approx(30.0 / 20));
     CHECK(r.light_density == Approx(3.0 / 20));
     CHECK(r.ratio() == Approx(10.0));
+    CHECK_FALSE(r.flat);
+    // one pixel (or a flat image): its darkest tenth is its lightest, and there is no reading
+    PointSet one(1, 2);
+    one.coords = {0.5, 0.5};
+    CHECK(tone_reading(ramp(1, 1, 0.5, 0.5), one).flat);
+    CHECK(tone_reading(ramp(30, 20, 0.2, 0.2), one).flat);
+}
+
+TEST_CASE("transparent pixels are paper: white for inks, black for lights") {
+    // RGBA as OpenImageIO gives it (colour premultiplied by alpha): the left half dark grey and
+    // opaque, the right half transparent, with black stored under it
+    Image img;
+    img.width = 10;
+    img.height = 4;
+    img.channels = 4;
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 10; ++x) {
+            const float a = x < 5 ? 1.0f : 0.0f;
+            img.pixels.insert(img.pixels.end(), {0.25f * a, 0.25f * a, 0.25f * a, a});
+        }
+    const ToneDensity mono = tone_density(img, stipple_spec(Levels::none(), false), "rgba");
+    CHECK(mono.values[2] == Approx(0.75));  // 1 - 0.25
+    CHECK(mono.values[7] == 0.0);           // paper, not the darkest ink
+    for (ImageChannel ink : {ImageChannel::C, ImageChannel::K}) {
+        const ToneDensity d = tone_density(img, TargetSpec::image("x", ink, false, 1), "rgba");
+        CHECK(d.values[7] == 0.0);
+    }
+    CHECK(tone_density(img, TargetSpec::image("x", ImageChannel::K, false, 1), "rgba").values[2] ==
+          Approx(0.75));
+    // a light on black: transparent is black, no light (the premultiplied value as read)
+    const ToneDensity red =
+        tone_density(img, TargetSpec::image("x", ImageChannel::R, false, 1), "rgba");
+    CHECK(red.values[2] == Approx(0.25));
+    CHECK(red.values[7] == 0.0);
+    // alpha itself is coverage
+    const ToneDensity alpha =
+        tone_density(img, TargetSpec::image("x", ImageChannel::Alpha, false, 1), "rgba");
+    CHECK(alpha.values[2] == 1.0);
+    CHECK(alpha.values[7] == 0.0);
+    // auto levels see the paper too: the opaque grey is the image's black point
+    const ToneDensity leveled = tone_density(img, stipple_spec(Levels::automatic(), false), "rgba");
+    CHECK(leveled.report.black == Approx(0.25));
+    CHECK(leveled.report.white == Approx(1.0));
+    // grey + alpha likewise
+    Image ga;
+    ga.width = 2;
+    ga.height = 1;
+    ga.channels = 2;
+    ga.pixels = {0.5f, 1.0f, 0.0f, 0.0f};
+    const ToneDensity g = tone_density(ga, stipple_spec(Levels::none(), false), "ga");
+    CHECK(g.values[0] == Approx(0.5));
+    CHECK(g.values[1] == 0.0);
 }
 
 TEST_CASE("auto gamma for a point count: small light details need more gamma than the pixels say") {

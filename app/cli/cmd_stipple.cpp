@@ -19,6 +19,7 @@
 #include "core/analysis/tone_reading.h"
 #include "core/error.h"
 #include "core/image.h"
+#include "core/image_on_paper.h"
 #include "core/point_io.h"
 #include "core/scene_json.h"
 #include "core/stipple_bound.h"
@@ -290,11 +291,19 @@ void stipple(const StippleOptions& o) {
                  drawing.dot_diameter / std::max(drawing.extent_x, drawing.extent_y),
                  180 * drawing.dot_diameter / std::max(drawing.extent_x, drawing.extent_y));
     if (st.colours.channels.size() == 1) {
-        const ToneReading r = tone_reading(read_image(o.image), points);
-        std::fprintf(
-            stderr,
-            "reads: the darkest tenth of the image has %.1fx the point density of its lightest\n",
-            r.ratio());
+        // the image as it shows on the paper (its transparent areas are paper)
+        const Image image = read_image(o.image);
+        const ToneReading r =
+            tone_reading(st.colours.paper == Paper::White ? on_white_paper(image) : image, points);
+        if (r.flat)
+            std::fprintf(stderr,
+                         "reads: no reading (the image's darkest tenth is no darker than its "
+                         "lightest)\n");
+        else
+            std::fprintf(stderr,
+                         "reads: the darkest tenth of the image has %.1fx the point density of "
+                         "its lightest\n",
+                         r.ratio());
     }
     if (o.report) print_report(st, scene, points);
 }

@@ -15,8 +15,13 @@ double adaptive_dot_diameter(const std::vector<double>& density, int width, int 
     const double total = std::accumulate(density.begin(), density.end(), 0.0);
     if (!(total > 0) || points == 0) return 0.01;
     std::vector<double> sorted = density;
-    const std::size_t k =
-        std::min(sorted.size() - 1, static_cast<std::size_t>(0.99 * double(sorted.size())));
+    // the 99th percentile; where fewer than 1% of the pixels have ink, the lightest inked pixel
+    // (the percentile would be paper, 0, and the dots infinite)
+    const std::size_t inked = static_cast<std::size_t>(
+        std::count_if(density.begin(), density.end(), [](double v) { return v > 0; }));
+    const std::size_t k = std::max(
+        std::min(sorted.size() - 1, static_cast<std::size_t>(0.99 * double(sorted.size()))),
+        sorted.size() - inked);
     std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(k), sorted.end());
     const double extent = std::max(width, height);
     // points per unit domain area where the density is d: n d / (total pixel area), pixel area 1 /

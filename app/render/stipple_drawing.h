@@ -29,7 +29,8 @@ struct StippleDrawing {
 
 // The adaptive dot diameter: 0.8 of the hexagonal spacing sqrt(2 / (sqrt(3) rho)) of the points
 // where they are densest (rho at the 99th percentile of the stippled density, over the union of
-// all inks), so that dots in the darkest tenth nearly touch and lighter tones keep their ratio.
+// all inks; the lightest inked pixel where fewer than 1% have ink), so that dots in the darkest
+// tenth nearly touch and lighter tones keep their ratio.
 // `density` holds the pixels' summed ink densities (unnormalised), `points` the point count.
 double adaptive_dot_diameter(const std::vector<double>& density, int width, int height,
                              std::size_t points);

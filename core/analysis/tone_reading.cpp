@@ -47,7 +47,9 @@ ToneReading tone_reading(const Image& image, const PointSet& points) {
         dark += t > 0;
         light += t < 0;
     }
-    return {double(dark) / double(k), double(light) / double(k)};
+    ToneReading reading{double(dark) / double(k), double(light) / double(k)};
+    reading.flat = !(lum[order[k - 1]] < lum[order[pixels - k]]);
+    return reading;
 }
 
 }  // namespace fsot

@@ -10,7 +10,9 @@ namespace fsot {
 
 struct ToneReading {
     double dark_density = 0, light_density = 0;  // points per pixel in each tenth
-    double ratio() const;                        // dark / light (inf when the light tenth is empty)
+    // The darkest tenth is no darker than the lightest (a flat image, or one pixel): no reading.
+    bool flat = false;
+    double ratio() const;  // dark / light (inf when the light tenth is empty)
 };
 
 // Points are in the image target's coordinates (the image at its aspect ratio in the unit

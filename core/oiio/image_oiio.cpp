@@ -32,6 +32,15 @@ std::string first_line(std::string text) {
     return text.empty() ? "unknown error" : text;
 }
 
+// `text` without the ` ("path")` that OpenImageIO's decoders append: the caller names the file.
+std::string without_file_name(std::string text, const std::string& path) {
+    const std::string named = " (\"" + path + "\")";
+    if (text.size() > named.size() &&
+        text.compare(text.size() - named.size(), named.size(), named) == 0)
+        text.resize(text.size() - named.size());
+    return text;
+}
+
 }  // namespace
 
 // Reads `path` (or, with `data`, the PNG file in memory that `path` names, after checking that
@@ -79,8 +88,16 @@ __attribute__((visibility("default"))) bool fsot_oiio_read(const char* path,
     image->channels = std::min(spec.nchannels, 4);  // densities come from the first four
     image->pixels.assign(std::size_t(image->width) * image->height * image->channels, 0.0f);
     if (!input->read_image(0, 0, 0, image->channels, OIIO::TypeDesc::FLOAT, image->pixels.data())) {
-        *error = first_line(input->geterror());
+        *error = without_file_name(first_line(input->geterror()), path);
         OIIO::geterror();  // clear what the decoder left, so nothing is printed at exit
+        return false;
+    }
+    // A decoder that met the file's end early (a truncated JPEG: "Premature end of JPEG file")
+    // fills the missing rows with grey and still succeeds; what it said is the file's fault.
+    const std::string late = input->geterror();
+    if (!late.empty()) {
+        *error = without_file_name(first_line(late), path);
+        OIIO::geterror();
         return false;
     }
     input->close();
