@@ -1,7 +1,7 @@
 // The CPU optimizer's distribution sorts on raw arrays with caller-given scratch
 // (core/optimizer/projection_sort.h): sort_projected gives a sorted permutation of (key, index)
-// pairs, sort_values sorted values (against std::sort), for spread, clustered, tied, all-equal,
-// reversed, outlying, crowded and tiny inputs.
+// pairs, sort_values and radix_sort_values sorted values (against std::sort), for spread,
+// clustered, tied, all-equal, reversed, outlying, crowded and tiny inputs.
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -41,7 +41,8 @@ void check_sorts(std::vector<ProjectedPoint> v) {
 }  // namespace
 
 TEST_CASE(
-    "sort_projected and sort_values sort spread, clustered, tied, equal, reversed, outlying and "
+    "sort_projected, sort_values and radix_sort_values sort spread, clustered, tied, equal, "
+    "reversed, outlying and "
     "tiny inputs") {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(-0.7, 0.7);
@@ -68,8 +69,12 @@ TEST_CASE(
             expected = values;
             std::sort(expected.begin(), expected.end());
             std::vector<std::uint32_t> counts(n);
+            std::vector<double> radix = values;
             fsot::sort_values(values.data(), n, buffer.data(), counts.data());
             CHECK(values == expected);
+            std::vector<fsot::KeyedValue> keyed(n);
+            fsot::radix_sort_values(radix.data(), n, keyed.data());
+            CHECK(radix == expected);
         }
     }
 }

@@ -174,7 +174,7 @@ std::string image_path_for(const std::string& image, const std::string& scene_pa
 }
 
 // SW2 x sqrt(m) of every class to its target; the classes measured in parallel (each sorts its
-// 65536 or more target draws on every direction: 20 s of one thread for CMYK's 15 classes).
+// 65536 or more target draws on every direction, by radix: 3.7 s of CPU for CMYK's 15 classes).
 std::vector<double> class_accuracies(const Scene& scene, const PointSet& points) {
     const int classes = int(scene.classes.size());
     const int threads = scene.optimizer.threads > 0

@@ -35,31 +35,31 @@ ProjectedBins project_unit_cube(const double* theta, int dim, std::size_t m) {
 
 // Bin means of the empirical measure of sorted values t (each of mass 1/N): the quantile
 // function is a step function, so its integral is piecewise linear between the knots i/N.
+// One pass: the running sum of t reaches each bin's end in order.
 ProjectedBins project_sorted_samples(const std::vector<double>& t, std::size_t m) {
     const std::size_t count = t.size();
     const double n = static_cast<double>(count);
-    std::vector<double> prefix(count + 1, 0.0);
-    double second = 0;
-    for (std::size_t i = 0; i < count; ++i) {
-        prefix[i + 1] = prefix[i] + t[i];
-        second += t[i] * t[i];
-    }
-    auto integral = [&](double u) {
-        const double position = u * n;
-        const std::size_t i = std::min(count - 1, static_cast<std::size_t>(position));
-        return (prefix[i] + (position - static_cast<double>(i)) * t[i]) / n;
-    };
     ProjectedBins out;
-    out.second_moment = second / n;
     out.bin_mean.resize(m);
-    double previous = 0;
-    for (std::size_t j = 0; j < m; ++j) {
-        const double next = j + 1 == m
-                                ? prefix[count] / n
-                                : integral(static_cast<double>(j + 1) / static_cast<double>(m));
+    double prefix = 0, second = 0, previous = 0;  // prefix: the sum of t[0..i)
+    std::size_t i = 0;
+    for (std::size_t j = 0; j + 1 < m; ++j) {
+        const double position = static_cast<double>(j + 1) / static_cast<double>(m) * n;
+        const std::size_t end = std::min(count - 1, static_cast<std::size_t>(position));
+        for (; i < end; ++i) {
+            prefix += t[i];
+            second += t[i] * t[i];
+        }
+        const double next = (prefix + (position - static_cast<double>(i)) * t[i]) / n;
         out.bin_mean[j] = (next - previous) * static_cast<double>(m);
         previous = next;
     }
+    for (; i < count; ++i) {
+        prefix += t[i];
+        second += t[i] * t[i];
+    }
+    out.bin_mean[m - 1] = (prefix / n - previous) * static_cast<double>(m);
+    out.second_moment = second / n;
     return out;
 }
 
@@ -101,15 +101,26 @@ ProjectedTarget ProjectedTarget::from_distribution(const TargetDistribution& tar
 }
 
 ProjectedBins ProjectedTarget::project(const double* theta, std::size_t m) const {
+    ProjectionScratch scratch;
+    return project(theta, m, scratch);
+}
+
+ProjectedBins ProjectedTarget::project(const double* theta, std::size_t m,
+                                       ProjectionScratch& scratch) const {
     if (m == 0) throw Error("sliced Wasserstein: no points");
     if (exact()) return project_unit_cube(theta, dim_, m);
-    std::vector<double> t(samples_.size());
-    for (std::size_t i = 0; i < t.size(); ++i) {
+    const std::size_t count = samples_.size();
+    std::vector<double>& t = scratch.values;
+    t.resize(count);
+    scratch.keyed.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
         double p = 0;
         for (int k = 0; k < dim_; ++k) p += theta[k] * samples_.at(i, k);
         t[i] = p;
     }
-    std::sort(t.begin(), t.end());
+    // linear time, the same order as a comparison sort (2^16 draws: three quarters of `fsot
+    // stipple --report`'s time was std::sort)
+    radix_sort_values(t.data(), count, scratch.keyed.data());
     return project_sorted_samples(t, m);
 }
 

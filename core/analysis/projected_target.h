@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/optimizer/projection_sort.h"
 #include "core/point_set.h"
 #include "core/target_distribution.h"
 
@@ -14,6 +15,13 @@ namespace fsot {
 struct ProjectedBins {
     std::vector<double> bin_mean;
     double second_moment = 0;
+};
+
+// One direction's projected samples and their sort's scratch, kept from one direction to the
+// next: a target of 2^16 samples or more would otherwise allocate and clear 1.3 MB each time.
+struct ProjectionScratch {
+    std::vector<double> values;
+    std::vector<KeyedValue> keyed;
 };
 
 // The unit cube [0,1]^d (exact quantiles and bin means from core/optimizer/uniform_projection.h),
@@ -30,6 +38,7 @@ class ProjectedTarget {
     int dim() const { return dim_; }
     bool exact() const { return samples_.size() == 0; }
     ProjectedBins project(const double* theta, std::size_t m) const;
+    ProjectedBins project(const double* theta, std::size_t m, ProjectionScratch& scratch) const;
 
   private:
     int dim_ = 2;

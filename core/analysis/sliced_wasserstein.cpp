@@ -30,8 +30,11 @@ void toroidal_shift(int dim, int l, double* shift) {
     for (int k = 0; k < dim; ++k) shift[k] = rng.uniform();
 }
 
-double wasserstein_squared_1d(std::vector<double>& projected, const ProjectedBins& bins) {
-    std::sort(projected.begin(), projected.end());
+// `projected` is sorted in place, with `scratch`'s room.
+double wasserstein_squared_1d(std::vector<double>& projected, const ProjectedBins& bins,
+                              ProjectionScratch& scratch) {
+    scratch.keyed.resize(projected.size());
+    radix_sort_values(projected.data(), projected.size(), scratch.keyed.data());
     double sum_sq = 0, cross = 0;
     for (std::size_t j = 0; j < projected.size(); ++j) {
         sum_sq += projected[j] * projected[j];
@@ -87,9 +90,11 @@ SlicedDistanceReference::SlicedDistanceReference(const ProjectedTarget& target, 
       directions_(stratified_directions(target.dim(), options.directions)) {
     if (m == 0) throw Error("sliced Wasserstein: no points");
     bins_.reserve(std::size_t(options.directions));
+    ProjectionScratch scratch;
     for (int l = 0; l < options.directions; ++l) {
         check_cancel(options);
-        bins_.push_back(target.project(directions_.data() + static_cast<std::size_t>(l) * dim_, m));
+        bins_.push_back(
+            target.project(directions_.data() + static_cast<std::size_t>(l) * dim_, m, scratch));
     }
 }
 
@@ -102,6 +107,7 @@ double SlicedDistanceReference::squared(const PointSet& points) const {
                     " points, the reference is for " + std::to_string(m_));
     const int dim = dim_;
     std::vector<double> projected(points.size()), shift(dim, 0.0);
+    ProjectionScratch scratch;
     double total = 0;
     for (int l = 0; l < options_.directions; ++l) {
         check_cancel(options_);
@@ -116,7 +122,7 @@ double SlicedDistanceReference::squared(const PointSet& points) const {
             }
             projected[i] = p;
         }
-        total += wasserstein_squared_1d(projected, bins_[std::size_t(l)]);
+        total += wasserstein_squared_1d(projected, bins_[std::size_t(l)], scratch);
     }
     return total / options_.directions;
 }

@@ -28,4 +28,18 @@ void sort_projected(ProjectedPoint* points, std::size_t n, ProjectedPoint* buffe
 // need): n values sorted in place, n more of scratch at `buffer`, n counts at `counts`.
 void sort_values(double* values, std::size_t n, double* buffer, std::uint32_t* counts);
 
+// A value with its radix key (12 bytes, packed as ProjectedPoint is).
+struct __attribute__((packed)) KeyedValue {
+    std::uint32_t key;
+    double value;
+};
+static_assert(sizeof(KeyedValue) == 12, "KeyedValue is packed");
+
+// The same order for many values (2^16 and more: a sampled target's projected draws), about
+// twice as fast as sort_values there: a radix sort on 22-bit keys that place each value in the
+// values' range (two passes of 11 bits), then an insertion pass for the values of equal keys
+// (a comparison sort where they crowd). Sorts the n `values` in place, with room for n keyed
+// values at `keyed` (overwritten).
+void radix_sort_values(double* values, std::size_t n, KeyedValue* keyed);
+
 }  // namespace fsot
