@@ -97,8 +97,10 @@ std::vector<std::string> scene_notes(const Scene& scene, const std::vector<Point
                                      const AnalysisSettings& settings) {
     if (scene.points.coordinate != ClassCoordinate::Index) return {};
     std::vector<ProjectedTarget> targets;
+    DensityImageCache images;  // an image that several classes share read once
     for (std::size_t t = 0; t < scene.classes.size(); ++t)
-        targets.push_back(class_target(scene, static_cast<int>(t), settings.min_target_samples));
+        targets.push_back(
+            class_target(scene, static_cast<int>(t), settings.min_target_samples, &images));
     SlicedWassersteinOptions sliced = settings.sliced;
     sliced.toroidal = scene.domain.boundary == Boundary::Toroidal;
     double loss = 0;

@@ -183,11 +183,12 @@ std::vector<double> class_accuracies(const Scene& scene, const PointSet& points)
     // the targets (their images read, their draws made) on this thread, the distances on all
     std::vector<PointSet> subsets;
     std::vector<ProjectedTarget> targets;
+    DensityImageCache inks;  // each ink's image read once, not once per class that holds it
     for (int t = 0; t < classes; ++t) {
         subsets.push_back(
             gather(points, select_subset(scene, SubsetSpec::subclass(scene, t, 0.0))));
-        targets.push_back(
-            class_target(scene, t, std::max<std::size_t>(1 << 16, 16 * subsets.back().size())));
+        targets.push_back(class_target(
+            scene, t, std::max<std::size_t>(1 << 16, 16 * subsets.back().size()), &inks));
     }
     std::vector<double> accuracy(classes);
     ThreadPool pool(std::min(threads, classes));

@@ -40,10 +40,11 @@ std::vector<Level> subclass_levels(const Scene& scene, const ClassFunction& w) {
 
 }  // namespace
 
-ProjectedTarget class_target(const Scene& scene, int class_index, std::size_t samples) {
+ProjectedTarget class_target(const Scene& scene, int class_index, std::size_t samples,
+                             DensityImageCache* cache) {
     const std::string where = "classes[" + std::to_string(class_index) + "].target";
     const TargetDistribution target = TargetDistribution::build(
-        scene.classes.at(class_index).target, scene.domain.dim, scene.base_dir, where);
+        scene.classes.at(class_index).target, scene.domain.dim, scene.base_dir, where, cache);
     return ProjectedTarget::from_distribution(target, samples, scene.optimizer.seed + class_index);
 }
 

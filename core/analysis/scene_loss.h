@@ -4,6 +4,7 @@
 #include "core/analysis/sliced_wasserstein.h"
 #include "core/point_set.h"
 #include "core/scene.h"
+#include "core/target_distribution.h"
 
 namespace fsot {
 
@@ -21,8 +22,10 @@ std::vector<SceneLossTerm> scene_loss_terms(const Scene& scene);
 
 // The target of class t as the sliced Wasserstein distance sees it: the exact unit cube for
 // uniform targets, else `samples` draws from it (images are loaded relative to the scene's
-// folder; a missing image is an Error naming the key and file).
-ProjectedTarget class_target(const Scene& scene, int class_index, std::size_t samples = 1 << 16);
+// folder, through `cache` when given: a union of inks reads each ink's image again otherwise;
+// a missing image is an Error naming the key and file).
+ProjectedTarget class_target(const Scene& scene, int class_index, std::size_t samples = 1 << 16,
+                             DensityImageCache* cache = nullptr);
 
 // The multi-class loss the optimizer minimises (paper eq. 7, subclasses mass-scaled as in
 // eq. 15): sum over classes of kappa_t / sum(kappa) times the integral over z in [0, 1) of
