@@ -175,7 +175,7 @@ std::string image_path_for(const std::string& image, const std::string& scene_pa
 }
 
 // SW2 x sqrt(m) of every class to its target; the classes measured in parallel (each sorts its
-// 65536 or more target draws on every direction: 20 s of one thread for CMYK's 15 classes).
+// 65536 or more target draws on every direction, by radix: 3.7 s of CPU for CMYK's 15 classes).
 std::vector<double> class_accuracies(const Scene& scene, const PointSet& points) {
     const int classes = int(scene.classes.size());
     const int threads = scene.optimizer.threads > 0
@@ -184,11 +184,12 @@ std::vector<double> class_accuracies(const Scene& scene, const PointSet& points)
     // the targets (their images read, their draws made) on this thread, the distances on all
     std::vector<PointSet> subsets;
     std::vector<ProjectedTarget> targets;
+    DensityImageCache inks;  // each ink's image read once, not once per class that holds it
     for (int t = 0; t < classes; ++t) {
         subsets.push_back(
             gather(points, select_subset(scene, SubsetSpec::subclass(scene, t, 0.0))));
-        targets.push_back(
-            class_target(scene, t, std::max<std::size_t>(1 << 16, 16 * subsets.back().size())));
+        targets.push_back(class_target(
+            scene, t, std::max<std::size_t>(1 << 16, 16 * subsets.back().size()), &inks));
     }
     std::vector<double> accuracy(classes);
     ThreadPool pool(std::min(threads, classes));
