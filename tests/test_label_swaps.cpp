@@ -244,8 +244,10 @@ TEST_CASE("gpu: the CUDA backend's points get the scene's label swaps", "[gpu][l
     s.optimizer.iterations = 96;
     s.optimizer.projections = 64;
     s.optimizer.backend = BackendChoice::Cuda;
+    s.optimizer.label_swaps = false;  // the preset swaps by default
     s.validate();
     auto plain = make_optimizer(s);
+    REQUIRE(&backend_optimizer(*plain) == plain.get());
     plain->step(s.optimizer.iterations);
     s.optimizer.label_swaps = true;
     auto swapping = make_optimizer(s);
