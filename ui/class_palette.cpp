@@ -21,6 +21,8 @@ constexpr NamedColor kNamed[] = {
     {"purple", {0.66f, 0.48f, 0.95f}}, {"pink", {0.97f, 0.55f, 0.70f}},
     {"white", {0.92f, 0.92f, 0.94f}},  {"grey", {0.62f, 0.63f, 0.66f}},
     {"gray", {0.62f, 0.63f, 0.66f}},   {"brown", {0.74f, 0.52f, 0.36f}},
+    {"violet", {0.78f, 0.50f, 0.98f}}, {"teal", {0.30f, 0.82f, 0.80f}},
+    {"lime", {0.72f, 0.92f, 0.32f}},
 };
 
 constexpr Rgb kPalette[] = {
