@@ -4,6 +4,7 @@
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "core/error_tile_scene.h"
 #include "ui/class_palette.h"
@@ -211,6 +212,48 @@ std::string section_slug_of(const Scene& scene, const SpectrumSection& section) 
     return section.error_tile ? "error_images" : subset_slug(scene, section.subset);
 }
 
+namespace {
+
+// A single class whose function makes nested subclasses (progressive sets: a staircase, a
+// ramp) is judged by them, not by its union alone: up to three of its subclasses smaller than
+// the whole set, the smallest (following edits of the function), the largest and the one
+// nearest their geometric mean.
+void add_nested_subclasses(SpectraPanelState& state, const Scene& scene) {
+    std::vector<SubclassSize> smaller;
+    for (const SubclassSize& s : subclass_sizes(scene, scene.classes[0].function))
+        if (s.size > 0 && s.size < scene.points.count) smaller.push_back(s);
+    if (smaller.empty()) return;
+    std::vector<std::size_t> picked{smaller.size() - 1};  // the smallest
+    if (smaller.size() >= 3) {
+        const double lo = std::log(double(smaller.back().size)),
+                     hi = std::log(double(smaller.front().size));
+        for (double f : {0.5, 1.0}) {
+            const double want = lo + f * (hi - lo);
+            std::size_t best = 0;
+            for (std::size_t k = 1; k < smaller.size(); ++k)
+                if (std::abs(std::log(double(smaller[k].size)) - want) <
+                    std::abs(std::log(double(smaller[best].size)) - want))
+                    best = k;
+            if (std::find(picked.begin(), picked.end(), best) == picked.end())
+                picked.push_back(best);
+        }
+    } else if (smaller.size() == 2) {
+        picked.push_back(0);
+    }
+    std::sort(picked.begin(), picked.end(), std::greater<>());  // smallest subclass first
+    for (std::size_t k : picked) {
+        SpectrumSection s;
+        s.id = state.next_id++;
+        s.subset.kind = SubsetSpec::Kind::Subclass;
+        s.subset.class_index = 0;
+        s.subset.threshold = smaller[k].threshold;
+        s.follow_densest = k == smaller.size() - 1;
+        state.sections.push_back(s);
+    }
+}
+
+}  // namespace
+
 void reset_sections(SpectraPanelState& state, const Scene& scene) {
     state.sections.clear();
     SpectrumSection all;
@@ -218,7 +261,10 @@ void reset_sections(SpectraPanelState& state, const Scene& scene) {
     all.error_tile = is_error_tile(scene);
     state.sections.push_back(all);
     if (all.error_tile) return;
-    if (scene.classes.size() < 2) return;
+    if (scene.classes.size() == 1) {
+        add_nested_subclasses(state, scene);
+        return;
+    }
     for (int t = 0; t < int(scene.classes.size()); ++t) {
         SpectrumSection s;
         s.id = state.next_id++;

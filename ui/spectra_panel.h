@@ -89,9 +89,10 @@ std::string subset_slug(const Scene& scene, const SubsetSpec& subset);
 // A section's title and file-name slug: its subset's, or "Error images" ("error_images").
 std::string section_title_of(const Scene& scene, const SpectrumSection& section);
 std::string section_slug_of(const Scene& scene, const SpectrumSection& section);
-// The default sections of a scene: the union, then each class's densest subclass; for an
-// error tile, its error images alone (its points' spectrum is nearly flat: a tile is blue in
-// the error images it makes, not in its sample positions).
+// The default sections of a scene: the union, then each class's densest subclass (one class
+// with nested subclasses: up to three of them, smallest first); for an error tile, its error images
+// alone (its points' spectrum is nearly flat: a tile is blue in the error images it makes, not in
+// its sample positions).
 void reset_sections(SpectraPanelState& state, const Scene& scene);
 // Moves the thresholds of the sections that follow their class's densest subclass to the
 // scene's current functions (call when the scene changed).
