@@ -177,10 +177,11 @@ TEST_CASE("fsot bench refuses bad options in one line") {
 // docs/bench.md "Memory": the CPU optimizer's working memory (peak resident growth of a sweep
 // child, one warm-up and one timed iteration) at 262,144 2D points on 2 threads, bounded rule.
 // The goal is 64 bytes a point and dimension for the exact target (measured 61.7; 90 before
-// the one accumulator, the implicit member list and the 1-byte back-off counts); sampled targets
-// hold their pool of 3 n d doubles besides (measured 133.8; 154 before).
+// the one accumulator, the implicit member list and the 1-byte back-off counts) and the sampled
+// one (a one-pixel image: no pool, projections shared by the threads; measured 57.8, 133.8 with
+// the pool of 3 n d doubles and the threads' own samples).
 TEST_CASE("the CPU optimizer's working memory at 262144 2D points on 2 threads") {
-    for (auto [target, limit] : {std::pair<const char*, double>{"exact", 64}, {"sampled", 140}}) {
+    for (auto [target, limit] : {std::pair<const char*, double>{"exact", 64}, {"sampled", 64}}) {
         const std::string out = "/tmp/fsot_bench_memory_" + std::to_string(::getpid()) + ".csv";
         REQUIRE(run_cli(std::string("bench --quick --threads 2 --child-backend cpu --child-sweep "
                                     "n:") +

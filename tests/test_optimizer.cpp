@@ -1,7 +1,12 @@
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 #include "core/analysis/power_spectrum.h"
 #include "core/error.h"
+#include "core/image.h"
 #include "core/optimizer.h"
 #include "core/presets.h"
 #include "tests/catch.h"
@@ -78,6 +83,46 @@ TEST_CASE("the CPU optimizer's points of a large scene do not depend on the thre
             CHECK(many->points().coords == one->points().coords);
         }
     }
+}
+
+// A sampled target whose draws read no table (uniform components, a one-pixel image) keeps no
+// pool: the CPU optimizer draws its samples where a projection reads them, and from kSharedFrom
+// (2^16) kept points in rounds all threads work such a projection together
+// (core/optimizer/cpu_optimizer.cpp). FSOT_CPU_TARGET_POOL=1 keeps the pool and the threads'
+// rounds, as before: the points must be the same, bit for bit, on every path (the shared
+// projection, a kept set too small to share, small scenes' sums per thread, one thread),
+// stratified or not, with either rule.
+TEST_CASE("sampled targets drawn where read give the points of a stored pool") {
+    const std::string flat = "/tmp/fsot_test_flat_" + std::to_string(::getpid()) + ".pgm";
+    write_image_8bit(flat, 1, 1, 1, {255});
+    Scene image = uniform_test_scene(1 << 17);
+    image.classes[0].target = TargetSpec::image(flat);
+    image.optimizer.projections = 6;
+    Scene independent = image;
+    independent.optimizer.stratified_targets = false;
+    independent.optimizer.rule = StepRule::Sgd;
+    Scene classes = uniform_test_scene(1 << 17, 3, Boundary::Toroidal);  // sampled above 2D
+    classes.classes.push_back(
+        ClassSpec{"tenth", 1.0, ClassFunction::box(0, 0.1), TargetSpec::uniform()});
+    classes.optimizer.projections = 8;
+    Scene small = uniform_test_scene(4096, 3);
+    small.optimizer.offset_correction = false;
+    Scene one = image;
+    one.optimizer.threads = 1;
+    for (Scene* s : {&image, &independent, &classes, &small, &one}) {
+        s->validate();
+        ::setenv("FSOT_CPU_TARGET_POOL", "1", 1);
+        auto pooled = make_cpu_optimizer(*s);
+        pooled->step(2);
+        ::unsetenv("FSOT_CPU_TARGET_POOL");
+        auto drawn = make_cpu_optimizer(*s);
+        drawn->step(2);
+        INFO(s->points.count << " points in " << s->domain.dim << "D, " << s->classes.size()
+                             << " classes, " << s->optimizer.threads << " threads");
+        CHECK(drawn->last_displacement() > 0);
+        CHECK(drawn->points().coords == pooled->points().coords);
+    }
+    std::remove(flat.c_str());
 }
 
 TEST_CASE("a short two-class run makes each half and the union blue") {

@@ -79,3 +79,43 @@ TEST_CASE("pools drawn in batches are the samples drawn one by one, bit for bit"
     }
     std::remove(path.c_str());
 }
+
+// The CPU optimizer draws a target whose draws read no table where a projection reads each
+// sample (draw_pool_sample()), skipping the uniform that picks nothing where it can: the pool's
+// samples, bit for bit. A one-pixel image and a uniform target, and, with tables, the mixture.
+TEST_CASE("pool samples drawn where read are the pool's samples, bit for bit") {
+    const std::string path = "/tmp/fsot_sampler_pixel_" + std::to_string(::getpid()) + ".pgm";
+    write_image_8bit(path, 1, 1, 1, {200});
+    const std::string mixed = "/tmp/fsot_sampler_mixed_" + std::to_string(::getpid()) + ".pgm";
+    write_image_8bit(mixed, 3, 2, 1, {0, 10, 200, 30, 255, 7});
+    TargetSpec pixels;
+    pixels.kind = TargetKind::Mixture;
+    pixels.components = {{0.5, TargetSpec::image(path)}, {0.5, TargetSpec::uniform()}};
+    struct Case {
+        TargetSpec spec;
+        int dim;
+        bool no_table;
+    };
+    for (const Case& c :
+         {Case{TargetSpec::image(path), 2, true}, Case{TargetSpec::uniform(), 3, true},
+          Case{pixels, 3, true}, Case{TargetSpec::image(mixed), 2, false}}) {
+        const TargetDistribution t = TargetDistribution::build(c.spec, c.dim, "", "target");
+        const TargetSampler s = t.sampler();
+        CHECK(draws_read_no_table(s) == c.no_table);
+        const bool fixed_pixel = s.components == 1 && draws_read_no_table(s);
+        for (bool stratified : {false, true}) {
+            const std::size_t N = 100;
+            const double shift[3] = {0.25, 0.5, 0.125};
+            std::vector<double> pool(N * c.dim), drawn(N * c.dim);
+            draw_target_pool(s, stratified, 7, 11, 2, N, shift, 0, N, pool.data());
+            for (std::size_t q = 0; q < N; ++q)
+                draw_pool_sample(s, stratified, fixed_pixel, 7, 11, 2, N, shift, q,
+                                 drawn.data() + q * c.dim);
+            INFO(c.dim << "D, " << s.components << " components, "
+                       << (stratified ? "stratified" : "independent"));
+            CHECK(drawn == pool);
+        }
+    }
+    std::remove(path.c_str());
+    std::remove(mixed.c_str());
+}

@@ -5,9 +5,15 @@
 // so summed in the order k = 0 .. K-1: the points are bit-identical for the same scene and seed
 // on any number of threads, and no thread holds an accumulator of its own (docs/bench.md,
 // "Memory"). Smaller scenes keep an accumulator per thread, summed in thread order
-// (accumulate_own_sums()): bit-identical for the same scene, seed and thread count.
+// (accumulate_own_sums()): bit-identical for the same scene, seed and thread count. A sampled
+// target whose draws read no table keeps no pool (pool_point() draws each sample where it is
+// read), and its large projections are worked by all threads together, one at a time, in one
+// block (run_shared_projection()): the same points as with the pool, bit for bit (but for the
+// order of equal projections where a crowd of them is sorted by std::sort).
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <memory>
 
 #include "core/class_members.h"
@@ -22,6 +28,7 @@
 #include "core/optimizer/sampled_bin.h"
 #include "core/optimizer/scratch_block.h"
 #include "core/optimizer/target_pool.h"
+#include "core/optimizer/target_sampler.h"
 #include "core/target_distribution.h"
 #include "core/thread_pool.h"
 
@@ -67,6 +74,34 @@ constexpr std::size_t kRoundsFrom = 1 << 17;
 // took less CPU time at 2^16 than at 2^14 and 2^12.
 constexpr std::size_t kMinRoundKept = 1 << 16;
 
+// Kept points from which a projection of a class whose target is drawn where it is read (no
+// stored pool: draws_read_no_table()) is worked by all threads together, one projection at a
+// time (CpuOptimizer::run_shared_projection()), in one block: its c m samples drawn and sorted,
+// their bins, then its kept points. The threads' rounds would hold T projections' kept points
+// and target samples at once (at a million points and c = 3, 2 x 76 bytes a point).
+constexpr std::size_t kSharedFrom = 1 << 16;
+
+// The shared block's bytes for a projection of m kept points and N target samples, one use
+// after another: the N projected samples as drawn at byte 0 and sorted at the block's end; then
+// the m bins at byte 0 (the sorted samples still read); then the m kept points sorted at
+// 16 m and as projected at 28 m (the samples no longer read; the bins are).
+std::size_t shared_block_bytes(std::size_t m, std::size_t N) {
+    const std::size_t values = sizeof(double) * N, bins = sizeof(TargetBin) * m;
+    const std::size_t bytes =
+        std::max({2 * values, bins + values, bins + 2 * sizeof(ProjectedPoint) * m});
+    return (bytes + 15) / 16 * 16;
+}
+
+// Buckets of shared_sort()'s distribution pass for n values: about 64 values a bucket, at most
+// 4096 (a thread's scatter then writes 4096 streams, whose cache lines stay in its L2).
+std::uint32_t shared_buckets(std::size_t n) {
+    return static_cast<std::uint32_t>(std::clamp<std::size_t>(n / 64, 1, 4096));
+}
+
+// A bucket of more values than this (clustered data) is sorted by std::sort, in place; smaller
+// ones by the distribution sort with a thread's scratch (kLocalSortMax x 16 bytes).
+constexpr std::size_t kLocalSortMax = 1 << 13;
+
 // One projection of a thread's round: its kept points are entries [first, first + size) of the
 // thread's arrays.
 struct RoundProjection {
@@ -97,6 +132,11 @@ struct Scratch {
     std::vector<std::uint32_t> kept;   // pixel-class kept sets
     std::vector<double> sorted;        // a sampled target's projected samples
     ScratchBlock sample_block;         // their sort's scratch (sample_sort_bytes())
+    // A shared projection's (run_shared_projection()): the thread's share's least and largest
+    // projected values, its bucket counts, then starts (shared_sort()), its buckets' scratch.
+    double lo = 0, hi = 0;
+    std::vector<std::uint32_t> buckets;
+    ScratchBlock local;
 
     // Room for a round of `kept` points and a sampled target's `samples` with `sample_bytes` of
     // sort scratch, made before the round: arrays that grew between uses would leave holes in
@@ -151,11 +191,21 @@ class CpuOptimizer final : public Optimizer {
         scene_ = scene;
         setup_ = std::move(setup);
         pool_ = std::move(pool);
+        // FSOT_CPU_TARGET_POOL=1: every sampled target stored in a pool and worked in the threads'
+        // rounds, as before shared projections (tests compare the two: the same points)
+        const char* keep_pools = std::getenv("FSOT_CPU_TARGET_POOL");
+        const bool pool_all = keep_pools && *keep_pools && std::string(keep_pools) != "0";
         pools_.assign(setup_.classes.size(), {});
-        for (std::size_t t = 0; t < setup_.classes.size(); ++t)
-            pools_[t].resize(setup_.classes[t].pool_size * scene.domain.dim);
+        drawn_.assign(setup_.classes.size(), 0);
+        draws_.assign(setup_.classes.size(), {});
+        for (std::size_t t = 0; t < setup_.classes.size(); ++t) {
+            const TargetDistribution& target = setup_.classes[t].target;
+            drawn_[t] = !target.analytic() && !pool_all && draws_read_no_table(target.sampler());
+            if (!drawn_[t]) pools_[t].resize(setup_.classes[t].pool_size * scene.domain.dim);
+        }
         choices_.resize(scene.optimizer.projections);
         kept_sizes_.resize(scene.optimizer.projections);
+        shared_.resize(scene.optimizer.projections);
         scratch_.resize(threads);
         if (!keep) reset(scene.optimizer.seed);
         // A live switch of the step rule starts the new rule's state at zero (as a fresh run does).
@@ -248,7 +298,8 @@ class CpuOptimizer final : public Optimizer {
     // Sampled targets draw one pool per picked class and iteration, c times the class's largest
     // kept set, shared by the iteration's projections: drawing (Philox, CDF inversion) costs more
     // than projecting and sorting, so this divides the sampling work by about K. Each sample has
-    // its own counter, so the pool does not depend on the thread count.
+    // its own counter, so the pool does not depend on the thread count. A target whose draws
+    // read no table (drawn_) is not stored: pool_point() draws sample i where it is read.
     void draw_target_pools() {
         const OptimizerSettings& o = scene_.optimizer;
         const int d = scene_.domain.dim, T = pool_->size();
@@ -257,9 +308,13 @@ class CpuOptimizer final : public Optimizer {
         for (std::size_t t = 0; t < setup_.classes.size(); ++t) {
             if (!picked[t] || setup_.classes[t].target.analytic()) continue;
             const std::size_t N = setup_.classes[t].pool_size;
-            const TargetSampler sampler = setup_.classes[t].target.sampler();
-            double shift[kMaxDimension];
+            ClassDraw& draw = draws_[t];
+            draw.sampler = setup_.classes[t].target.sampler();
+            draw.fixed_pixel = draw.sampler.components == 1 && draws_read_no_table(draw.sampler);
+            double* shift = draw.shift;
             pool_shift(o.seed, iteration_, static_cast<int>(t), d, shift);
+            if (drawn_[t]) continue;
+            const TargetSampler& sampler = draw.sampler;
             pool_->run([&](int thread) {
                 draw_target_pool(sampler, o.stratified_targets, o.seed, iteration_,
                                  static_cast<int>(t), N, shift, thread * N / T,
@@ -268,8 +323,19 @@ class CpuOptimizer final : public Optimizer {
         }
     }
 
+    // Sample i of class t's pool of this iteration: in the pool, or drawn into `x` (drawn_).
+    const double* pool_point(int t, std::size_t i, double* x) const {
+        const int d = scene_.domain.dim;
+        if (!drawn_[t]) return pools_[t].data() + i * d;
+        const ClassDraw& draw = draws_[t];
+        draw_pool_sample(draw.sampler, scene_.optimizer.stratified_targets, draw.fixed_pixel,
+                         scene_.optimizer.seed, iteration_, t, setup_.classes[t].pool_size,
+                         draw.shift, i, x);
+        return x;
+    }
+
     // The K projections' offsets, summed per point into offsets_ (stride() doubles a point),
-    // round by round (top of the file).
+    // round by round (top of the file); a shared projection on its own, by all threads.
     void accumulate_offsets() {
         choose_projections();
         draw_target_pools();
@@ -283,6 +349,11 @@ class CpuOptimizer final : public Optimizer {
         const int K = scene_.optimizer.projections, T = pool_->size();
         std::vector<int> bounds(T + 1);
         for (int k = 0; k < K; k = bounds[T]) {
+            if (shared_[k]) {
+                run_shared_projection(k);
+                bounds[T] = k + 1;
+                continue;
+            }
             plan_round(k, capacity, bounds);
             pool_->run([&](int thread) {
                 Scratch& s = scratch_[thread];
@@ -337,19 +408,36 @@ class CpuOptimizer final : public Optimizer {
     // several threads at least kMinRoundKept: small kept sets (pixel classes) share a round
     // instead of paying two hand-overs to the pool each (one thread hands over nothing: its
     // rounds are one projection, added while in cache). Else it is the largest kept set.
+    // Shared projections (run_shared_projection(), in rounds only) take none of it: they are
+    // worked in the shared block, reserved here for the largest.
     std::size_t reserve_rounds(bool rounds) {
         const int K = scene_.optimizer.projections, T = pool_->size();
-        std::size_t capacity =
-            rounds ? std::max((points_.size() + T - 1) / T, T > 1 ? kMinRoundKept : 0) : 0;
-        std::size_t samples = 0, sample_bytes = 0;
+        std::size_t capacity = 0, samples = 0, sample_bytes = 0, shared_bytes = 0;
+        bool own = false;  // any projection in the threads' rounds
         for (int k = 0; k < K; ++k) {
-            kept_sizes_[k] = kept_size(choices_[k]);
+            const ProjectionChoice& c = choices_[k];
+            kept_sizes_[k] = kept_size(c);
+            const std::size_t N = pool_samples(c.class_index, kept_sizes_[k]);
+            shared_[k] = rounds && drawn_[c.class_index] && kept_sizes_[k] >= kSharedFrom &&
+                         !setup_.classes[c.class_index].members.pixel;
+            if (shared_[k]) {
+                shared_bytes = std::max(shared_bytes, shared_block_bytes(kept_sizes_[k], N));
+                continue;
+            }
+            own = true;
             capacity = std::max(capacity, kept_sizes_[k]);
-            const std::size_t N = pool_samples(choices_[k].class_index, kept_sizes_[k]);
             samples = std::max(samples, N);
             sample_bytes = std::max(sample_bytes, sample_sort_bytes(N, kept_sizes_[k]));
         }
-        pool_->run([&](int thread) { scratch_[thread].reserve(capacity, samples, sample_bytes); });
+        if (rounds && own)
+            capacity = std::max(capacity,
+                                std::max((points_.size() + T - 1) / T, T > 1 ? kMinRoundKept : 0));
+        pool_->run([&](int thread) {
+            Scratch& s = scratch_[thread];
+            s.reserve(capacity, samples, sample_bytes);
+            if (shared_bytes) s.local.reserve(kLocalSortMax * kBlockBytesPerKept);
+        });
+        shared_block_.reserve(shared_bytes);
         return capacity;
     }
 
@@ -361,7 +449,7 @@ class CpuOptimizer final : public Optimizer {
         const int K = scene_.optimizer.projections, T = pool_->size();
         std::size_t total = 0;
         int end = k;
-        for (; end < K && total + kept_sizes_[end] <= T * capacity; ++end)
+        for (; end < K && !shared_[end] && total + kept_sizes_[end] <= T * capacity; ++end)
             total += kept_sizes_[end];
         const std::size_t share = (total + T - 1) / T;
         bounds[0] = k;
@@ -518,9 +606,9 @@ class CpuOptimizer final : public Optimizer {
     // How many samples of its pool a sampled target's projection of m points takes (0 for
     // analytic targets).
     std::size_t pool_samples(int class_index, std::size_t m) const {
-        if (setup_.classes[class_index].target.analytic()) return 0;
-        const std::size_t P = pools_[class_index].size() / scene_.domain.dim;
-        return target_sample_count(setup_.classes[class_index].oversampling, m, P);
+        const ActiveClass& a = setup_.classes[class_index];
+        if (a.target.analytic()) return 0;
+        return target_sample_count(a.oversampling, m, a.pool_size);
     }
 
     // The m bins of the class's projected target: closed form for uniform targets, else from
@@ -539,14 +627,13 @@ class CpuOptimizer final : public Optimizer {
         } else {
             // c * m samples from this iteration's pool of the class: every (pool / N)-th one, which
             // keeps a stratified pool stratified.
-            const std::vector<double>& pool = pools_[c.class_index];
-            const std::size_t P = pool.size() / d;
+            const std::size_t P = setup_.classes[c.class_index].pool_size;
             const std::size_t N =
                 target_sample_count(setup_.classes[c.class_index].oversampling, m, P);
-            for (std::size_t q = 0; q < N; ++q) {
-                const double* x = pool.data() + (q * P / N) * d;
-                s.sorted[q] = project(x, c.theta, c.shift, d, torus);
-            }
+            double x[kMaxDimension];
+            for (std::size_t q = 0; q < N; ++q)
+                s.sorted[q] =
+                    project(pool_point(c.class_index, q * P / N, x), c.theta, c.shift, d, torus);
             std::uint32_t* counts =
                 sample_counts_in_block(N, m)
                     ? s.block.place<std::uint32_t>(at, N)
@@ -559,6 +646,205 @@ class CpuOptimizer final : public Optimizer {
         if (!o.offset_correction)
             for (std::size_t j = 0; j < m; ++j) bins[j].gamma = 1.0;
         return bins;
+    }
+
+    // A shared projection (kSharedFrom): all threads project its N target samples (pool_point())
+    // and sort them, compute the m bins, then project and sort its kept points and add each
+    // one's offset to offsets_, split by rank (the class's points are distinct: no pixel class),
+    // all in shared_block_ (shared_block_bytes()). The same bins, kept order and sums as a
+    // thread's round gives the projection (run_projection(), add_round()): the samples' sorted
+    // values are their values, and the kept points' sort keeps equal projections in kept order as
+    // sort_projected() does (but where a crowd of them takes std::sort in either).
+    void run_shared_projection(int k) {
+        const OptimizerSettings& o = scene_.optimizer;
+        const int d = scene_.domain.dim, T = pool_->size();
+        const bool torus = scene_.domain.boundary == Boundary::Toroidal;
+        const ProjectionChoice& c = choices_[k];
+        const ActiveClass& a = setup_.classes[c.class_index];
+        const KeptSet kept = kept_set(a.members, scene_.points, c.z, c.instance, scratch_[0].kept);
+        const std::size_t m = kept.size;
+        if (m == 0) return;
+        const std::size_t P = a.pool_size, N = target_sample_count(a.oversampling, m, P);
+        const std::size_t bytes = shared_block_bytes(m, N);
+        auto share = [T](std::size_t count, int thread) { return thread * count / T; };
+        auto keep_range = [this](int thread, double lo, double hi) {
+            scratch_[thread].lo = lo;
+            scratch_[thread].hi = hi;
+        };
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+
+        // The samples, projected as drawn, then sorted at the block's end.
+        double* drawn = shared_block_.place<double>(0, N);
+        double* samples = shared_block_.place<double>(bytes - sizeof(double) * N, N);
+        const ClassDraw& draw = draws_[c.class_index];
+        const bool kronecker = o.stratified_targets && draw.fixed_pixel;
+        pool_->run([&](int thread) {
+            double lo = kInf, hi = -kInf, x[kMaxDimension];
+            const std::size_t q0 = share(N, thread), q1 = share(N, thread + 1);
+            // pool sample i = q P / N, stepped: P / N and a remainder modulo N each q
+            std::size_t i = q0 * P / N, rest = q0 * P % N;
+            const std::size_t step = P / N, carry = P % N;
+            for (std::size_t q = q0; q < q1; ++q) {
+                double p = 0;
+                if (kronecker) {  // project()'s sum, the coordinates in registers
+                    const double index = kronecker_index(i);
+                    for (int j = 0; j < d; ++j) {
+                        double v = kronecker_coordinate(draw.sampler, draw.shift, index, j);
+                        if (torus) {
+                            v -= c.shift[j];
+                            if (v < 0) v += 1;
+                        }
+                        p += c.theta[j] * v;
+                    }
+                } else {
+                    p = project(pool_point(c.class_index, i, x), c.theta, c.shift, d, torus);
+                }
+                drawn[q] = p;
+                lo = p < lo ? p : lo;
+                hi = p > hi ? p : hi;
+                i += step;
+                rest += carry;
+                if (rest >= N) {
+                    rest -= N;
+                    ++i;
+                }
+            }
+            keep_range(thread, lo, hi);
+        });
+        shared_sort(
+            drawn, samples, N, [](double v) { return v; },
+            [](double* v, std::size_t size, Scratch& s) {
+                if (size > kLocalSortMax) return std::sort(v, v + size);
+                sort_values(v, size, s.local.place<double>(0, size),
+                            s.local.place<std::uint32_t>(sizeof(double) * size, size));
+            },
+            [](int, std::size_t, std::size_t) {});
+
+        // The bins (each from the sorted samples around it), at byte 0.
+        const double max_gamma = o.offset_correction ? o.max_offset_correction : 1.0;
+        TargetBin* bins = shared_block_.place<TargetBin>(0, m);
+        pool_->run([&](int thread) {
+            for (std::size_t j = share(m, thread); j < share(m, thread + 1); ++j) {
+                bins[j] = sampled_bin(samples, N, m, j, max_gamma);
+                if (!o.offset_correction) bins[j].gamma = 1.0;
+            }
+        });
+
+        // The kept points, projected after the bins, sorted behind them; each thread adds the
+        // offsets of the ranks it sorted.
+        ProjectedPoint* sorted = shared_block_.place<ProjectedPoint>(sizeof(TargetBin) * m, m);
+        ProjectedPoint* projected = shared_block_.place<ProjectedPoint>(
+            sizeof(TargetBin) * m + sizeof(ProjectedPoint) * m, m);
+        pool_->run([&](int thread) {
+            double lo = kInf, hi = -kInf;
+            for (std::size_t r = share(m, thread); r < share(m, thread + 1); ++r) {
+                const std::uint32_t i = kept.point(r);
+                const double p = project(points_.point(i), c.theta, c.shift, d, torus);
+                projected[r] = {p, i};
+                lo = p < lo ? p : lo;
+                hi = p > hi ? p : hi;
+            }
+            keep_range(thread, lo, hi);
+        });
+        const double scale = projection_offset_scale(o.offset_scale == OffsetScale::Unit, m,
+                                                     points_.size(), a.members.offset_factor);
+        const double spacing = kept_spacing(double(m), d);
+        const bool weights = bounded();
+        const std::size_t stride = this->stride();
+        double* sums = offsets_.data();
+        shared_sort(
+            projected, sorted, m, [](const ProjectedPoint& q) { return q.p; },
+            [](ProjectedPoint* v, std::size_t size, Scratch& s) {
+                if (size > kLocalSortMax)
+                    return std::sort(
+                        v, v + size,
+                        [](const ProjectedPoint& x, const ProjectedPoint& y) { return x.p < y.p; });
+                sort_projected(v, size, s.local.place<ProjectedPoint>(0, size),
+                               s.local.place<std::uint32_t>(sizeof(ProjectedPoint) * size, size));
+            },
+            [&](int, std::size_t begin, std::size_t end) {
+                for (std::size_t r = begin; r < end; ++r) {
+                    const TargetBin bin = bins[r];
+                    const double delta = rank_offset(bin, sorted[r].p, scale);
+                    double* acc = sums + std::size_t(sorted[r].index) * stride;
+                    for (int j = 0; j < d; ++j) acc[j] += delta * c.theta[j];
+                    if (weights) {
+                        const double w = rank_weight(bin, scale);
+                        acc[d] += w;
+                        acc[d + 1] += w * spacing;
+                    }
+                }
+            });
+    }
+
+    // Sorts the n values at `in` by key into `out`, by all threads: the least and largest keys
+    // from the threads' Scratch::lo and hi (of their shares of `in`, thread * n / T on); a
+    // distribution pass over shared_buckets(n) equal intervals of keys, stable (each bucket's
+    // values in the order of `in`, whatever the thread count); then each thread sorts whole
+    // buckets with local(values, size, scratch) and calls then(thread, begin, end) with the ranks
+    // [begin, end) it sorted (the buckets from the first that starts at its share of n). Values
+    // of one key stay in the order of `in` (local() keeping it, as sort_projected does).
+    template <typename V, typename Key, typename Local, typename Then>
+    void shared_sort(const V* in, V* out, std::size_t n, Key key, Local local, Then then) {
+        const int T = pool_->size();
+        auto share = [T, n](int thread) { return thread * n / T; };
+        double lo = scratch_[0].lo, hi = scratch_[0].hi;
+        for (const Scratch& s : scratch_) {
+            lo = s.lo < lo ? s.lo : lo;
+            hi = s.hi > hi ? s.hi : hi;
+        }
+        if (!(hi > lo)) {  // all equal (or none): the order of `in`
+            pool_->run([&](int thread) {
+                std::copy(in + share(thread), in + share(thread + 1), out + share(thread));
+                then(thread, share(thread), share(thread + 1));
+            });
+            return;
+        }
+        const std::uint32_t B = shared_buckets(n);
+        const double scale = double(B) / (hi - lo) * (1 - 1e-12);
+        auto bucket = [=](double v) {
+            const std::uint32_t b = static_cast<std::uint32_t>((v - lo) * scale);
+            return b < B ? b : B - 1;
+        };
+        pool_->run([&](int thread) {
+            std::vector<std::uint32_t>& count = scratch_[thread].buckets;
+            count.assign(B, 0);
+            for (std::size_t i = share(thread); i < share(thread + 1); ++i)
+                ++count[bucket(key(in[i]))];
+        });
+        // Each bucket's start, and each thread's first place in each bucket (bucket-major,
+        // thread-minor: the order of `in`).
+        starts_.resize(B + 1);
+        std::uint32_t sum = 0;
+        for (std::uint32_t b = 0; b < B; ++b) {
+            starts_[b] = sum;
+            for (Scratch& s : scratch_) {
+                const std::uint32_t size = s.buckets[b];
+                s.buckets[b] = sum;
+                sum += size;
+            }
+        }
+        starts_[B] = sum;
+        pool_->run([&](int thread) {
+            std::uint32_t* next = scratch_[thread].buckets.data();
+            for (std::size_t i = share(thread); i < share(thread + 1); ++i)
+                out[next[bucket(key(in[i]))]++] = in[i];
+        });
+        pool_->run([&](int thread) {
+            auto first = [&](int t) {
+                if (t == T) return B;
+                return static_cast<std::uint32_t>(
+                    std::lower_bound(starts_.begin(), starts_.begin() + B,
+                                     static_cast<std::uint32_t>(share(t))) -
+                    starts_.begin());
+            };
+            const std::uint32_t b0 = first(thread), b1 = first(thread + 1);
+            for (std::uint32_t b = b0; b < b1; ++b) {
+                const std::size_t size = starts_[b + 1] - starts_[b];
+                if (size > 1) local(out + starts_[b], size, scratch_[thread]);
+            }
+            then(thread, starts_[b0], starts_[b1]);
+        });
     }
 
     // Every point moves by its mean offset (core/optimizer/point_step.h), in parallel over points;
@@ -612,6 +898,18 @@ class CpuOptimizer final : public Optimizer {
     std::vector<ProjectionChoice> choices_;   // this iteration's, one per projection
     std::vector<std::size_t> kept_sizes_;     // their kept sets' sizes
     std::vector<std::vector<double>> pools_;  // per class: this iteration's target samples (n x d)
+    // Per class: whether its pool is drawn where read (pool_point()), not stored; the sampler
+    // and the pool's shift of this iteration.
+    struct ClassDraw {
+        TargetSampler sampler;
+        double shift[kMaxDimension] = {};
+        bool fixed_pixel = false;  // draw_pool_sample()
+    };
+    std::vector<char> drawn_;
+    std::vector<ClassDraw> draws_;
+    std::vector<char> shared_;           // per projection: run_shared_projection()'s
+    ScratchBlock shared_block_;          // their block (shared_block_bytes())
+    std::vector<std::uint32_t> starts_;  // shared_sort()'s bucket starts
     std::unique_ptr<ThreadPool> pool_;
     std::vector<Scratch> scratch_;
     std::vector<double> offsets_;  // the iteration's summed offsets, stride() doubles a point

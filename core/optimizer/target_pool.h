@@ -7,6 +7,11 @@
 // and component first, with its guide entry prefetched; then the guide entries, with the CDF
 // entries they point to prefetched; then the pixels and positions. The misses of a batch
 // overlap; the samples are TargetSampler::sample's or sample_stratified's, bit for bit.
+//
+// A target whose draws read no table of any size (uniform components, images of one pixel: a
+// sampled uniform target) is not stored: the CPU optimizer draws pool sample i where a projection
+// reads it (draw_pool_sample(), the same numbers), so that a million points do not hold 3 n d
+// doubles of pool (docs/bench.md, "Memory").
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -40,6 +45,45 @@ inline void draw_target_pool(const TargetSampler& sampler, bool stratified, std:
             sampler.finish(rng[b], stratified, q0 + b, shift, draw[b], from[b],
                            pool + (q0 + b) * sampler.dim);
     }
+}
+
+// Whether the target's draws read no table beyond a pixel (draw_pool_sample() costs a Philox
+// block or less, no cache miss): every component uniform or an image of one pixel.
+inline bool draws_read_no_table(const TargetSampler& sampler) {
+    for (int k = 0; k < sampler.components; ++k) {
+        const SamplerImage& img = sampler.images[k];
+        if (img.cdf && std::size_t(img.width) * std::size_t(img.height) > 1) return false;
+    }
+    return true;
+}
+
+// Stratified sample q of a target of one component and at most one pixel (the draw's uniform
+// picks nothing): its Kronecker point k = frac(shift + q alpha), as TargetSampler::finish
+// computes it, bit for bit; a one-pixel image puts it at ((0 + k0) / 1, (1 - 0 - k1) / 1).
+// Coordinate j of it (q_index = q mod 2^26, as a double), and the whole point.
+inline double kronecker_coordinate(const TargetSampler& sampler, const double* shift,
+                                   double q_index, int j) {
+    const double v = shift[j] + q_index * sampler.kronecker[j];
+    const double k = v - double(static_cast<std::int64_t>(v));  // floor: v >= 0
+    return j == 1 && sampler.images[0].cdf ? 1.0 - k : k;
+}
+inline double kronecker_index(std::size_t q) { return double(q % (std::size_t(1) << 26)); }
+inline void kronecker_pool_sample(const TargetSampler& sampler, const double* shift, std::size_t q,
+                                  double* x) {
+    for (int j = 0; j < sampler.dim; ++j)
+        x[j] = kronecker_coordinate(sampler, shift, kronecker_index(q), j);
+}
+
+// Sample q of class t's pool of N in an iteration, into x (dim doubles): draw_target_pool's
+// sample q, bit for bit. Where the draw's first uniform picks nothing (stratified, one
+// component, at most one pixel: `fixed_pixel`) it is not drawn: the sample is the Kronecker point.
+inline void draw_pool_sample(const TargetSampler& sampler, bool stratified, bool fixed_pixel,
+                             std::uint64_t seed, std::uint64_t iteration, int t, std::size_t N,
+                             const double* shift, std::size_t q, double* x) {
+    if (stratified && fixed_pixel) return kronecker_pool_sample(sampler, shift, q, x);
+    Philox rng = pool_sample_rng(seed, iteration, t, q);
+    const TargetSampler::Draw draw = sampler.begin(rng, stratified, q, N);
+    sampler.finish(rng, stratified, q, shift, draw, sampler.guide_start(draw), x);
 }
 
 }  // namespace fsot
