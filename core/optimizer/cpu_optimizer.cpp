@@ -93,14 +93,16 @@ std::size_t shared_block_bytes(std::size_t m, std::size_t N) {
 }
 
 // Buckets of shared_sort()'s distribution pass for n values: about 64 values a bucket, at most
-// 4096 (a thread's scatter then writes 4096 streams, whose cache lines stay in its L2).
+// 1024 (a thread's scatter then writes 1024 streams; at 2^18 and 2^20 2D points a sampled
+// iteration took 6 to 10% less CPU time than with 4096 or 2048, 512 took 45% more).
 std::uint32_t shared_buckets(std::size_t n) {
-    return static_cast<std::uint32_t>(std::clamp<std::size_t>(n / 64, 1, 4096));
+    return static_cast<std::uint32_t>(std::clamp<std::size_t>(n / 64, 1, 1024));
 }
 
 // A bucket of more values than this (clustered data) is sorted by std::sort, in place; smaller
-// ones by the distribution sort with a thread's scratch (kLocalSortMax x 16 bytes).
-constexpr std::size_t kLocalSortMax = 1 << 13;
+// ones by the distribution sort with a thread's scratch (kLocalSortMax x 16 bytes: 3 million
+// samples in 1024 buckets are about 3000 a bucket).
+constexpr std::size_t kLocalSortMax = 1 << 14;
 
 // One projection of a thread's round: its kept points are entries [first, first + size) of the
 // thread's arrays.
@@ -155,6 +157,13 @@ struct Scratch {
         std::vector<T>().swap(v);  // free the old array first: both at once would double the peak
         v.resize(size);
     }
+};
+
+// A sampled class's draws in an iteration: its sampler and its pool's shift.
+struct ClassDraw {
+    TargetSampler sampler;
+    double shift[kMaxDimension] = {};
+    bool fixed_pixel = false;  // draw_pool_sample()
 };
 
 // Whether the bucket counts of the sort of N target samples fit the place of the m kept points'
@@ -630,10 +639,14 @@ class CpuOptimizer final : public Optimizer {
             const std::size_t P = setup_.classes[c.class_index].pool_size;
             const std::size_t N =
                 target_sample_count(setup_.classes[c.class_index].oversampling, m, P);
-            double x[kMaxDimension];
-            for (std::size_t q = 0; q < N; ++q)
-                s.sorted[q] =
-                    project(pool_point(c.class_index, q * P / N, x), c.theta, c.shift, d, torus);
+            if (drawn_[c.class_index]) {
+                double lo, hi;
+                project_pool_samples(c, P, N, 0, N, s.sorted.data(), lo, hi);
+            } else {
+                const double* pool = pools_[c.class_index].data();
+                for (std::size_t q = 0; q < N; ++q)
+                    s.sorted[q] = project(pool + (q * P / N) * d, c.theta, c.shift, d, torus);
+            }
             std::uint32_t* counts =
                 sample_counts_in_block(N, m)
                     ? s.block.place<std::uint32_t>(at, N)
@@ -676,39 +689,9 @@ class CpuOptimizer final : public Optimizer {
         // The samples, projected as drawn, then sorted at the block's end.
         double* drawn = shared_block_.place<double>(0, N);
         double* samples = shared_block_.place<double>(bytes - sizeof(double) * N, N);
-        const ClassDraw& draw = draws_[c.class_index];
-        const bool kronecker = o.stratified_targets && draw.fixed_pixel;
         pool_->run([&](int thread) {
-            double lo = kInf, hi = -kInf, x[kMaxDimension];
-            const std::size_t q0 = share(N, thread), q1 = share(N, thread + 1);
-            // pool sample i = q P / N, stepped: P / N and a remainder modulo N each q
-            std::size_t i = q0 * P / N, rest = q0 * P % N;
-            const std::size_t step = P / N, carry = P % N;
-            for (std::size_t q = q0; q < q1; ++q) {
-                double p = 0;
-                if (kronecker) {  // project()'s sum, the coordinates in registers
-                    const double index = kronecker_index(i);
-                    for (int j = 0; j < d; ++j) {
-                        double v = kronecker_coordinate(draw.sampler, draw.shift, index, j);
-                        if (torus) {
-                            v -= c.shift[j];
-                            if (v < 0) v += 1;
-                        }
-                        p += c.theta[j] * v;
-                    }
-                } else {
-                    p = project(pool_point(c.class_index, i, x), c.theta, c.shift, d, torus);
-                }
-                drawn[q] = p;
-                lo = p < lo ? p : lo;
-                hi = p > hi ? p : hi;
-                i += step;
-                rest += carry;
-                if (rest >= N) {
-                    rest -= N;
-                    ++i;
-                }
-            }
+            double lo, hi;
+            project_pool_samples(c, P, N, share(N, thread), share(N, thread + 1), drawn, lo, hi);
             keep_range(thread, lo, hi);
         });
         shared_sort(
@@ -775,6 +758,94 @@ class CpuOptimizer final : public Optimizer {
                     }
                 }
             });
+    }
+
+    // The projections along c of pool samples q P / N of c's class (a pool of P) for q in
+    // [q0, q1) into out[q], and their least and largest (infinite where none).
+    void project_pool_samples(const ProjectionChoice& c, std::size_t P, std::size_t N,
+                              std::size_t q0, std::size_t q1, double* out, double& lo,
+                              double& hi) const {
+        const int d = scene_.domain.dim;
+        const bool torus = scene_.domain.boundary == Boundary::Toroidal;
+        const ClassDraw& draw = draws_[c.class_index];
+        lo = std::numeric_limits<double>::infinity();
+        hi = -lo;
+        if (drawn_[c.class_index] && scene_.optimizer.stratified_targets && draw.fixed_pixel) {
+            if (d == 2) return project_kronecker<2>(draw, c, d, torus, P, N, q0, q1, out, lo, hi);
+            return project_kronecker<0>(draw, c, d, torus, P, N, q0, q1, out, lo, hi);
+        }
+        for (std::size_t q = q0; q < q1; ++q) {
+            double x[kMaxDimension];
+            const double p =
+                project(pool_point(c.class_index, q * P / N, x), c.theta, c.shift, d, torus);
+            out[q] = p;
+            lo = p < lo ? p : lo;
+            hi = p > hi ? p : hi;
+        }
+    }
+
+    // The projections along c of a stratified target's pool samples q P / N for q in [q0, q1)
+    // into out[q], and their least and largest, where the samples are Kronecker points
+    // (kronecker_pool_sample(): one component, at most one pixel): project() of
+    // kronecker_coordinate()'s, bit for bit, with every constant in a local (the stores to `out`
+    // would otherwise reload them) and the pool index stepped, not divided. D: the dimension
+    // (0: `dim`, at run time).
+    template <int D>
+    static void project_kronecker(const ClassDraw& draw, const ProjectionChoice& c, int dim,
+                                  bool torus, std::size_t P, std::size_t N, std::size_t q0,
+                                  std::size_t q1, double* out, double& lo, double& hi) {
+        const int d = D ? D : dim;
+        double alpha[kMaxDimension], start[kMaxDimension], theta[kMaxDimension],
+            shift[kMaxDimension];
+        for (int j = 0; j < d; ++j) {
+            alpha[j] = draw.sampler.kronecker[j];
+            start[j] = draw.shift[j];
+            theta[j] = c.theta[j];
+            shift[j] = c.shift[j];
+        }
+        const bool flip = draw.sampler.images[0].cdf != nullptr;  // a one-pixel image's y
+        // (v < 2^27: the int32 conversions are floor)
+        auto project_sample = [&](std::size_t i) {
+            const double index = double(static_cast<std::int32_t>(i & ((1u << 26) - 1)));
+            double p = 0;
+            for (int j = 0; j < d; ++j) {
+                const double v = start[j] + index * alpha[j];
+                double x = v - double(static_cast<std::int32_t>(v));
+                if (j == 1 && flip) x = 1.0 - x;
+                if (torus) {
+                    x -= shift[j];
+                    if (x < 0) x += 1;
+                }
+                p += theta[j] * x;
+            }
+            return p;
+        };
+        double least = lo, largest = hi;
+        if (P == N) {  // sample q is pool sample q
+            for (std::size_t q = q0; q < q1; ++q) {
+                const double p = project_sample(q);
+                out[q] = p;
+                least = p < least ? p : least;
+                largest = p > largest ? p : largest;
+            }
+        } else {
+            std::size_t i = q0 * P / N, rest = q0 * P % N;
+            const std::size_t step = P / N, carry = P % N;
+            for (std::size_t q = q0; q < q1; ++q) {
+                const double p = project_sample(i);
+                out[q] = p;
+                least = p < least ? p : least;
+                largest = p > largest ? p : largest;
+                i += step;
+                rest += carry;
+                if (rest >= N) {
+                    rest -= N;
+                    ++i;
+                }
+            }
+        }
+        lo = least;
+        hi = largest;
     }
 
     // Sorts the n values at `in` by key into `out`, by all threads: the least and largest keys
@@ -898,13 +969,7 @@ class CpuOptimizer final : public Optimizer {
     std::vector<ProjectionChoice> choices_;   // this iteration's, one per projection
     std::vector<std::size_t> kept_sizes_;     // their kept sets' sizes
     std::vector<std::vector<double>> pools_;  // per class: this iteration's target samples (n x d)
-    // Per class: whether its pool is drawn where read (pool_point()), not stored; the sampler
-    // and the pool's shift of this iteration.
-    struct ClassDraw {
-        TargetSampler sampler;
-        double shift[kMaxDimension] = {};
-        bool fixed_pixel = false;  // draw_pool_sample()
-    };
+    // Per class: whether its pool is drawn where read (pool_point()), not stored; its draws.
     std::vector<char> drawn_;
     std::vector<ClassDraw> draws_;
     std::vector<char> shared_;           // per projection: run_shared_projection()'s
