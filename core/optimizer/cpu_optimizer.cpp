@@ -99,6 +99,28 @@ std::uint32_t shared_buckets(std::size_t n) {
     return static_cast<std::uint32_t>(std::clamp<std::size_t>(n / 64, 1, 1024));
 }
 
+// shared_sort()'s buckets for n values of a projection that lie in [least, largest]:
+// shared_buckets(n) equal intervals; values outside (by rounding) go to the first or the last.
+struct SharedBuckets {
+    double lo = 0, scale = 0;
+    std::uint32_t count = 1;
+    SharedBuckets(std::size_t n, double least, double largest)
+        : lo(least), count(shared_buckets(n)) {
+        if (largest > least) scale = double(count) / (largest - least) * (1 - 1e-12);
+    }
+    std::uint32_t operator()(double v) const {
+        const double t = (v - lo) * scale;
+        return t <= 0 ? 0 : t < count ? static_cast<std::uint32_t>(t) : count - 1;
+    }
+};
+
+// The bounds of project() over the unit cube, where every point and every sample of a target
+// whose draws read no table lies (uniform components, a one-pixel image; also on the torus).
+void unit_cube_projection_bounds(const double* theta, int d, double& lo, double& hi) {
+    lo = hi = 0;
+    for (int j = 0; j < d; ++j) (theta[j] < 0 ? lo : hi) += theta[j];
+}
+
 // A bucket of more values than this (clustered data) is sorted by std::sort, in place; smaller
 // ones by the distribution sort with a thread's scratch (kLocalSortMax x 16 bytes: 3 million
 // samples in 1024 buckets are about 3000 a bucket).
@@ -134,9 +156,8 @@ struct Scratch {
     std::vector<std::uint32_t> kept;   // pixel-class kept sets
     std::vector<double> sorted;        // a sampled target's projected samples
     ScratchBlock sample_block;         // their sort's scratch (sample_sort_bytes())
-    // A shared projection's (run_shared_projection()): the thread's share's least and largest
-    // projected values, its bucket counts, then starts (shared_sort()), its buckets' scratch.
-    double lo = 0, hi = 0;
+    // A shared projection's (run_shared_projection()): the thread's share's bucket counts, then
+    // its starts in the buckets (shared_sort()), and its buckets' sort scratch.
     std::vector<std::uint32_t> buckets;
     ScratchBlock local;
 
@@ -640,8 +661,7 @@ class CpuOptimizer final : public Optimizer {
             const std::size_t N =
                 target_sample_count(setup_.classes[c.class_index].oversampling, m, P);
             if (drawn_[c.class_index]) {
-                double lo, hi;
-                project_pool_samples(c, P, N, 0, N, s.sorted.data(), lo, hi);
+                project_pool_samples(c, P, N, 0, N, s.sorted.data(), nullptr, nullptr);
             } else {
                 const double* pool = pools_[c.class_index].data();
                 for (std::size_t q = 0; q < N; ++q)
@@ -680,22 +700,23 @@ class CpuOptimizer final : public Optimizer {
         const std::size_t P = a.pool_size, N = target_sample_count(a.oversampling, m, P);
         const std::size_t bytes = shared_block_bytes(m, N);
         auto share = [T](std::size_t count, int thread) { return thread * count / T; };
-        auto keep_range = [this](int thread, double lo, double hi) {
-            scratch_[thread].lo = lo;
-            scratch_[thread].hi = hi;
-        };
-        constexpr double kInf = std::numeric_limits<double>::infinity();
+        // The samples and the points lie in the unit cube: their buckets are known before they
+        // are projected, and each thread counts its share's as it projects them.
+        double lo, hi;
+        unit_cube_projection_bounds(c.theta, d, lo, hi);
+        const SharedBuckets sample_buckets(N, lo, hi), kept_buckets(m, lo, hi);
 
         // The samples, projected as drawn, then sorted at the block's end.
         double* drawn = shared_block_.place<double>(0, N);
         double* samples = shared_block_.place<double>(bytes - sizeof(double) * N, N);
         pool_->run([&](int thread) {
-            double lo, hi;
-            project_pool_samples(c, P, N, share(N, thread), share(N, thread + 1), drawn, lo, hi);
-            keep_range(thread, lo, hi);
+            std::vector<std::uint32_t>& counts = scratch_[thread].buckets;
+            counts.assign(sample_buckets.count, 0);
+            project_pool_samples(c, P, N, share(N, thread), share(N, thread + 1), drawn,
+                                 &sample_buckets, counts.data());
         });
         shared_sort(
-            drawn, samples, N, [](double v) { return v; },
+            drawn, samples, N, sample_buckets, [](double v) { return v; },
             [](double* v, std::size_t size, Scratch& s) {
                 if (size > kLocalSortMax) return std::sort(v, v + size);
                 sort_values(v, size, s.local.place<double>(0, size),
@@ -719,15 +740,14 @@ class CpuOptimizer final : public Optimizer {
         ProjectedPoint* projected = shared_block_.place<ProjectedPoint>(
             sizeof(TargetBin) * m + sizeof(ProjectedPoint) * m, m);
         pool_->run([&](int thread) {
-            double lo = kInf, hi = -kInf;
+            std::vector<std::uint32_t>& counts = scratch_[thread].buckets;
+            counts.assign(kept_buckets.count, 0);
             for (std::size_t r = share(m, thread); r < share(m, thread + 1); ++r) {
                 const std::uint32_t i = kept.point(r);
                 const double p = project(points_.point(i), c.theta, c.shift, d, torus);
                 projected[r] = {p, i};
-                lo = p < lo ? p : lo;
-                hi = p > hi ? p : hi;
+                ++counts[kept_buckets(p)];
             }
-            keep_range(thread, lo, hi);
         });
         const double scale = projection_offset_scale(o.offset_scale == OffsetScale::Unit, m,
                                                      points_.size(), a.members.offset_factor);
@@ -736,7 +756,7 @@ class CpuOptimizer final : public Optimizer {
         const std::size_t stride = this->stride();
         double* sums = offsets_.data();
         shared_sort(
-            projected, sorted, m, [](const ProjectedPoint& q) { return q.p; },
+            projected, sorted, m, kept_buckets, [](const ProjectedPoint& q) { return q.p; },
             [](ProjectedPoint* v, std::size_t size, Scratch& s) {
                 if (size > kLocalSortMax)
                     return std::sort(
@@ -761,31 +781,29 @@ class CpuOptimizer final : public Optimizer {
     }
 
     // The projections along c of pool samples q P / N of c's class (a pool of P) for q in
-    // [q0, q1) into out[q], and their least and largest (infinite where none).
+    // [q0, q1) into out[q]; with `buckets`, each counted in counts[buckets(p)] too.
     void project_pool_samples(const ProjectionChoice& c, std::size_t P, std::size_t N,
-                              std::size_t q0, std::size_t q1, double* out, double& lo,
-                              double& hi) const {
+                              std::size_t q0, std::size_t q1, double* out,
+                              const SharedBuckets* buckets, std::uint32_t* counts) const {
         const int d = scene_.domain.dim;
         const bool torus = scene_.domain.boundary == Boundary::Toroidal;
         const ClassDraw& draw = draws_[c.class_index];
-        lo = std::numeric_limits<double>::infinity();
-        hi = -lo;
         if (drawn_[c.class_index] && scene_.optimizer.stratified_targets && draw.fixed_pixel) {
-            if (d == 2) return project_kronecker<2>(draw, c, d, torus, P, N, q0, q1, out, lo, hi);
-            return project_kronecker<0>(draw, c, d, torus, P, N, q0, q1, out, lo, hi);
+            if (d == 2)
+                return project_kronecker<2>(draw, c, d, torus, P, N, q0, q1, out, buckets, counts);
+            return project_kronecker<0>(draw, c, d, torus, P, N, q0, q1, out, buckets, counts);
         }
         for (std::size_t q = q0; q < q1; ++q) {
             double x[kMaxDimension];
             const double p =
                 project(pool_point(c.class_index, q * P / N, x), c.theta, c.shift, d, torus);
             out[q] = p;
-            lo = p < lo ? p : lo;
-            hi = p > hi ? p : hi;
+            if (buckets) ++counts[(*buckets)(p)];
         }
     }
 
     // The projections along c of a stratified target's pool samples q P / N for q in [q0, q1)
-    // into out[q], and their least and largest, where the samples are Kronecker points
+    // into out[q] (and counted, as project_pool_samples()), where the samples are Kronecker points
     // (kronecker_pool_sample(): one component, at most one pixel): project() of
     // kronecker_coordinate()'s, bit for bit, with every constant in a local (the stores to `out`
     // would otherwise reload them) and the pool index stepped, not divided. D: the dimension
@@ -793,7 +811,8 @@ class CpuOptimizer final : public Optimizer {
     template <int D>
     static void project_kronecker(const ClassDraw& draw, const ProjectionChoice& c, int dim,
                                   bool torus, std::size_t P, std::size_t N, std::size_t q0,
-                                  std::size_t q1, double* out, double& lo, double& hi) {
+                                  std::size_t q1, double* out, const SharedBuckets* buckets,
+                                  std::uint32_t* counts) {
         const int d = D ? D : dim;
         double alpha[kMaxDimension], start[kMaxDimension], theta[kMaxDimension],
             shift[kMaxDimension];
@@ -820,22 +839,17 @@ class CpuOptimizer final : public Optimizer {
             }
             return p;
         };
-        double least = lo, largest = hi;
+        auto store = [&](std::size_t q, double p) {
+            out[q] = p;
+            if (buckets) ++counts[(*buckets)(p)];
+        };
         if (P == N) {  // sample q is pool sample q
-            for (std::size_t q = q0; q < q1; ++q) {
-                const double p = project_sample(q);
-                out[q] = p;
-                least = p < least ? p : least;
-                largest = p > largest ? p : largest;
-            }
+            for (std::size_t q = q0; q < q1; ++q) store(q, project_sample(q));
         } else {
             std::size_t i = q0 * P / N, rest = q0 * P % N;
             const std::size_t step = P / N, carry = P % N;
             for (std::size_t q = q0; q < q1; ++q) {
-                const double p = project_sample(i);
-                out[q] = p;
-                least = p < least ? p : least;
-                largest = p > largest ? p : largest;
+                store(q, project_sample(i));
                 i += step;
                 rest += carry;
                 if (rest >= N) {
@@ -844,45 +858,21 @@ class CpuOptimizer final : public Optimizer {
                 }
             }
         }
-        lo = least;
-        hi = largest;
     }
 
-    // Sorts the n values at `in` by key into `out`, by all threads: the least and largest keys
-    // from the threads' Scratch::lo and hi (of their shares of `in`, thread * n / T on); a
-    // distribution pass over shared_buckets(n) equal intervals of keys, stable (each bucket's
-    // values in the order of `in`, whatever the thread count); then each thread sorts whole
-    // buckets with local(values, size, scratch) and calls then(thread, begin, end) with the ranks
-    // [begin, end) it sorted (the buckets from the first that starts at its share of n). Values
-    // of one key stay in the order of `in` (local() keeping it, as sort_projected does).
+    // Sorts the n values at `in` by key into `out`, by all threads: a distribution pass over
+    // `bucket`'s intervals of keys, stable (each bucket's values in the order of `in`, whatever
+    // the thread count), from the counts of each thread's share of `in` (thread * n / T on) in
+    // its Scratch::buckets; then each thread sorts whole buckets with local(values, size,
+    // scratch) and calls then(thread, begin, end) with the ranks [begin, end) it sorted (the
+    // buckets from the first that starts at its share of n). Values of one key stay in the
+    // order of `in` (local() keeping it, as sort_projected does).
     template <typename V, typename Key, typename Local, typename Then>
-    void shared_sort(const V* in, V* out, std::size_t n, Key key, Local local, Then then) {
+    void shared_sort(const V* in, V* out, std::size_t n, const SharedBuckets& bucket, Key key,
+                     Local local, Then then) {
         const int T = pool_->size();
         auto share = [T, n](int thread) { return thread * n / T; };
-        double lo = scratch_[0].lo, hi = scratch_[0].hi;
-        for (const Scratch& s : scratch_) {
-            lo = s.lo < lo ? s.lo : lo;
-            hi = s.hi > hi ? s.hi : hi;
-        }
-        if (!(hi > lo)) {  // all equal (or none): the order of `in`
-            pool_->run([&](int thread) {
-                std::copy(in + share(thread), in + share(thread + 1), out + share(thread));
-                then(thread, share(thread), share(thread + 1));
-            });
-            return;
-        }
-        const std::uint32_t B = shared_buckets(n);
-        const double scale = double(B) / (hi - lo) * (1 - 1e-12);
-        auto bucket = [=](double v) {
-            const std::uint32_t b = static_cast<std::uint32_t>((v - lo) * scale);
-            return b < B ? b : B - 1;
-        };
-        pool_->run([&](int thread) {
-            std::vector<std::uint32_t>& count = scratch_[thread].buckets;
-            count.assign(B, 0);
-            for (std::size_t i = share(thread); i < share(thread + 1); ++i)
-                ++count[bucket(key(in[i]))];
-        });
+        const std::uint32_t B = bucket.count;
         // Each bucket's start, and each thread's first place in each bucket (bucket-major,
         // thread-minor: the order of `in`).
         starts_.resize(B + 1);
