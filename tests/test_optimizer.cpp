@@ -85,22 +85,25 @@ TEST_CASE("the CPU optimizer's points of a large scene do not depend on the thre
     }
 }
 
-// A sampled target whose draws read no table (uniform components, a one-pixel image) keeps no
-// pool: the CPU optimizer draws its samples where a projection reads them, and from kSharedFrom
-// (2^16) kept points in rounds all threads work such a projection together
-// (core/optimizer/cpu_optimizer.cpp). FSOT_CPU_TARGET_POOL=1 keeps the pool and the threads'
-// rounds, as before: the points must be the same, bit for bit, on every path (the shared
-// projection, a kept set too small to share, small scenes' sums per thread, one thread),
-// stratified or not, with either rule.
+// A stratified sampled target of one component whose draws read no table (uniform, a one-pixel
+// image) keeps no pool: the CPU optimizer computes its samples (Kronecker points) where a
+// projection reads them, and from kSharedFrom (2^16) kept points in rounds all threads work such
+// a projection together (core/optimizer/cpu_optimizer.cpp). FSOT_CPU_TARGET_POOL=1 keeps the
+// pool and the threads' rounds, as before: the points must be the same, bit for bit, on every
+// path (the shared projection, a kept set too small to share, small scenes' sums per thread, one
+// thread), bounded or toroidal, with either rule; independent draws keep their pool.
 TEST_CASE("sampled targets drawn where read give the points of a stored pool") {
     const std::string flat = "/tmp/fsot_test_flat_" + std::to_string(::getpid()) + ".pgm";
     write_image_8bit(flat, 1, 1, 1, {255});
     Scene image = uniform_test_scene(1 << 17);
     image.classes[0].target = TargetSpec::image(flat);
     image.optimizer.projections = 6;
+    Scene torus = image;
+    torus.domain.boundary = Boundary::Toroidal;
+    torus.optimizer.rule = StepRule::Sgd;
     Scene independent = image;
+    independent.points.count = 5000;
     independent.optimizer.stratified_targets = false;
-    independent.optimizer.rule = StepRule::Sgd;
     Scene classes = uniform_test_scene(1 << 17, 3, Boundary::Toroidal);  // sampled above 2D
     classes.classes.push_back(
         ClassSpec{"tenth", 1.0, ClassFunction::box(0, 0.1), TargetSpec::uniform()});
@@ -109,7 +112,7 @@ TEST_CASE("sampled targets drawn where read give the points of a stored pool") {
     small.optimizer.offset_correction = false;
     Scene one = image;
     one.optimizer.threads = 1;
-    for (Scene* s : {&image, &independent, &classes, &small, &one}) {
+    for (Scene* s : {&image, &torus, &independent, &classes, &small, &one}) {
         s->validate();
         ::setenv("FSOT_CPU_TARGET_POOL", "1", 1);
         auto pooled = make_cpu_optimizer(*s);

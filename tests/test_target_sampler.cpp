@@ -80,9 +80,11 @@ TEST_CASE("pools drawn in batches are the samples drawn one by one, bit for bit"
     std::remove(path.c_str());
 }
 
-// The CPU optimizer draws a target whose draws read no table where a projection reads each
-// sample (draw_pool_sample()), skipping the uniform that picks nothing where it can: the pool's
-// samples, bit for bit. A one-pixel image and a uniform target, and, with tables, the mixture.
+// The CPU optimizer computes a stratified one-component target's samples where a projection
+// reads them when its draws read no table (Kronecker points: kronecker_pool_sample(), through
+// draw_pool_sample(), which skips the uniform that picks nothing where it can): the pool's
+// samples, bit for bit. A one-pixel image, a uniform target, a mixture of the two, and an image
+// with tables.
 TEST_CASE("pool samples drawn where read are the pool's samples, bit for bit") {
     const std::string path = "/tmp/fsot_sampler_pixel_" + std::to_string(::getpid()) + ".pgm";
     write_image_8bit(path, 1, 1, 1, {200});
@@ -104,6 +106,7 @@ TEST_CASE("pool samples drawn where read are the pool's samples, bit for bit") {
         CHECK(draws_read_no_table(s) == c.no_table);
         const bool fixed_pixel = s.components == 1 && draws_read_no_table(s);
         for (bool stratified : {false, true}) {
+            CHECK(pool_samples_are_kronecker(s, stratified) == (stratified && fixed_pixel));
             const std::size_t N = 100;
             const double shift[3] = {0.25, 0.5, 0.125};
             std::vector<double> pool(N * c.dim), drawn(N * c.dim);

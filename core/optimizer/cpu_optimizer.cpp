@@ -6,10 +6,11 @@
 // on any number of threads, and no thread holds an accumulator of its own (docs/bench.md,
 // "Memory"). Smaller scenes keep an accumulator per thread, summed in thread order
 // (accumulate_own_sums()): bit-identical for the same scene, seed and thread count. A sampled
-// target whose draws read no table keeps no pool (pool_point() draws each sample where it is
-// read), and its large projections are worked by all threads together, one at a time, in one
-// block (run_shared_projection()): the same points as with the pool, bit for bit (but for the
-// order of equal projections where a crowd of them is sorted by std::sort).
+// target whose samples are Kronecker points (stratified, one component, no table) keeps no pool
+// (pool_point() draws each sample where it is read), and its large projections are worked by all
+// threads together, one at a time, in one block (run_shared_projection()): the same points as with
+// the pool, bit for bit (but for the order of equal projections where a crowd of them is sorted by
+// std::sort).
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -75,7 +76,7 @@ constexpr std::size_t kRoundsFrom = 1 << 17;
 constexpr std::size_t kMinRoundKept = 1 << 16;
 
 // Kept points from which a projection of a class whose target is drawn where it is read (no
-// stored pool: draws_read_no_table()) is worked by all threads together, one projection at a
+// stored pool: pool_samples_are_kronecker()) is worked by all threads together, one projection at a
 // time (CpuOptimizer::run_shared_projection()), in one block: its c m samples drawn and sorted,
 // their bins, then its kept points. The threads' rounds would hold T projections' kept points
 // and target samples at once (at a million points and c = 3, 2 x 76 bytes a point).
@@ -230,7 +231,9 @@ class CpuOptimizer final : public Optimizer {
         draws_.assign(setup_.classes.size(), {});
         for (std::size_t t = 0; t < setup_.classes.size(); ++t) {
             const TargetDistribution& target = setup_.classes[t].target;
-            drawn_[t] = !target.analytic() && !pool_all && draws_read_no_table(target.sampler());
+            drawn_[t] =
+                !target.analytic() && !pool_all &&
+                pool_samples_are_kronecker(target.sampler(), scene.optimizer.stratified_targets);
             if (!drawn_[t]) pools_[t].resize(setup_.classes[t].pool_size * scene.domain.dim);
         }
         choices_.resize(scene.optimizer.projections);
@@ -329,7 +332,8 @@ class CpuOptimizer final : public Optimizer {
     // kept set, shared by the iteration's projections: drawing (Philox, CDF inversion) costs more
     // than projecting and sorting, so this divides the sampling work by about K. Each sample has
     // its own counter, so the pool does not depend on the thread count. A target whose draws
-    // read no table (drawn_) is not stored: pool_point() draws sample i where it is read.
+    // read no table, stratified (drawn_), is not stored: pool_point() computes sample i where it
+    // is read.
     void draw_target_pools() {
         const OptimizerSettings& o = scene_.optimizer;
         const int d = scene_.domain.dim, T = pool_->size();

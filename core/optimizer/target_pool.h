@@ -8,10 +8,12 @@
 // entries they point to prefetched; then the pixels and positions. The misses of a batch
 // overlap; the samples are TargetSampler::sample's or sample_stratified's, bit for bit.
 //
-// A target whose draws read no table of any size (uniform components, images of one pixel: a
-// sampled uniform target) is not stored: the CPU optimizer draws pool sample i where a projection
-// reads it (draw_pool_sample(), the same numbers), so that a million points do not hold 3 n d
-// doubles of pool (docs/bench.md, "Memory").
+// A stratified target of one component whose draws read no table (uniform, or an image of one
+// pixel: a sampled uniform target) is not stored: its sample q is the Kronecker point
+// frac(shift + q alpha), which the CPU optimizer computes where a projection reads it
+// (kronecker_pool_sample(), the same numbers), so that a million points do not hold 3 n d
+// doubles of pool (docs/bench.md, "Memory"). Independent draws keep their pool: a Philox block
+// a sample for every projection took 35% more CPU time than the pool at a million points.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -47,8 +49,8 @@ inline void draw_target_pool(const TargetSampler& sampler, bool stratified, std:
     }
 }
 
-// Whether the target's draws read no table beyond a pixel (draw_pool_sample() costs a Philox
-// block or less, no cache miss): every component uniform or an image of one pixel.
+// Whether the target's draws read no table beyond a pixel (no cache miss): every component
+// uniform or an image of one pixel.
 inline bool draws_read_no_table(const TargetSampler& sampler) {
     for (int k = 0; k < sampler.components; ++k) {
         const SamplerImage& img = sampler.images[k];
@@ -72,6 +74,12 @@ inline void kronecker_pool_sample(const TargetSampler& sampler, const double* sh
                                   double* x) {
     for (int j = 0; j < sampler.dim; ++j)
         x[j] = kronecker_coordinate(sampler, shift, kronecker_index(q), j);
+}
+
+// Whether sample q of the target's pool is kronecker_pool_sample()'s, its draw's uniform
+// picking nothing: stratified draws, one component, at most one pixel.
+inline bool pool_samples_are_kronecker(const TargetSampler& sampler, bool stratified) {
+    return stratified && sampler.components == 1 && draws_read_no_table(sampler);
 }
 
 // Sample q of class t's pool of N in an iteration, into x (dim doubles): draw_target_pool's
