@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "core/optimizer.h"
+#include "core/optimizer/cpu_test_hooks.h"
 #include "core/presets.h"
 #include "tests/catch.h"
 #include "tests/uniform_test_scene.h"
@@ -88,8 +89,8 @@ TEST_CASE("the CPU optimizer's points of a large scene do not depend on the thre
 // A stratified sampled target of one component whose draws read no table (uniform, a one-pixel
 // image) keeps no pool: the CPU optimizer computes its samples (Kronecker points) where a
 // projection reads them, and from kSharedFrom (2^16) kept points in rounds all threads work such
-// a projection together (core/optimizer/cpu_optimizer.cpp). FSOT_CPU_TARGET_POOL=1 keeps the
-// pool and the threads' rounds, as before: the points must be the same, bit for bit, on every
+// a projection together (core/optimizer/cpu_optimizer.cpp). cpu_testing::keep_target_pools() keeps
+// the pool and the threads' rounds, as before: the points must be the same, bit for bit, on every
 // path (the shared projection, a kept set too small to share, small scenes' sums per thread, one
 // thread), bounded or toroidal, with either rule; independent draws keep their pool.
 TEST_CASE("sampled targets drawn where read give the points of a stored pool") {
@@ -114,10 +115,10 @@ TEST_CASE("sampled targets drawn where read give the points of a stored pool") {
     one.optimizer.threads = 1;
     for (Scene* s : {&image, &torus, &independent, &classes, &small, &one}) {
         s->validate();
-        ::setenv("FSOT_CPU_TARGET_POOL", "1", 1);
+        cpu_testing::keep_target_pools(true);
         auto pooled = make_cpu_optimizer(*s);
         pooled->step(2);
-        ::unsetenv("FSOT_CPU_TARGET_POOL");
+        cpu_testing::keep_target_pools(false);
         auto drawn = make_cpu_optimizer(*s);
         drawn->step(2);
         INFO(s->points.count << " points in " << s->domain.dim << "D, " << s->classes.size()

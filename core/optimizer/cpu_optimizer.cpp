@@ -13,7 +13,6 @@
 // std::sort).
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <memory>
 
@@ -21,6 +20,7 @@
 #include "core/dimension.h"
 #include "core/error.h"
 #include "core/optimizer.h"
+#include "core/optimizer/cpu_test_hooks.h"
 #include "core/optimizer/kept_points.h"
 #include "core/optimizer/optimizer_setup.h"
 #include "core/optimizer/point_step.h"
@@ -35,6 +35,8 @@
 
 namespace fsot {
 namespace {
+
+bool g_keep_target_pools = false;  // cpu_testing::keep_target_pools()
 
 int resolve_threads(int requested) {
     if (requested > 0) return requested;
@@ -222,10 +224,9 @@ class CpuOptimizer final : public Optimizer {
         scene_ = scene;
         setup_ = std::move(setup);
         pool_ = std::move(pool);
-        // FSOT_CPU_TARGET_POOL=1: every sampled target stored in a pool and worked in the threads'
-        // rounds, as before shared projections (tests compare the two: the same points)
-        const char* keep_pools = std::getenv("FSOT_CPU_TARGET_POOL");
-        const bool pool_all = keep_pools && *keep_pools && std::string(keep_pools) != "0";
+        // cpu_testing::keep_target_pools(): every sampled target stored in a pool and worked in
+        // the threads' rounds, as before shared projections (tests compare the two)
+        const bool pool_all = g_keep_target_pools;
         pools_.assign(setup_.classes.size(), {});
         drawn_.assign(setup_.classes.size(), 0);
         draws_.assign(setup_.classes.size(), {});
@@ -984,5 +985,7 @@ class CpuOptimizer final : public Optimizer {
 std::unique_ptr<Optimizer> make_cpu_optimizer(const Scene& scene) {
     return std::make_unique<CpuOptimizer>(scene);
 }
+
+void cpu_testing::keep_target_pools(bool keep) { g_keep_target_pools = keep; }
 
 }  // namespace fsot
