@@ -149,8 +149,10 @@ bool same_output_file(const std::string& a, const std::string& b) {
     if (::stat(ra.c_str(), &sa) == 0 && ::stat(rb.c_str(), &sb) == 0)
         return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
     std::error_code ea, eb;
-    const auto ca = std::filesystem::weakly_canonical(ra, ea),
-               cb = std::filesystem::weakly_canonical(rb, eb);
+    // absolute first: weakly_canonical leaves a relative path whose first part does not exist
+    // relative ("x.txt" and "./x.txt" would differ)
+    const auto ca = std::filesystem::weakly_canonical(std::filesystem::absolute(ra, ea), ea),
+               cb = std::filesystem::weakly_canonical(std::filesystem::absolute(rb, eb), eb);
     return ea || eb ? ra == rb : ca == cb;
 }
 
@@ -200,6 +202,52 @@ void StagedFile::commit() {
 
 StagedFile::~StagedFile() {
     if (committed_ || temp_.empty()) return;
+    ::unlink(temp_.c_str());
+    release_temporary(slot_);
+}
+
+StagedPath::StagedPath(const std::string& path) : path_(path), target_(resolve_output_path(path)) {
+    static std::atomic<unsigned> counter{0};
+    const auto slash = target_.find_last_of('/');
+    const auto dot = target_.find_last_of('.');
+    const bool has_ext =
+        dot != std::string::npos && (slash == std::string::npos || dot > slash + 1);
+    const std::string stem = has_ext ? target_.substr(0, dot) : target_;
+    const std::string ext = has_ext ? target_.substr(dot) : std::string();
+    temp_ = stem + ".tmp" + std::to_string(::getpid()) + "." + std::to_string(counter++) + ext;
+    slot_ = register_temporary(temp_);
+}
+
+std::string StagedPath::named(std::string message) const {
+    for (std::size_t at = message.find(temp_); at != std::string::npos;
+         at = message.find(temp_, at + path_.size()))
+        message.replace(at, temp_.size(), path_);
+    return message;
+}
+
+void StagedPath::commit() {
+    if (committed_) return;
+    struct stat info {};
+    if (::stat(temp_.c_str(), &info) != 0)
+        throw Error("cannot write '" + path_ + "': the writer made no file");
+    // an existing file keeps its permissions, as StagedFile's do
+    struct stat old {};
+    if (::stat(target_.c_str(), &old) == 0 && S_ISREG(old.st_mode))
+        (void)::chmod(temp_.c_str(), old.st_mode & 07777);
+    if (std::rename(temp_.c_str(), target_.c_str()) != 0) {
+        const std::string why = reason();
+        ::unlink(temp_.c_str());
+        release_temporary(slot_);
+        slot_ = -1;
+        throw Error("cannot write '" + path_ + "': " + why);
+    }
+    release_temporary(slot_);
+    slot_ = -1;
+    committed_ = true;
+}
+
+StagedPath::~StagedPath() {
+    if (committed_) return;
     ::unlink(temp_.c_str());
     release_temporary(slot_);
 }

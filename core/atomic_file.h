@@ -38,6 +38,29 @@ class StagedFile {
     bool committed_ = false;
 };
 
+// The same for writers that take a path (cairo, OpenImageIO, save_scene): they write temp(), a
+// name beside the file that ends in the file's own extension (`photo.png`: `photo.tmpPID.N.png`,
+// so that writers choosing the format by extension choose the same one); commit() renames it
+// into place. Destroyed uncommitted, it removes temp() (also on SIGINT, SIGTERM, SIGHUP).
+class StagedPath {
+  public:
+    explicit StagedPath(const std::string& path);
+    ~StagedPath();
+    StagedPath(const StagedPath&) = delete;
+    StagedPath& operator=(const StagedPath&) = delete;
+
+    const std::string& path() const { return path_; }
+    const std::string& temp() const { return temp_; }
+    // `message` with temp() named as path(): a writer's error names the file the user gave.
+    std::string named(std::string message) const;
+    void commit();
+
+  private:
+    std::string path_, target_, temp_;
+    int slot_ = -1;
+    bool committed_ = false;
+};
+
 // Stages and commits at once. Throws an Error naming the file, with the system's reason.
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
                            bool binary = false);

@@ -197,3 +197,56 @@ TEST_CASE("threads the system cannot start are an error naming the count, not a 
           std::string::npos);
     CHECK(!std::ifstream("/tmp/fsot_never.txt").good());
 }
+
+TEST_CASE(
+    "fsot stipple: every output checked before the work, written all or none, never the image") {
+    Folder dir("stipple");
+    const std::string image = dir / "photo.png";
+    fs::copy_file(FSOT_SOURCE_DIR "/assets/images/camera.png", image);
+    const std::string original = read_all(image);
+    // a run long enough that doing the work before a check would show
+    const std::string run = "stipple " + image + " --points 256 --iterations 1000000 -q";
+    // a regression fails rather than hangs: the million iterations are stopped after a minute
+    const auto run_cli = [](const std::string& args) { return ::run_cli(args, "timeout 60 "); };
+    Result r = run_cli(run + " -o " + (dir / "a.png") + " -o /nonexistent-folder/b.txt");
+    CHECK(r.status == 1);
+    CHECK(r.err ==
+          "fsot: error: -o /nonexistent-folder/b.txt: cannot write in '/nonexistent-folder': No "
+          "such file or directory\n");
+    CHECK(r.seconds < 30);
+    r = run_cli(run + " -o " + (dir / "a.png") + " --scene-out /nonexistent-folder/s.json");
+    CHECK(r.err.find("fsot: error: --scene-out /nonexistent-folder/s.json: cannot write in") == 0);
+    r = run_cli(run + " -o " + (dir / "a.png") + " --density-out /nonexistent-folder/d.pfm");
+    CHECK(r.err.find("fsot: error: --density-out /nonexistent-folder/d.pfm: cannot write in") == 0);
+    fs::create_directory(dir / "folder.png");
+    r = run_cli(run + " -o " + (dir / "folder.png"));
+    CHECK(r.err == "fsot: error: -o " + (dir / "folder.png") + ": is a folder\n");
+    // options read after the run used to fail only once it was done
+    r = run_cli(run + " -o " + (dir / "a.png") + " --dot-size abc");
+    CHECK(r.err == "fsot: error: --dot-size: 'abc' is not a number\n");
+    r = run_cli(run + " -o " + (dir / "a.png") + " --start fast");
+    CHECK(r.err == "fsot: error: --start: 'fast' must be density or noise\n");
+    // the image itself is never an output, however it is spelled
+    r = run_cli(run + " -o " + image);
+    CHECK(r.err == "fsot: error: -o " + image + ": is the image being stippled\n");
+    const std::string dotted = dir.path.string() + "/./photo.png";
+    r = run_cli(run + " -o " + (dir / "a.svg") + " --density-out " + dotted);
+    CHECK(r.err == "fsot: error: --density-out " + dotted + ": is the image being stippled\n");
+    // two outputs naming one file (the second not yet there)
+    r = run_cli(run + " -o " + (dir / "a.txt") + " -o " + dir.path.string() + "/./a.txt");
+    CHECK(r.err.find("name the same file") != std::string::npos);
+    CHECK(r.seconds < 30);
+    CHECK(read_all(image) == original);
+    CHECK(dir.names() == std::vector<std::string>{"folder.png", "photo.png"});
+
+    // a run that writes: every output appears at once, no temporary file stays
+    r = run_cli("stipple " + image + " --points 256 --iterations 2 -q -o " + (dir / "a.png") +
+                " -o " + (dir / "a.csv") + " --scene-out " + (dir / "a.json") + " --density-out " +
+                (dir / "d.pfm"));
+    REQUIRE(r.status == 0);
+    CHECK(dir.names() ==
+          std::vector<std::string>{"a.csv", "a.json", "a.png", "d.pfm", "folder.png", "photo.png"});
+    CHECK(read_points(dir / "a.csv").size() == 256);
+    // the scene names the image relative to its own folder, not the temporary file's name
+    CHECK(read_all(dir / "a.json").find("\"path\": \"photo.png\"") != std::string::npos);
+}

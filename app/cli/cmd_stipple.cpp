@@ -5,6 +5,8 @@
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -17,6 +19,7 @@
 #include "core/analysis/sliced_wasserstein.h"
 #include "core/analysis/subset.h"
 #include "core/analysis/tone_reading.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image.h"
 #include "core/image_on_paper.h"
@@ -125,7 +128,60 @@ void apply_overrides(const StippleOptions& o, Scene& s) {
     s.validate();
 }
 
-// Every output is checked before the work: a bad extension or a missing cairo fails at once.
+// --dot-size: a multiple of the adaptive size, or millimetres on the 180 mm page.
+struct DotSize {
+    double scale = 1, mm = 0;
+};
+DotSize parse_dot_size(const std::string& text) {
+    DotSize d;
+    if (text.size() > 2 && text.substr(text.size() - 2) == "mm") {
+        d.mm = parse_double(text.substr(0, text.size() - 2), "--dot-size");
+        if (!(d.mm > 0)) throw Error("--dot-size: must be > 0");
+    } else {
+        d.scale = parse_double(text, "--dot-size");
+        if (!(d.scale > 0)) throw Error("--dot-size: must be > 0");
+    }
+    return d;
+}
+
+// The files --density-out writes: FILE for one channel, FILE-NAME.ext for several.
+std::vector<std::string> density_files(const StippleScene& st, const std::string& path) {
+    const auto& channels = st.colours.channels;
+    if (channels.size() == 1) return {path};
+    std::vector<std::string> files;
+    const auto dot = path.find_last_of('.');
+    for (const auto& c : channels)
+        files.push_back(path.substr(0, dot) + "-" + c.name + path.substr(dot));
+    return files;
+}
+
+// Every output file with its flag, for the checks before the work.
+std::vector<std::pair<std::string, std::string>> named_outputs(const StippleOptions& o) {
+    std::vector<std::pair<std::string, std::string>> all;
+    for (const auto& out : o.outputs) all.emplace_back("-o", out);
+    if (!o.scene_out.empty()) all.emplace_back("--scene-out", o.scene_out);
+    if (!o.density_out.empty()) all.emplace_back("--density-out", o.density_out);
+    return all;
+}
+
+// Each file can be written (its folder exists and takes files: the system's reason if not), none
+// is the image, and no two are one file.
+void check_writable(const std::vector<std::pair<std::string, std::string>>& files,
+                    const std::string& image) {
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        const auto& [flag, path] = files[i];
+        check_output_path(path, flag);
+        if (same_output_file(path, image))
+            throw Error(flag + " " + path + ": is the image being stippled");
+        for (std::size_t j = 0; j < i; ++j)
+            if (same_output_file(path, files[j].second))
+                throw Error(files[j].first + " " + files[j].second + " and " + flag + " " + path +
+                            " name the same file");
+    }
+}
+
+// Every output is checked before the work: a bad extension, a missing cairo, a folder that is
+// missing or takes no files, an option that does not parse fail at once.
 void check_outputs(const StippleOptions& o) {
     if (o.outputs.empty())
         throw Error("-o: give at least one output (.png, .svg, .pdf, .txt, .csv, .npy)");
@@ -150,21 +206,10 @@ void check_outputs(const StippleOptions& o) {
         if (e != ".pfm" && e != ".exr" && e != ".png")
             throw Error("--density-out: '" + o.density_out + "' must end in .pfm, .exr or .png");
     }
-}
-
-// One file per channel: FILE for one channel, FILE-NAME.ext for several.
-void write_densities(const StippleScene& st, const std::string& path) {
-    const auto& channels = st.colours.channels;
-    for (std::size_t k = 0; k < channels.size(); ++k) {
-        std::string file = path;
-        if (channels.size() > 1) {
-            const auto dot = path.find_last_of('.');
-            file = path.substr(0, dot) + "-" + channels[k].name + path.substr(dot);
-        }
-        const ToneDensity& t = st.tones[k];
-        std::vector<float> v(t.values.begin(), t.values.end());
-        write_image_float(file, t.width, t.height, 1, v);
-    }
+    parse_dot_size(o.dot_size);
+    if (o.start != "density" && o.start != "noise")
+        throw Error("--start: '" + o.start + "' must be density or noise");
+    check_writable(named_outputs(o), o.image);
 }
 
 // The image path as the scene file at `scene_path` must hold it (relative to its folder).
@@ -229,26 +274,20 @@ void stipple(const StippleOptions& o) {
     apply_overrides(o, scene);
     if (!o.quiet)
         for (const auto& n : st.notices) std::fprintf(stderr, "%s\n", n.c_str());
-    if (!o.density_out.empty()) write_densities(st, o.density_out);
-    if (!o.scene_out.empty()) {
-        Scene saved = scene;
-        for (auto& c : saved.classes) {
-            auto fix = [&](TargetSpec& t, auto& self) -> void {
-                if (t.kind == TargetKind::Image) t.path = image_path_for(o.image, o.scene_out);
-                for (auto& comp : t.components) self(comp.target, self);
-            };
-            fix(c.target, fix);
-        }
-        save_scene(saved, o.scene_out);
+    // with several channels, the density files are known now: checked before the work too
+    const std::vector<std::string> densities =
+        o.density_out.empty() ? std::vector<std::string>{} : density_files(st, o.density_out);
+    if (densities.size() > 1) {
+        auto files = named_outputs(o);
+        files.pop_back();
+        for (const auto& f : densities) files.emplace_back("--density-out", f);
+        check_writable(files, o.image);
     }
 
     std::string notice;
     auto optimizer = make_optimizer(scene, &notice);
     if (!o.quiet) std::fprintf(stderr, "%s\n", notice.c_str());
-    if (o.start == "density")
-        optimizer->set_points(initial_stipple_points(st));
-    else if (o.start != "noise")
-        throw Error("--start: '" + o.start + "' must be density or noise");
+    if (o.start == "density") optimizer->set_points(initial_stipple_points(st));
     const int total = scene.optimizer.iterations;
     ProgressBar bar(static_cast<std::uint64_t>(total));
     const std::clock_t cpu_start = std::clock();
@@ -265,23 +304,44 @@ void stipple(const StippleOptions& o) {
     const double cpu = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     const PointSet points = optimizer->points();
 
-    const StippleDrawing drawing = [&] {
-        if (o.dot_size.size() > 2 && o.dot_size.substr(o.dot_size.size() - 2) == "mm") {
-            const double mm =
-                parse_double(o.dot_size.substr(0, o.dot_size.size() - 2), "--dot-size");
-            if (!(mm > 0)) throw Error("--dot-size: must be > 0");
-            return make_stipple_drawing(st, points, 1.0, mm);
-        }
-        const double scale = parse_double(o.dot_size, "--dot-size");
-        if (!(scale > 0)) throw Error("--dot-size: must be > 0");
-        return make_stipple_drawing(st, points, scale);
-    }();
-    for (const auto& out : o.outputs) {
-        if (is_render_path(out))
-            render_stipples(out, drawing, points, o.png_size);
-        else
-            write_points(out, points, scene);
-    }
+    const DotSize dot = parse_dot_size(o.dot_size);
+    const StippleDrawing drawing = make_stipple_drawing(st, points, dot.scale, dot.mm);
+    // Every output is written to a temporary name beside it, then all are renamed into place: a
+    // failure (or a signal) leaves none of them, not some.
+    std::vector<std::unique_ptr<StagedPath>> staged;
+    auto stage = [&](const std::string& path,
+                     const std::function<void(const std::string&)>& write) {
+        staged.push_back(std::make_unique<StagedPath>(path));
+        try {
+            write(staged.back()->temp());
+        } catch (const Error& e) { throw Error(staged.back()->named(e.what())); }
+    };
+    for (const auto& out : o.outputs)
+        stage(out, [&](const std::string& temp) {
+            if (is_render_path(out))
+                render_stipples(temp, drawing, points, o.png_size);
+            else
+                write_points(temp, points, scene);
+        });
+    for (std::size_t k = 0; k < densities.size(); ++k)
+        stage(densities[k], [&](const std::string& temp) {
+            const ToneDensity& t = st.tones[k];
+            std::vector<float> v(t.values.begin(), t.values.end());
+            write_image_float(temp, t.width, t.height, 1, v);
+        });
+    if (!o.scene_out.empty())
+        stage(o.scene_out, [&](const std::string& temp) {
+            Scene saved = scene;
+            for (auto& c : saved.classes) {
+                auto fix = [&](TargetSpec& t, auto& self) -> void {
+                    if (t.kind == TargetKind::Image) t.path = image_path_for(o.image, o.scene_out);
+                    for (auto& comp : t.components) self(comp.target, self);
+                };
+                fix(c.target, fix);
+            }
+            save_scene(saved, temp);
+        });
+    for (auto& f : staged) f->commit();
     if (o.quiet) return;
     std::fprintf(stderr,
                  "%s: %zu points, %zu classes, %d iterations x %d projections in %.2f s (%.2f s of "
