@@ -239,8 +239,13 @@ StippleScene make_stipple_scene(const StippleSettings& settings, DensityImageCac
                 out.channel_of_class.push_back(channel);
             } else {
                 c.target.kind = TargetKind::Mixture;
+                // weighted by ink per pixel (the mean density): the mixture normalises its
+                // weights, and the ink's sum over the pixels passes a scene's weight limit (1e6)
+                // on photographs of a few megapixels
+                const double pixels = double(image.width) * double(image.height);
                 for (int ch = 0; ch < k; ++ch)
-                    if (mask >> ch & 1u) c.target.components.push_back({out.ink[ch], specs[ch]});
+                    if (mask >> ch & 1u)
+                        c.target.components.push_back({out.ink[ch] / pixels, specs[ch]});
                 out.channel_of_class.push_back(-1);
             }
             s.classes.push_back(std::move(c));

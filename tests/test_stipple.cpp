@@ -53,6 +53,27 @@ StippleSettings settings(const std::string& image, const std::string& colours, s
 
 }  // namespace
 
+TEST_CASE("a CMYK stippling of a photograph-sized image: its unions' weights stay in range") {
+    // 2200 x 1000, the left half cyan, the right half black: each ink sums to 1.1e6 over its
+    // half, above the scene's weight limit (1e6: a 6000 x 4000 photograph was refused with
+    // 'classes[4].target.components[0].weight: must be in [0, 1e+06]')
+    const int w = 2200, h = 1000;
+    std::vector<unsigned char> px;
+    px.reserve(std::size_t(w) * h * 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            for (int c = 0; c < 3; ++c) px.push_back(x < w / 2 ? (c == 0 ? 0 : 255) : 0);
+    const std::string path = temp("big.ppm");
+    write_image_8bit(path, w, h, 3, px);
+    StippleScene st = make_stipple_scene(settings(path, "cmyk", 1000));
+    std::remove(path.c_str());
+    REQUIRE(st.scene.classes.size() == 3);
+    CHECK(st.ink[0] == Approx(1.1e6));
+    const auto& mix = st.scene.classes[2].target.components;
+    CHECK(mix[0].weight == Approx(0.5));
+    CHECK(mix[1].weight == Approx(0.5));
+}
+
 TEST_CASE("channel lists: mono, cmyk, rgb and lists of distinct channels") {
     CHECK(parse_stipple_colours("mono").channels.size() == 1);
     CHECK(parse_stipple_colours("mono").channels[0].invert);
@@ -82,8 +103,9 @@ TEST_CASE(
     REQUIRE(st.scene.classes.size() == 3);
     CHECK(st.scene.classes[2].name == "CK");
     CHECK(st.scene.classes[2].target.kind == TargetKind::Mixture);
-    CHECK(st.scene.classes[2].target.components[0].weight == Approx(st.ink[0]));
-    CHECK(st.scene.classes[2].target.components[1].weight == Approx(st.ink[1]));
+    // weighted by ink per pixel
+    CHECK(st.scene.classes[2].target.components[0].weight == Approx(st.ink[0] / (40 * 20)));
+    CHECK(st.scene.classes[2].target.components[1].weight == Approx(st.ink[1] / (40 * 20)));
     const ClassFunction& k = st.scene.classes[1].function;
     CHECK(k(st.scene.index_coordinate(b - 1)) == 0);
     CHECK(k(st.scene.index_coordinate(b)) == 1);
