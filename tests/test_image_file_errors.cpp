@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/image.h"
+#include "core/image_orientation.h"
 #include "core/target_distribution.h"
 #include "tests/catch.h"
 
@@ -160,6 +161,32 @@ TEST_CASE("image files that are folders or missing say so with the system's reas
           "cannot read image '/nonexistent/x.png': No such file or directory");
 }
 
+TEST_CASE("EXIF orientations: each of the 8 shows the stored pixels as a viewer turns them") {
+    // 3 x 2, one channel, pixel value 10 y + x:  0  1  2 / 10 11 12
+    Image s;
+    s.width = 3;
+    s.height = 2;
+    s.channels = 1;
+    s.pixels = {0, 1, 2, 10, 11, 12};
+    auto shown = [&](int o) {
+        const Image d = shown_upright(s, o);
+        std::vector<float> v = d.pixels;
+        v.insert(v.begin(), {float(d.width), float(d.height)});
+        return v;
+    };
+    using V = std::vector<float>;
+    CHECK(shown(1) == V{3, 2, 0, 1, 2, 10, 11, 12});
+    CHECK(shown(0) == shown(1));  // not a valid tag: as stored
+    CHECK(shown(9) == shown(1));
+    CHECK(shown(2) == V{3, 2, 2, 1, 0, 12, 11, 10});  // mirrored left to right
+    CHECK(shown(3) == V{3, 2, 12, 11, 10, 2, 1, 0});  // 180 degrees
+    CHECK(shown(4) == V{3, 2, 10, 11, 12, 0, 1, 2});  // mirrored top to bottom
+    CHECK(shown(5) == V{2, 3, 0, 10, 1, 11, 2, 12});  // transposed
+    CHECK(shown(6) == V{2, 3, 10, 0, 11, 1, 12, 2});  // 90 degrees clockwise
+    CHECK(shown(7) == V{2, 3, 12, 2, 11, 1, 10, 0});  // transversed
+    CHECK(shown(8) == V{2, 3, 2, 12, 1, 11, 0, 10});  // 90 degrees anticlockwise
+}
+
 #ifdef FSOT_HAVE_OIIO
 TEST_CASE("PNG files are checked before decoding: size, structure, CRCs and data, in one line") {
     const std::string path = temp_path("t.png");
@@ -220,5 +247,36 @@ TEST_CASE("a truncated JPEG is refused: its decoder fills the missing rows with 
     CHECK(error_of(path) ==
           "cannot read image '" + path + "': JPEG error: Premature end of JPEG file");
     std::remove(path.c_str());
+}
+
+TEST_CASE("a JPEG stored on its side (EXIF orientation 6, phones' portraits) is read upright") {
+    // 16 x 8, the left half black, the right half white, as the sensor stored it
+    const std::string path = temp_path("side.jpg");
+    const int w = 16, h = 8;
+    std::vector<unsigned char> px;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) px.push_back(x < w / 2 ? 0 : 255);
+    write_image_8bit(path, w, h, 1, px);
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.close();
+    REQUIRE(bytes.substr(0, 2) == "\xff\xd8");
+    // an APP1 Exif segment right after the start of image: one IFD entry, Orientation = 6
+    const std::string tiff = std::string("MM\0\x2a\0\0\0\x08", 8) +
+                             std::string("\0\x01", 2) +                               // 1 entry
+                             std::string("\x01\x12\0\x03\0\0\0\x01\0\x06\0\0", 12) +  // 6
+                             std::string("\0\0\0\0", 4);                              // no next
+    const std::string exif = std::string("Exif\0\0", 6) + tiff;
+    const std::size_t length = exif.size() + 2;
+    const std::string app1 =
+        std::string("\xff\xe1", 2) + char(length >> 8) + char(length & 0xff) + exif;
+    write_bytes(path, bytes.substr(0, 2) + app1 + bytes.substr(2));
+    const Image img = read_image(path);
+    std::remove(path.c_str());
+    // turned 90 degrees clockwise: 8 x 16, the stored left half (black) on top
+    REQUIRE(img.width == h);
+    REQUIRE(img.height == w);
+    CHECK(img.at(4, 2, 0) < 0.1f);
+    CHECK(img.at(4, 13, 0) > 0.9f);
 }
 #endif

@@ -18,6 +18,7 @@
 
 #include "core/error.h"
 #include "core/image.h"
+#include "core/image_orientation.h"
 #include "core/oiio/png_data_check.h"
 #include "core/png_check.h"
 
@@ -100,7 +101,11 @@ __attribute__((visibility("default"))) bool fsot_oiio_read(const char* path,
         OIIO::geterror();
         return false;
     }
+    // a photograph stored on its side (EXIF orientation 6 or 8: phones' portraits) is stippled
+    // as it is shown
+    const int orientation = spec.get_int_attribute("Orientation", 1);
     input->close();
+    if (orientation != 1) *image = fsot::shown_upright(*image, orientation);
     return true;
 }
 
