@@ -13,4 +13,12 @@ void NoticeLog::add(Notice::Level level, std::string text, double time) {
     if (level == Notice::Level::Error) ++errors_;
 }
 
+const Notice* NoticeLog::on_status_bar(double now) const {
+    const Notice* last = latest();
+    if (!last || last->level != Notice::Level::Info) return last;
+    for (auto n = notices_.rbegin(); n != notices_.rend() && n->time >= now - kHoldSeconds; ++n)
+        if (n->level != Notice::Level::Info) return &*n;
+    return last;
+}
+
 }  // namespace fsot::ui

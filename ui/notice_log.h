@@ -19,6 +19,11 @@ class NoticeLog {
     void add(Notice::Level level, std::string text, double time);
     const std::vector<Notice>& all() const { return notices_; }
     const Notice* latest() const { return notices_.empty() ? nullptr : &notices_.back(); }
+    // What the status bar shows at time `now`: the latest notice, unless it is a note and an
+    // error or warning came less than kHoldSeconds before `now` (the latest such): notes that
+    // follow an error at once (which backend runs, the renderer) do not hide it. Null when empty.
+    static constexpr double kHoldSeconds = 15;
+    const Notice* on_status_bar(double now) const;
     std::uint64_t count() const { return total_; }  // increases with every notice
     std::uint64_t errors() const { return errors_; }
 

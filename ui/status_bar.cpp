@@ -23,7 +23,7 @@ ImVec4 level_color(Notice::Level level) {
 
 }  // namespace
 
-void status_bar(StatusBarState& state, const NoticeLog& notices, const RunStatus& run,
+void status_bar(StatusBarState& state, const NoticeLog& notices, const RunStatus& run, double now,
                 LayoutProbe* probe) {
     char loss[32] = "loss n/a";
     if (run.has_loss && !run.loss_unavailable)
@@ -46,7 +46,7 @@ void status_bar(StatusBarState& state, const NoticeLog& notices, const RunStatus
                   run.frames_per_second, run.frame_ms);
     const float right_w = ImGui::CalcTextSize(right).x;
     const float avail = ImGui::GetContentRegionAvail().x;
-    if (const Notice* n = notices.latest()) {
+    if (const Notice* n = notices.on_status_bar(now)) {
         ImGui::PushClipRect(ImGui::GetCursorScreenPos(),
                             ImVec2(ImGui::GetCursorScreenPos().x + avail - right_w - 24,
                                    ImGui::GetCursorScreenPos().y + 100),

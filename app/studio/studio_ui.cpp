@@ -152,7 +152,7 @@ void draw_ui(StudioContext& c) {
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(10, 5));
     if (ui::begin_panel("##status", layout.status,
                         ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
-        ui::status_bar(u.status, c.notices, status, probe);
+        ui::status_bar(u.status, c.notices, status, c.now(), probe);
     ImGui::End();
     ImGui::PopStyleVar();
 

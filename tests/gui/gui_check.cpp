@@ -3,6 +3,7 @@
 //   fsot_gui_check screenshot SHOT.png LAYOUT.json
 //   fsot_gui_check points-visible SHOT.png LAYOUT.json
 //   fsot_gui_check rect-center LAYOUT.json NAME            prints "x y" (window pixels)
+//   fsot_gui_check notice-is-error SHOT.png LAYOUT.json    the status bar's notice is in red
 //   fsot_gui_check function-changed PRESET SAVED.json CLASS
 //   fsot_gui_check function-same PRESET SAVED.json CLASS
 #include <stb_image.h>
@@ -144,6 +145,22 @@ int main(int argc, char** argv) {
         json layout = load_json(argv[3]);
         check_points(shot, layout, cmd == "screenshot");
         if (cmd == "screenshot") check_spectra(shot, layout);
+        std::printf("PASS\n");
+        return 0;
+    }
+    if (cmd == "notice-is-error" && argc == 4) {
+        Shot shot = load_png(argv[2]);
+        const Rect r = rect(load_json(argv[3]), "status.notice", &shot);
+        // the theme's error red (255, 107, 102) in the text's pixels; notes are grey
+        int red = 0;
+        for (int y = r.y0; y < r.y1; ++y)
+            for (int x = r.x0; x < r.x1; ++x) {
+                const unsigned char* p = shot.at(x, y);
+                red += p[0] > 160 && p[0] > p[1] + 60 && p[0] > p[2] + 60;
+            }
+        if (red < 10)
+            fail("the status bar's notice is not an error (" + std::to_string(red) +
+                 " red pixels)");
         std::printf("PASS\n");
         return 0;
     }

@@ -30,3 +30,12 @@ echo "overflowing number and duplicate key reported, app kept running"
 grep -q "error: backend cuda: this build has no CUDA backend\|error: backend cuda: no CUDA device" log_cuda.txt || { cat log_cuda.txt; exit 1; }
 [ -s cuda.png ] || { echo "FAIL: no screenshot after the backend error"; exit 1; }
 echo "backend error reported, app kept running"
+# A bad image on the command line (a text file named .png): its error stays on the status bar
+# in red; the notes that follow at once (which backend runs, the renderer) used to hide it.
+echo "not a png" > text.png
+"$studio" text.png --frames 5 --iterations-per-frame 4 --screenshot text.png.shot.png \
+          --test-layout layout_text.json 2> log_text.txt
+grep -q "error: cannot read image '.*text.png': Not a PNG file" log_text.txt || { cat log_text.txt; exit 1; }
+"$check" notice-is-error text.png.shot.png layout_text.json
+"$check" points-visible text.png.shot.png layout_text.json
+echo "bad image reported on the status bar, app kept running"
