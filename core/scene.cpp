@@ -1,5 +1,6 @@
 #include "core/scene.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "core/error.h"
@@ -24,8 +25,11 @@ void validate_target(const TargetSpec& t, const std::string& where, int dim, int
         if (!t.auto_gamma && !(t.gamma > 0 && t.gamma <= kMaxGamma))
             throw Error(where + ".gamma: must be in (0, " + number(kMaxGamma) + "]");
         if (t.levels.mode == Levels::Mode::Fixed &&
-            !(t.levels.black >= 0 && t.levels.black < t.levels.white && t.levels.white <= 1))
-            throw Error(where + ".levels: black and white points need 0 <= black < white <= 1");
+            !(t.levels.black >= 0 && t.levels.black < t.levels.white &&
+              std::isfinite(t.levels.white)))
+            throw Error(where +
+                        ".levels: black and white points need 0 <= black < white (white may be "
+                        "above 1 for a high dynamic range image)");
         return;
     case TargetKind::Mixture: {
         if (t.components.empty()) throw Error(where + ".components: a mixture needs components");

@@ -19,7 +19,8 @@ enum class TargetKind { Uniform, Image, Mixture };
 struct Levels {
     enum class Mode { None, Auto, Fixed };
     Mode mode = Mode::None;
-    double black = 0, white = 1;  // Fixed: 0 <= black < white <= 1
+    // Fixed: 0 <= black < white, white finite (above 1 for a high dynamic range image: EXR, PFM)
+    double black = 0, white = 1;
 
     static Levels none() { return {}; }
     static Levels automatic() { return {Mode::Auto, 0, 1}; }

@@ -50,6 +50,12 @@ double contrast_of(const Tenths& t, double gamma) {
     return low > 0 ? high / low : std::numeric_limits<double>::infinity();
 }
 
+std::string short_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return buf;
+}
+
 }  // namespace
 
 std::string ToneReport::describe() const {
@@ -86,8 +92,10 @@ ToneReport resolve_levels(const Image& image, const Levels& levels) {
                 lum[std::size_t(y) * image.width + x] = luminance(image, x, y);
         const double lo = percentile(lum, kAutoLevelsLow), hi = percentile(lum, kAutoLevelsHigh);
         if (hi - lo >= kMinLevelsRange) {
-            t.black = std::clamp(lo, 0.0, 1.0);
-            t.white = std::clamp(hi, 0.0, 1.0);
+            // as they are: a high dynamic range image's white is above 1 (clamped to 1, every
+            // value above it was white)
+            t.black = lo;
+            t.white = hi;
         } else {
             t.levels_skipped = true;
         }
@@ -216,9 +224,17 @@ ToneDensity tone_density(const Image& file_image, const TargetSpec& spec, const 
     d.width = image.width;
     d.height = image.height;
     d.report = resolve_levels(image, spec.levels);
+    const bool ink = density_is_ink(spec) && spec.channel != ImageChannel::Alpha;
     d.values.resize(std::size_t(d.width) * d.height);
     for (int y = 0; y < d.height; ++y)
         for (int x = 0; x < d.width; ++x) {
+            if (ink && !(d.report.black != 0 || d.report.white != 1))
+                for (int c = 0; c < std::min(image.channels, 3); ++c)
+                    if (const float raw = image.at(x, y, c); raw > 1)
+                        throw Error("image '" + name + "': pixel (" + std::to_string(x) + ", " +
+                                    std::to_string(y) + ") has value " + short_number(raw) +
+                                    ", above 1 (a high dynamic range image): levels auto or "
+                                    "black and white points map it to ink");
             double v = channel_value(image, x, y, spec.channel, d.report, name);
             if (std::isnan(v))
                 throw Error("image '" + name + "': NaN at pixel (" + std::to_string(x) + ", " +

@@ -399,7 +399,9 @@ TEST_CASE(
     CHECK(run_cli("stipple " + image + " -o " + bad, &err) != 0);
     CHECK(err.rfind("fsot: error: -o: " + bad + ": unknown point file extension 'xyz'", 0) == 0);
     CHECK(run_cli("stipple " + image + " --levels 0.8:0.2 -o " + csv, &err) != 0);
-    CHECK(err == "fsot: error: --levels: LO:HI needs 0 <= LO < HI <= 1\n");
+    CHECK(err ==
+          "fsot: error: --levels: LO:HI needs 0 <= LO < HI (HI may be above 1 for a high dynamic "
+          "range image)\n");
     CHECK_FALSE(std::ifstream(bad).good());
     for (const auto& f : {image, csv, c_file, k_file, scene}) std::remove(f.c_str());
 }

@@ -42,6 +42,29 @@ TEST_CASE("fixed levels map the black point to 0 and the white point to 1, clamp
     CHECK(d.values[90] == Approx(0.0));                       // v = 0.905: above white
 }
 
+TEST_CASE("a high dynamic range image: auto levels span its range, values above 1 are not white") {
+    // luminance 0.5 to 8 left to right (an EXR), one channel
+    const Image hdr = ramp(1000, 3, 0.5, 8.0);
+    const ToneReport t = resolve_levels(hdr, Levels::automatic());
+    CHECK(t.black == Approx(0.575).epsilon(0.01));
+    CHECK(t.white == Approx(7.925).epsilon(0.01));  // was clamped to 1: everything above white
+    const ToneDensity d = tone_density(hdr, stipple_spec(Levels::automatic(), false), "hdr.exr");
+    // dark (dense) on the left, light on the right, and no two tenths alike
+    CHECK(d.values[0] == Approx(1.0));
+    CHECK(d.values[999] == Approx(0.0));
+    CHECK(d.values[300] > d.values[600]);
+    CHECK(d.values[600] > d.values[900]);
+    // fixed levels above 1 too
+    const ToneDensity f = tone_density(hdr, stipple_spec(Levels::fixed(0, 8), false), "hdr.exr");
+    CHECK(f.values[999] == Approx(1 - (0.5 + 7.5 * 0.9995) / 8).margin(1e-6));
+    // without levels an ink cannot be 1 - 8: the value, the pixel and the remedy, in one line
+    CHECK_THROWS_WITH(tone_density(hdr, stipple_spec(Levels::none(), false), "hdr.exr"),
+                      "image 'hdr.exr': pixel (67, 0) has value 1.006, above 1 (a high dynamic "
+                      "range image): levels auto or black and white points map it to ink");
+    CHECK_THROWS_WITH(tone_density(hdr, TargetSpec::image("x", ImageChannel::K, false, 1), "e"),
+                      contains_text("has value 1.006, above 1"));
+}
+
 TEST_CASE("auto levels take the 1st and 99th luminance percentiles; flat images are left alone") {
     ToneReport t = resolve_levels(ramp(1000, 3, 0.3, 0.7), Levels::automatic());
     CHECK(t.auto_levels);
@@ -102,7 +125,10 @@ TEST_CASE("levels and auto gamma round-trip through scene files and are validate
     s.classes[0].target.levels = Levels::fixed(0.8, 0.1);
     CHECK_THROWS_WITH(
         s.validate(),
-        "classes[0].target.levels: black and white points need 0 <= black < white <= 1");
+        "classes[0].target.levels: black and white points need 0 <= black < white (white may be "
+        "above 1 for a high dynamic range image)");
+    s.classes[0].target.levels = Levels::fixed(0, 4);  // an EXR's range
+    CHECK_NOTHROW(s.validate());
     auto bad = nlohmann::json::parse(text);
     bad["classes"][0]["target"]["levels"] = "some";
     CHECK_THROWS_WITH(

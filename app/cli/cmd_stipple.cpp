@@ -61,7 +61,10 @@ Levels parse_levels(const std::string& text) {
         throw Error("--levels: '" + text + "' must be auto, none or LO:HI");
     const double lo = parse_double(text.substr(0, colon), "--levels"),
                  hi = parse_double(text.substr(colon + 1), "--levels");
-    if (!(lo >= 0 && lo < hi && hi <= 1)) throw Error("--levels: LO:HI needs 0 <= LO < HI <= 1");
+    if (!(lo >= 0 && lo < hi))
+        throw Error(
+            "--levels: LO:HI needs 0 <= LO < HI (HI may be above 1 for a high dynamic "
+            "range image)");
     return Levels::fixed(lo, hi);
 }
 
