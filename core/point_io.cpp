@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -165,13 +166,47 @@ void check_count(std::size_t n, const std::string& name) {
     if (n > static_cast<std::size_t>(kMaxPoints)) throw Error(name + ": more than 2^31 points");
 }
 
+// The lines of a text or CSV file, whatever ends them: LF, CRLF or a lone CR (classic Mac OS,
+// and some spreadsheet exports: a whole file read as one line made 'N coordinates per point, at
+// most 8'); a UTF-8 byte order mark before the first line (Windows editors) is not part of it.
+class Lines {
+  public:
+    explicit Lines(std::istream& in) : in_(in) {}
+    bool next(std::string& line) {
+        while (pending_.empty()) {
+            std::string raw;
+            if (!std::getline(in_, raw)) return false;
+            if (number_ == 0 && !started_ && raw.compare(0, 3, "\xEF\xBB\xBF") == 0)
+                raw.erase(0, 3);
+            started_ = true;
+            // pieces between CRs; a CR that ends the line (CRLF) starts no new one
+            std::size_t from = 0;
+            for (std::size_t cr; (cr = raw.find('\r', from)) != std::string::npos; from = cr + 1)
+                pending_.push_back(raw.substr(from, cr - from));
+            if (from < raw.size() || from == 0) pending_.push_back(raw.substr(from));
+        }
+        line = std::move(pending_.front());
+        pending_.pop_front();
+        ++number_;
+        return true;
+    }
+    std::size_t number() const { return number_; }
+
+  private:
+    std::istream& in_;
+    std::deque<std::string> pending_;
+    std::size_t number_ = 0;
+    bool started_ = false;
+};
+
 PointSet read_text(std::istream& in, const std::string& name) {
     PointSet p;
     p.dim = 0;
     std::string line;
     std::size_t lineno = 0;
-    while (std::getline(in, line)) {
-        ++lineno;
+    Lines lines(in);
+    while (lines.next(line)) {
+        lineno = lines.number();
         if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos)
             continue;
         std::istringstream s(line);
@@ -197,7 +232,8 @@ PointSet read_text(std::istream& in, const std::string& name) {
 
 PointSet read_csv(std::istream& in, const std::string& name) {
     std::string line;
-    if (!std::getline(in, line)) throw Error(name + ": empty file");
+    Lines lines(in);
+    if (!lines.next(line)) throw Error(name + ": empty file");
     auto header = split(line, ',');
     std::vector<int> columns;
     for (std::size_t c = 0; c < header.size(); ++c) {
@@ -211,9 +247,9 @@ PointSet read_csv(std::istream& in, const std::string& name) {
     PointSet p;
     p.dim = static_cast<int>(columns.size());
     std::size_t lineno = 1;
-    while (std::getline(in, line)) {
-        ++lineno;
-        if (line.empty() || line == "\r") continue;
+    while (lines.next(line)) {
+        lineno = lines.number();
+        if (line.empty()) continue;
         auto cells = split(line, ',');
         if (cells.size() != header.size())
             throw Error(at_line(name, lineno) + ": " + std::to_string(cells.size()) +

@@ -169,3 +169,44 @@ TEST_CASE("point files that are folders, unreadable or of too many dimensions ar
     CHECK(error_of(bin, 2) == bin + ": size 0 is not a multiple of 16 bytes (2 float64 per point)");
     std::remove(bin.c_str());
 }
+
+TEST_CASE("text and CSV point files: any line ends (LF, CRLF, CR) and a UTF-8 byte order mark") {
+    const std::string bom = "\xEF\xBB\xBF";
+    struct Case {
+        const char* name;
+        std::string bytes;
+    };
+    const Case cases[] = {
+        {"lf.txt", "0.1 0.2\n0.3 0.4\n0.5 0.6\n"},
+        {"crlf.txt", "0.1 0.2\r\n0.3 0.4\r\n0.5 0.6\r\n"},
+        {"cr.txt", "0.1 0.2\r0.3 0.4\r0.5 0.6\r"},  // classic Mac OS
+        {"bom.txt", bom + "0.1 0.2\n0.3 0.4\n0.5 0.6\n"},
+        {"bom_crlf.txt", bom + "0.1 0.2\r\n0.3 0.4\r\n0.5 0.6"},
+        {"lf.csv", "x,y\n0.1,0.2\n0.3,0.4\n0.5,0.6\n"},
+        {"cr.csv", "x,y\r0.1,0.2\r0.3,0.4\r0.5,0.6\r"},
+        {"bom.csv", bom + "x,y\r\n0.1,0.2\r\n0.3,0.4\r\n0.5,0.6\r\n"},  // Excel's "CSV UTF-8"
+    };
+    for (const Case& c : cases) {
+        INFO(c.name);
+        const std::string path = temp_path(c.name);
+        write_bytes(path, c.bytes);
+        const PointSet p = read_points(path);
+        CHECK(p.dim == 2);
+        CHECK(p.coords == std::vector<double>{0.1, 0.2, 0.3, 0.4, 0.5, 0.6});
+        std::remove(path.c_str());
+    }
+    // errors name the line as a text editor counts it, whatever ends the lines
+    const std::string cr = temp_path("cr_bad.txt");
+    write_bytes(cr, "0.1 0.2\r0.3 0.4\r0.5\r");
+    CHECK(error_of(cr) == cr + ":3: 1 coordinates, expected 2");
+    write_bytes(cr, "0.1 0.2\r0.3 nan\r");
+    CHECK(error_of(cr) == cr + ": line 2: NaN coordinate");
+    const std::string csv = temp_path("cr_bad.csv");
+    write_bytes(csv, bom + "x,y\r0.1,0.2\r0.3\r");
+    CHECK(error_of(csv) == csv + ":3: 1 cells, the header has 2");
+    // a byte order mark is skipped only at the start of the file
+    write_bytes(cr, "0.1 0.2\n" + bom + "0.3 0.4\n");
+    CHECK(error_of(cr).find(cr + ":2: '") == 0);
+    std::remove(cr.c_str());
+    std::remove(csv.c_str());
+}
