@@ -122,6 +122,16 @@ TEST_CASE("fsot analyze reports bad input in one line and writes nothing") {
          "fsot: error: --tone: unknown tone map 'lin' (known: log, sqrt)\n"},
         {points + " --device gpu -o " + out,
          "fsot: error: --device: unknown device 'gpu' (known: auto, cpu, cuda)\n"},
+        // an output folder that cannot be: the reason, not only that it failed
+        {points + " -o " + points, "fsot: error: -o " + points + ": is not a folder\n"},
+        {points + " -o " + points + "/sub",
+         "fsot: error: -o " + points + "/sub: cannot create the output folder: Not a directory\n"},
+        // /sys takes no new folders or files, not even root's
+        {points + " -o /sys/fsot_analysis",
+         "fsot: error: -o /sys/fsot_analysis: cannot create the output folder: Operation not "
+         "permitted\n"},
+        {points + " -o /sys",
+         "fsot: error: -o /sys/summary.csv: cannot write in '/sys': Permission denied\n"},
     };
     for (const auto& c : cases) {
         const CliResult r = run_cli("analyze " + c.args);

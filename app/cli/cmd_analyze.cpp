@@ -9,6 +9,7 @@
 #include "core/analysis/error_tile_files.h"
 #include "core/analysis/scene_loss.h"
 #include "core/analysis/subset_analysis.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/error_tile_scene.h"
 #include "core/point_io.h"
@@ -87,9 +88,14 @@ AnalysisSettings settings_from(const AnalyzeOptions& opt) {
 
 void make_output_dir(const std::string& dir) {
     std::error_code ec;
+    if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
+        throw Error("-o " + dir + ": is not a folder");
     std::filesystem::create_directories(dir, ec);
-    if (ec || !std::filesystem::is_directory(dir))
+    if (ec) throw Error("-o " + dir + ": cannot create the output folder: " + ec.message());
+    if (!std::filesystem::is_directory(dir, ec))
         throw Error("-o " + dir + ": cannot create the output folder");
+    // an existing folder must take files too (a read-only one failed after the analysis)
+    check_output_path(dir + "/summary.csv", "-o");
 }
 
 // The optimizer's own loss, averaged over the realisations (index-coordinate scenes).
