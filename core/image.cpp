@@ -237,6 +237,8 @@ void write_with_oiio(const std::string& path, Write write) {
 }  // namespace
 
 Image decode_image(const std::string& bytes, const std::string& name, const std::string& path) {
+    // said as it is (the decoders said 'Not a PNG file' or 'magic number doesn't match')
+    if (bytes.empty()) throw Error("cannot read image '" + name + "': the file is empty (0 bytes)");
     if (is_netpbm(bytes)) return read_netpbm(bytes, name);
     if (ends_with(name, ".pgm") || ends_with(name, ".ppm") || ends_with(name, ".pfm"))
         throw Error("image '" + name + "': not a binary PGM/PPM/PFM file");

@@ -161,6 +161,17 @@ TEST_CASE("image files that are folders or missing say so with the system's reas
           "cannot read image '/nonexistent/x.png': No such file or directory");
 }
 
+TEST_CASE("an empty image file says so, whatever its extension") {
+    for (const char* ext : {".png", ".jpg", ".exr", ".ppm"}) {
+        const std::string path = temp_path(std::string("empty") + ext);
+        write_bytes(path, "");
+        INFO(ext);
+        // the decoders said 'Not a PNG file', 'magic number doesn't match', ...
+        CHECK(error_of(path) == "cannot read image '" + path + "': the file is empty (0 bytes)");
+        std::remove(path.c_str());
+    }
+}
+
 TEST_CASE("EXIF orientations: each of the 8 shows the stored pixels as a viewer turns them") {
     // 3 x 2, one channel, pixel value 10 y + x:  0  1  2 / 10 11 12
     Image s;
