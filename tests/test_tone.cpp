@@ -157,6 +157,15 @@ TEST_CASE(
     one.coords = {0.5, 0.5};
     CHECK(tone_reading(ramp(1, 1, 0.5, 0.5), one).flat);
     CHECK(tone_reading(ramp(30, 20, 0.2, 0.2), one).flat);
+    // what fsot stipple prints: a number, no reading, or an empty lightest tenth (was "infx")
+    CHECK(r.describe() ==
+          "the darkest tenth of the image has 10.0x the point density of its "
+          "lightest");
+    CHECK(tone_reading(ramp(1, 1, 0.5, 0.5), one).describe() ==
+          "no reading (the image's darkest tenth is no darker than its lightest)");
+    ToneReading empty_light{1.5, 0.0};
+    CHECK(empty_light.describe() ==
+          "the lightest tenth of the image has no points, the darkest 1.5 per pixel");
 }
 
 TEST_CASE("transparent pixels are paper: white for inks, black for lights") {

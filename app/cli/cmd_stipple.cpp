@@ -359,15 +359,7 @@ void stipple(const StippleOptions& o) {
         const Image image = read_image(o.image);
         const ToneReading r =
             tone_reading(st.colours.paper == Paper::White ? on_white_paper(image) : image, points);
-        if (r.flat)
-            std::fprintf(stderr,
-                         "reads: no reading (the image's darkest tenth is no darker than its "
-                         "lightest)\n");
-        else
-            std::fprintf(stderr,
-                         "reads: the darkest tenth of the image has %.1fx the point density of "
-                         "its lightest\n",
-                         r.ratio());
+        std::fprintf(stderr, "reads: %s\n", r.describe().c_str());
     }
     if (o.report) print_report(st, scene, points);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <vector>
@@ -13,6 +14,22 @@ namespace fsot {
 double ToneReading::ratio() const {
     return light_density > 0 ? dark_density / light_density
                              : std::numeric_limits<double>::infinity();
+}
+
+std::string ToneReading::describe() const {
+    char buf[160];
+    if (flat)
+        std::snprintf(buf, sizeof buf,
+                      "no reading (the image's darkest tenth is no darker than its lightest)");
+    else if (!(light_density > 0))
+        std::snprintf(buf, sizeof buf,
+                      "the lightest tenth of the image has no points, the darkest %.3g per pixel",
+                      dark_density);
+    else
+        std::snprintf(buf, sizeof buf,
+                      "the darkest tenth of the image has %.1fx the point density of its lightest",
+                      ratio());
+    return buf;
 }
 
 ToneReading tone_reading(const Image& image, const PointSet& points) {

@@ -3,6 +3,8 @@
 // over that in its lightest tenth (by the original luminance, before any levels or gamma),
 // the measure the stippling goal is set on (docs/stippling.md: at least 8 for a low-contrast
 // photograph).
+#include <string>
+
 #include "core/image.h"
 #include "core/point_set.h"
 
@@ -13,6 +15,9 @@ struct ToneReading {
     // The darkest tenth is no darker than the lightest (a flat image, or one pixel): no reading.
     bool flat = false;
     double ratio() const;  // dark / light (inf when the light tenth is empty)
+    // What `fsot stipple` prints after "reads: " (one line, no "infx" when the lightest tenth has
+    // no points).
+    std::string describe() const;
 };
 
 // Points are in the image target's coordinates (the image at its aspect ratio in the unit
