@@ -260,6 +260,15 @@ TEST_CASE("a truncated JPEG is refused: its decoder fills the missing rows with 
     std::remove(path.c_str());
 }
 
+TEST_CASE("a file that is not the format its name says names the file once") {
+    const std::string path = temp_path("text.jpg");
+    write_bytes(path, "hello, this is not a jpeg\n");
+    // OpenImageIO put the file first ("\"...\" is not a JPEG file"): it was named twice
+    CHECK(error_of(path) == "cannot read image '" + path +
+                                "': is not a JPEG file, magic number doesn't match (was 0x6865)");
+    std::remove(path.c_str());
+}
+
 TEST_CASE("a JPEG stored on its side (EXIF orientation 6, phones' portraits) is read upright") {
     // 16 x 8, the left half black, the right half white, as the sensor stored it
     const std::string path = temp_path("side.jpg");

@@ -33,12 +33,16 @@ std::string first_line(std::string text) {
     return text.empty() ? "unknown error" : text;
 }
 
-// `text` without the ` ("path")` that OpenImageIO's decoders append: the caller names the file.
+// `text` without the ` ("path")` that OpenImageIO's decoders append, or the `"path" ` that some
+// put first ("\"x.jpg\" is not a JPEG file, ..."): the caller names the file.
 std::string without_file_name(std::string text, const std::string& path) {
     const std::string named = " (\"" + path + "\")";
     if (text.size() > named.size() &&
         text.compare(text.size() - named.size(), named.size(), named) == 0)
         text.resize(text.size() - named.size());
+    const std::string leading = "\"" + path + "\" ";
+    if (text.size() > leading.size() && text.compare(0, leading.size(), leading) == 0)
+        text.erase(0, leading.size());
     return text;
 }
 
@@ -70,7 +74,7 @@ __attribute__((visibility("default"))) bool fsot_oiio_read(const char* path,
     auto input = memory ? OIIO::ImageInput::open("memory.png", nullptr, memory.get())
                         : OIIO::ImageInput::open(path);
     if (!input) {
-        *error = first_line(OIIO::geterror());
+        *error = without_file_name(first_line(OIIO::geterror()), path);
         return false;
     }
     const OIIO::ImageSpec& spec = input->spec();
