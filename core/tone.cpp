@@ -148,6 +148,25 @@ std::vector<double> box_mean(const std::vector<double>& v, int w, int h, int r) 
 
 double choose_gamma_for_points(const std::vector<double>& values, int width, int height,
                                std::size_t points) {
+    // Where the dots are far apart in pixels (a photograph of many megapixels: 76 pixels at 4096
+    // points on 6000 x 4000), the box is measured on the density's means over blocks of b
+    // pixels, b = r / 8 (the box still spans 17 or more blocks): the contrast the dots can show
+    // is the same, and 26 evaluations over 24 million pixels took most of a minute. Boxes of
+    // under 33 pixels (every preset) are measured on the pixels, as before.
+    if (const int r = static_cast<int>(std::floor(
+            std::sqrt(double(width) * height / double(std::max<std::size_t>(points, 1))) / 2));
+        r >= kBlockedGammaRadius) {
+        const int b = r / 8, w = (width + b - 1) / b, h = (height + b - 1) / b;
+        std::vector<double> sum(std::size_t(w) * h, 0.0), count(sum.size(), 0.0);
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                const std::size_t block = std::size_t(y / b) * w + std::size_t(x / b);
+                sum[block] += values[std::size_t(y) * width + x];
+                count[block] += 1;
+            }
+        for (std::size_t i = 0; i < sum.size(); ++i) sum[i] /= count[i];
+        return choose_gamma_for_points(sum, w, h, points);
+    }
     // the pixels of the densest and the sparsest tenth, by the density itself
     std::vector<std::size_t> order(values.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;

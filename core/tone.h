@@ -51,6 +51,9 @@ double choose_gamma(const std::vector<double>& values);
 // follow the density below their own spacing (they spill from dark surroundings into small
 // light areas), so the contrast is measured on the density averaged over a box of the mean dot
 // spacing, sqrt(W H / points) pixels, between the pixels of the densest and the sparsest tenth.
+// From a box radius of kBlockedGammaRadius pixels on (images of several megapixels), the density
+// is first averaged over blocks of radius / 8 pixels.
+inline constexpr int kBlockedGammaRadius = 16;
 double choose_gamma_for_points(const std::vector<double>& values, int width, int height,
                                std::size_t points);
 // The channel value of pixel (x, y) after levels (CMYK by the naive conversion).

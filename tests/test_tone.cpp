@@ -1,6 +1,7 @@
 // Tone of image targets (core/tone.h): levels, auto levels, auto gamma, and the reading
 // measure (core/analysis/tone_reading.h).
 #include <cmath>
+#include <ctime>
 
 #include "core/analysis/tone_reading.h"
 #include "core/density_image.h"
@@ -229,4 +230,26 @@ TEST_CASE("auto gamma for a point count: small light details need more gamma tha
     CHECK(choose_gamma(specks) == 1.0);  // the pixels alone: 18x already
     CHECK(choose_gamma_for_points(specks, 120, 120, 400) == kMaxAutoGamma);  // nothing reaches 10x
     CHECK(choose_gamma_for_points(specks, 120, 120, 1 << 20) == 1.0);        // a dot per pixel does
+}
+
+TEST_CASE("auto gamma for a photograph of 24 megapixels: the same as at a lower resolution, fast") {
+    // a 750 x 500 picture (a ramp from 0.3 to 0.7 with bands 6 pixels wide, finer than the
+    // dots' 9.6 pixels) and the same picture 8 times larger, 6000 x 4000, as a camera saves it
+    const int w = 750, h = 500, f = 8;
+    auto density = [](int x, int y) { return 0.3 + 0.4 * x / 750.0 + (y % 12 < 6 ? 0.1 : 0.0); };
+    std::vector<double> small(std::size_t(w) * h), large(std::size_t(w) * h * f * f);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) small[std::size_t(y) * w + x] = density(x, y);
+    for (int y = 0; y < h * f; ++y)
+        for (int x = 0; x < w * f; ++x)
+            large[std::size_t(y) * w * f + x] = small[std::size_t(y / f) * w + x / f];
+    const double at_small = choose_gamma_for_points(small, w, h, 4096);
+    const std::clock_t start = std::clock();
+    const double at_large = choose_gamma_for_points(large, w * f, h * f, 4096);
+    const double cpu = double(std::clock() - start) / CLOCKS_PER_SEC;
+    CHECK(at_small > 1.5);
+    CHECK(at_small < kMaxAutoGamma);
+    CHECK(at_large == Approx(at_small).epsilon(0.03));
+    // was 17 s of CPU (26 passes over 24 million pixels); now about a tenth of it
+    CHECK(cpu < 6.0);
 }
