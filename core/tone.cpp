@@ -50,6 +50,12 @@ double contrast_of(const Tenths& t, double gamma) {
     return low > 0 ? high / low : std::numeric_limits<double>::infinity();
 }
 
+std::string short_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4g", v);
+    return buf;
+}
+
 }  // namespace
 
 std::string ToneReport::describe() const {
@@ -86,8 +92,10 @@ ToneReport resolve_levels(const Image& image, const Levels& levels) {
                 lum[std::size_t(y) * image.width + x] = luminance(image, x, y);
         const double lo = percentile(lum, kAutoLevelsLow), hi = percentile(lum, kAutoLevelsHigh);
         if (hi - lo >= kMinLevelsRange) {
-            t.black = std::clamp(lo, 0.0, 1.0);
-            t.white = std::clamp(hi, 0.0, 1.0);
+            // as they are: a high dynamic range image's white is above 1 (clamped to 1, every
+            // value above it was white)
+            t.black = lo;
+            t.white = hi;
         } else {
             t.levels_skipped = true;
         }
@@ -140,6 +148,25 @@ std::vector<double> box_mean(const std::vector<double>& v, int w, int h, int r) 
 
 double choose_gamma_for_points(const std::vector<double>& values, int width, int height,
                                std::size_t points) {
+    // Where the dots are far apart in pixels (a photograph of many megapixels: 76 pixels at 4096
+    // points on 6000 x 4000), the box is measured on the density's means over blocks of b
+    // pixels, b = r / 8 (the box still spans 17 or more blocks): the contrast the dots can show
+    // is the same, and 26 evaluations over 24 million pixels took most of a minute. Boxes of
+    // under 33 pixels (every preset) are measured on the pixels, as before.
+    if (const int r = static_cast<int>(std::floor(
+            std::sqrt(double(width) * height / double(std::max<std::size_t>(points, 1))) / 2));
+        r >= kBlockedGammaRadius) {
+        const int b = r / 8, w = (width + b - 1) / b, h = (height + b - 1) / b;
+        std::vector<double> sum(std::size_t(w) * h, 0.0), count(sum.size(), 0.0);
+        for (int y = 0; y < height; ++y)
+            for (int x = 0; x < width; ++x) {
+                const std::size_t block = std::size_t(y / b) * w + std::size_t(x / b);
+                sum[block] += values[std::size_t(y) * width + x];
+                count[block] += 1;
+            }
+        for (std::size_t i = 0; i < sum.size(); ++i) sum[i] /= count[i];
+        return choose_gamma_for_points(sum, w, h, points);
+    }
     // the pixels of the densest and the sparsest tenth, by the density itself
     std::vector<std::size_t> order(values.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -216,9 +243,17 @@ ToneDensity tone_density(const Image& file_image, const TargetSpec& spec, const 
     d.width = image.width;
     d.height = image.height;
     d.report = resolve_levels(image, spec.levels);
+    const bool ink = density_is_ink(spec) && spec.channel != ImageChannel::Alpha;
     d.values.resize(std::size_t(d.width) * d.height);
     for (int y = 0; y < d.height; ++y)
         for (int x = 0; x < d.width; ++x) {
+            if (ink && !(d.report.black != 0 || d.report.white != 1))
+                for (int c = 0; c < std::min(image.channels, 3); ++c)
+                    if (const float raw = image.at(x, y, c); raw > 1)
+                        throw Error("image '" + name + "': pixel (" + std::to_string(x) + ", " +
+                                    std::to_string(y) + ") has value " + short_number(raw) +
+                                    ", above 1 (a high dynamic range image): levels auto or "
+                                    "black and white points map it to ink");
             double v = channel_value(image, x, y, spec.channel, d.report, name);
             if (std::isnan(v))
                 throw Error("image '" + name + "': NaN at pixel (" + std::to_string(x) + ", " +

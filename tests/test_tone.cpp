@@ -1,6 +1,7 @@
 // Tone of image targets (core/tone.h): levels, auto levels, auto gamma, and the reading
 // measure (core/analysis/tone_reading.h).
 #include <cmath>
+#include <ctime>
 
 #include "core/analysis/tone_reading.h"
 #include "core/density_image.h"
@@ -40,6 +41,29 @@ TEST_CASE("fixed levels map the black point to 0 and the white point to 1, clamp
     CHECK(d.values[10] == Approx(1.0));                       // v = 0.105: below black
     CHECK(d.values[50] == Approx(1 - (0.505 - 0.25) / 0.5));  // mid
     CHECK(d.values[90] == Approx(0.0));                       // v = 0.905: above white
+}
+
+TEST_CASE("a high dynamic range image: auto levels span its range, values above 1 are not white") {
+    // luminance 0.5 to 8 left to right (an EXR), one channel
+    const Image hdr = ramp(1000, 3, 0.5, 8.0);
+    const ToneReport t = resolve_levels(hdr, Levels::automatic());
+    CHECK(t.black == Approx(0.575).epsilon(0.01));
+    CHECK(t.white == Approx(7.925).epsilon(0.01));  // was clamped to 1: everything above white
+    const ToneDensity d = tone_density(hdr, stipple_spec(Levels::automatic(), false), "hdr.exr");
+    // dark (dense) on the left, light on the right, and no two tenths alike
+    CHECK(d.values[0] == Approx(1.0));
+    CHECK(d.values[999] == Approx(0.0));
+    CHECK(d.values[300] > d.values[600]);
+    CHECK(d.values[600] > d.values[900]);
+    // fixed levels above 1 too
+    const ToneDensity f = tone_density(hdr, stipple_spec(Levels::fixed(0, 8), false), "hdr.exr");
+    CHECK(f.values[999] == Approx(1 - (0.5 + 7.5 * 0.9995) / 8).margin(1e-6));
+    // without levels an ink cannot be 1 - 8: the value, the pixel and the remedy, in one line
+    CHECK_THROWS_WITH(tone_density(hdr, stipple_spec(Levels::none(), false), "hdr.exr"),
+                      "image 'hdr.exr': pixel (67, 0) has value 1.006, above 1 (a high dynamic "
+                      "range image): levels auto or black and white points map it to ink");
+    CHECK_THROWS_WITH(tone_density(hdr, TargetSpec::image("x", ImageChannel::K, false, 1), "e"),
+                      contains_text("has value 1.006, above 1"));
 }
 
 TEST_CASE("auto levels take the 1st and 99th luminance percentiles; flat images are left alone") {
@@ -102,7 +126,10 @@ TEST_CASE("levels and auto gamma round-trip through scene files and are validate
     s.classes[0].target.levels = Levels::fixed(0.8, 0.1);
     CHECK_THROWS_WITH(
         s.validate(),
-        "classes[0].target.levels: black and white points need 0 <= black < white <= 1");
+        "classes[0].target.levels: black and white points need 0 <= black < white (white may be "
+        "above 1 for a high dynamic range image)");
+    s.classes[0].target.levels = Levels::fixed(0, 4);  // an EXR's range
+    CHECK_NOTHROW(s.validate());
     auto bad = nlohmann::json::parse(text);
     bad["classes"][0]["target"]["levels"] = "some";
     CHECK_THROWS_WITH(
@@ -131,6 +158,15 @@ TEST_CASE(
     one.coords = {0.5, 0.5};
     CHECK(tone_reading(ramp(1, 1, 0.5, 0.5), one).flat);
     CHECK(tone_reading(ramp(30, 20, 0.2, 0.2), one).flat);
+    // what fsot stipple prints: a number, no reading, or an empty lightest tenth (was "infx")
+    CHECK(r.describe() ==
+          "the darkest tenth of the image has 10.0x the point density of its "
+          "lightest");
+    CHECK(tone_reading(ramp(1, 1, 0.5, 0.5), one).describe() ==
+          "no reading (the image's darkest tenth is no darker than its lightest)");
+    ToneReading empty_light{1.5, 0.0};
+    CHECK(empty_light.describe() ==
+          "the lightest tenth of the image has no points, the darkest 1.5 per pixel");
 }
 
 TEST_CASE("transparent pixels are paper: white for inks, black for lights") {
@@ -194,4 +230,26 @@ TEST_CASE("auto gamma for a point count: small light details need more gamma tha
     CHECK(choose_gamma(specks) == 1.0);  // the pixels alone: 18x already
     CHECK(choose_gamma_for_points(specks, 120, 120, 400) == kMaxAutoGamma);  // nothing reaches 10x
     CHECK(choose_gamma_for_points(specks, 120, 120, 1 << 20) == 1.0);        // a dot per pixel does
+}
+
+TEST_CASE("auto gamma for a photograph of 24 megapixels: the same as at a lower resolution, fast") {
+    // a 750 x 500 picture (a ramp from 0.3 to 0.7 with bands 6 pixels wide, finer than the
+    // dots' 9.6 pixels) and the same picture 8 times larger, 6000 x 4000, as a camera saves it
+    const int w = 750, h = 500, f = 8;
+    auto density = [](int x, int y) { return 0.3 + 0.4 * x / 750.0 + (y % 12 < 6 ? 0.1 : 0.0); };
+    std::vector<double> small(std::size_t(w) * h), large(std::size_t(w) * h * f * f);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) small[std::size_t(y) * w + x] = density(x, y);
+    for (int y = 0; y < h * f; ++y)
+        for (int x = 0; x < w * f; ++x)
+            large[std::size_t(y) * w * f + x] = small[std::size_t(y / f) * w + x / f];
+    const double at_small = choose_gamma_for_points(small, w, h, 4096);
+    const std::clock_t start = std::clock();
+    const double at_large = choose_gamma_for_points(large, w * f, h * f, 4096);
+    const double cpu = double(std::clock() - start) / CLOCKS_PER_SEC;
+    CHECK(at_small > 1.5);
+    CHECK(at_small < kMaxAutoGamma);
+    CHECK(at_large == Approx(at_small).epsilon(0.03));
+    // was 17 s of CPU (26 passes over 24 million pixels); now about a tenth of it
+    CHECK(cpu < 6.0);
 }

@@ -18,6 +18,7 @@
 
 #include "core/error.h"
 #include "core/image.h"
+#include "core/image_orientation.h"
 #include "core/oiio/png_data_check.h"
 #include "core/png_check.h"
 
@@ -32,12 +33,16 @@ std::string first_line(std::string text) {
     return text.empty() ? "unknown error" : text;
 }
 
-// `text` without the ` ("path")` that OpenImageIO's decoders append: the caller names the file.
+// `text` without the ` ("path")` that OpenImageIO's decoders append, or the `"path" ` that some
+// put first ("\"x.jpg\" is not a JPEG file, ..."): the caller names the file.
 std::string without_file_name(std::string text, const std::string& path) {
     const std::string named = " (\"" + path + "\")";
     if (text.size() > named.size() &&
         text.compare(text.size() - named.size(), named.size(), named) == 0)
         text.resize(text.size() - named.size());
+    const std::string leading = "\"" + path + "\" ";
+    if (text.size() > leading.size() && text.compare(0, leading.size(), leading) == 0)
+        text.erase(0, leading.size());
     return text;
 }
 
@@ -69,7 +74,7 @@ __attribute__((visibility("default"))) bool fsot_oiio_read(const char* path,
     auto input = memory ? OIIO::ImageInput::open("memory.png", nullptr, memory.get())
                         : OIIO::ImageInput::open(path);
     if (!input) {
-        *error = first_line(OIIO::geterror());
+        *error = without_file_name(first_line(OIIO::geterror()), path);
         return false;
     }
     const OIIO::ImageSpec& spec = input->spec();
@@ -100,7 +105,11 @@ __attribute__((visibility("default"))) bool fsot_oiio_read(const char* path,
         OIIO::geterror();
         return false;
     }
+    // a photograph stored on its side (EXIF orientation 6 or 8: phones' portraits) is stippled
+    // as it is shown
+    const int orientation = spec.get_int_attribute("Orientation", 1);
     input->close();
+    if (orientation != 1) *image = fsot::shown_upright(*image, orientation);
     return true;
 }
 
